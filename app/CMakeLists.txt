@@ -1,0 +1,1 @@
+# app: filled in as the parts land

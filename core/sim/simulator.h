@@ -1,0 +1,96 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/sensors/message.h"
+#include "core/sensors/velocity_command.h"
+#include "core/sim/world.h"
+
+namespace cicerone::sim {
+
+/// A 2D scanning range finder.
+struct LidarModel {
+  std::string name = "SICK LMS 200";
+  double fov = 3.14159265358979323846;      ///< radians, centred on the laser x axis
+  double angular_step = 0.00872664625997;   ///< radians (0.5 deg)
+  double max_range = 80.0;                  ///< m
+  double min_range = 0.05;
+  double range_noise_sigma = 0.01;          ///< m, Gaussian
+  double dropout_probability = 0.002;       ///< beam returns nothing (max range)
+  double rate_hz = 10.0;
+  double mount_height = 0.3;                ///< m above the floor
+  geometry::Pose2 T_base_laser{0.15, 0.0, 0.0};
+
+  static LidarModel sickLms200(double max_range = 80.0);  ///< 180 deg, 0.5 deg, 361 beams
+  static LidarModel hokuyoUrg04lx();                      ///< 240 deg, 360/1024 deg, 5.6 m
+  int beamCount() const;
+};
+
+/// Differential (or skid-steer) base limits.
+struct RobotModel {
+  double radius = 0.28;             ///< m, footprint for collisions (Pioneer 3-DX-like)
+  double wheel_base = 0.33;         ///< m
+  double max_linear = 0.8;          ///< m/s
+  double max_angular = 1.75;        ///< rad/s (100 deg/s)
+  double max_linear_accel = 0.6;    ///< m/s^2
+  double max_angular_accel = 2.0;   ///< rad/s^2
+};
+
+/// Odometry error: per-wheel scale (systematic) and random slip proportional to the distance.
+struct OdometryErrorModel {
+  double left_scale = 1.005;
+  double right_scale = 0.995;
+  double slip_sigma_per_metre = 0.01;  ///< std of each wheel's distance error per metre rolled
+};
+
+struct CameraModel {
+  bool enabled = true;
+  sensors::CameraIntrinsics intrinsics;  ///< default 640x480
+  double rate_hz = 5.0;
+  double height = 1.2;                   ///< optical centre above the floor (m)
+  double yaw = -1.57079632679489661923;  ///< looks 90 deg to the right of the heading
+};
+
+struct SimulatorOptions {
+  std::uint64_t seed = 1;
+  LidarModel lidar = LidarModel::sickLms200();
+  CameraModel camera;
+  RobotModel robot;
+  OdometryErrorModel odometry_error;
+  double odometry_rate_hz = 50.0;
+  double ground_truth_rate_hz = 10.0;
+  double inclinometer_rate_hz = 10.0;
+  double physics_dt = 0.01;  ///< s
+  std::string tour;          ///< curator's tour; empty = the world's first
+  bool visitors = true;      ///< other visitors walk through
+};
+
+/// The virtual museum: robot, sensors and people, stepped at a fixed rate. Deterministic for a
+/// given world, options and sequence of commands. Not thread-safe: one thread steps it.
+class Simulator {
+ public:
+  Simulator(World world, SimulatorOptions options);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// The velocity the base should follow from now on (clamped to the robot's limits).
+  void setCommand(const sensors::VelocityCommand& command);
+  /// Advances one physics step and appends what the sensors produced, in timestamp order.
+  void step(std::vector<sensors::Message>& out);
+
+  double time() const;
+  bool tourFinished() const;
+  const World& world() const;
+  const SimulatorOptions& options() const;
+  sensors::GroundTruth groundTruth() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cicerone::sim

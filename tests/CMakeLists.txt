@@ -1,0 +1,26 @@
+include(GoogleTest)
+
+# Data the tests read: the public benchmark logs beside the repository (../shared/datasets).
+set(CICERONE_DATASETS_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets" CACHE PATH "Benchmark datasets")
+set(CICERONE_ARTIFACTS_DIR "${PROJECT_BINARY_DIR}/test-artifacts")
+file(MAKE_DIRECTORY ${CICERONE_ARTIFACTS_DIR})
+
+function(cicerone_gtest name subdir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${subdir}/*.cpp)
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main cicerone_warnings)
+  target_compile_definitions(${name} PRIVATE
+    CICERONE_DATASETS_DIR="${CICERONE_DATASETS_DIR}"
+    CICERONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CICERONE_ARTIFACTS_DIR="${CICERONE_ARTIFACTS_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+cicerone_gtest(cicerone_core_tests core cicerone_core)
+cicerone_gtest(cicerone_driver_tests drivers cicerone_drivers)
+
+add_subdirectory(bench)
+if(CICERONE_BUILD_GUI)
+  add_subdirectory(widgets)
+  add_subdirectory(app)
+endif()
