@@ -1,8 +1,32 @@
 # The algorithms and the session model: plain C++20, no Qt.
-file(GLOB_RECURSE CICERONE_CORE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-add_library(cicerone_core STATIC ${CICERONE_CORE_SOURCES})
-target_include_directories(cicerone_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cicerone_core
-  PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE cicerone_warnings nlohmann_json::nlohmann_json ZLIB::ZLIB BZip2::BZip2)
+# One static library per module (cicerone_<module>), so that a change in one module relinks
+# only what depends on it; cicerone_core gathers them all.
+function(cicerone_core_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "DEPENDS;PRIVATE")
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.h)
+  list(FILTER sources INCLUDE REGEX "\\.cpp$")
+  if(sources)
+    add_library(cicerone_${name} STATIC ${sources})
+    target_link_libraries(cicerone_${name} PUBLIC cicerone_core_base ${ARG_DEPENDS}
+                          PRIVATE cicerone_warnings ${ARG_PRIVATE})
+  else()
+    add_library(cicerone_${name} INTERFACE)
+    target_link_libraries(cicerone_${name} INTERFACE cicerone_core_base ${ARG_DEPENDS})
+  endif()
+endfunction()
+
+add_library(cicerone_core_base INTERFACE)
+target_include_directories(cicerone_core_base INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(cicerone_core_base INTERFACE Eigen3::Eigen Threads::Threads)
+
+cicerone_core_module(common)
+cicerone_core_module(geometry DEPENDS cicerone_common)
+cicerone_core_module(sensors DEPENDS cicerone_geometry)
+cicerone_core_module(io DEPENDS cicerone_sensors PRIVATE ZLIB::ZLIB BZip2::BZip2)
+cicerone_core_module(sim DEPENDS cicerone_sensors PRIVATE nlohmann_json::nlohmann_json)
+cicerone_core_module(pipeline DEPENDS cicerone_sensors)
+
+add_library(cicerone_core INTERFACE)
+target_link_libraries(cicerone_core INTERFACE
+  cicerone_common cicerone_geometry cicerone_sensors cicerone_io cicerone_sim cicerone_pipeline)

@@ -7,6 +7,9 @@ file(MAKE_DIRECTORY ${CICERONE_ARTIFACTS_DIR})
 
 function(cicerone_gtest name subdir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${subdir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main cicerone_warnings)
   target_compile_definitions(${name} PRIVATE
@@ -16,7 +19,12 @@ function(cicerone_gtest name subdir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-cicerone_gtest(cicerone_core_tests core cicerone_core)
+# One test program per core module, so a module's tests build without the others.
+foreach(module common geometry io sim pipeline)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/${module})
+    cicerone_gtest(cicerone_${module}_tests core/${module} cicerone_${module})
+  endif()
+endforeach()
 cicerone_gtest(cicerone_driver_tests drivers cicerone_drivers)
 
 add_subdirectory(bench)

@@ -1,1 +1,10 @@
-# filled in as the parts land
+# Benchmark programs: each bench_<name>.cpp is one executable. They are run by hand (see
+# docs/performance.md), never as timed unit tests.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE cicerone_core cicerone_drivers cicerone_warnings)
+  target_compile_definitions(${name} PRIVATE CICERONE_DATASETS_DIR="${CICERONE_DATASETS_DIR}"
+    CICERONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
