@@ -1,0 +1,283 @@
+#include "core/pipeline/engine.h"
+
+#include <cmath>
+
+namespace cicerone::pipeline {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+namespace {
+
+bool finitePose(const geometry::Pose2& p) {
+  return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.theta());
+}
+
+}  // namespace
+
+Engine::Engine(EngineOptions options)
+    : options_(options),
+      mapping_queue_(options.mapping_queue_capacity, options.mapping_overflow),
+      tracking_queue_(options.tracking_queue_capacity, OverflowPolicy::DropOldest),
+      odometry_map_(options.odometry_map),
+      governor_(options.limits) {
+  snapshot_ = std::make_shared<Snapshot>();
+}
+
+Engine::~Engine() { stop(); }
+
+void Engine::setSnapshotListener(SnapshotListener listener) {
+  std::lock_guard lock(listener_mutex_);
+  snapshot_listener_ = std::move(listener);
+}
+
+void Engine::setCommandListener(CommandListener listener) {
+  std::lock_guard lock(control_mutex_);
+  command_listener_ = std::move(listener);
+}
+
+void Engine::start() {
+  if (running_.exchange(true)) return;
+  start_wall_ = Clock::now();
+  mapping_thread_ = std::thread([this] { mappingLoop(); });
+  tracking_thread_ = std::thread([this] { trackingLoop(); });
+  publisher_thread_ = std::thread([this] { publisherLoop(); });
+}
+
+void Engine::stop() {
+  if (!running_.exchange(false)) return;
+  mapping_queue_.close();
+  tracking_queue_.close();
+  publisher_wake_.notify_all();
+  if (mapping_thread_.joinable()) mapping_thread_.join();
+  if (tracking_thread_.joinable()) tracking_thread_.join();
+  if (publisher_thread_.joinable()) publisher_thread_.join();
+  publish();
+}
+
+void Engine::flush() {
+  mapping_queue_.waitUntilDrained();
+  tracking_queue_.waitUntilDrained();
+  publish();
+}
+
+bool Engine::accept(const sensors::Message& m) {
+  const double t = sensors::timestampOf(m);
+  if (!std::isfinite(t)) return false;
+  if (const auto* o = std::get_if<sensors::Odometry>(&m)) return finitePose(o->pose);
+  if (const auto* s = std::get_if<sensors::LaserScan>(&m)) {
+    if (s->ranges.empty() || !std::isfinite(s->angle_increment) || !std::isfinite(s->angle_min))
+      return false;
+    if (s->has_odometry_pose && !finitePose(s->odometry_pose)) return false;
+    return finitePose(s->T_base_laser);
+  }
+  return true;
+}
+
+void Engine::push(sensors::Message message) {
+  {
+    std::lock_guard lock(latest_mutex_);
+    ++messages_;
+    if (!accept(message)) {
+      ++invalid_messages_;
+      return;
+    }
+  }
+  auto item = std::make_shared<const sensors::Message>(std::move(message));
+  const double t = sensors::timestampOf(*item);
+  bool for_workers = false;
+  {
+    std::lock_guard lock(latest_mutex_);
+    source_time_ = t;
+    std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, sensors::LaserScan>) {
+            // Aliasing constructor: the scan lives inside the shared message, no copy.
+            latest_scan_ = std::shared_ptr<const sensors::LaserScan>(item, &v);
+            scan_rate_.tick(t);
+            for_workers = true;
+          } else if constexpr (std::is_same_v<T, sensors::Odometry>) {
+            latest_odometry_ = v;
+            odometry_rate_.tick(t);
+            for_workers = true;
+          } else if constexpr (std::is_same_v<T, sensors::CameraFrame>) {
+            latest_camera_ = std::shared_ptr<const sensors::CameraFrame>(item, &v);
+            camera_rate_.tick(t);
+          } else if constexpr (std::is_same_v<T, sensors::GroundTruth>) {
+            latest_ground_truth_ = v;
+            ground_truth_rate_.tick(t);
+          } else if constexpr (std::is_same_v<T, sensors::Inclination>) {
+            latest_inclination_ = v;
+            other_rate_.tick(t);
+          } else {
+            other_rate_.tick(t);
+          }
+        },
+        *item);
+  }
+  if (for_workers) {
+    tracking_queue_.push(item);
+    mapping_queue_.push(std::move(item));
+  }
+}
+
+void Engine::mappingLoop() {
+  for (;;) {
+    auto item = mapping_queue_.pop(100ms);
+    if (!item) {
+      if (!running_) break;
+      continue;
+    }
+    {
+      std::lock_guard lock(mapping_mutex_);
+      if (const auto* o = std::get_if<sensors::Odometry>(item->get())) {
+        odometry_map_.addOdometry(*o);
+      } else if (const auto* s = std::get_if<sensors::LaserScan>(item->get())) {
+        odometry_map_.addScan(*s);
+      }
+    }
+    mapping_queue_.done();
+  }
+}
+
+void Engine::trackingLoop() {
+  auto last_message_wall = Clock::now();
+  for (;;) {
+    auto item = tracking_queue_.pop(50ms);
+    if (!item) {
+      if (!running_) break;
+      // Watchdog: the source has gone quiet while the base was told to move. Stop it.
+      if (Clock::now() - last_message_wall > 500ms) {
+        std::lock_guard lock(control_mutex_);
+        if (last_command_.linear != 0.0 || last_command_.angular != 0.0) {
+          last_command_ = governor_.stopNow(last_command_.timestamp);
+          if (command_listener_) command_listener_(last_command_);
+        }
+      }
+      continue;
+    }
+    last_message_wall = Clock::now();
+    control(sensors::timestampOf(**item));
+    tracking_queue_.done();
+  }
+}
+
+void Engine::control(double t) {
+  std::lock_guard lock(control_mutex_);
+  const bool fresh = Clock::now() - teleop_time_ <
+                     std::chrono::duration<double>(options_.teleop_timeout_seconds);
+  sensors::VelocityCommand cmd;
+  if (emergency_stop_) {
+    cmd = governor_.stopNow(t);
+  } else {
+    sensors::VelocityCommand want{t, fresh ? teleop_linear_ : 0.0, fresh ? teleop_angular_ : 0.0};
+    cmd = governor_.update(want, t);
+  }
+  const bool changed = cmd.linear != last_command_.linear || cmd.angular != last_command_.angular;
+  // Resend a steady command now and then: the base's own watchdog expects to hear from us.
+  const bool due = t - last_command_.timestamp >= 0.2 || t < last_command_.timestamp;
+  if (changed || due || !command_sent_once_) {
+    last_command_ = cmd;
+    command_sent_once_ = true;
+    if (command_listener_) command_listener_(cmd);
+  }
+}
+
+void Engine::setTeleop(double linear, double angular) {
+  std::lock_guard lock(control_mutex_);
+  teleop_linear_ = linear;
+  teleop_angular_ = angular;
+  teleop_time_ = Clock::now();
+}
+
+void Engine::setEmergencyStop(bool engaged) {
+  emergency_stop_ = engaged;
+  if (!engaged) return;
+  std::lock_guard lock(control_mutex_);
+  teleop_linear_ = teleop_angular_ = 0.0;
+  last_command_ = governor_.stopNow(last_command_.timestamp);
+  // Straight from the caller's thread: an emergency stop must not wait for the next scan.
+  if (command_listener_) command_listener_(last_command_);
+}
+
+void Engine::publisherLoop() {
+  const auto period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(1.0 / options_.snapshot_rate_hz));
+  auto next = Clock::now() + period;
+  while (running_) {
+    {
+      std::unique_lock lock(publisher_mutex_);
+      publisher_wake_.wait_until(lock, next, [this] { return !running_.load(); });
+    }
+    if (!running_) break;
+    publish();
+    next += period;
+    if (next < Clock::now()) next = Clock::now() + period;  // fell behind: do not burst
+  }
+}
+
+EngineStats Engine::stats() const {
+  EngineStats s;
+  {
+    std::lock_guard lock(latest_mutex_);
+    s.topics = {{"laser", scan_rate_.count(), scan_rate_.rateHz()},
+                {"odometry", odometry_rate_.count(), odometry_rate_.rateHz()},
+                {"camera", camera_rate_.count(), camera_rate_.rateHz()},
+                {"ground_truth", ground_truth_rate_.count(), ground_truth_rate_.rateHz()},
+                {"other", other_rate_.count(), other_rate_.rateHz()}};
+    s.messages = messages_;
+    s.invalid_messages = invalid_messages_;
+  }
+  s.queues = {{"mapping", mapping_queue_.size(), mapping_queue_.capacity(), mapping_queue_.pushed(),
+               mapping_queue_.dropped()},
+              {"tracking", tracking_queue_.size(), tracking_queue_.capacity(),
+               tracking_queue_.pushed(), tracking_queue_.dropped()}};
+  s.wall_seconds = std::chrono::duration<double>(Clock::now() - start_wall_).count();
+  return s;
+}
+
+void Engine::publish() {
+  auto snap = std::make_shared<Snapshot>();
+  snap->stats = stats();
+  {
+    std::lock_guard lock(latest_mutex_);
+    snap->source_time = source_time_;
+    snap->scan = latest_scan_;
+    snap->camera = latest_camera_;
+    snap->odometry = latest_odometry_;
+    snap->ground_truth = latest_ground_truth_;
+    snap->inclination = latest_inclination_;
+  }
+  {
+    std::lock_guard lock(mapping_mutex_);
+    snap->odometry_pose = odometry_map_.latestPose();
+    snap->trajectory = odometry_map_.trajectory().view();
+    snap->map_points = odometry_map_.points().view();
+  }
+  {
+    std::lock_guard lock(control_mutex_);
+    snap->command = last_command_;
+  }
+  SnapshotPtr published;
+  {
+    std::lock_guard lock(snapshot_mutex_);
+    snap->sequence = ++sequence_;
+    snapshot_ = snap;
+    published = snapshot_;
+  }
+  std::lock_guard lock(listener_mutex_);
+  if (snapshot_listener_) snapshot_listener_(published);
+}
+
+SnapshotPtr Engine::latestSnapshot() const {
+  std::lock_guard lock(snapshot_mutex_);
+  return snapshot_;
+}
+
+std::shared_ptr<const sensors::LaserScan> Engine::latestScan() const {
+  std::lock_guard lock(latest_mutex_);
+  return latest_scan_;
+}
+
+}  // namespace cicerone::pipeline

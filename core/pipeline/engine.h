@@ -1,0 +1,119 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "core/pipeline/bounded_queue.h"
+#include "core/pipeline/command_governor.h"
+#include "core/pipeline/odometry_map_builder.h"
+#include "core/pipeline/rate_meter.h"
+#include "core/pipeline/snapshot.h"
+
+namespace cicerone::pipeline {
+
+struct EngineOptions {
+  std::size_t mapping_queue_capacity = 512;
+  /// Block: a log replayed at full speed waits for mapping (nothing lost). DropOldest: live
+  /// sources never stall; drops are counted.
+  OverflowPolicy mapping_overflow = OverflowPolicy::Block;
+  std::size_t tracking_queue_capacity = 16;  ///< low latency: old scans are worthless
+  double snapshot_rate_hz = 10.0;
+  /// Teleoperation requests older than this (wall time) count as "let go": the robot stops.
+  double teleop_timeout_seconds = 0.5;
+  MotionLimits limits;
+  OdometryMapOptions odometry_map;
+};
+
+/// The core engine: receives every message from a data source, runs the workers (tracking and
+/// control at low latency, mapping), and publishes immutable snapshots for the views.
+/// push() and the setters are thread-safe; listeners are called from engine threads.
+class Engine {
+ public:
+  using SnapshotListener = std::function<void(SnapshotPtr)>;
+  using CommandListener = std::function<void(const sensors::VelocityCommand&)>;
+
+  explicit Engine(EngineOptions options = {});
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  void setSnapshotListener(SnapshotListener listener);
+  void setCommandListener(CommandListener listener);
+
+  void start();
+  /// Stops the workers after they have drained their queues; publishes a last snapshot.
+  void stop();
+  /// Waits until everything pushed so far has been processed, then publishes a snapshot.
+  void flush();
+
+  /// Hands a message to the engine (from the source's thread).
+  void push(sensors::Message message);
+
+  /// The curator's teleoperation request (from the GUI); must be repeated while held.
+  void setTeleop(double linear, double angular);
+  /// Latched emergency stop: commands are zero until released.
+  void setEmergencyStop(bool engaged);
+  bool emergencyStopEngaged() const { return emergency_stop_; }
+
+  SnapshotPtr latestSnapshot() const;
+  /// The newest scan as soon as it arrives (for the live lidar view, faster than snapshots).
+  std::shared_ptr<const sensors::LaserScan> latestScan() const;
+  EngineStats stats() const;
+
+ private:
+  using Item = std::shared_ptr<const sensors::Message>;
+  void mappingLoop();
+  void trackingLoop();
+  void publisherLoop();
+  void publish();
+  void control(double t);
+  bool accept(const sensors::Message& m);
+
+  const EngineOptions options_;
+  BoundedQueue<Item> mapping_queue_;
+  BoundedQueue<Item> tracking_queue_;
+
+  // Mapping state, owned by the mapping thread; the publisher copies views under the mutex.
+  mutable std::mutex mapping_mutex_;
+  OdometryMapBuilder odometry_map_;
+
+  // Latest sensor data, for snapshots.
+  mutable std::mutex latest_mutex_;
+  std::shared_ptr<const sensors::LaserScan> latest_scan_;
+  std::shared_ptr<const sensors::CameraFrame> latest_camera_;
+  std::optional<sensors::Odometry> latest_odometry_;
+  std::optional<sensors::GroundTruth> latest_ground_truth_;
+  std::optional<sensors::Inclination> latest_inclination_;
+  double source_time_ = 0.0;
+  RateMeter scan_rate_, odometry_rate_, camera_rate_, ground_truth_rate_, other_rate_;
+  unsigned long long messages_ = 0;
+  unsigned long long invalid_messages_ = 0;
+
+  // Control.
+  mutable std::mutex control_mutex_;
+  CommandGovernor governor_;
+  double teleop_linear_ = 0.0, teleop_angular_ = 0.0;
+  std::chrono::steady_clock::time_point teleop_time_;
+  std::atomic<bool> emergency_stop_{false};
+  sensors::VelocityCommand last_command_;
+  bool command_sent_once_ = false;
+  CommandListener command_listener_;
+
+  std::mutex listener_mutex_;
+  SnapshotListener snapshot_listener_;
+  mutable std::mutex snapshot_mutex_;
+  SnapshotPtr snapshot_;
+  std::uint64_t sequence_ = 0;
+
+  std::atomic<bool> running_{false};
+  std::mutex publisher_mutex_;
+  std::condition_variable publisher_wake_;
+  std::chrono::steady_clock::time_point start_wall_;
+  std::thread mapping_thread_, tracking_thread_, publisher_thread_;
+};
+
+}  // namespace cicerone::pipeline
