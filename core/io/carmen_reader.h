@@ -54,9 +54,25 @@ struct CarmenLog {
   std::vector<LogIssue> issues;
   std::size_t lines = 0;
   std::size_t out_of_order = 0;  ///< messages whose timestamp was earlier than the one before
+  /// Per laser ("front", "rear"): a max-range value found in the data and applied as range_max
+  /// to that laser's FLASER/RLASER scans, because the log has no max-range PARAM and its lasers
+  /// report a miss as one fixed reading below the 80 m default (ACES: 50.00 m). See
+  /// readCarmenLog.
+  std::map<std::string, float> detected_max_range;
 };
 
 /// Reads a whole log and sorts it by timestamp. Fails only if the file cannot be opened.
+/// FLASER/RLASER scans without a max-range PARAM get range_max = 80 m (Intel's 81.83 m misses
+/// fall above it). If, for one laser, the largest reading below that occurs at least
+/// kMinSentinelCount times and in at least 1 in 1000 valid readings, it is taken to be the
+/// laser's "no return" value and becomes that laser's range_max (exclusive, so it is invalid).
 Result<CarmenLog> readCarmenLog(const std::string& path);
+
+/// How often the largest reading must repeat before readCarmenLog takes it for a max-range value.
+inline constexpr std::size_t kMinSentinelCount = 10;
+/// The FLASER/RLASER range_max when the log's PARAM lines give none.
+inline constexpr float kDefaultLaserMaxRange = 80.0f;
+/// The range_min of every scan: CARMEN writes 0.00 for a failed beam.
+inline constexpr float kLaserRangeMin = 0.01f;
 
 }  // namespace cicerone::io
