@@ -1,1 +1,28 @@
-# app: filled in as the parts land
+# The application: main window, session wiring, command-line tool. Thin by design.
+set(CMAKE_AUTOMOC ON)
+add_compile_definitions(CICERONE_VERSION="${PROJECT_VERSION}")
+
+# Shared by the GUI and the CLI: command-line options of the simulator (QtCore only).
+add_library(cicerone_app_options STATIC simulator_options_cli.cpp simulator_options_cli.h)
+target_link_libraries(cicerone_app_options PUBLIC cicerone_core Qt6::Core PRIVATE cicerone_warnings)
+
+add_executable(cicerone-cli cli/cli_main.cpp cli/commands.h cli/replay_command.cpp
+  cli/simulate_command.cpp)
+target_link_libraries(cicerone-cli PRIVATE cicerone_drivers cicerone_app_options cicerone_warnings)
+
+if(CICERONE_BUILD_GUI)
+  add_library(cicerone_app STATIC main_window.cpp main_window.h session_controller.cpp
+    session_controller.h)
+  target_link_libraries(cicerone_app PUBLIC cicerone_widgets cicerone_drivers cicerone_app_options
+    PRIVATE cicerone_warnings)
+
+  add_executable(cicerone main.cpp)
+  target_link_libraries(cicerone PRIVATE cicerone_app cicerone_warnings)
+
+  file(GLOB CICERONE_TS_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/translations/*.ts)
+  qt_add_translations(cicerone TS_FILES ${CICERONE_TS_FILES} RESOURCE_PREFIX /i18n
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main_window.cpp ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
+            ${PROJECT_SOURCE_DIR}/widgets/lidar_view.cpp ${PROJECT_SOURCE_DIR}/widgets/camera_view.cpp
+            ${PROJECT_SOURCE_DIR}/widgets/map_canvas.cpp ${PROJECT_SOURCE_DIR}/widgets/teleop_pad.cpp
+            ${PROJECT_SOURCE_DIR}/widgets/model_view.cpp)
+endif()

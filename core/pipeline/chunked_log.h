@@ -17,6 +17,8 @@ class ChunkedLog {
   /// An immutable view of the log at one moment.
   struct View {
     std::vector<std::shared_ptr<const Chunk>> chunks;
+    /// The last chunk is a copy of the one still being filled (it will not be seen again).
+    bool last_is_partial = false;
     std::size_t size() const {
       std::size_t n = 0;
       for (const auto& c : chunks) n += c->size();
@@ -48,7 +50,10 @@ class ChunkedLog {
     View v;
     v.chunks.reserve(full_.size() + 1);
     for (const auto& c : full_) v.chunks.push_back(c);
-    if (current_ && !current_->empty()) v.chunks.push_back(std::make_shared<const Chunk>(*current_));
+    if (current_ && !current_->empty()) {
+      v.chunks.push_back(std::make_shared<const Chunk>(*current_));
+      v.last_is_partial = true;
+    }
     return v;
   }
 

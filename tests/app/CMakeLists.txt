@@ -1,1 +1,23 @@
-# filled in as the parts land
+# GUI tests of the whole window. OpenGL widgets need a real X server: run under Xvfb (xcb).
+find_package(Qt6 REQUIRED COMPONENTS Test)
+set(CMAKE_AUTOMOC ON)
+add_executable(cicerone_app_tests main_window_test.cpp)
+target_link_libraries(cicerone_app_tests PRIVATE cicerone_app Qt6::Test cicerone_warnings)
+target_compile_definitions(cicerone_app_tests PRIVATE
+  CICERONE_ARTIFACTS_DIR="${CICERONE_ARTIFACTS_DIR}" CICERONE_DATASETS_DIR="${CICERONE_DATASETS_DIR}")
+add_test(NAME app.main_window
+  COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:cicerone_app_tests>)
+set_tests_properties(app.main_window PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config"
+  TIMEOUT 180)
+
+# The command-line tool over the real Intel log: every scan is counted.
+add_test(NAME cli.replay_intel
+  COMMAND cicerone-cli replay --log ${CICERONE_DATASETS_DIR}/intel/intel.clf --speed max)
+set_tests_properties(cli.replay_intel PROPERTIES
+  PASS_REGULAR_EXPRESSION "laser scans: +13631\n" TIMEOUT 120)
+add_test(NAME cli.replay_missing_file COMMAND cicerone-cli replay --log /nonexistent/x.clf)
+set_tests_properties(cli.replay_missing_file PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.simulate_museum COMMAND cicerone-cli simulate --sim museum --duration 20 --speed max)
+set_tests_properties(cli.simulate_museum PROPERTIES
+  PASS_REGULAR_EXPRESSION "laser: +200 messages" TIMEOUT 120)

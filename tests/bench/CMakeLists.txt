@@ -8,3 +8,14 @@ foreach(src ${bench_sources})
   target_compile_definitions(${name} PRIVATE CICERONE_DATASETS_DIR="${CICERONE_DATASETS_DIR}"
     CICERONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# GUI benchmarks (run under Xvfb: xvfb-run -a -s "-screen 0 1600x1000x24" ...).
+if(CICERONE_BUILD_GUI)
+  file(GLOB gui_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui_bench_*.cpp)
+  foreach(src ${gui_bench_sources})
+    get_filename_component(name ${src} NAME_WE)
+    string(REPLACE "gui_bench_" "bench_gui_" name ${name})
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE cicerone_app cicerone_warnings)
+  endforeach()
+endif()

@@ -1,0 +1,11 @@
+#pragma once
+
+#include <QStringList>
+
+namespace cicerone::cli {
+
+/// Each command takes the program's arguments without the command word; returns the exit code.
+int runReplay(const QStringList& args);
+int runSimulate(const QStringList& args);
+
+}  // namespace cicerone::cli

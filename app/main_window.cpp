@@ -1,0 +1,367 @@
+#include "app/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QToolButton>
+
+#include "app/session_controller.h"
+#include "core/geometry/angle.h"
+#include "drivers/simulator_source.h"
+#include "widgets/camera_view.h"
+#include "widgets/lidar_view.h"
+#include "widgets/map_canvas.h"
+#include "widgets/model_view.h"
+#include "widgets/teleop_pad.h"
+
+namespace cicerone::app {
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), session_(std::make_unique<SessionController>()) {
+  setWindowTitle(tr("Cicerone"));
+  setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
+  map_canvas_ = new widgets::MapCanvas(this);
+  setCentralWidget(map_canvas_);
+  buildDocks();
+  buildActions();
+  buildMenus();
+  buildToolbars();
+  buildStatusBar();
+  restoreLayout();
+
+  connect(session_.get(), &SessionController::snapshotReady, this, &MainWindow::onSnapshot);
+  connect(session_.get(), &SessionController::scanReady, lidar_view_, &widgets::LidarView::setScan);
+  connect(session_.get(), &SessionController::sourceChanged, this, &MainWindow::onSourceChanged);
+  connect(session_.get(), &SessionController::runStateChanged, this, &MainWindow::updateRunState);
+  connect(teleop_pad_, &widgets::TeleopPad::changed, this,
+          [this](double f, double t) { session_->setTeleop(f, t); });
+  connect(map_canvas_, &widgets::MapCanvas::cursorMoved, this, [this](double x, double y) {
+    cursor_label_->setText(tr("cursor %1, %2 m").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2));
+  });
+  // Driving keys work wherever the focus is, except in text fields.
+  qApp->installEventFilter(this);
+  updateRunState();
+}
+
+MainWindow::~MainWindow() {
+  qApp->removeEventFilter(this);
+  session_->close();
+}
+
+void MainWindow::buildDocks() {
+  auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea a) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);  // for saveState/restoreState
+    d->setWidget(w);
+    addDockWidget(a, d);
+    return d;
+  };
+  lidar_view_ = new widgets::LidarView;
+  camera_view_ = new widgets::CameraView;
+  model_view_ = new widgets::ModelView;
+  teleop_pad_ = new widgets::TeleopPad;
+  auto* lidar = dock(tr("Lidar"), "dock.lidar", lidar_view_, Qt::RightDockWidgetArea);
+  auto* camera = dock(tr("Camera"), "dock.camera", camera_view_, Qt::RightDockWidgetArea);
+  auto* model = dock(tr("3D model"), "dock.model", model_view_, Qt::LeftDockWidgetArea);
+  auto* pad = dock(tr("Drive"), "dock.drive", teleop_pad_, Qt::LeftDockWidgetArea);
+  splitDockWidget(lidar, camera, Qt::Vertical);
+  splitDockWidget(model, pad, Qt::Vertical);
+  resizeDocks({model, lidar}, {380, 420}, Qt::Horizontal);
+}
+
+void MainWindow::buildActions() {
+  start_action_ = new QAction(tr("&Start"), this);
+  start_action_->setShortcut(Qt::CTRL | Qt::Key_R);
+  start_action_->setToolTip(tr("Start or resume the session (Ctrl+R)"));
+  connect(start_action_, &QAction::triggered, this, [this] { session_->start(); });
+
+  pause_action_ = new QAction(tr("&Pause"), this);
+  pause_action_->setCheckable(true);
+  pause_action_->setShortcut(Qt::CTRL | Qt::Key_P);
+  connect(pause_action_, &QAction::toggled, this, [this](bool p) {
+    if (p != session_->isPaused()) session_->setPaused(p);
+  });
+
+  step_action_ = new QAction(tr("S&tep"), this);
+  step_action_->setShortcut(Qt::CTRL | Qt::Key_T);
+  step_action_->setToolTip(tr("Paused: advance to the next laser scan (Ctrl+T)"));
+  connect(step_action_, &QAction::triggered, this, [this] { session_->stepOnce(); });
+
+  stop_action_ = new QAction(tr("St&op"), this);
+  stop_action_->setToolTip(tr("End the session and close the source"));
+  connect(stop_action_, &QAction::triggered, this, [this] {
+    session_->close();
+    onSourceChanged();
+  });
+
+  estop_action_ = new QAction(tr("EMERGENCY STOP"), this);
+  estop_action_->setCheckable(true);
+  estop_action_->setShortcuts({QKeySequence(Qt::Key_Space), QKeySequence(Qt::Key_Escape)});
+  estop_action_->setShortcutContext(Qt::ApplicationShortcut);
+  estop_action_->setToolTip(tr("Stops the robot at once and keeps it stopped until released "
+                               "(Space or Esc engages; click to release)"));
+  connect(estop_action_, &QAction::triggered, this, &MainWindow::toggleEmergencyStop);
+
+  fit_action_ = new QAction(tr("&Fit map"), this);
+  fit_action_->setShortcut(Qt::CTRL | Qt::Key_0);
+  connect(fit_action_, &QAction::triggered, map_canvas_, &widgets::MapCanvas::fitAll);
+}
+
+void MainWindow::toggleEmergencyStop(bool engaged) {
+  // Shortcuts only ever engage: releasing takes a deliberate click on the button.
+  if (!engaged && !estop_button_->underMouse()) {
+    estop_action_->setChecked(true);
+    return;
+  }
+  session_->setEmergencyStop(engaged);
+  teleop_pad_->setKeyState(false, false, false, false);
+  statusBar()->showMessage(engaged ? tr("Emergency stop engaged: the robot will not move until "
+                                        "you release it.")
+                                   : tr("Emergency stop released."),
+                           5000);
+  updateRunState();
+}
+
+void MainWindow::buildMenus() {
+  auto* file = menuBar()->addMenu(tr("&File"));
+  auto* worlds = file->addMenu(tr("&Simulator"));
+  for (const auto& name : drivers::builtinWorldNames()) {
+    const QString n = QString::fromStdString(name);
+    worlds->addAction(n, this, [this, n] {
+      if (openSimulator(n, sim::SimulatorOptions{})) startSession();
+    });
+  }
+  file->addAction(tr("Open &log…"), QKeySequence::Open, this, &MainWindow::openLogDialog);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  auto* session = menuBar()->addMenu(tr("&Session"));
+  session->addActions({start_action_, pause_action_, step_action_, stop_action_});
+  session->addSeparator();
+  session->addAction(estop_action_);
+
+  view_menu_ = menuBar()->addMenu(tr("&View"));
+  for (auto* d : findChildren<QDockWidget*>()) view_menu_->addAction(d->toggleViewAction());
+  view_menu_->addSeparator();
+  auto layer = [this](const QString& text, widgets::MapCanvas::Layer l) {
+    auto* a = view_menu_->addAction(text);
+    a->setCheckable(true);
+    a->setChecked(true);
+    connect(a, &QAction::toggled, this, [this, l](bool v) {
+      map_canvas_->setLayerVisible(l, v);
+      if (l == widgets::MapCanvas::Layer::GroundTruth) model_view_->setGroundTruthVisible(v);
+    });
+  };
+  layer(tr("Ground truth (simulator)"), widgets::MapCanvas::Layer::GroundTruth);
+  layer(tr("Scan points"), widgets::MapCanvas::Layer::Points);
+  layer(tr("Trajectory"), widgets::MapCanvas::Layer::Trajectory);
+  view_menu_->addAction(fit_action_);
+  view_menu_->addSeparator();
+  auto* lang = view_menu_->addMenu(tr("&Language"));
+  lang->addAction(QStringLiteral("English"), this, [this] { setLanguage("en"); });
+  lang->addAction(QStringLiteral("Italiano"), this, [this] { setLanguage("it"); });
+
+  auto* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Cicerone"), this, &MainWindow::showAbout);
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::buildToolbars() {
+  auto* tb = addToolBar(tr("Session"));
+  tb->setObjectName("toolbar.session");
+  tb->addActions({start_action_, pause_action_, step_action_, stop_action_});
+  tb->addSeparator();
+  tb->addWidget(new QLabel(tr(" Speed "), tb));
+  speed_box_ = new QComboBox(tb);
+  for (double s : {0.25, 0.5, 1.0, 2.0, 5.0, 10.0})
+    speed_box_->addItem(QStringLiteral("%1×").arg(s), s);
+  speed_box_->addItem(tr("max"), 0.0);
+  speed_box_->setCurrentIndex(2);
+  speed_box_->setToolTip(tr("Simulation or playback speed relative to real time"));
+  connect(speed_box_, &QComboBox::currentIndexChanged, this,
+          [this](int i) { session_->setSpeed(speed_box_->itemData(i).toDouble()); });
+  tb->addWidget(speed_box_);
+  tb->addSeparator();
+  tb->addAction(fit_action_);
+
+  // The emergency stop has a toolbar of its own that cannot be closed, moved or hidden.
+  auto* safety = new QToolBar(tr("Safety"), this);
+  safety->setObjectName("toolbar.safety");
+  safety->setMovable(false);
+  safety->setFloatable(false);
+  safety->toggleViewAction()->setEnabled(false);
+  safety->toggleViewAction()->setVisible(false);
+  addToolBar(Qt::TopToolBarArea, safety);
+  estop_button_ = new QToolButton(safety);
+  estop_button_->setDefaultAction(estop_action_);
+  estop_button_->setObjectName("emergencyStopButton");
+  estop_button_->setMinimumHeight(34);
+  safety->addWidget(estop_button_);
+}
+
+void MainWindow::buildStatusBar() {
+  source_label_ = new QLabel(this);
+  rates_label_ = new QLabel(this);
+  queue_label_ = new QLabel(this);
+  pose_label_ = new QLabel(this);
+  cursor_label_ = new QLabel(this);
+  statusBar()->addWidget(source_label_);
+  statusBar()->addPermanentWidget(rates_label_);
+  statusBar()->addPermanentWidget(queue_label_);
+  statusBar()->addPermanentWidget(pose_label_);
+  statusBar()->addPermanentWidget(cursor_label_);
+}
+
+void MainWindow::restoreLayout() {
+  QSettings settings;
+  if (!restoreGeometry(settings.value("window/geometry").toByteArray())) resize(1280, 800);
+  restoreState(settings.value("window/state").toByteArray());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  session_->close();
+  event->accept();
+}
+
+bool MainWindow::openSimulator(const QString& world, const sim::SimulatorOptions& options) {
+  const QString error = session_->openSimulator(world, options);
+  if (!error.isEmpty()) {
+    statusBar()->showMessage(tr("Cannot open the simulator: %1").arg(error));
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::openLog(const QString& path) {
+  const QString error = session_->openLog(path);
+  if (!error.isEmpty()) {
+    statusBar()->showMessage(tr("Cannot open the log: %1").arg(error));
+    return false;
+  }
+  if (auto n = session_->sourceErrors())
+    statusBar()->showMessage(tr("%1 malformed lines skipped (see the log output)").arg(n), 8000);
+  return true;
+}
+
+void MainWindow::startSession() {
+  session_->setSpeed(speed_box_->currentData().toDouble());
+  session_->start();
+}
+
+void MainWindow::openLogDialog() {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open a CARMEN log"), QString(), tr("CARMEN logs (*.clf *.log *.gz *.bz2);;All files (*)"));
+  if (!path.isEmpty() && openLog(path)) startSession();
+}
+
+void MainWindow::onSourceChanged() {
+  map_canvas_->clearMap();
+  std::vector<geometry::Segment2> walls;
+  if (const sim::World* w = session_->world()) {
+    // The map is drawn in the odometry frame, which starts at the robot's start pose.
+    const geometry::Pose2 T_odom_map = w->robot_start.inverse();
+    for (const auto& wall : w->walls)
+      for (size_t i = 0; i + 1 < wall.polyline.size(); ++i)
+        walls.push_back({T_odom_map * wall.polyline[i], T_odom_map * wall.polyline[i + 1]});
+    model_view_->setGroundTruthWorld(*w);
+  }
+  map_canvas_->setGroundTruthWalls(walls);
+  source_label_->setText(session_->sourceName());
+  updateRunState();
+}
+
+void MainWindow::onSnapshot(const pipeline::SnapshotPtr& snap) {
+  if (!snap) return;
+  map_canvas_->showSnapshot(*snap);
+  camera_view_->setFrame(snap->camera);
+  if (snap->ground_truth) model_view_->setRobotPose(snap->ground_truth->robot);
+  const auto& st = snap->stats;
+  rates_label_->setText(tr("laser %1 Hz · odometry %2 Hz · camera %3 Hz")
+                            .arg(st.topics[0].rate_hz, 0, 'f', 1)
+                            .arg(st.topics[1].rate_hz, 0, 'f', 0)
+                            .arg(st.topics[2].rate_hz, 0, 'f', 1));
+  const auto& q = st.queues[0];
+  queue_label_->setText(tr("mapping queue %1/%2, dropped %3").arg(q.depth).arg(q.capacity).arg(q.dropped));
+  const auto& p = snap->odometry_pose;
+  pose_label_->setText(tr("pose %1, %2 m, %3°  ·  cmd %4 m/s %5°/s  ·  t %6 s")
+                           .arg(p.x(), 0, 'f', 2)
+                           .arg(p.y(), 0, 'f', 2)
+                           .arg(geometry::radToDeg(p.theta()), 0, 'f', 1)
+                           .arg(snap->command.linear, 0, 'f', 2)
+                           .arg(geometry::radToDeg(snap->command.angular), 0, 'f', 0)
+                           .arg(snap->source_time, 0, 'f', 1));
+}
+
+void MainWindow::updateRunState() {
+  const bool has = session_->hasSource();
+  start_action_->setEnabled(has);
+  pause_action_->setEnabled(has);
+  step_action_->setEnabled(has);
+  stop_action_->setEnabled(has);
+  {
+    const QSignalBlocker block(pause_action_);
+    pause_action_->setChecked(session_->isPaused());
+  }
+  const bool engaged = session_->emergencyStopEngaged();
+  estop_action_->setChecked(engaged);
+  estop_action_->setText(engaged ? tr("RELEASE STOP") : tr("EMERGENCY STOP"));
+  estop_button_->setStyleSheet(
+      engaged ? "QToolButton { background: #ffd000; color: black; font-weight: bold; padding: 4px 14px; }"
+              : "QToolButton { background: #d01010; color: white; font-weight: bold; padding: 4px 14px; }");
+  source_label_->setText(session_->sourceName());
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() != QEvent::KeyPress && event->type() != QEvent::KeyRelease)
+    return QMainWindow::eventFilter(watched, event);
+  auto* key = static_cast<QKeyEvent*>(event);
+  if (key->isAutoRepeat() || key->modifiers() & (Qt::ControlModifier | Qt::AltModifier))
+    return QMainWindow::eventFilter(watched, event);
+  if (watched->inherits("QLineEdit") || watched->inherits("QTextEdit") ||
+      watched->inherits("QAbstractSpinBox"))
+    return QMainWindow::eventFilter(watched, event);
+  int index = -1;
+  switch (key->key()) {
+    case Qt::Key_Up: case Qt::Key_W: index = 0; break;
+    case Qt::Key_Down: case Qt::Key_S: index = 1; break;
+    case Qt::Key_Left: case Qt::Key_A: index = 2; break;
+    case Qt::Key_Right: case Qt::Key_D: index = 3; break;
+    default: return QMainWindow::eventFilter(watched, event);
+  }
+  const bool down = event->type() == QEvent::KeyPress;
+  if (keys_[index] != down) {
+    keys_[index] = down;
+    teleop_pad_->setKeyState(keys_[0], keys_[1], keys_[2], keys_[3]);
+  }
+  return true;
+}
+
+void MainWindow::showAbout() {
+  QMessageBox::about(
+      this, tr("About Cicerone"),
+      tr("<h3>Cicerone %1</h3><p>Supervised robot mapping of cultural-heritage sites: the robot "
+         "follows the curator, maps the site with its laser, and turns the walls into textured "
+         "3D models for exhibitions.</p><p>Built with Qt %2, VTK, Eigen.</p>")
+          .arg(QApplication::applicationVersion(), QString::fromLatin1(qVersion())));
+}
+
+void MainWindow::setLanguage(const QString& code) {
+  QSettings().setValue("ui/language", code);
+  QMessageBox::information(this, tr("Language"),
+                           tr("The language will change the next time Cicerone starts."));
+}
+
+}  // namespace cicerone::app

@@ -1,0 +1,90 @@
+#pragma once
+
+#include <QMainWindow>
+#include <memory>
+
+#include "core/pipeline/snapshot.h"
+#include "core/sim/simulator.h"
+
+class QAction;
+class QComboBox;
+class QLabel;
+class QToolButton;
+
+namespace cicerone::widgets {
+class CameraView;
+class LidarView;
+class MapCanvas;
+class ModelView;
+class TeleopPad;
+}  // namespace cicerone::widgets
+
+namespace cicerone::app {
+
+class SessionController;
+
+/// The main window: the map in the middle, lidar, camera, 3D model and drive pad as docks,
+/// the session toolbar with the always-visible emergency stop, and the status bar.
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  SessionController& session() { return *session_; }
+  /// Opens a source; on failure shows the error in the status bar and returns false.
+  bool openSimulator(const QString& world, const sim::SimulatorOptions& options);
+  bool openLog(const QString& path);
+  void startSession();
+
+  widgets::LidarView* lidarView() const { return lidar_view_; }
+  widgets::CameraView* cameraView() const { return camera_view_; }
+  widgets::MapCanvas* mapCanvas() const { return map_canvas_; }
+  widgets::ModelView* modelView() const { return model_view_; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void buildDocks();
+  void buildActions();
+  void buildMenus();
+  void buildToolbars();
+  void buildStatusBar();
+  void restoreLayout();
+  void onSourceChanged();
+  void onSnapshot(const pipeline::SnapshotPtr& snapshot);
+  void updateRunState();
+  void toggleEmergencyStop(bool engaged);
+  void openLogDialog();
+  void showAbout();
+  void setLanguage(const QString& code);
+
+  std::unique_ptr<SessionController> session_;
+  widgets::LidarView* lidar_view_ = nullptr;
+  widgets::CameraView* camera_view_ = nullptr;
+  widgets::MapCanvas* map_canvas_ = nullptr;
+  widgets::ModelView* model_view_ = nullptr;
+  widgets::TeleopPad* teleop_pad_ = nullptr;
+
+  QAction* start_action_ = nullptr;
+  QAction* pause_action_ = nullptr;
+  QAction* step_action_ = nullptr;
+  QAction* stop_action_ = nullptr;
+  QAction* estop_action_ = nullptr;
+  QAction* fit_action_ = nullptr;
+  QComboBox* speed_box_ = nullptr;
+  QToolButton* estop_button_ = nullptr;
+  QMenu* view_menu_ = nullptr;
+
+  QLabel* source_label_ = nullptr;
+  QLabel* rates_label_ = nullptr;
+  QLabel* pose_label_ = nullptr;
+  QLabel* queue_label_ = nullptr;
+  QLabel* cursor_label_ = nullptr;
+
+  bool keys_[4] = {false, false, false, false};  ///< up, down, left, right
+};
+
+}  // namespace cicerone::app

@@ -1,0 +1,160 @@
+#include "app/session_controller.h"
+
+#include "core/common/log.h"
+#include "core/pipeline/engine.h"
+#include "drivers/log_playback_source.h"
+#include "drivers/simulator_source.h"
+
+namespace cicerone::app {
+
+SessionController::SessionController(QObject* parent) : QObject(parent) {
+  fast_timer_.setInterval(16);
+  connect(&fast_timer_, &QTimer::timeout, this, &SessionController::pollFastPath);
+}
+
+SessionController::~SessionController() { close(); }
+
+QString SessionController::openSimulator(const QString& world_name,
+                                         const sim::SimulatorOptions& options) {
+  auto world = drivers::loadWorldByName(world_name.toStdString());
+  if (!world) return QString::fromStdString(world.error().message);
+  close();
+  world_ = world.value();
+  installSource(std::make_unique<drivers::SimulatorSource>(std::move(world.value()), options));
+  return {};
+}
+
+QString SessionController::openLog(const QString& path) {
+  auto source = drivers::LogPlaybackSource::open(path.toStdString());
+  if (!source) return QString::fromStdString(source.error().message);
+  for (const auto& issue : (*source)->issues()) log::warning(issue.toString());
+  close();
+  installSource(std::move(source.value()));
+  return {};
+}
+
+void SessionController::installSource(std::unique_ptr<drivers::DataSource> source) {
+  pipeline::EngineOptions options;
+  // A live session never stalls its source; a log waits for the engine and loses nothing.
+  options.mapping_overflow = world_ ? pipeline::OverflowPolicy::DropOldest : pipeline::OverflowPolicy::Block;
+  engine_ = std::make_unique<pipeline::Engine>(options);
+  source_ = std::move(source);
+  auto* src = source_.get();
+  engine_->setCommandListener([src](const sensors::VelocityCommand& c) { src->sendCommand(c); });
+  engine_->setSnapshotListener([this](pipeline::SnapshotPtr snap) {
+    {
+      std::lock_guard lock(pending_mutex_);
+      pending_snapshot_ = std::move(snap);
+    }
+    // At most one delivery waits in the GUI's queue: a slow GUI skips snapshots, never piles up.
+    if (!delivery_posted_.exchange(true))
+      QMetaObject::invokeMethod(this, &SessionController::deliverSnapshot, Qt::QueuedConnection);
+  });
+  engine_->start();
+  started_ = false;
+  emit sourceChanged();
+  emit runStateChanged();
+}
+
+void SessionController::close() {
+  fast_timer_.stop();
+  if (source_) source_->stop();
+  if (engine_) {
+    engine_->setSnapshotListener(nullptr);
+    engine_->stop();
+  }
+  source_.reset();
+  engine_.reset();
+  world_.reset();
+  started_ = false;
+  last_scan_.reset();
+}
+
+QString SessionController::sourceName() const {
+  return source_ ? QString::fromStdString(source_->name()) : tr("no source");
+}
+
+void SessionController::start() {
+  if (!source_) return;
+  if (!started_) {
+    started_ = true;
+    source_->start([engine = engine_.get()](sensors::Message&& m) { engine->push(std::move(m)); });
+    fast_timer_.start();
+  }
+  source_->setPaused(false);
+  emit runStateChanged();
+}
+
+void SessionController::setPaused(bool paused) {
+  if (!source_) return;
+  if (!started_) start();
+  source_->setPaused(paused);
+  emit runStateChanged();
+}
+
+void SessionController::stepOnce() {
+  if (!source_) return;
+  if (!started_) {
+    source_->setPaused(true);
+    start();
+    source_->setPaused(true);
+  }
+  source_->stepOnce();
+  emit runStateChanged();
+}
+
+void SessionController::setSpeed(double factor) {
+  if (source_) source_->setSpeed(factor);
+  emit runStateChanged();
+}
+
+bool SessionController::isRunning() const { return source_ && source_->status().running; }
+bool SessionController::isPaused() const { return source_ && source_->status().paused; }
+double SessionController::speed() const { return source_ ? source_->status().speed : 1.0; }
+
+void SessionController::setTeleop(double forward, double turn) {
+  teleop_forward_ = forward;
+  teleop_turn_ = turn;
+  if (engine_) engine_->setTeleop(forward * kTeleopLinear, turn * kTeleopAngular);
+}
+
+void SessionController::setEmergencyStop(bool engaged) {
+  if (engine_) engine_->setEmergencyStop(engaged);
+  emit runStateChanged();
+}
+
+bool SessionController::emergencyStopEngaged() const {
+  return engine_ && engine_->emergencyStopEngaged();
+}
+
+pipeline::SnapshotPtr SessionController::latestSnapshot() const {
+  return engine_ ? engine_->latestSnapshot() : nullptr;
+}
+
+unsigned long long SessionController::sourceErrors() const {
+  return source_ ? source_->status().errors : 0;
+}
+
+void SessionController::deliverSnapshot() {
+  delivery_posted_ = false;
+  pipeline::SnapshotPtr snap;
+  {
+    std::lock_guard lock(pending_mutex_);
+    snap = std::move(pending_snapshot_);
+  }
+  if (snap) emit snapshotReady(snap);
+}
+
+void SessionController::pollFastPath() {
+  if (!engine_) return;
+  auto scan = engine_->latestScan();
+  if (scan && scan != last_scan_) {
+    last_scan_ = scan;
+    emit scanReady(scan);
+  }
+  // Held controls are repeated: the engine treats a request it stops hearing as "let go".
+  if (teleop_forward_ != 0.0 || teleop_turn_ != 0.0)
+    engine_->setTeleop(teleop_forward_ * kTeleopLinear, teleop_turn_ * kTeleopAngular);
+}
+
+}  // namespace cicerone::app

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "core/pipeline/snapshot.h"
+#include "core/sim/simulator.h"
+
+namespace cicerone::drivers {
+class DataSource;
+}
+namespace cicerone::pipeline {
+class Engine;
+}
+
+namespace cicerone::app {
+
+/// The one place where a data source, the engine and the GUI meet. It owns the source and the
+/// engine, moves engine output to the GUI thread without blocking either side, and turns the
+/// curator's controls into source and engine calls.
+class SessionController : public QObject {
+  Q_OBJECT
+ public:
+  explicit SessionController(QObject* parent = nullptr);
+  ~SessionController() override;
+
+  /// Opens the simulator on a world (built-in name or file). Returns an error text or empty.
+  QString openSimulator(const QString& world, const sim::SimulatorOptions& options);
+  /// Opens a CARMEN log for playback. Returns an error text or empty.
+  QString openLog(const QString& path);
+  void close();
+
+  bool hasSource() const { return source_ != nullptr; }
+  QString sourceName() const;
+  /// The simulated world, when the source is the simulator.
+  const sim::World* world() const { return world_ ? &*world_ : nullptr; }
+
+  void start();
+  void setPaused(bool paused);
+  void stepOnce();
+  void setSpeed(double factor);
+  bool isRunning() const;
+  bool isPaused() const;
+  double speed() const;
+
+  /// Fractions of the teleoperation speeds (-1..1); repeated by the controller while held.
+  void setTeleop(double forward, double turn);
+  void setEmergencyStop(bool engaged);
+  bool emergencyStopEngaged() const;
+
+  pipeline::SnapshotPtr latestSnapshot() const;
+  unsigned long long sourceErrors() const;
+
+  static constexpr double kTeleopLinear = 0.4;   ///< m/s at full pad deflection
+  static constexpr double kTeleopAngular = 0.8;  ///< rad/s
+
+ signals:
+  void snapshotReady(cicerone::pipeline::SnapshotPtr snapshot);
+  void scanReady(std::shared_ptr<const cicerone::sensors::LaserScan> scan);
+  void sourceChanged();
+  void runStateChanged();
+
+ private:
+  void installSource(std::unique_ptr<drivers::DataSource> source);
+  void deliverSnapshot();
+  void pollFastPath();
+
+  std::unique_ptr<pipeline::Engine> engine_;
+  std::unique_ptr<drivers::DataSource> source_;
+  std::optional<sim::World> world_;
+  bool started_ = false;
+  double teleop_forward_ = 0.0, teleop_turn_ = 0.0;
+
+  QTimer fast_timer_;    ///< newest scan and teleop refresh, ~60 Hz
+  std::mutex pending_mutex_;
+  pipeline::SnapshotPtr pending_snapshot_;
+  std::atomic<bool> delivery_posted_{false};
+  std::shared_ptr<const sensors::LaserScan> last_scan_;
+};
+
+}  // namespace cicerone::app

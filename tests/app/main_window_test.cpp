@@ -1,0 +1,119 @@
+// The whole window on the museum simulator, under Xvfb: every view must receive and draw data,
+// the keyboard must drive the robot, and the emergency stop must hold it.
+#include <QApplication>
+#include <QDir>
+#include <QtTest>
+
+#include "app/main_window.h"
+#include "app/session_controller.h"
+#include "widgets/camera_view.h"
+#include "widgets/lidar_view.h"
+#include "widgets/map_canvas.h"
+#include "widgets/model_view.h"
+#include "widgets/vtk_widget.h"
+
+using namespace cicerone;
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void allViewsShowTheSimulator();
+  void keyboardDrivesAndEmergencyStopHolds();
+};
+
+namespace {
+
+bool waitFor(const std::function<bool()>& done, int timeout_ms) {
+  QElapsedTimer t;
+  t.start();
+  while (!done()) {
+    if (t.elapsed() > timeout_ms) return false;
+    QTest::qWait(50);
+  }
+  return true;
+}
+
+sim::SimulatorOptions testOptions() {
+  sim::SimulatorOptions o;
+  o.camera.rate_hz = 5.0;
+  return o;
+}
+
+}  // namespace
+
+void MainWindowTest::allViewsShowTheSimulator() {
+  app::MainWindow w;
+  w.resize(1500, 950);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  QVERIFY(w.openSimulator("museum", testOptions()));
+  w.startSession();
+  const bool all = waitFor(
+      [&] {
+        return w.lidarView()->framesDrawn() > 10 && w.lidarView()->pointsDrawnLastFrame() > 100 &&
+               w.cameraView()->framesDrawn() > 3 && w.mapCanvas()->updatesShown() > 10 &&
+               w.mapCanvas()->pointsShown() > 200 && w.modelView()->framesRendered() > 0;
+      },
+      15000);
+  QDir().mkpath(CICERONE_ARTIFACTS_DIR);
+  w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_museum.png"));
+  qInfo("lidar frames %d (points %d), camera frames %d, map updates %d (points %zu), 3D frames %d",
+        w.lidarView()->framesDrawn(), w.lidarView()->pointsDrawnLastFrame(),
+        w.cameraView()->framesDrawn(), w.mapCanvas()->updatesShown(), w.mapCanvas()->pointsShown(),
+        w.modelView()->framesRendered());
+  QVERIFY(all);
+  // The camera shows the museum, not a blank frame: its pixels vary.
+  const QImage img = w.cameraView()->image();
+  QVERIFY(!img.isNull());
+  int distinct = 0;
+  QRgb prev = img.pixel(0, 0);
+  for (int x = 0; x < img.width(); x += 8) {
+    const QRgb c = img.pixel(x, img.height() / 2);
+    if (c != prev) ++distinct;
+    prev = c;
+  }
+  QVERIFY2(distinct > 10, "camera image looks blank");
+}
+
+void MainWindowTest::keyboardDrivesAndEmergencyStopHolds() {
+  app::MainWindow w;
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  QVERIFY(w.openSimulator("museum", testOptions()));
+  w.startSession();
+  QVERIFY(waitFor([&] { return w.session().latestSnapshot() && w.session().latestSnapshot()->odometry; }, 5000));
+  const double x0 = w.session().latestSnapshot()->odometry_pose.x();
+  const double y0 = w.session().latestSnapshot()->odometry_pose.y();
+  QTest::keyPress(&w, Qt::Key_Up);
+  QTest::qWait(2000);
+  QTest::keyRelease(&w, Qt::Key_Up);
+  QVERIFY(waitFor([&] { return w.session().latestSnapshot()->command.linear == 0.0; }, 3000));
+  const auto moved = w.session().latestSnapshot()->odometry_pose;
+  const double dist = std::hypot(moved.x() - x0, moved.y() - y0);
+  qInfo("driven %.3f m with the Up key held for 2 s", dist);
+  QVERIFY(dist > 0.3);
+
+  // Emergency stop from the keyboard latches: driving keys do nothing until it is released.
+  QTest::keyClick(&w, Qt::Key_Space);
+  QVERIFY(w.session().emergencyStopEngaged());
+  const auto before = w.session().latestSnapshot()->odometry_pose;
+  QTest::keyPress(&w, Qt::Key_Up);
+  QTest::qWait(1500);
+  QTest::keyRelease(&w, Qt::Key_Up);
+  const auto after = w.session().latestSnapshot()->odometry_pose;
+  QVERIFY(std::hypot(after.x() - before.x(), after.y() - before.y()) < 0.02);
+  QCOMPARE(w.session().latestSnapshot()->command.linear, 0.0);
+  QVERIFY(w.session().emergencyStopEngaged());  // a second Space does not release it either
+  QTest::keyClick(&w, Qt::Key_Space);
+  QVERIFY(w.session().emergencyStopEngaged());
+}
+
+int main(int argc, char** argv) {
+  widgets::VtkWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("CiceroneTest");
+  MainWindowTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "main_window_test.moc"

@@ -1,0 +1,62 @@
+// The whole window on the simulator with a 361-beam laser at 75 Hz and the camera at 10 Hz:
+// measures the lidar view's drawing rate and how long the GUI thread is ever kept busy
+// (the largest gap between ticks of a 2 ms timer).
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QTimer>
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "app/main_window.h"
+#include "widgets/lidar_view.h"
+#include "widgets/vtk_widget.h"
+
+using namespace cicerone;
+
+int main(int argc, char** argv) {
+  widgets::VtkWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("CiceroneBench");
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 20.0;
+
+  app::MainWindow window;
+  window.resize(1500, 950);
+  window.show();
+  sim::SimulatorOptions options;
+  options.lidar = sim::LidarModel::sickLms200(80.0);
+  options.lidar.rate_hz = 75.0;
+  options.camera.rate_hz = 10.0;
+  if (!window.openSimulator("museum", options)) return 1;
+  window.startSession();
+
+  std::vector<double> gaps_ms;
+  QElapsedTimer clock;
+  clock.start();
+  qint64 last = -1;
+  int frames_at_start = 0;
+  QTimer probe;
+  probe.setTimerType(Qt::PreciseTimer);
+  probe.setInterval(2);
+  QObject::connect(&probe, &QTimer::timeout, [&] {
+    const qint64 now = clock.nsecsElapsed();
+    if (last >= 0 && now > 2'000'000'000LL) gaps_ms.push_back(double(now - last) / 1e6);
+    if (now <= 2'000'000'000LL) frames_at_start = window.lidarView()->framesDrawn();
+    last = now;
+  });
+  probe.start();
+  QTimer::singleShot(int(seconds * 1000), &app, &QApplication::quit);
+  app.exec();
+
+  const double measured = seconds - 2.0;  // the first 2 s (start-up, shader compile) are left out
+  const int frames = window.lidarView()->framesDrawn() - frames_at_start;
+  std::sort(gaps_ms.begin(), gaps_ms.end());
+  auto pct = [&](double q) { return gaps_ms.empty() ? 0.0 : gaps_ms[size_t(q * double(gaps_ms.size() - 1))]; };
+  std::printf("measured %.1f s after a 2 s warm-up\n", measured);
+  std::printf("laser scans received by the view: %d (scan rate shown %.1f Hz)\n",
+              window.lidarView()->scansReceived(), window.lidarView()->scanRateHz());
+  std::printf("lidar view: %.1f frames/s\n", frames / measured);
+  std::printf("GUI thread gaps (2 ms timer): median %.2f ms, p99 %.2f ms, max %.2f ms\n", pct(0.5),
+              pct(0.99), gaps_ms.empty() ? 0.0 : gaps_ms.back());
+  return 0;
+}

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <QElapsedTimer>
+#include <QImage>
+#include <QWidget>
+#include <deque>
+#include <memory>
+
+#include "core/sensors/camera_frame.h"
+
+namespace cicerone::widgets {
+
+/// The latest camera image, scaled to fit, with its rate and timestamp.
+class CameraView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit CameraView(QWidget* parent = nullptr);
+
+  void setFrame(std::shared_ptr<const sensors::CameraFrame> frame);
+  int framesDrawn() const { return frames_drawn_; }
+  int framesReceived() const { return frames_received_; }
+  double frameRateHz() const;
+  /// The image currently shown (shares the frame's pixels).
+  const QImage& image() const { return image_; }
+
+  QSize sizeHint() const override { return {400, 300}; }
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+
+ private:
+  std::shared_ptr<const sensors::CameraFrame> frame_;
+  QImage image_;
+  int frames_drawn_ = 0;
+  int frames_received_ = 0;
+  std::deque<double> times_;
+};
+
+}  // namespace cicerone::widgets

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <QElapsedTimer>
+#include <QWidget>
+#include <deque>
+#include <memory>
+
+#include "core/sensors/laser_scan.h"
+
+namespace cicerone::widgets {
+
+/// The current laser scan in the robot frame (forward is up), with range rings, zoom about the
+/// cursor (wheel), pan (drag), and the scan and drawing rates.
+class LidarView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit LidarView(QWidget* parent = nullptr);
+
+  void setScan(std::shared_ptr<const sensors::LaserScan> scan);
+  /// Pixels per metre.
+  double scale() const { return scale_; }
+  void setScale(double pixels_per_metre);
+  void resetView();
+
+  int framesDrawn() const { return frames_drawn_; }
+  int scansReceived() const { return scans_received_; }
+  int pointsDrawnLastFrame() const { return points_last_frame_; }
+  double scanRateHz() const;
+  double drawRateHz() const;
+
+  QSize sizeHint() const override { return {420, 320}; }
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+
+ private:
+  QPointF toWidget(double x_forward, double y_left) const;
+  QPointF origin() const;
+  void drawRings(QPainter& p) const;
+
+  std::shared_ptr<const sensors::LaserScan> scan_;
+  double scale_ = 40.0;
+  QPointF pan_{0.0, 0.0};
+  QPoint drag_start_;
+  QPointF pan_at_drag_;
+  int frames_drawn_ = 0;
+  int scans_received_ = 0;
+  int points_last_frame_ = 0;
+  std::deque<double> scan_times_;  ///< source time of recent scans
+  std::deque<qint64> frame_times_; ///< wall ms of recent frames
+  QElapsedTimer clock_;
+};
+
+}  // namespace cicerone::widgets

@@ -1,0 +1,203 @@
+#include "widgets/map_canvas.h"
+
+#include <QGraphicsItemGroup>
+#include <QGraphicsPathItem>
+#include <QGraphicsScene>
+#include <QMouseEvent>
+#include <QPainterPath>
+#include <QWheelEvent>
+#include <cmath>
+
+#include "core/geometry/angle.h"
+#include "widgets/map_canvas_items.h"
+
+namespace cicerone::widgets {
+
+namespace {
+constexpr double kDefaultPixelsPerMetre = 30.0;
+}
+
+MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), scene_(new QGraphicsScene(this)) {
+  setScene(scene_);
+  setBackgroundBrush(QColor(250, 250, 247));
+  setRenderHint(QPainter::Antialiasing, true);
+  setDragMode(QGraphicsView::ScrollHandDrag);
+  setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
+  setResizeAnchor(QGraphicsView::AnchorViewCenter);
+  setViewportUpdateMode(QGraphicsView::SmartViewportUpdate);
+  setMouseTracking(true);
+  // The scene is in metres with y up, like the map frame: flip the view's y axis.
+  setTransform(QTransform::fromScale(kDefaultPixelsPerMetre, -kDefaultPixelsPerMetre));
+  scene_->setSceneRect(-500, -500, 1000, 1000);
+  setToolTip(tr("Wheel: zoom about the cursor, drag: pan"));
+
+  const double z_of[] = {0.0, 10.0, 20.0, 30.0};
+  for (double z : z_of) {
+    auto* group = new QGraphicsItemGroup;
+    group->setZValue(z);
+    group->setHandlesChildEvents(false);
+    scene_->addItem(group);
+    layers_.push_back(group);
+  }
+  QPen traj_pen(QColor(20, 120, 40));
+  traj_pen.setCosmetic(true);
+  traj_pen.setWidthF(2.0);
+  trajectory_item_ = new QGraphicsPathItem;
+  trajectory_item_->setPen(traj_pen);
+  layerGroup(Layer::Trajectory)->addToGroup(trajectory_item_);
+
+  QPen gt_pen(QColor(150, 150, 160));
+  gt_pen.setCosmetic(true);
+  gt_pen.setWidthF(3.0);
+  ground_truth_item_ = new QGraphicsPathItem;
+  ground_truth_item_->setPen(gt_pen);
+  layerGroup(Layer::GroundTruth)->addToGroup(ground_truth_item_);
+
+  robot_item_ = new RobotItem;
+  robot_item_->setVisible(false);
+  layerGroup(Layer::Robot)->addToGroup(robot_item_);
+}
+
+MapCanvas::~MapCanvas() = default;
+
+QGraphicsItemGroup* MapCanvas::layerGroup(Layer layer) const { return layers_[size_t(layer)]; }
+
+void MapCanvas::setLayerVisible(Layer layer, bool visible) { layerGroup(layer)->setVisible(visible); }
+
+bool MapCanvas::isLayerVisible(Layer layer) const { return layerGroup(layer)->isVisible(); }
+
+std::size_t MapCanvas::pointsShown() const {
+  std::size_t n = tail_chunk_ ? tail_chunk_->count() : 0;
+  for (const auto* c : full_chunks_) n += c->count();
+  return n;
+}
+
+void MapCanvas::clearMap() {
+  for (auto* c : full_chunks_) delete c;
+  full_chunks_.clear();
+  full_chunk_ids_.clear();
+  delete tail_chunk_;
+  tail_chunk_ = nullptr;
+  trajectory_item_->setPath({});
+  trajectory_poses_ = 0;
+  robot_item_->setVisible(false);
+  fitted_once_ = false;
+}
+
+void MapCanvas::showSnapshot(const pipeline::Snapshot& snap) {
+  const QColor point_color(200, 40, 30);
+  // Points: full chunks never change, so each becomes an item once; the tail is replaced.
+  const auto& chunks = snap.map_points.chunks;
+  std::size_t i = 0;
+  while (i < chunks.size() && i < full_chunk_ids_.size() && full_chunk_ids_[i] == chunks[i].get())
+    ++i;
+  if (i < full_chunk_ids_.size()) clearMap();  // a different map (new session): start over
+  const std::size_t full_in_snapshot =
+      snap.map_points.last_is_partial ? chunks.size() - 1 : chunks.size();
+  for (std::size_t k = full_chunk_ids_.size(); k < chunks.size(); ++k) {
+    const bool is_tail = (k + 1 == chunks.size()) && (k >= full_in_snapshot);
+    if (is_tail) {
+      if (!tail_chunk_) {
+        tail_chunk_ = new PointChunkItem(chunks[k], point_color);
+        layerGroup(Layer::Points)->addToGroup(tail_chunk_);
+      } else {
+        tail_chunk_->setPoints(chunks[k]);
+      }
+    } else {
+      auto* item = new PointChunkItem(chunks[k], point_color);
+      layerGroup(Layer::Points)->addToGroup(item);
+      full_chunks_.push_back(item);
+      full_chunk_ids_.push_back(chunks[k].get());
+    }
+  }
+  if (tail_chunk_ && full_chunk_ids_.size() == chunks.size()) tail_chunk_->setPoints(nullptr);
+
+  // Trajectory: rebuilt only when it grew.
+  const std::size_t n = snap.trajectory.size();
+  if (n != trajectory_poses_) {
+    QPainterPath path;
+    bool first = true;
+    snap.trajectory.forEach([&](const geometry::Pose2& p) {
+      if (first) {
+        path.moveTo(p.x(), p.y());
+        first = false;
+      } else {
+        path.lineTo(p.x(), p.y());
+      }
+    });
+    trajectory_item_->setPath(path);
+    trajectory_poses_ = n;
+  }
+
+  const auto& pose = snap.odometry_pose;
+  robot_item_->setVisible(snap.odometry.has_value() || n > 0);
+  robot_item_->setPos(pose.x(), pose.y());
+  robot_item_->setRotation(geometry::radToDeg(pose.theta()));
+  if (follow_robot_) centerOn(robot_item_);
+  if (!fitted_once_ && n > 0) {
+    centerOn(pose.x(), pose.y());
+    fitted_once_ = true;
+  }
+  ++updates_shown_;
+}
+
+void MapCanvas::setGroundTruthWalls(const std::vector<geometry::Segment2>& walls) {
+  QPainterPath path;
+  for (const auto& w : walls) {
+    path.moveTo(w.a.x(), w.a.y());
+    path.lineTo(w.b.x(), w.b.y());
+  }
+  ground_truth_item_->setPath(path);
+}
+
+void MapCanvas::fitAll() {
+  QRectF r = scene_->itemsBoundingRect();
+  if (r.isEmpty()) return;
+  fitInView(r.adjusted(-1, -1, 1, 1), Qt::KeepAspectRatio);
+}
+
+double MapCanvas::metresPerPixel() const {
+  const double s = std::hypot(transform().m11(), transform().m12());
+  return s > 0 ? 1.0 / s : 0.0;
+}
+
+void MapCanvas::wheelEvent(QWheelEvent* event) {
+  const double factor = std::pow(1.0015, event->angleDelta().y());
+  const double ppm = 1.0 / metresPerPixel();
+  if ((ppm * factor > 2000.0 && factor > 1.0) || (ppm * factor < 0.5 && factor < 1.0)) return;
+  scale(factor, factor);  // about the cursor: AnchorUnderMouse
+  event->accept();
+}
+
+void MapCanvas::mouseMoveEvent(QMouseEvent* event) {
+  const QPointF p = mapToScene(event->pos());
+  emit cursorMoved(p.x(), p.y());
+  QGraphicsView::mouseMoveEvent(event);
+}
+
+void MapCanvas::drawForeground(QPainter* painter, const QRectF&) {
+  // Scale bar in viewport pixels, bottom left: 1, 2 or 5 times a power of ten metres.
+  painter->save();
+  painter->resetTransform();
+  const double mpp = metresPerPixel();
+  const double target_m = 120.0 * mpp;
+  const double pow10 = std::pow(10.0, std::floor(std::log10(target_m)));
+  double bar_m = pow10;
+  for (double m : {1.0, 2.0, 5.0})
+    if (pow10 * m <= target_m) bar_m = pow10 * m;
+  const double bar_px = bar_m / mpp;
+  const QPointF a(16, viewport()->height() - 18);
+  const QPointF b(a.x() + bar_px, a.y());
+  painter->setRenderHint(QPainter::Antialiasing, false);
+  painter->fillRect(QRectF(a.x() - 6, a.y() - 22, bar_px + 12, 30), QColor(255, 255, 255, 200));
+  painter->setPen(QPen(Qt::black, 2));
+  painter->drawLine(a, b);
+  painter->drawLine(a, a - QPointF(0, 6));
+  painter->drawLine(b, b - QPointF(0, 6));
+  const QString label = bar_m >= 1.0 ? QStringLiteral("%1 m").arg(bar_m)
+                                     : QStringLiteral("%1 cm").arg(bar_m * 100.0);
+  painter->drawText(QRectF(a.x(), a.y() - 22, bar_px, 16), Qt::AlignCenter, label);
+  painter->restore();
+}
+
+}  // namespace cicerone::widgets

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <QGraphicsView>
+#include <memory>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+#include "core/geometry/segment.h"
+#include "core/pipeline/snapshot.h"
+
+class QGraphicsPathItem;
+class QGraphicsItemGroup;
+
+namespace cicerone::widgets {
+
+class PointChunkItem;
+class RobotItem;
+
+/// The map: a scene in metres (y up) with one layer per kind of content, zoom about the
+/// cursor, pan, and a scale bar. Today it shows the odometry trajectory and the scan points
+/// accumulated in the odometry frame; SLAM maps, nodes and walls join as further layers.
+class MapCanvas : public QGraphicsView {
+  Q_OBJECT
+ public:
+  enum class Layer { GroundTruth, Points, Trajectory, Robot };
+
+  explicit MapCanvas(QWidget* parent = nullptr);
+  ~MapCanvas() override;
+
+  /// Shows what a snapshot holds; cheap when called at 10 Hz (only new chunks are added).
+  void showSnapshot(const pipeline::Snapshot& snapshot);
+  /// Walls known to be true (simulator), in the frame the map is drawn in.
+  void setGroundTruthWalls(const std::vector<geometry::Segment2>& walls);
+  void setLayerVisible(Layer layer, bool visible);
+  bool isLayerVisible(Layer layer) const;
+  void clearMap();
+  /// Zooms so that everything drawn fits.
+  void fitAll();
+  void setFollowRobot(bool follow) { follow_robot_ = follow; }
+
+  int updatesShown() const { return updates_shown_; }
+  std::size_t pointsShown() const;
+  std::size_t trajectoryPosesShown() const { return trajectory_poses_; }
+  /// Metres per pixel at the current zoom.
+  double metresPerPixel() const;
+
+ protected:
+  void wheelEvent(QWheelEvent* event) override;
+  void drawForeground(QPainter* painter, const QRectF& rect) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+
+ signals:
+  void cursorMoved(double x, double y);
+
+ private:
+  QGraphicsItemGroup* layerGroup(Layer layer) const;
+
+  QGraphicsScene* scene_;
+  std::vector<QGraphicsItemGroup*> layers_;
+  std::vector<PointChunkItem*> full_chunks_;
+  std::vector<const void*> full_chunk_ids_;
+  PointChunkItem* tail_chunk_ = nullptr;
+  QGraphicsPathItem* trajectory_item_ = nullptr;
+  QGraphicsPathItem* ground_truth_item_ = nullptr;
+  RobotItem* robot_item_ = nullptr;
+  std::size_t trajectory_poses_ = 0;
+  int updates_shown_ = 0;
+  bool follow_robot_ = false;
+  bool fitted_once_ = false;
+};
+
+}  // namespace cicerone::widgets
