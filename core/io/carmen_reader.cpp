@@ -421,17 +421,31 @@ Result<CarmenLog> readCarmenLog(const std::string& path) {
   applyDetectedMaxRange(log);
 
   if (log.out_of_order > 0) {
-    // Sort (time, index) pairs and move each message once: cheaper than sorting the variants.
+    // Sort (time, index) pairs, then move each message into place along the permutation's
+    // cycles: cheaper than sorting the variants, and no second 10 MB vector to fault in.
     std::vector<std::pair<double, std::size_t>> order(log.messages.size());
     for (std::size_t i = 0; i < order.size(); ++i) {
       order[i] = {sensors::timestampOf(log.messages[i]), i};
     }
     std::stable_sort(order.begin(), order.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::vector<sensors::Message> sorted;
-    sorted.reserve(order.size());
-    for (const auto& [t, i] : order) sorted.push_back(std::move(log.messages[i]));
-    log.messages = std::move(sorted);
+    std::vector<bool> placed(order.size(), false);
+    auto& v = log.messages;
+    for (std::size_t start = 0; start < v.size(); ++start) {
+      if (placed[start] || order[start].second == start) continue;
+      sensors::Message held = std::move(v[start]);
+      std::size_t j = start;
+      for (;;) {
+        placed[j] = true;
+        const std::size_t from = order[j].second;  // position j receives message `from`
+        if (from == start) {
+          v[j] = std::move(held);
+          break;
+        }
+        v[j] = std::move(v[from]);
+        j = from;
+      }
+    }
   }
   return log;
 }
