@@ -70,6 +70,12 @@ int main(int argc, char** argv) {
     }
     opened = window.openSimulator(app_cli::worldFrom(parser), options.value());
   }
+  auto speed = app_cli::speedFrom(parser, 1.0);
+  if (!speed) {
+    qCritical("%s", speed.error().message.c_str());
+    return 2;
+  }
+  window.setSpeed(*speed);
   if (opened) window.startSession();
 
   if (parser.isSet(quit_option)) {

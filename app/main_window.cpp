@@ -261,6 +261,15 @@ void MainWindow::startSession() {
   session_->start();
 }
 
+void MainWindow::setSpeed(double factor) {
+  int index = speed_box_->findData(factor);
+  if (index < 0) {
+    speed_box_->addItem(QStringLiteral("%1×").arg(factor), factor);
+    index = speed_box_->count() - 1;
+  }
+  speed_box_->setCurrentIndex(index);  // tells the session through currentIndexChanged
+}
+
 void MainWindow::openLogDialog() {
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open a CARMEN log"), QString(), tr("CARMEN logs (*.clf *.log *.gz *.bz2);;All files (*)"));

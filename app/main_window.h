@@ -36,6 +36,8 @@ class MainWindow : public QMainWindow {
   bool openSimulator(const QString& world, const sim::SimulatorOptions& options);
   bool openLog(const QString& path);
   void startSession();
+  /// Playback or simulation speed (0 = as fast as possible), as chosen in the toolbar.
+  void setSpeed(double factor);
 
   widgets::LidarView* lidarView() const { return lidar_view_; }
   widgets::CameraView* cameraView() const { return camera_view_; }

@@ -37,6 +37,7 @@ struct RobotModel {
   double max_angular = 1.75;        ///< rad/s (100 deg/s)
   double max_linear_accel = 0.6;    ///< m/s^2
   double max_angular_accel = 2.0;   ///< rad/s^2
+  double height = 1.3;              ///< m; it passes under nothing lower (table tops collide)
 };
 
 /// Odometry error: per-wheel scale (systematic) and random slip proportional to the distance.
