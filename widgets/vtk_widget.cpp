@@ -124,6 +124,9 @@ struct VtkWidget::Impl {
     self->update();
   }
 
+  // Styles call ExitCallback on 'q'/'e'; with an observer it never terminates anything.
+  void onExit(vtkObject*, unsigned long, void*) {}
+
   void setMouseInfo(const QPointF& pos, Qt::KeyboardModifiers modifiers, int repeat = 0) {
     const double dpr = self->devicePixelRatioF();
     interactor->SetEventInformationFlipY(int(std::lround(pos.x() * dpr)),
@@ -156,6 +159,7 @@ VtkWidget::VtkWidget(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_u
   iren.SetInteractorStyle(impl_->style);
   iren.EnableRenderOff();  // renders happen in paintGL only
   iren.AddObserver(vtkCommand::RenderEvent, impl_.get(), &Impl::onInteractorRender);
+  iren.AddObserver(vtkCommand::ExitEvent, impl_.get(), &Impl::onExit);
   iren.Initialize();
 }
 
