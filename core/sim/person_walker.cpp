@@ -1,0 +1,153 @@
+#include "core/sim/person_walker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/geometry/angle.h"
+
+namespace cicerone::sim {
+namespace {
+
+constexpr double kAccel = 1.0;          // m/s^2, people start and stop gently
+constexpr double kTurnRate = 3.0;       // rad/s while walking
+constexpr double kTurnInPlace = 2.0;    // rad/s when turning around on the spot
+constexpr double kTurnFirst = 1.2;      // rad: a sharper turn is made standing before walking on
+constexpr double kStandingStep = 0.35;  // s to bring a foot beside the other
+constexpr double kArrived = 1e-3;       // m
+
+double smooth(double x) { return x * x * (3.0 - 2.0 * x); }
+
+Eigen::Vector2d unit(double a) { return {std::cos(a), std::sin(a)}; }
+
+}  // namespace
+
+PersonWalker::PersonWalker(Walk walk, Eigen::Vector2d start, PersonBody body, bool leaves_at_end)
+    : walk_(std::move(walk)), body_(body), leaves_at_end_(leaves_at_end), position_(start) {
+  // Walk towards the first waypoint that is not where the person already stands.
+  target_ = 0;
+  while (target_ + 1 < int(walk_.waypoints.size()) &&
+         (walk_.waypoints[size_t(target_)].position - start).norm() < kArrived) {
+    ++target_;
+  }
+  if (!walk_.waypoints.empty()) {
+    const Eigen::Vector2d d = walk_.waypoints[size_t(target_)].position - start;
+    if (d.norm() > kArrived) heading_ = std::atan2(d.y(), d.x());
+  }
+  legs_[0] = neutralLeg(0);
+  legs_[1] = neutralLeg(1);
+  swing_from_ = legs_[0];
+}
+
+Eigen::Vector2d PersonWalker::neutralLeg(int leg) const {
+  const double side = leg == 0 ? 1.0 : -1.0;  // left leg on the left of the heading
+  return position_ + side * body_.stance_half_width * unit(heading_ + 1.5707963267948966);
+}
+
+void PersonWalker::update(double t, double dt) {
+  const Eigen::Vector2d before = position_;
+  if (t >= walk_.start_delay) started_ = true;
+  present_ = started_ || !leaves_at_end_;  // a visitor appears at its start delay
+  if (started_ && !finished_) move(dt);
+  if (finished_ && leaves_at_end_) present_ = false;
+  velocity_ = dt > 0.0 ? Eigen::Vector2d((position_ - before) / dt) : Eigen::Vector2d::Zero();
+  updateLegs(dt);
+}
+
+void PersonWalker::move(double dt) {
+  if (walk_.waypoints.empty()) {
+    finished_ = true;
+    return;
+  }
+  if (pause_left_ > 0.0) {
+    pause_left_ -= dt;
+    speed_ = 0.0;
+    return;
+  }
+  const Waypoint& wp = target();
+  Eigen::Vector2d to = wp.position - position_;
+  double dist = to.norm();
+  if (dist < kArrived) {
+    // Already here (e.g. a waypoint equal to the previous one): take its pause and go on.
+    position_ = wp.position;
+    pause_left_ = wp.pause;
+    const int n = int(walk_.waypoints.size());
+    if (target_ + 1 < n) {
+      ++target_;
+    } else if (walk_.loop) {
+      target_ = 0;
+    } else {
+      finished_ = true;
+      speed_ = 0.0;
+    }
+    return;
+  }
+  const double wanted = std::atan2(to.y(), to.x());
+  const double turn = geometry::angleDiff(wanted, heading_);
+  if (std::abs(turn) > kTurnFirst && speed_ < 0.2) {
+    // Turning around: stop, then turn on the spot.
+    speed_ = std::max(0.0, speed_ - kAccel * dt);
+    heading_ = geometry::wrapAngle(heading_ + std::clamp(turn, -kTurnInPlace * dt, kTurnInPlace * dt));
+    return;
+  }
+  heading_ = geometry::wrapAngle(heading_ + std::clamp(turn, -kTurnRate * dt, kTurnRate * dt));
+  // Slow down for a stop: a pause, the end of the walk, or a sharp corner.
+  const int n = int(walk_.waypoints.size());
+  const bool last = target_ + 1 >= n && !walk_.loop;
+  double v_max = wp.speed;
+  if (wp.pause > 0.0 || last) v_max = std::min(v_max, std::sqrt(2.0 * kAccel * dist));
+  speed_ = std::min(v_max, speed_ + kAccel * dt);
+  if (std::abs(turn) > kTurnFirst) speed_ = std::max(0.0, speed_ - 2.0 * kAccel * dt);
+  speed_ = std::max(speed_, 0.05);  // never stall short of the point
+  const double stepped = speed_ * dt;
+  if (stepped >= dist) {
+    position_ = wp.position;
+    dist = 0.0;
+  } else {
+    position_ += to / dist * stepped;
+  }
+}
+
+void PersonWalker::updateLegs(double dt) {
+  const double speed = velocity_.norm();
+  const Eigen::Vector2d fwd = unit(heading_);
+  if (speed > 0.05) {
+    const double step = body_.step_length * std::clamp(0.55 + 0.45 * speed, 0.6, 1.15);
+    phase_ += speed * dt / step;
+    const double lateral = (swing_ == 0 ? 1.0 : -1.0) * body_.stance_half_width;
+    const Eigen::Vector2d left = unit(heading_ + 1.5707963267948966);
+    auto landing = [&](double phase) {
+      return position_ + fwd * ((1.0 - phase) * step + 0.5 * step) + lateral * left;
+    };
+    if (phase_ >= 1.0) {
+      legs_[swing_] = landing(1.0);
+      swing_ = 1 - swing_;
+      swing_from_ = legs_[swing_];
+      phase_ = std::min(phase_ - 1.0, 0.99);
+    } else {
+      legs_[swing_] = swing_from_ + (landing(phase_) - swing_from_) * smooth(phase_);
+    }
+    return;
+  }
+  // Standing: bring the swing foot beside the other, then the other if it is out of place.
+  const Eigen::Vector2d home = neutralLeg(swing_);
+  if ((legs_[swing_] - home).norm() > 0.01) {
+    phase_ = std::min(1.0, phase_ + dt / kStandingStep);
+    legs_[swing_] = swing_from_ + (home - swing_from_) * smooth(phase_);
+    if (phase_ >= 1.0) {
+      legs_[swing_] = home;
+      swing_ = 1 - swing_;
+      swing_from_ = legs_[swing_];
+      phase_ = 0.0;
+    }
+  } else if ((legs_[1 - swing_] - neutralLeg(1 - swing_)).norm() > 0.03) {
+    legs_[swing_] = home;
+    swing_ = 1 - swing_;
+    swing_from_ = legs_[swing_];
+    phase_ = 0.0;
+  } else {
+    swing_from_ = legs_[swing_];
+    phase_ = 0.0;
+  }
+}
+
+}  // namespace cicerone::sim

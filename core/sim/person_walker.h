@@ -1,0 +1,67 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "core/sim/world.h"
+
+namespace cicerone::sim {
+
+/// How one person looks to the sensors; drawn once per person from the simulator's seed.
+struct PersonBody {
+  double leg_radius = 0.06;        ///< legs are 0.10-0.14 m wide at lidar height
+  double stance_half_width = 0.12; ///< standing, leg centres are twice this apart
+  double step_length = 0.65;       ///< at 1 m/s
+  double body_radius = 0.2;        ///< torso, for collisions and the camera
+  double height = 1.7;
+  std::uint32_t clothing = 0x3050a0;
+  std::uint32_t trousers = 0x303030;
+  std::uint32_t skin = 0xd8a080;
+};
+
+/// A person walking a scripted walk with a two-legged gait: the stance leg stays planted while
+/// the swing leg moves past it, and standing still both legs rest side by side.
+class PersonWalker {
+ public:
+  /// `start` is where the person stands first (the curator's start, or the walk's first point).
+  PersonWalker(Walk walk, Eigen::Vector2d start, PersonBody body, bool leaves_at_end);
+
+  /// Advances by dt seconds to simulation time t.
+  void update(double t, double dt);
+
+  bool present() const { return present_; }
+  /// The walk is over (for a loop: never).
+  bool finished() const { return finished_; }
+  const Eigen::Vector2d& position() const { return position_; }
+  const Eigen::Vector2d& velocity() const { return velocity_; }
+  double heading() const { return heading_; }
+  const Eigen::Vector2d& leftLeg() const { return legs_[0]; }
+  const Eigen::Vector2d& rightLeg() const { return legs_[1]; }
+  const PersonBody& body() const { return body_; }
+
+ private:
+  void move(double dt);
+  void updateLegs(double dt);
+  Eigen::Vector2d neutralLeg(int leg) const;
+  const Waypoint& target() const { return walk_.waypoints[size_t(target_)]; }
+
+  Walk walk_;
+  PersonBody body_;
+  bool leaves_at_end_;
+  bool present_ = false;
+  bool finished_ = false;
+  bool started_ = false;
+  int target_ = 0;  ///< waypoint walked towards
+  double pause_left_ = 0.0;
+  double speed_ = 0.0;
+  Eigen::Vector2d position_;
+  Eigen::Vector2d velocity_ = Eigen::Vector2d::Zero();
+  double heading_ = 0.0;
+  // Gait: legs_[0] left, legs_[1] right; swing_ is the moving one, phase_ in [0, 1).
+  Eigen::Vector2d legs_[2];
+  int swing_ = 0;
+  double phase_ = 0.0;
+  Eigen::Vector2d swing_from_;
+};
+
+}  // namespace cicerone::sim

@@ -1,0 +1,255 @@
+#include "core/sim/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/log.h"
+#include "core/sim/camera_renderer.h"
+#include "core/sim/diff_drive_base.h"
+#include "core/sim/lidar_simulator.h"
+#include "core/sim/odometry_model.h"
+#include "core/sim/person_walker.h"
+#include "core/sim/rng.h"
+#include "core/sim/static_scene.h"
+
+namespace cicerone::sim {
+namespace {
+
+// Independent random streams, so that e.g. switching the camera off leaves the lidar noise alone.
+enum Stream : std::uint64_t { kLidarStream = 1, kOdometryStream = 2, kInclinometerStream = 3,
+                              kPeopleStream = 100 };
+constexpr double kLegTop = 0.85;            // m, people's legs are seen up to here
+constexpr double kInclinationSigma = 2e-4;  // rad, a flat floor read by a real sensor
+
+PersonBody drawBody(std::uint64_t seed, int id, bool curator) {
+  Rng rng(Rng::streamSeed(seed, kPeopleStream + std::uint64_t(id)));
+  static const std::uint32_t kClothes[] = {0xb02828, 0x2848a0, 0x287040, 0xc8a030,
+                                           0x6a3a8a, 0xd06a20, 0x404048, 0x1e7a80};
+  PersonBody b;
+  b.leg_radius = 0.5 * rng.uniform(0.10, 0.14);
+  b.stance_half_width = 0.5 * rng.uniform(0.20, 0.28);
+  b.step_length = rng.uniform(0.60, 0.70);
+  b.body_radius = rng.uniform(0.18, 0.22);
+  b.height = rng.uniform(1.6, 1.85);
+  b.clothing = curator ? 0xa01e3c : kClothes[rng.nextBits() % 8];
+  b.trousers = rng.uniform() < 0.5 ? 0x2a2a38 : 0x4a3a2a;
+  b.skin = rng.uniform() < 0.5 ? 0xe0b090 : 0x9a6a48;
+  return b;
+}
+
+struct Person {
+  int id;
+  bool curator;
+  PersonWalker walker;
+};
+
+/// A sensor that fires at k / rate for k = 1, 2, ...; exact for rates that divide the step.
+struct Schedule {
+  double rate = 0.0;
+  std::int64_t k = 1;
+  bool due(double t) {
+    if (!(rate > 0.0)) return false;
+    if (t + 1e-9 < double(k) / rate) return false;
+    while (double(k) / rate <= t + 1e-9) ++k;
+    return true;
+  }
+};
+
+}  // namespace
+
+struct Simulator::Impl {
+  World world;
+  SimulatorOptions options;
+  StaticScene scene;
+  DiffDriveBase base;
+  OdometryModel odometry;
+  LidarSimulator lidar;
+  std::unique_ptr<CameraRenderer> camera;
+  Rng inclinometer_rng;
+  std::vector<Person> people;
+  std::int64_t steps = 0;
+  double time = 0.0;
+  bool collision = false;
+  double last_odometry_time = 0.0;
+  Schedule odometry_schedule, truth_schedule, inclinometer_schedule, lidar_schedule,
+      camera_schedule;
+
+  Impl(World w, SimulatorOptions o)
+      : world(std::move(w)),
+        options(std::move(o)),
+        scene(world),
+        base(options.robot, world.robot_start),
+        odometry(options.robot, options.odometry_error,
+                 Rng::streamSeed(options.seed, kOdometryStream)),
+        lidar(options.lidar, Rng::streamSeed(options.seed, kLidarStream)),
+        inclinometer_rng(Rng::streamSeed(options.seed, kInclinometerStream)) {
+    if (!(options.physics_dt > 0.0)) options.physics_dt = 0.01;
+    if (options.camera.enabled) camera = std::make_unique<CameraRenderer>(world, scene, options.camera);
+    const Walk* tour = world.findTour(options.tour);
+    if (!tour && !world.tours.empty()) {
+      log::warning("simulator: no tour named \"", options.tour, "\" in ", world.name,
+                   "; using \"", world.tours.front().name, "\"");
+      tour = &world.tours.front();
+    }
+    people.push_back({0, true,
+                      PersonWalker(tour ? *tour : Walk{}, world.curator_start,
+                                   drawBody(options.seed, 0, true), false)});
+    if (options.visitors) {
+      for (const Walk& v : world.visitors) {
+        const int id = int(people.size());
+        people.push_back({id, false,
+                          PersonWalker(v, v.waypoints.front().position,
+                                       drawBody(options.seed, id, false), !v.loop)});
+      }
+    }
+    odometry_schedule.rate = options.odometry_rate_hz;
+    truth_schedule.rate = options.ground_truth_rate_hz;
+    inclinometer_schedule.rate = options.inclinometer_rate_hz;
+    lidar_schedule.rate = options.lidar.rate_hz;
+    camera_schedule.rate = camera ? options.camera.rate_hz : 0.0;
+  }
+
+  /// How far the robot's disc at p would overlap walls, obstacles or people (<= 0: free).
+  double penetration(const Eigen::Vector2d& p) const {
+    const double r = options.robot.radius;
+    double worst = r - scene.clearance(p, r + 0.05, options.robot.height);
+    for (const Person& person : people) {
+      if (!person.walker.present()) continue;
+      const double gap = (p - person.walker.position()).norm() - person.walker.body().body_radius;
+      worst = std::max(worst, r - gap);
+    }
+    return worst;
+  }
+
+  void physics(double dt) {
+    const double t_next = double(steps + 1) * dt;
+    for (Person& p : people) p.walker.update(t_next, dt);
+
+    base.accelerate(dt);
+    const geometry::Pose2 next = base.predict(dt);
+    const double now = penetration(base.pose().translation());
+    const double then = penetration(next.translation());
+    // Stop when the next pose overlaps; moving out of an overlap (someone walked into us) is fine.
+    const bool blocked = then > 0.0 && then >= now - 1e-9 &&
+                         (next.translation() - base.pose().translation()).norm() > 0.0;
+    if (blocked) {
+      base.stop();
+      collision = true;
+    } else {
+      odometry.addMotion(base.linear() * dt, base.angular() * dt);
+      base.moveTo(next);
+      collision = then > 0.0;
+    }
+    ++steps;
+    time = double(steps) * dt;
+  }
+
+  sensors::GroundTruth truth() const {
+    sensors::GroundTruth g;
+    g.timestamp = time;
+    g.robot = base.pose();
+    g.robot_in_collision = collision;
+    for (const Person& p : people) {
+      if (!p.walker.present()) continue;
+      sensors::GroundTruth::Person gp;
+      gp.id = p.id;
+      gp.is_curator = p.curator;
+      gp.position = p.walker.position();
+      gp.velocity = p.walker.velocity();
+      gp.left_leg = p.walker.leftLeg();
+      gp.right_leg = p.walker.rightLeg();
+      g.people.push_back(gp);
+    }
+    return g;
+  }
+
+  std::vector<Circle> legsAt(double z) const {
+    std::vector<Circle> legs;
+    if (z > kLegTop) return legs;
+    for (const Person& p : people) {
+      if (!p.walker.present()) continue;
+      const double r = p.walker.body().leg_radius;
+      legs.push_back({p.walker.leftLeg(), r, kLegTop});
+      legs.push_back({p.walker.rightLeg(), r, kLegTop});
+    }
+    return legs;
+  }
+
+  std::vector<Solid> peopleSolids() const {
+    std::vector<Solid> out;
+    auto colour = [](std::uint32_t c) {
+      static const char* kHex = "0123456789abcdef";
+      std::string s = "#";
+      for (int shift = 20; shift >= 0; shift -= 4) s += kHex[(c >> shift) & 0xf];
+      return s;
+    };
+    for (const Person& p : people) {
+      if (!p.walker.present()) continue;
+      const PersonBody& b = p.walker.body();
+      for (const Eigen::Vector2d& leg : {p.walker.leftLeg(), p.walker.rightLeg()}) {
+        out.push_back({Solid::Shape::Circle, leg, b.leg_radius, {}, 0.0, kLegTop, colour(b.trousers), -1});
+      }
+      const double neck = b.height - 0.24;
+      out.push_back({Solid::Shape::Circle, p.walker.position(), b.body_radius, {}, kLegTop, neck,
+                     colour(b.clothing), -1});
+      out.push_back({Solid::Shape::Circle, p.walker.position(), 0.1, {}, neck, b.height,
+                     colour(b.skin), -1});
+    }
+    return out;
+  }
+
+  void emit(std::vector<sensors::Message>& out) {
+    if (odometry_schedule.due(time)) {
+      sensors::Odometry o;
+      o.timestamp = time;
+      o.pose = odometry.pose();
+      odometry.takeVelocities(time - last_odometry_time, o.linear_velocity, o.angular_velocity);
+      last_odometry_time = time;
+      out.emplace_back(o);
+    }
+    if (truth_schedule.due(time)) out.emplace_back(truth());
+    if (inclinometer_schedule.due(time)) {
+      sensors::Inclination inc;
+      inc.timestamp = time;
+      inc.roll = kInclinationSigma * inclinometer_rng.gaussian();
+      inc.pitch = kInclinationSigma * inclinometer_rng.gaussian();
+      out.emplace_back(inc);
+    }
+    if (lidar_schedule.due(time)) {
+      out.emplace_back(lidar.scan(scene, base.pose(), legsAt(options.lidar.mount_height), time,
+                                  odometry.pose()));
+    }
+    if (camera_schedule.due(time)) {
+      sensors::CameraFrame f;
+      f.timestamp = time;
+      f.intrinsics = options.camera.intrinsics;
+      f.T_base_camera = camera->baseToCamera();
+      f.image = camera->render(base.pose(), peopleSolids());
+      out.emplace_back(std::move(f));
+    }
+  }
+};
+
+Simulator::Simulator(World world, SimulatorOptions options)
+    : impl_(std::make_unique<Impl>(std::move(world), std::move(options))) {}
+
+Simulator::~Simulator() = default;
+
+void Simulator::setCommand(const sensors::VelocityCommand& command) { impl_->base.setCommand(command); }
+
+void Simulator::step(std::vector<sensors::Message>& out) {
+  impl_->physics(impl_->options.physics_dt);
+  impl_->emit(out);
+}
+
+double Simulator::time() const { return impl_->time; }
+
+bool Simulator::tourFinished() const { return impl_->people.front().walker.finished(); }
+
+const World& Simulator::world() const { return impl_->world; }
+
+const SimulatorOptions& Simulator::options() const { return impl_->options; }
+
+sensors::GroundTruth Simulator::groundTruth() const { return impl_->truth(); }
+
+}  // namespace cicerone::sim

@@ -1,0 +1,29 @@
+#include "core/sim/world.h"
+
+#include <limits>
+
+namespace cicerone::sim {
+
+std::pair<Eigen::Vector2d, Eigen::Vector2d> World::bounds() const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d lo(kInf, kInf), hi(-kInf, -kInf);
+  for (const Wall& w : walls) {
+    for (const Eigen::Vector2d& p : w.polyline) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  if (lo.x() > hi.x()) return {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // no walls
+  return {lo, hi};
+}
+
+const Walk* World::findTour(const std::string& tour_name) const {
+  if (tours.empty()) return nullptr;
+  if (tour_name.empty()) return &tours.front();
+  for (const Walk& t : tours) {
+    if (t.name == tour_name) return &t;
+  }
+  return nullptr;
+}
+
+}  // namespace cicerone::sim
