@@ -315,6 +315,7 @@ void ModelView::resetCamera() {
   camera->SetViewUp(0.0, 0.0, 1.0);
   camera->SetViewAngle(35.0);
   impl_->view->renderer()->ResetCamera(impl_->bounds);
+  camera->Dolly(1.2);  // ResetCamera fits a bounding sphere: too far for a flat site
   impl_->sceneChanged();
 }
 

@@ -9,7 +9,7 @@ set_target_properties(cicerone_widget_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(cicerone_widget_tests PRIVATE
   cicerone_widgets Qt6::Test Qt6::Widgets Qt6::OpenGLWidgets cicerone_warnings ${VTK_LIBRARIES})
 target_compile_definitions(cicerone_widget_tests PRIVATE
-  CICERONE_ARTIFACTS_DIR="${CICERONE_ARTIFACTS_DIR}")
+  CICERONE_ARTIFACTS_DIR="${CICERONE_ARTIFACTS_DIR}" CICERONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vtk_module_autoinit(TARGETS cicerone_widget_tests MODULES ${VTK_LIBRARIES})
 
 find_program(CICERONE_XVFB_RUN xvfb-run)

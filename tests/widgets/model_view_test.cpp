@@ -2,6 +2,7 @@
 #include <vtkRenderer.h>
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QTest>
 #include <cmath>
 
@@ -161,6 +162,36 @@ class ModelViewTest : public QObject {
     QTRY_COMPARE(view.framesRendered(), frames + 1);
     view.resetCamera();
     QTRY_COMPARE(view.framesRendered(), frames + 2);
+  }
+
+  void showsTheMuseumWorld() {
+    const std::string path = CICERONE_SOURCE_DIR "/resources/worlds/museum.json";
+    const auto world = cicerone::sim::loadWorld(path);
+    if (!world) QSKIP("resources/worlds/museum.json does not load");
+    ModelView view;
+    view.resize(900, 600);
+    QElapsedTimer timer;
+    timer.start();
+    view.setGroundTruthWorld(*world);
+    const qint64 build_ms = timer.elapsed();
+    view.setRobotPose(world->robot_start);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QTRY_VERIFY(view.framesRendered() >= 1);
+    const double first_ms = view.vtkWidget()->lastFrameMilliseconds();
+    double total_ms = 0.0;
+    constexpr int kFrames = 10;
+    for (int i = 0; i < kFrames; ++i) {
+      view.vtkWidget()->requestRender();
+      view.vtkWidget()->grabFramebuffer();
+      total_ms += view.vtkWidget()->lastFrameMilliseconds();
+    }
+    const QImage image = view.vtkWidget()->grabFramebuffer();
+    QVERIFY(image.save(artifactsDir() + QStringLiteral("/model_view_museum.png")));
+    qInfo("museum (%zu walls, %zu obstacles): scene built in %lld ms, first VTK frame %.1f ms, "
+          "then %.2f ms per frame at 900x600",
+          world->walls.size(), world->obstacles.size(), build_ms, first_ms, total_ms / kFrames);
+    QVERIFY(countDiffering(image, image.pixel(2, 2)) > image.width() * image.height() / 4);
   }
 
   void frameTimes() {
