@@ -13,6 +13,8 @@ constexpr double kTilePixelsPerMetre = 64.0;
 constexpr int kTileSize = 128;  // 2 m of material, repeated
 constexpr double kFarthest = 60.0;
 constexpr double kFloorTile = 0.5;  // m, the floor's checkerboard of tiles
+constexpr std::uint8_t kFloorLight[3] = {150, 112, 74};
+constexpr std::uint8_t kFloorDark[3] = {128, 94, 60};
 
 inline void putScaled(std::uint8_t* p, const std::uint8_t* c, int k) {
   p[0] = std::uint8_t(std::min(255, (c[0] * k) >> 8));
@@ -90,6 +92,47 @@ const sensors::RgbImage& CameraRenderer::materialTile(const std::string& materia
   return tiles_.emplace(material, std::move(tile)).first->second;
 }
 
+void CameraRenderer::drawWallColumn(sensors::RgbImage& image, int x, int y0, int y1,
+                                    const sensors::RgbImage& tex, double u, double wall_height,
+                                    double t, double rows_per_height, int shade) const {
+  const sensors::CameraIntrinsics& K = model_.intrinsics;
+  // Texture row as a linear function of the image row, in 16.16 fixed point.
+  const double texel_per_row = t / rows_per_height * kTexturePixelsPerMetre;
+  const double fy0 = (wall_height - model_.height) * kTexturePixelsPerMetre - 0.5 +
+                     (y0 - K.cy) * texel_per_row;
+  std::int64_t fy = std::llround(fy0 * 65536.0);
+  const std::int64_t step = std::llround(texel_per_row * 65536.0);
+  const std::int64_t fy_max = std::int64_t(std::max(0, tex.height - 2)) << 16;
+  const double fx = std::clamp(u * kTexturePixelsPerMetre - 0.5, 0.0, double(tex.width - 1));
+  const int tx = std::min(int(fx), std::max(0, tex.width - 2));
+  const int wx = int((fx - tx) * 256.0);
+  const int dx = tex.width > 1 ? 3 : 0;
+  const int dy = tex.height > 1 ? 3 * tex.width : 0;
+  if (texel_per_row >= 1.0) {
+    // Minified: nearest texel is enough.
+    for (int y = y0; y < y1; ++y, fy += step) {
+      const std::int64_t q = std::clamp<std::int64_t>(fy + 32768, 0, fy_max + 65535);
+      putScaled(image.row(y) + 3 * x, tex.row(int(q >> 16)) + 3 * (tx + (wx >= 128 ? 1 : 0)), shade);
+    }
+    return;
+  }
+  // Magnified, near the wall: bilinear, so that paintings do not show their texels.
+  for (int y = y0; y < y1; ++y, fy += step) {
+    const std::int64_t q = std::clamp<std::int64_t>(fy, 0, fy_max + 65535);
+    const int ty = int(std::min(q, fy_max) >> 16);
+    const int wy = int((q - (std::int64_t(ty) << 16)) >> 8);
+    const std::uint8_t* r0 = tex.row(ty) + 3 * tx;
+    const std::uint8_t* r1 = r0 + dy;
+    std::uint8_t c[3];
+    for (int ch = 0; ch < 3; ++ch) {
+      const int top = r0[ch] * (256 - wx) + r0[ch + dx] * wx;
+      const int bottom = r1[ch] * (256 - wx) + r1[ch + dx] * wx;
+      c[ch] = std::uint8_t((top * (256 - std::min(wy, 256)) + bottom * std::min(wy, 256)) >> 16);
+    }
+    putScaled(image.row(y) + 3 * x, c, shade);
+  }
+}
+
 CameraRenderer::Prism CameraRenderer::prepare(const Solid& s) {
   Prism p;
   p.shape = s.shape;
@@ -145,6 +188,11 @@ std::shared_ptr<const sensors::RgbImage> CameraRenderer::render(const geometry::
     }
   }
 
+  std::vector<unsigned> ceiling_rows(size_t(K.height));
+  for (int y = 0; y < K.height; ++y) {
+    const double k = std::clamp(0.75 + 0.25 * y / K.cy, 0.6, 1.0);
+    ceiling_rows[size_t(y)] = packRgb(214 * k, 210 * k, 200 * k);
+  }
   std::vector<Span> spans;
   for (int x = 0; x < K.width; ++x) {
     const double xc = (x - K.cx) / K.fx;
@@ -168,25 +216,25 @@ std::shared_ptr<const sensors::RgbImage> CameraRenderer::render(const geometry::
     }
     const int shade_wall = int(256.0 * (0.72 + 0.28 * std::abs(wall.normal.dot(d))) *
                                std::clamp(1.1 - 0.02 * t_wall, 0.6, 1.0));
-    for (int y = 0; y < K.height; ++y) {
+    const int ceiling_end = std::clamp(wall_top, 0, K.height);
+    const int wall_end = tex ? std::clamp(wall_bottom, ceiling_end, K.height) : ceiling_end;
+    for (int y = 0; y < ceiling_end; ++y) {
+      putRgb(image->row(y) + 3 * x, ceiling_rows[size_t(y)]);
+    }
+    if (tex) drawWallColumn(*image, x, ceiling_end, wall_end, *tex, wall.u, wall_height, t_wall,
+                            rows_per_height, shade_wall);
+    for (int y = wall_end; y < K.height; ++y) {
       std::uint8_t* px = image->row(y) + 3 * x;
-      if (y < wall_top) {
-        const double k = std::clamp(0.75 + 0.25 * y / K.cy, 0.6, 1.0);
-        putRgb(px, packRgb(214 * k, 210 * k, 200 * k));
-      } else if (y < wall_bottom && tex) {
-        const double z = hc - (y - K.cy) * t_wall / rows_per_height;
-        const int tx = std::clamp(int(wall.u * kTexturePixelsPerMetre), 0, tex->width - 1);
-        const int ty = std::clamp(int((wall_height - z) * kTexturePixelsPerMetre), 0, tex->height - 1);
-        putScaled(px, tex->row(ty) + 3 * tx, shade_wall);
-      } else if (y > K.cy) {
-        const double tf = hc * rows_per_height / (y - K.cy);
-        const Eigen::Vector2d q = o + d * tf;
-        const bool odd = (int(std::floor(q.x() / kFloorTile)) + int(std::floor(q.y() / kFloorTile))) & 1;
-        const double k = std::clamp(1.05 - 0.04 * tf, 0.55, 1.0);
-        putRgb(px, odd ? packRgb(150 * k, 112 * k, 74 * k) : packRgb(128 * k, 94 * k, 60 * k));
-      } else {
+      if (y <= K.cy) {
         putRgb(px, 0x202020);
+        continue;
       }
+      // Floor tiles: where this pixel's ray meets the floor.
+      const double tf = hc * rows_per_height / (y - K.cy);
+      const Eigen::Vector2d q = o + d * tf;
+      const bool odd = (int(std::floor(q.x() / kFloorTile)) + int(std::floor(q.y() / kFloorTile))) & 1;
+      const int k = int(256.0 * std::clamp(1.05 - 0.04 * tf, 0.55, 1.0));
+      putScaled(px, odd ? kFloorLight : kFloorDark, k);
     }
 
     // Solids in front of the wall, drawn back to front.

@@ -35,6 +35,10 @@ class CameraRenderer {
   const sensors::RgbImage& wallTexture(int wall_segment);
   const sensors::RgbImage& materialTile(const std::string& material);
   Prism prepare(const Solid& solid);
+  /// Rows [y0, y1) of column x show the wall texture at u metres along its segment.
+  void drawWallColumn(sensors::RgbImage& image, int x, int y0, int y1, const sensors::RgbImage& tex,
+                      double u, double wall_height, double t, double rows_per_height,
+                      int shade) const;
 
   const World& world_;
   const StaticScene& scene_;
