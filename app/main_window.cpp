@@ -76,7 +76,10 @@ void MainWindow::buildDocks() {
   auto* pad = dock(tr("Drive"), "dock.drive", teleop_pad_, Qt::LeftDockWidgetArea);
   splitDockWidget(lidar, camera, Qt::Vertical);
   splitDockWidget(model, pad, Qt::Vertical);
-  resizeDocks({model, lidar}, {380, 420}, Qt::Horizontal);
+  resizeDocks({model, lidar}, {420, 460}, Qt::Horizontal);
+  resizeDocks({model, pad}, {560, 170}, Qt::Vertical);
+  resizeDocks({lidar, camera}, {420, 360}, Qt::Vertical);
+  teleop_pad_->setMaximumHeight(200);
 }
 
 void MainWindow::buildActions() {
@@ -288,6 +291,7 @@ void MainWindow::onSourceChanged() {
     model_view_->setGroundTruthWorld(*w);
   }
   map_canvas_->setGroundTruthWalls(walls);
+  if (!walls.empty()) map_canvas_->fitAll();
   source_label_->setText(session_->sourceName());
   updateRunState();
 }

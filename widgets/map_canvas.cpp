@@ -134,8 +134,8 @@ void MapCanvas::showSnapshot(const pipeline::Snapshot& snap) {
   robot_item_->setPos(pose.x(), pose.y());
   robot_item_->setRotation(geometry::radToDeg(pose.theta()));
   if (follow_robot_) centerOn(robot_item_);
-  if (!fitted_once_ && n > 0) {
-    centerOn(pose.x(), pose.y());
+  if (auto_fit_ && (!fitted_once_ || updates_shown_ % 10 == 0)) {
+    fitAll();
     fitted_once_ = true;
   }
   ++updates_shown_;
@@ -151,7 +151,10 @@ void MapCanvas::setGroundTruthWalls(const std::vector<geometry::Segment2>& walls
 }
 
 void MapCanvas::fitAll() {
-  QRectF r = scene_->itemsBoundingRect();
+  // Layer groups report their children's bounds; hidden layers do not count.
+  QRectF r;
+  for (auto* layer : layers_)
+    if (layer->isVisible()) r |= layer->childrenBoundingRect();
   if (r.isEmpty()) return;
   fitInView(r.adjusted(-1, -1, 1, 1), Qt::KeepAspectRatio);
 }
@@ -161,7 +164,18 @@ double MapCanvas::metresPerPixel() const {
   return s > 0 ? 1.0 / s : 0.0;
 }
 
+void MapCanvas::resizeEvent(QResizeEvent* event) {
+  QGraphicsView::resizeEvent(event);
+  if (auto_fit_) fitAll();
+}
+
+void MapCanvas::mousePressEvent(QMouseEvent* event) {
+  auto_fit_ = false;
+  QGraphicsView::mousePressEvent(event);
+}
+
 void MapCanvas::wheelEvent(QWheelEvent* event) {
+  auto_fit_ = false;
   const double factor = std::pow(1.0015, event->angleDelta().y());
   const double ppm = 1.0 / metresPerPixel();
   if ((ppm * factor > 2000.0 && factor > 1.0) || (ppm * factor < 0.5 && factor < 1.0)) return;

@@ -48,6 +48,8 @@ class MapCanvas : public QGraphicsView {
   void wheelEvent(QWheelEvent* event) override;
   void drawForeground(QPainter* painter, const QRectF& rect) override;
   void mouseMoveEvent(QMouseEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  signals:
   void cursorMoved(double x, double y);
@@ -67,6 +69,8 @@ class MapCanvas : public QGraphicsView {
   int updates_shown_ = 0;
   bool follow_robot_ = false;
   bool fitted_once_ = false;
+  /// Until the curator zooms or pans, the view keeps everything in sight.
+  bool auto_fit_ = true;
 };
 
 }  // namespace cicerone::widgets

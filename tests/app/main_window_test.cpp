@@ -78,7 +78,8 @@ void MainWindowTest::allViewsShowTheSimulator() {
 void MainWindowTest::keyboardDrivesAndEmergencyStopHolds() {
   app::MainWindow w;
   w.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  w.activateWindow();  // shortcuts need an active window; Xvfb has no window manager to do it
+  QVERIFY(QTest::qWaitForWindowActive(&w));
   QVERIFY(w.openSimulator("museum", testOptions()));
   w.startSession();
   QVERIFY(waitFor([&] { return w.session().latestSnapshot() && w.session().latestSnapshot()->odometry; }, 5000));
