@@ -98,8 +98,8 @@ void CameraRenderer::drawWallColumn(sensors::RgbImage& image, int x, int y0, int
   const sensors::CameraIntrinsics& K = model_.intrinsics;
   // Texture row as a linear function of the image row, in 16.16 fixed point.
   const double texel_per_row = t / rows_per_height * kTexturePixelsPerMetre;
-  const double fy0 = (wall_height - model_.height) * kTexturePixelsPerMetre - 0.5 +
-                     (y0 - K.cy) * texel_per_row;
+  const double fy0 =
+      (wall_height - model_.height) * kTexturePixelsPerMetre - 0.5 + (y0 - K.cy) * texel_per_row;
   std::int64_t fy = std::llround(fy0 * 65536.0);
   const std::int64_t step = std::llround(texel_per_row * 65536.0);
   const std::int64_t fy_max = std::int64_t(std::max(0, tex.height - 2)) << 16;
@@ -112,7 +112,8 @@ void CameraRenderer::drawWallColumn(sensors::RgbImage& image, int x, int y0, int
     // Minified: nearest texel is enough.
     for (int y = y0; y < y1; ++y, fy += step) {
       const std::int64_t q = std::clamp<std::int64_t>(fy + 32768, 0, fy_max + 65535);
-      putScaled(image.row(y) + 3 * x, tex.row(int(q >> 16)) + 3 * (tx + (wx >= 128 ? 1 : 0)), shade);
+      putScaled(image.row(y) + 3 * x, tex.row(int(q >> 16)) + 3 * (tx + (wx >= 128 ? 1 : 0)),
+                shade);
     }
     return;
   }
@@ -221,8 +222,9 @@ std::shared_ptr<const sensors::RgbImage> CameraRenderer::render(const geometry::
     for (int y = 0; y < ceiling_end; ++y) {
       putRgb(image->row(y) + 3 * x, ceiling_rows[size_t(y)]);
     }
-    if (tex) drawWallColumn(*image, x, ceiling_end, wall_end, *tex, wall.u, wall_height, t_wall,
-                            rows_per_height, shade_wall);
+    if (tex)
+      drawWallColumn(*image, x, ceiling_end, wall_end, *tex, wall.u, wall_height, t_wall,
+                     rows_per_height, shade_wall);
     for (int y = wall_end; y < K.height; ++y) {
       std::uint8_t* px = image->row(y) + 3 * x;
       if (y <= K.cy) {
@@ -232,7 +234,8 @@ std::shared_ptr<const sensors::RgbImage> CameraRenderer::render(const geometry::
       // Floor tiles: where this pixel's ray meets the floor.
       const double tf = hc * rows_per_height / (y - K.cy);
       const Eigen::Vector2d q = o + d * tf;
-      const bool odd = (int(std::floor(q.x() / kFloorTile)) + int(std::floor(q.y() / kFloorTile))) & 1;
+      const bool odd =
+          (int(std::floor(q.x() / kFloorTile)) + int(std::floor(q.y() / kFloorTile))) & 1;
       const int k = int(256.0 * std::clamp(1.05 - 0.04 * tf, 0.55, 1.0));
       putScaled(px, odd ? kFloorLight : kFloorDark, k);
     }
@@ -293,10 +296,12 @@ std::shared_ptr<const sensors::RgbImage> CameraRenderer::render(const geometry::
       // Front face.
       const int y0 = std::max(0, int(std::ceil(row(p.z1, s.t_in))));
       const int y1 = std::min(K.height - 1, int(std::floor(row(p.z0, s.t_in))));
-      const int tx = ((int(std::floor(s.u * kTilePixelsPerMetre)) % kTileSize) + kTileSize) % kTileSize;
+      const int tx =
+          ((int(std::floor(s.u * kTilePixelsPerMetre)) % kTileSize) + kTileSize) % kTileSize;
       for (int y = y0; y <= y1; ++y) {
         const double z = hc - (y - K.cy) * s.t_in / rows_per_height;
-        const int ty = ((kTileSize - 1 - int(z * kTilePixelsPerMetre)) % kTileSize + kTileSize) % kTileSize;
+        const int ty =
+            ((kTileSize - 1 - int(z * kTilePixelsPerMetre)) % kTileSize + kTileSize) % kTileSize;
         putScaled(image->row(y) + 3 * x, p.tile->row(ty) + 3 * tx, shade);
       }
       // Top face seen from above, bottom face seen from below.
@@ -311,7 +316,8 @@ std::shared_ptr<const sensors::RgbImage> CameraRenderer::render(const geometry::
         cap = scaleRgb(p.top_colour, 0.5);
       }
       if (yb > ya) {
-        const int c0 = std::max(0, int(std::ceil(ya))), c1 = std::min(K.height - 1, int(std::floor(yb)));
+        const int c0 = std::max(0, int(std::ceil(ya))),
+                  c1 = std::min(K.height - 1, int(std::floor(yb)));
         for (int y = c0; y <= c1; ++y) putRgb(image->row(y) + 3 * x, cap);
       }
     }

@@ -18,15 +18,18 @@ bool isKnownPaintingStyle(const std::string& s) {
 }
 
 PaintingArt::PaintingArt(const std::string& style, unsigned seed) : seed_(seed) {
-  if (style == "portrait") style_ = Style::Portrait;
-  else if (style == "abstract") style_ = Style::Abstract;
-  else if (style == "seascape") style_ = Style::Seascape;
+  if (style == "portrait")
+    style_ = Style::Portrait;
+  else if (style == "abstract")
+    style_ = Style::Abstract;
+  else if (style == "seascape")
+    style_ = Style::Seascape;
   horizon_ = 0.42 + 0.2 * pick(seed, 0);
   sun_s_ = 0.15 + 0.7 * pick(seed, 1);
   sun_t_ = 0.1 + 0.2 * pick(seed, 2);
   feature_ = 0.2 + 0.6 * pick(seed, 3);
-  static const unsigned kStrong[] = {0xc8281e, 0x1e3c96, 0xf0c828, 0x1e1e1e, 0x2a8c50,
-                                     0xe07020, 0x7a2a8c, 0xf2efe6};
+  static const unsigned kStrong[] = {0xc8281e, 0x1e3c96, 0xf0c828, 0x1e1e1e,
+                                     0x2a8c50, 0xe07020, 0x7a2a8c, 0xf2efe6};
   for (int i = 0; i < 5; ++i) palette_[i] = kStrong[unsigned(pick(seed, 10 + i) * 8) % 8];
   if (style_ == Style::Abstract) {
     // Recursive splits of the canvas into coloured blocks (a Mondrian-like composition).
@@ -60,10 +63,18 @@ PaintingArt::PaintingArt(const std::string& style, unsigned seed) : seed_(seed) 
 unsigned PaintingArt::sample(double s, double t) const {
   unsigned c = 0;
   switch (style_) {
-    case Style::Landscape: c = landscape(s, t); break;
-    case Style::Seascape: c = seascape(s, t); break;
-    case Style::Portrait: c = portrait(s, t); break;
-    case Style::Abstract: c = abstract(s, t); break;
+    case Style::Landscape:
+      c = landscape(s, t);
+      break;
+    case Style::Seascape:
+      c = seascape(s, t);
+      break;
+    case Style::Portrait:
+      c = portrait(s, t);
+      break;
+    case Style::Abstract:
+      c = abstract(s, t);
+      break;
   }
   // Brush texture and a slightly darkened, varnished edge.
   const double brush = 0.94 + 0.1 * valueNoise(s * 60.0, t * 25.0, seed_ + 5);
@@ -98,7 +109,8 @@ unsigned PaintingArt::landscape(double s, double t) const {
   unsigned ground = mixRgb(0x3c6e28, 0x9aa040, n);
   const double tree = hash2(std::int64_t(s * 14.0), 3, seed_ + 8);
   const double tx = s * 14.0 - std::floor(s * 14.0) - 0.5;
-  if (tree > 0.6 && t > hills && t < hills + 0.12 && std::abs(tx) < 0.35 * (t - hills) / 0.12 + 0.05) {
+  if (tree > 0.6 && t > hills && t < hills + 0.12 &&
+      std::abs(tx) < 0.35 * (t - hills) / 0.12 + 0.05) {
     ground = 0x1e4018;
   }
   const double river = std::abs(s - feature_ - 0.25 * (t - hills) * std::sin(t * 9.0));

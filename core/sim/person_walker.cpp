@@ -86,7 +86,8 @@ void PersonWalker::move(double dt) {
   if (std::abs(turn) > kTurnFirst && speed_ < 0.2) {
     // Turning around: stop, then turn on the spot.
     speed_ = std::max(0.0, speed_ - kAccel * dt);
-    heading_ = geometry::wrapAngle(heading_ + std::clamp(turn, -kTurnInPlace * dt, kTurnInPlace * dt));
+    heading_ =
+        geometry::wrapAngle(heading_ + std::clamp(turn, -kTurnInPlace * dt, kTurnInPlace * dt));
     return;
   }
   heading_ = geometry::wrapAngle(heading_ + std::clamp(turn, -kTurnRate * dt, kTurnRate * dt));

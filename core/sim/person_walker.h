@@ -9,10 +9,10 @@ namespace cicerone::sim {
 
 /// How one person looks to the sensors; drawn once per person from the simulator's seed.
 struct PersonBody {
-  double leg_radius = 0.06;        ///< legs are 0.10-0.14 m wide at lidar height
-  double stance_half_width = 0.12; ///< standing, leg centres are twice this apart
-  double step_length = 0.65;       ///< at 1 m/s
-  double body_radius = 0.2;        ///< torso, for collisions and the camera
+  double leg_radius = 0.06;         ///< legs are 0.10-0.14 m wide at lidar height
+  double stance_half_width = 0.12;  ///< standing, leg centres are twice this apart
+  double step_length = 0.65;        ///< at 1 m/s
+  double body_radius = 0.2;         ///< torso, for collisions and the camera
   double height = 1.7;
   std::uint32_t clothing = 0x3050a0;
   std::uint32_t trousers = 0x303030;

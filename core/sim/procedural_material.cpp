@@ -16,10 +16,14 @@ bool parseHexColour(const std::string& s, unsigned& out) {
   for (size_t i = 1; i < 7; ++i) {
     const char c = s[i];
     unsigned d;
-    if (c >= '0' && c <= '9') d = unsigned(c - '0');
-    else if (c >= 'a' && c <= 'f') d = unsigned(c - 'a' + 10);
-    else if (c >= 'A' && c <= 'F') d = unsigned(c - 'A' + 10);
-    else return false;
+    if (c >= '0' && c <= '9')
+      d = unsigned(c - '0');
+    else if (c >= 'a' && c <= 'f')
+      d = unsigned(c - 'a' + 10);
+    else if (c >= 'A' && c <= 'F')
+      d = unsigned(c - 'A' + 10);
+    else
+      return false;
     v = v * 16 + d;
   }
   out = v;
@@ -51,7 +55,8 @@ unsigned wood(double u, double v) {
   const double lu = u - plank * 0.12;
   if (lu < 0.004) return 0x3a2414;
   const double tone = 0.85 + 0.25 * hash2(std::int64_t(plank), 0, 31);
-  const double ring = std::sin((lu * 90.0 + 6.0 * fractalNoise(lu * 8.0, v * 0.7 + plank * 5.0, 3, 32)));
+  const double ring =
+      std::sin((lu * 90.0 + 6.0 * fractalNoise(lu * 8.0, v * 0.7 + plank * 5.0, 3, 32)));
   const double k = tone * (0.85 + 0.12 * ring);
   return packRgb(150 * k, 98 * k, 56 * k);
 }

@@ -5,7 +5,8 @@
 namespace cicerone::sim {
 
 double hash2(std::int64_t x, std::int64_t y, std::uint32_t seed) {
-  std::uint64_t h = std::uint64_t(x) * 0x9E3779B97F4A7C15ull ^ std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full ^
+  std::uint64_t h = std::uint64_t(x) * 0x9E3779B97F4A7C15ull ^
+                    std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full ^
                     (std::uint64_t(seed) + 0x165667B19E3779F9ull);
   h ^= h >> 33;
   h *= 0xFF51AFD7ED558CCDull;

@@ -13,9 +13,7 @@ double fractalNoise(double x, double y, int octaves, std::uint32_t seed);
 
 /// Packed 0xRRGGBB helpers.
 inline unsigned packRgb(double r, double g, double b) {
-  auto c = [](double v) {
-    return unsigned(v <= 0.0 ? 0.0 : v >= 255.0 ? 255.0 : v + 0.5);
-  };
+  auto c = [](double v) { return unsigned(v <= 0.0 ? 0.0 : v >= 255.0 ? 255.0 : v + 0.5); };
   return (c(r) << 16) | (c(g) << 8) | c(b);
 }
 inline double red(unsigned c) { return double((c >> 16) & 0xff); }

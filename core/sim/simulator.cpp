@@ -16,8 +16,12 @@ namespace cicerone::sim {
 namespace {
 
 // Independent random streams, so that e.g. switching the camera off leaves the lidar noise alone.
-enum Stream : std::uint64_t { kLidarStream = 1, kOdometryStream = 2, kInclinometerStream = 3,
-                              kPeopleStream = 100 };
+enum Stream : std::uint64_t {
+  kLidarStream = 1,
+  kOdometryStream = 2,
+  kInclinometerStream = 3,
+  kPeopleStream = 100
+};
 constexpr double kLegTop = 0.85;            // m, people's legs are seen up to here
 constexpr double kInclinationSigma = 2e-4;  // rad, a flat floor read by a real sensor
 
@@ -84,11 +88,12 @@ struct Simulator::Impl {
         lidar(options.lidar, Rng::streamSeed(options.seed, kLidarStream)),
         inclinometer_rng(Rng::streamSeed(options.seed, kInclinometerStream)) {
     if (!(options.physics_dt > 0.0)) options.physics_dt = 0.01;
-    if (options.camera.enabled) camera = std::make_unique<CameraRenderer>(world, scene, options.camera);
+    if (options.camera.enabled)
+      camera = std::make_unique<CameraRenderer>(world, scene, options.camera);
     const Walk* tour = world.findTour(options.tour);
     if (!tour && !world.tours.empty()) {
-      log::warning("simulator: no tour named \"", options.tour, "\" in ", world.name,
-                   "; using \"", world.tours.front().name, "\"");
+      log::warning("simulator: no tour named \"", options.tour, "\" in ", world.name, "; using \"",
+                   world.tours.front().name, "\"");
       tour = &world.tours.front();
     }
     people.push_back({0, true,
@@ -187,13 +192,20 @@ struct Simulator::Impl {
       if (!p.walker.present()) continue;
       const PersonBody& b = p.walker.body();
       for (const Eigen::Vector2d& leg : {p.walker.leftLeg(), p.walker.rightLeg()}) {
-        out.push_back({Solid::Shape::Circle, leg, b.leg_radius, {}, 0.0, kLegTop, colour(b.trousers), -1});
+        out.push_back(
+            {Solid::Shape::Circle, leg, b.leg_radius, {}, 0.0, kLegTop, colour(b.trousers), -1});
       }
       const double neck = b.height - 0.24;
-      out.push_back({Solid::Shape::Circle, p.walker.position(), b.body_radius, {}, kLegTop, neck,
-                     colour(b.clothing), -1});
-      out.push_back({Solid::Shape::Circle, p.walker.position(), 0.1, {}, neck, b.height,
-                     colour(b.skin), -1});
+      out.push_back({Solid::Shape::Circle,
+                     p.walker.position(),
+                     b.body_radius,
+                     {},
+                     kLegTop,
+                     neck,
+                     colour(b.clothing),
+                     -1});
+      out.push_back(
+          {Solid::Shape::Circle, p.walker.position(), 0.1, {}, neck, b.height, colour(b.skin), -1});
     }
     return out;
   }
@@ -235,7 +247,9 @@ Simulator::Simulator(World world, SimulatorOptions options)
 
 Simulator::~Simulator() = default;
 
-void Simulator::setCommand(const sensors::VelocityCommand& command) { impl_->base.setCommand(command); }
+void Simulator::setCommand(const sensors::VelocityCommand& command) {
+  impl_->base.setCommand(command);
+}
 
 void Simulator::step(std::vector<sensors::Message>& out) {
   impl_->physics(impl_->options.physics_dt);

@@ -32,7 +32,7 @@ Solid box(const geometry::Pose2& pose, Eigen::Vector2d local, double hx, double 
   Solid s;
   s.shape = Solid::Shape::Polygon;
   for (const Eigen::Vector2d& corner : {Eigen::Vector2d(-hx, -hy), Eigen::Vector2d(hx, -hy),
-                                       Eigen::Vector2d(hx, hy), Eigen::Vector2d(-hx, hy)}) {
+                                        Eigen::Vector2d(hx, hy), Eigen::Vector2d(-hx, hy)}) {
     s.polygon.push_back(pose * Eigen::Vector2d(local + corner));
   }
   s.z_min = z0;
@@ -71,7 +71,7 @@ std::vector<Solid> solidsOf(const Obstacle& o, int index) {
       const double seat = std::min(kChairSeatHeight, h);
       const double lx = hx - 0.03, ly = hy - 0.03;
       for (const Eigen::Vector2d& c : {Eigen::Vector2d(lx, ly), Eigen::Vector2d(lx, -ly),
-                                      Eigen::Vector2d(-lx, ly), Eigen::Vector2d(-lx, -ly)}) {
+                                       Eigen::Vector2d(-lx, ly), Eigen::Vector2d(-lx, -ly)}) {
         out.push_back(circle(pose, c, kChairLegRadius, 0.0, seat));
       }
       out.push_back(box(pose, {0, 0}, hx, hy, seat - kTopThickness, seat));
@@ -81,7 +81,7 @@ std::vector<Solid> solidsOf(const Obstacle& o, int index) {
     case Obstacle::Kind::Table: {
       const double lx = hx - 0.06, ly = hy - 0.06, s = 0.5 * kTableLegSide;
       for (const Eigen::Vector2d& c : {Eigen::Vector2d(lx, ly), Eigen::Vector2d(lx, -ly),
-                                      Eigen::Vector2d(-lx, ly), Eigen::Vector2d(-lx, -ly)}) {
+                                       Eigen::Vector2d(-lx, ly), Eigen::Vector2d(-lx, -ly)}) {
         out.push_back(box(pose, c, s, s, 0.0, h - kTopThickness));
       }
       out.push_back(box(pose, {0, 0}, hx, hy, h - kTopThickness, h));

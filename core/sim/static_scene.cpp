@@ -46,7 +46,8 @@ StaticScene::StaticScene(const World& world, double cell_size) : cell_(cell_size
     }
   }
   solids_ = solidsOf(world);
-  for (size_t i = 0; i < walls_.size(); ++i) edges_.push_back({walls_[i].a, walls_[i].b, -1, int(i)});
+  for (size_t i = 0; i < walls_.size(); ++i)
+    edges_.push_back({walls_[i].a, walls_[i].b, -1, int(i)});
   for (size_t i = 0; i < solids_.size(); ++i) {
     const Solid& s = solids_[i];
     if (s.shape == Solid::Shape::Circle) {
@@ -221,10 +222,14 @@ double StaticScene::itemDistance(int item, const Eigen::Vector2d& p, double z_to
 }
 
 double StaticScene::clearance(const Eigen::Vector2d& p, double search_radius, double z_top) const {
-  const int x0 = std::clamp(int(std::floor((p.x() - search_radius - origin_.x()) / cell_)), 0, nx_ - 1);
-  const int x1 = std::clamp(int(std::floor((p.x() + search_radius - origin_.x()) / cell_)), 0, nx_ - 1);
-  const int y0 = std::clamp(int(std::floor((p.y() - search_radius - origin_.y()) / cell_)), 0, ny_ - 1);
-  const int y1 = std::clamp(int(std::floor((p.y() + search_radius - origin_.y()) / cell_)), 0, ny_ - 1);
+  const int x0 =
+      std::clamp(int(std::floor((p.x() - search_radius - origin_.x()) / cell_)), 0, nx_ - 1);
+  const int x1 =
+      std::clamp(int(std::floor((p.x() + search_radius - origin_.x()) / cell_)), 0, nx_ - 1);
+  const int y0 =
+      std::clamp(int(std::floor((p.y() - search_radius - origin_.y()) / cell_)), 0, ny_ - 1);
+  const int y1 =
+      std::clamp(int(std::floor((p.y() + search_radius - origin_.y()) / cell_)), 0, ny_ - 1);
   double best = search_radius;
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {

@@ -57,12 +57,13 @@ class StaticScene {
 
   std::vector<WallSegment> walls_;
   std::vector<Solid> solids_;
-  std::vector<Edge> edges_;       ///< items [0, edges_.size())
-  std::vector<int> circles_;      ///< items [edges_.size(), ...): solid index
+  std::vector<Edge> edges_;   ///< items [0, edges_.size())
+  std::vector<int> circles_;  ///< items [edges_.size(), ...): solid index
   Eigen::Vector2d origin_;
   double cell_ = 0.5;
   int nx_ = 1, ny_ = 1;
-  std::vector<int> cell_start_;  ///< CSR layout: items of cell c in cell_items_[start[c], start[c+1])
+  std::vector<int>
+      cell_start_;  ///< CSR layout: items of cell c in cell_items_[start[c], start[c+1])
   std::vector<int> cell_items_;
 };
 

@@ -50,7 +50,8 @@ sensors::RgbImage renderWallSegmentTexture(const World& world, const Wall& wall,
 
   // The material continues across the polyline's corners: u is measured from its start.
   double u0 = 0.0;
-  for (int s = 0; s < segment; ++s) u0 += (wall.polyline[size_t(s) + 1] - wall.polyline[size_t(s)]).norm();
+  for (int s = 0; s < segment; ++s)
+    u0 += (wall.polyline[size_t(s) + 1] - wall.polyline[size_t(s)]).norm();
   const bool smooth = wall.texture != "brick" && wall.texture != "stone" && wall.texture != "wood";
   for (int y = 0; y < h; ++y) {
     const double z = wall.height - (y + 0.5) * my;

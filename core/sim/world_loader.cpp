@@ -168,8 +168,8 @@ Obstacle::Kind obstacleKind(const std::string& name, const std::string& where) {
   if (name == "table") return Obstacle::Kind::Table;
   if (name == "easel") return Obstacle::Kind::Easel;
   if (name == "box") return Obstacle::Kind::Box;
-  fail(where, "unknown kind \"" + name +
-                  "\" (expected pillar, pedestal, chair, table, easel or box)");
+  fail(where,
+       "unknown kind \"" + name + "\" (expected pillar, pedestal, chair, table, easel or box)");
 }
 
 Obstacle readObstacle(const json& v, const std::string& where) {

@@ -77,7 +77,8 @@ int main(int argc, char** argv) {
     const Row& r = rows[i];
     const double factor = r.simulated / r.wall;
     std::printf("%-34s %10.1f %10.3f %8zu %8zu %12.1f %9.0fx %s\n", r.name.c_str(), r.simulated,
-                r.wall, r.scans, r.frames, factor, required[i], factor >= required[i] ? "ok" : "SLOW");
+                r.wall, r.scans, r.frames, factor, required[i],
+                factor >= required[i] ? "ok" : "SLOW");
   }
   return 0;
 }

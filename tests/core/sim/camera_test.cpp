@@ -50,6 +50,14 @@ TEST(Camera, FrameHasTheRightSizeMountAndContent) {
   EXPECT_NEAR(f.T_base_camera.linear().col(1).z(), -1.0, 1e-12);  // y down
   EXPECT_NEAR(f.T_base_camera.translation().z(), 1.2, 1e-12);
   writePpm(std::string(CICERONE_ARTIFACTS_DIR) + "/sim_camera_museum_start.ppm", *f.image);
+  // Views to look at by hand: the table and chairs of room A, the pillars of room D.
+  const auto a = frameAt(world.value(), {6.5, 3.0, -1.5707963}, true);
+  const auto d = frameAt(world.value(), {5.0, 9.3, 3.14159265}, true);
+  ASSERT_TRUE(a.image && d.image);
+  EXPECT_GT(channelStddev(*a.image), 15.0);
+  EXPECT_GT(channelStddev(*d.image), 15.0);
+  writePpm(std::string(CICERONE_ARTIFACTS_DIR) + "/sim_camera_museum_room_a.ppm", *a.image);
+  writePpm(std::string(CICERONE_ARTIFACTS_DIR) + "/sim_camera_museum_room_d.ppm", *d.image);
 }
 
 TEST(Camera, ShowsThePaintingTheRobotFaces) {
@@ -86,7 +94,8 @@ TEST(Camera, ShowsThePaintingTheRobotFaces) {
   }
   EXPECT_LT(best, 30);
   // The painting's area is not plaster: it differs in colour from the bare wall beside it.
-  const int plain_col = int(std::lround(f.intrinsics.cx + (painting->width * 0.5 + 0.5) * f.intrinsics.fx));
+  const int plain_col =
+      int(std::lround(f.intrinsics.cx + (painting->width * 0.5 + 0.5) * f.intrinsics.fx));
   const std::uint8_t* wall = f.image->row(row) + 3 * std::min(plain_col, 639);
   int differs = 0;
   for (int dx = -20; dx <= 20; dx += 4) {

@@ -11,8 +11,9 @@ using namespace cicerone::sim::testing;
 namespace {
 
 /// Scan points (map frame) within `radius` of c.
-std::vector<Eigen::Vector2d> pointsNear(const sensors::LaserScan& s, const geometry::Pose2& T_map_base,
-                                        const Eigen::Vector2d& c, double radius) {
+std::vector<Eigen::Vector2d> pointsNear(const sensors::LaserScan& s,
+                                        const geometry::Pose2& T_map_base, const Eigen::Vector2d& c,
+                                        double radius) {
   std::vector<Eigen::Vector2d> out;
   const geometry::Pose2 T_map_laser = T_map_base * s.T_base_laser;
   for (size_t i = 0; i < s.ranges.size(); ++i) {
@@ -88,7 +89,8 @@ TEST(Legs, WalkingGaitKeepsOneLegPlanted) {
   for (int k = 0; k < 600; ++k) {
     runFor(sim, 0.02);
     const auto now = sim.groundTruth().people.front();
-    const double dl = (now.left_leg - prev.left_leg).norm(), dr = (now.right_leg - prev.right_leg).norm();
+    const double dl = (now.left_leg - prev.left_leg).norm(),
+                 dr = (now.right_leg - prev.right_leg).norm();
     if (std::min(dl, dr) < 1e-3) ++planted;
     ++samples;
     max_spread = std::max(max_spread, std::abs(now.left_leg.x() - now.right_leg.x()));

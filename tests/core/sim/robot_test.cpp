@@ -47,7 +47,8 @@ TEST(Robot, StopsAtAWallAndReportsCollision) {
   EXPECT_LE(truth.robot.x(), 2.0 - 0.28 + 1e-9);
   EXPECT_GT(truth.robot.x(), 2.0 - 0.28 - 0.01);
   bool earlier_free = false;
-  for (const auto& g : messagesOf<sensors::GroundTruth>(msgs)) earlier_free |= !g.robot_in_collision;
+  for (const auto& g : messagesOf<sensors::GroundTruth>(msgs))
+    earlier_free |= !g.robot_in_collision;
   EXPECT_TRUE(earlier_free);
   // Backing away is allowed and clears the flag.
   sim.setCommand({0.0, -0.3, 0.0});
@@ -102,7 +103,8 @@ TEST(Robot, OdometryErrorGrowsWithDistance) {
     msgs = runFor(sim, 14.0);  // about 8 m in all
     odo = messagesOf<sensors::Odometry>(msgs).back();
     err8 += (odo.pose.translation() - sim.groundTruth().robot.translation()).norm();
-    EXPECT_GT(std::abs(geometry::angleDiff(odo.pose.theta(), sim.groundTruth().robot.theta())), 0.0);
+    EXPECT_GT(std::abs(geometry::angleDiff(odo.pose.theta(), sim.groundTruth().robot.theta())),
+              0.0);
   }
   EXPECT_GT(err1, 0.0);
   EXPECT_GT(err8, 3.0 * err1);

@@ -42,7 +42,8 @@ TEST(Texture, WallSegmentTextureHasSizeAndPaintings) {
   const int x = int((p->offset + 0.5 * p->width) * 50.0);
   const unsigned plaster = sampleMaterial("plaster", x / 50.0, 1.5);
   const std::uint8_t* px = img.row(y) + 3 * x;
-  const int diff = std::abs(px[0] - int(plaster >> 16)) + std::abs(px[1] - int((plaster >> 8) & 0xff)) +
+  const int diff = std::abs(px[0] - int(plaster >> 16)) +
+                   std::abs(px[1] - int((plaster >> 8) & 0xff)) +
                    std::abs(px[2] - int(plaster & 0xff));
   EXPECT_GT(diff, 30);
   EXPECT_TRUE(renderWallSegmentTexture(w, w.walls[0], 9, 50.0).pixels.empty());

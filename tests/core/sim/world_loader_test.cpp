@@ -137,10 +137,18 @@ TEST(WorldLoader, RandomMutationsNeverCrash) {
     for (int e = 0; e < edits; ++e) {
       const size_t pos = rng() % text.size();
       switch (rng() % 4) {
-        case 0: text[pos] = char(rng() % 256); break;
-        case 1: text.erase(pos, 1 + rng() % 8); break;
-        case 2: text.insert(pos, 1, "{}[],:\"-0e9x"[rng() % 12]); break;
-        default: text.resize(pos); break;
+        case 0:
+          text[pos] = char(rng() % 256);
+          break;
+        case 1:
+          text.erase(pos, 1 + rng() % 8);
+          break;
+        case 2:
+          text.insert(pos, 1, "{}[],:\"-0e9x"[rng() % 12]);
+          break;
+        default:
+          text.resize(pos);
+          break;
       }
       if (text.empty()) text = "{";
     }
