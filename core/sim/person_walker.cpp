@@ -43,23 +43,27 @@ Eigen::Vector2d PersonWalker::neutralLeg(int leg) const {
   return position_ + side * body_.stance_half_width * unit(heading_ + 1.5707963267948966);
 }
 
-void PersonWalker::update(double t, double dt) {
+void PersonWalker::update(double t, double dt, bool blocked) {
   const Eigen::Vector2d before = position_;
   if (t >= walk_.start_delay) started_ = true;
   present_ = started_ || !leaves_at_end_;  // a visitor appears at its start delay
-  if (started_ && !finished_) move(dt);
+  if (started_ && !finished_) move(dt, blocked);
   if (finished_ && leaves_at_end_) present_ = false;
   velocity_ = dt > 0.0 ? Eigen::Vector2d((position_ - before) / dt) : Eigen::Vector2d::Zero();
   updateLegs(dt);
 }
 
-void PersonWalker::move(double dt) {
+void PersonWalker::move(double dt, bool blocked) {
   if (walk_.waypoints.empty()) {
     finished_ = true;
     return;
   }
   if (pause_left_ > 0.0) {
     pause_left_ -= dt;
+    speed_ = 0.0;
+    return;
+  }
+  if (blocked) {
     speed_ = 0.0;
     return;
   }

@@ -26,8 +26,9 @@ class PersonWalker {
   /// `start` is where the person stands first (the curator's start, or the walk's first point).
   PersonWalker(Walk walk, Eigen::Vector2d start, PersonBody body, bool leaves_at_end);
 
-  /// Advances by dt seconds to simulation time t.
-  void update(double t, double dt);
+  /// Advances by dt seconds to simulation time t. `blocked`: something stands in the way (the
+  /// robot), so the person waits where they are instead of walking on.
+  void update(double t, double dt, bool blocked = false);
 
   bool present() const { return present_; }
   /// The walk is over (for a loop: never).
@@ -40,7 +41,7 @@ class PersonWalker {
   const PersonBody& body() const { return body_; }
 
  private:
-  void move(double dt);
+  void move(double dt, bool blocked);
   void updateLegs(double dt);
   Eigen::Vector2d neutralLeg(int leg) const;
   const Waypoint& target() const { return walk_.waypoints[size_t(target_)]; }

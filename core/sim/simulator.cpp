@@ -22,7 +22,9 @@ enum Stream : std::uint64_t {
   kInclinometerStream = 3,
   kPeopleStream = 100
 };
-constexpr double kLegTop = 0.85;            // m, people's legs are seen up to here
+constexpr double kLegTop = 0.85;
+constexpr double kPersonMargin = 0.15;  // m, how close people come to the robot before waiting //
+                                        // m, people's legs are seen up to here
 constexpr double kInclinationSigma = 2e-4;  // rad, a flat floor read by a real sensor
 
 PersonBody drawBody(std::uint64_t seed, int id, bool curator) {
@@ -128,7 +130,17 @@ struct Simulator::Impl {
 
   void physics(double dt) {
     const double t_next = double(steps + 1) * dt;
-    for (Person& p : people) p.walker.update(t_next, dt);
+    const Eigen::Vector2d robot = base.pose().translation();
+    for (Person& p : people) {
+      // People do not walk through the robot: one about to bump into it waits.
+      const Eigen::Vector2d to_robot = robot - p.walker.position();
+      const Eigen::Vector2d facing(std::cos(p.walker.heading()), std::sin(p.walker.heading()));
+      const bool blocked =
+          p.walker.present() &&
+          to_robot.norm() < options.robot.radius + p.walker.body().body_radius + kPersonMargin &&
+          facing.dot(to_robot) > 0.0;
+      p.walker.update(t_next, dt, blocked);
+    }
 
     base.accelerate(dt);
     const geometry::Pose2 next = base.predict(dt);

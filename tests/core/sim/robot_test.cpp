@@ -109,3 +109,18 @@ TEST(Robot, OdometryErrorGrowsWithDistance) {
   EXPECT_GT(err1, 0.0);
   EXPECT_GT(err8, 3.0 * err1);
 }
+
+TEST(Robot, PeopleWaitInsteadOfWalkingThroughIt) {
+  World w = handBuiltWorld({straightWall("w", {20, -5}, {20, 5})}, {}, {3.0, 0.0});
+  Walk tour;
+  tour.name = "towards the robot";
+  tour.waypoints = {{{-3.0, 0.0}, 1.0, 0.0}};
+  w.tours.push_back(tour);
+  Simulator sim(w, exactOptions());
+  runFor(sim, 10.0);
+  const auto truth = sim.groundTruth();
+  const double gap = (truth.people.front().position - truth.robot.translation()).norm();
+  EXPECT_GT(gap, 0.28 + 0.18);
+  EXPECT_LT(gap, 1.0);
+  EXPECT_FALSE(sim.tourFinished());
+}
