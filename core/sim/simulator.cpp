@@ -103,6 +103,7 @@ struct Simulator::Impl {
                                    drawBody(options.seed, 0, true), false)});
     if (options.visitors) {
       for (const Walk& v : world.visitors) {
+        if (v.waypoints.empty()) continue;  // nowhere to appear (the loader never gives this)
         const int id = int(people.size());
         people.push_back({id, false,
                           PersonWalker(v, v.waypoints.front().position,
