@@ -4,7 +4,9 @@ set(CMAKE_AUTOMOC ON)
 add_executable(cicerone_app_tests main_window_test.cpp)
 target_link_libraries(cicerone_app_tests PRIVATE cicerone_app Qt6::Test cicerone_warnings)
 target_compile_definitions(cicerone_app_tests PRIVATE
-  CICERONE_ARTIFACTS_DIR="${CICERONE_ARTIFACTS_DIR}" CICERONE_DATASETS_DIR="${CICERONE_DATASETS_DIR}")
+  CICERONE_ARTIFACTS_DIR="${CICERONE_ARTIFACTS_DIR}" CICERONE_DATASETS_DIR="${CICERONE_DATASETS_DIR}"
+  CICERONE_QM_DIR="${PROJECT_BINARY_DIR}/app")
+add_dependencies(cicerone_app_tests release_translations)
 add_test(NAME app.main_window
   COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:cicerone_app_tests>)
 set_tests_properties(app.main_window PROPERTIES
@@ -21,3 +23,6 @@ set_tests_properties(cli.replay_missing_file PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.simulate_museum COMMAND cicerone-cli simulate --sim museum --duration 20 --speed max)
 set_tests_properties(cli.simulate_museum PROPERTIES
   PASS_REGULAR_EXPRESSION "laser: +200 messages" TIMEOUT 120)
+
+# No Qt5 library may be loaded by any of our programs.
+cicerone_check_no_qt5(cicerone cicerone-cli cicerone_app_tests)

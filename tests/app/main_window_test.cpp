@@ -2,6 +2,9 @@
 // the keyboard must drive the robot, and the emergency stop must hold it.
 #include <QApplication>
 #include <QDir>
+#include <QMenuBar>
+#include <QToolButton>
+#include <QTranslator>
 #include <QtTest>
 
 #include "app/main_window.h"
@@ -19,6 +22,7 @@ class MainWindowTest : public QObject {
  private slots:
   void allViewsShowTheSimulator();
   void keyboardDrivesAndEmergencyStopHolds();
+  void italianTranslationIsSelectable();
 };
 
 namespace {
@@ -107,6 +111,23 @@ void MainWindowTest::keyboardDrivesAndEmergencyStopHolds() {
   QVERIFY(w.session().emergencyStopEngaged());  // a second Space does not release it either
   QTest::keyClick(&w, Qt::Key_Space);
   QVERIFY(w.session().emergencyStopEngaged());
+}
+
+void MainWindowTest::italianTranslationIsSelectable() {
+  QTranslator italian;
+  QVERIFY(italian.load(QStringLiteral(CICERONE_QM_DIR "/cicerone_it.qm")));
+  QApplication::installTranslator(&italian);
+  {
+    app::MainWindow w;
+    auto* estop = w.findChild<QToolButton*>("emergencyStopButton");
+    QVERIFY(estop);
+    QCOMPARE(estop->text(), QStringLiteral("ARRESTO DI EMERGENZA"));
+    QCOMPARE(w.menuBar()->actions().at(1)->text(), QStringLiteral("&Sessione"));
+  }
+  QApplication::removeTranslator(&italian);
+  app::MainWindow english;
+  QCOMPARE(english.findChild<QToolButton*>("emergencyStopButton")->text(),
+           QStringLiteral("EMERGENCY STOP"));
 }
 
 int main(int argc, char** argv) {
