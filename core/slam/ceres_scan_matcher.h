@@ -1,0 +1,25 @@
+#pragma once
+
+#include <vector>
+
+#include "core/slam/scan_match.h"
+#include "core/slam/slam_options.h"
+
+namespace cicerone::slam {
+
+/// Least-squares scan-to-grid refinement: minimises the interpolated "free-ness" (1 - p,
+/// bicubic over the cells) at every point, plus a small pull towards a prior pose.
+class CeresScanMatcher {
+ public:
+  explicit CeresScanMatcher(const CeresMatcherOptions& options);
+
+  /// Starts at `initial`, pulled towards `prior`; both are poses of the scan in the grid frame.
+  geometry::Pose2 match(const geometry::Pose2& prior, const geometry::Pose2& initial,
+                        const std::vector<Eigen::Vector2f>& points,
+                        const ProbabilityGrid& grid) const;
+
+ private:
+  CeresMatcherOptions options_;
+};
+
+}  // namespace cicerone::slam

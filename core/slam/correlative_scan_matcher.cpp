@@ -1,0 +1,75 @@
+#include "core/slam/correlative_scan_matcher.h"
+
+#include <cmath>
+
+namespace cicerone::slam {
+namespace {
+
+/// Coarse angular steps are this many fine steps.
+constexpr int kCoarseFactor = 4;
+
+}  // namespace
+
+CorrelativeScanMatcher::CorrelativeScanMatcher(const CorrelativeMatcherOptions& options)
+    : options_(options) {}
+
+ScanMatch CorrelativeScanMatcher::match(const geometry::Pose2& initial,
+                                        const std::vector<Eigen::Vector2f>& points,
+                                        const ProbabilityGrid& grid) const {
+  ScanMatch best{initial, -1.0};
+  if (points.empty()) return best;
+  const double fine = angularSearchStep(grid.resolution(), points);
+  const double coarse = kCoarseFactor * fine;
+  std::vector<double> angles;
+  const int n_coarse = int(std::ceil(options_.angular_window / coarse));
+  for (int k = -n_coarse; k <= n_coarse; ++k) angles.push_back(k * coarse);
+  search(initial, points, grid, angles, best);
+  const double coarse_best = geometry::angleDiff(best.pose.theta(), initial.theta());
+  angles.clear();
+  for (int k = -kCoarseFactor + 1; k < kCoarseFactor; ++k) {
+    if (k != 0) angles.push_back(coarse_best + k * fine);
+  }
+  search(initial, points, grid, angles, best);
+  return best;
+}
+
+void CorrelativeScanMatcher::search(const geometry::Pose2& initial,
+                                    const std::vector<Eigen::Vector2f>& points,
+                                    const ProbabilityGrid& grid, const std::vector<double>& angles,
+                                    ScanMatch& best) const {
+  const double res = grid.resolution();
+  const int n = int(std::ceil(options_.linear_window / res));
+  const int w = grid.width(), h = grid.height();
+  std::vector<int> cx(points.size()), cy(points.size());
+  for (double dtheta : angles) {
+    const double theta = initial.theta() + dtheta;
+    const double c = std::cos(theta), s = std::sin(theta);
+    for (size_t i = 0; i < points.size(); ++i) {
+      const double x = c * points[i].x() - s * points[i].y() + initial.x();
+      const double y = s * points[i].x() + c * points[i].y() + initial.y();
+      cx[i] = int(std::floor((x - grid.origin().x()) / res));
+      cy[i] = int(std::floor((y - grid.origin().y()) / res));
+    }
+    const double angle_cost = options_.rotation_delta_cost_weight * dtheta * dtheta;
+    for (int dy = -n; dy <= n; ++dy) {
+      for (int dx = -n; dx <= n; ++dx) {
+        double sum = 0.0;
+        for (size_t i = 0; i < points.size(); ++i) {
+          const int x = cx[i] + dx, y = cy[i] + dy;
+          sum += (unsigned(x) < unsigned(w) && unsigned(y) < unsigned(h))
+                     ? grid.probabilityAt(y * w + x)
+                     : ProbabilityGrid::kMinProbability;
+        }
+        const double d2 = (dx * dx + dy * dy) * res * res;
+        const double score = sum / double(points.size()) *
+                             std::exp(-(options_.translation_delta_cost_weight * d2 + angle_cost));
+        if (score > best.score) {
+          best.score = score;
+          best.pose = geometry::Pose2(initial.x() + dx * res, initial.y() + dy * res, theta);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace cicerone::slam

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <vector>
+
+#include "core/slam/scan_match.h"
+#include "core/slam/slam_options.h"
+
+namespace cicerone::slam {
+
+/// Exhaustive correlative search in a small window around a predicted pose (Olson 2009): every
+/// rotation step and every cell offset is scored by the mean grid probability at the points,
+/// weighted towards the prediction. Coarse-to-fine in angle: first a step of a few cells at the
+/// farthest point, then one-cell steps around the best coarse angle.
+class CorrelativeScanMatcher {
+ public:
+  explicit CorrelativeScanMatcher(const CorrelativeMatcherOptions& options);
+
+  /// `initial` and the result are poses of the scan in the grid frame; points in the scan frame.
+  ScanMatch match(const geometry::Pose2& initial, const std::vector<Eigen::Vector2f>& points,
+                  const ProbabilityGrid& grid) const;
+
+ private:
+  /// Best offset over all angles in `angles` (relative to initial).
+  void search(const geometry::Pose2& initial, const std::vector<Eigen::Vector2f>& points,
+              const ProbabilityGrid& grid, const std::vector<double>& angles,
+              ScanMatch& best) const;
+
+  CorrelativeMatcherOptions options_;
+};
+
+}  // namespace cicerone::slam

@@ -1,0 +1,95 @@
+#include "core/slam/local_slam.h"
+
+#include <cmath>
+
+#include "core/slam/scan_match.h"
+
+namespace cicerone::slam {
+
+LocalSlam::LocalSlam(const SlamOptions& options)
+    : options_(options),
+      submaps_(options.submaps, options.grid),
+      correlative_(options.correlative),
+      ceres_(options.ceres) {}
+
+geometry::Pose2 LocalSlam::predict(const sensors::LaserScan& scan) {
+  geometry::Pose2 delta;
+  if (scan.has_odometry_pose) {
+    if (last_odometry_) {
+      delta = last_odometry_->between(scan.odometry_pose);
+      const double dt = last_time_ ? std::max(0.0, scan.timestamp - *last_time_) : 0.0;
+      const double max_step =
+          std::max(options_.odometry.min_jump, options_.odometry.max_linear_speed * dt);
+      const double max_turn =
+          std::max(options_.odometry.min_jump, options_.odometry.max_angular_speed * dt);
+      const bool finite = std::isfinite(delta.x()) && std::isfinite(delta.y()) &&
+                          std::isfinite(delta.theta());
+      if (!finite || std::hypot(delta.x(), delta.y()) > max_step ||
+          std::abs(delta.theta()) > max_turn) {
+        ++stats_.odometry_jumps;  // trust the scan matcher alone for this step
+        delta = geometry::Pose2();
+      }
+    }
+    const geometry::Pose2& o = scan.odometry_pose;
+    if (std::isfinite(o.x()) && std::isfinite(o.y()) && std::isfinite(o.theta())) {
+      last_odometry_ = o;
+    }
+  }
+  return last_pose_ * delta;
+}
+
+bool LocalSlam::motionFilterAccepts(sensors::Timestamp time, const geometry::Pose2& pose) const {
+  if (!last_insert_time_) return true;
+  const auto& o = options_.motion_filter;
+  return time - *last_insert_time_ > o.max_time || pose.distanceTo(last_insert_pose_) > o.max_distance ||
+         std::abs(geometry::angleDiff(pose.theta(), last_insert_pose_.theta())) > o.max_angle;
+}
+
+LocalSlamResult LocalSlam::addScan(const sensors::LaserScan& scan) {
+  ++stats_.scans;
+  LocalSlamResult result;
+  result.time = scan.timestamp;
+  const bool backwards = last_time_ && scan.timestamp < *last_time_;
+  if (backwards) ++stats_.time_backwards;
+
+  RangeData data = filterScan(scan, options_.filter, stats_.input);
+  data.returns = voxelFilter(data.returns, options_.filter.voxel_size);
+  const geometry::Pose2 predicted = predict(scan);
+  if (!backwards) last_time_ = scan.timestamp;
+
+  result.local_pose = predicted;
+  const auto grid_submap = submaps_.matchingSubmap();
+  const bool enough_points = int(data.returns.size()) >= options_.filter.min_points;
+  if (!enough_points) ++stats_.empty_scans;
+  if (grid_submap && enough_points) {
+    const ProbabilityGrid& grid = grid_submap->grid();
+    geometry::Pose2 initial = predicted;
+    if (options_.correlative.enabled) {
+      // A coarser point set is plenty for the exhaustive search.
+      const auto coarse = voxelFilter(data.returns, 4.0f * options_.filter.voxel_size);
+      initial = correlative_.match(predicted, coarse, grid).pose;
+    }
+    result.local_pose = ceres_.match(initial, initial, data.returns, grid);
+    result.score = scoreScan(grid, result.local_pose, data.returns);
+    result.matched = true;
+  }
+  last_pose_ = result.local_pose;
+
+  if (enough_points && !backwards && motionFilterAccepts(scan.timestamp, result.local_pose)) {
+    std::shared_ptr<Submap> finished;
+    const size_t before = submaps_.submaps().size();
+    auto inserted =
+        submaps_.insert(transformRangeData(result.local_pose, data), result.local_pose, &finished);
+    if (submaps_.submaps().size() + (finished ? 1 : 0) > before) ++stats_.submaps;
+    result.inserted = true;
+    result.range_data = std::move(data);
+    result.insertion_submaps.assign(inserted.begin(), inserted.end());
+    result.finished_submap = finished;
+    last_insert_time_ = scan.timestamp;
+    last_insert_pose_ = result.local_pose;
+    ++stats_.nodes;
+  }
+  return result;
+}
+
+}  // namespace cicerone::slam

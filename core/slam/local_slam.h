@@ -1,0 +1,66 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/sensors/laser_scan.h"
+#include "core/slam/active_submaps.h"
+#include "core/slam/ceres_scan_matcher.h"
+#include "core/slam/correlative_scan_matcher.h"
+#include "core/slam/scan_filter.h"
+
+namespace cicerone::slam {
+
+/// What local SLAM made of one scan.
+struct LocalSlamResult {
+  sensors::Timestamp time = 0.0;
+  geometry::Pose2 local_pose;  ///< T_local_base
+  bool matched = false;        ///< false: too few points or no map yet, the pose is predicted
+  double score = 0.0;          ///< mean grid probability at the matched points
+  /// Set when the scan passed the motion filter and was inserted: it becomes a pose-graph node.
+  bool inserted = false;
+  RangeData range_data;  ///< base frame: voxel-filtered returns, and misses (only when inserted)
+  std::vector<std::shared_ptr<const Submap>> insertion_submaps;
+  std::shared_ptr<const Submap> finished_submap;  ///< finished by this insertion, if any
+};
+
+struct LocalSlamStats {
+  std::size_t scans = 0;
+  std::size_t empty_scans = 0;       ///< fewer than ScanFilterOptions::min_points returns
+  std::size_t time_backwards = 0;    ///< earlier than the scan before: matched, never inserted
+  std::size_t odometry_jumps = 0;    ///< odometry step beyond OdometryOptions: ignored
+  std::size_t nodes = 0;
+  std::size_t submaps = 0;
+  ScanInputStats input;
+};
+
+/// Scan-to-submap tracking (the "frontend"): predict the pose from odometry, correlative search
+/// then Ceres refinement against the active submap, insert into the active submaps when the
+/// robot has moved enough. Single-threaded; one instance per trajectory.
+class LocalSlam {
+ public:
+  explicit LocalSlam(const SlamOptions& options);
+
+  LocalSlamResult addScan(const sensors::LaserScan& scan);
+
+  const LocalSlamStats& stats() const { return stats_; }
+  const ActiveSubmaps& activeSubmaps() const { return submaps_; }
+
+ private:
+  geometry::Pose2 predict(const sensors::LaserScan& scan);
+  bool motionFilterAccepts(sensors::Timestamp time, const geometry::Pose2& pose) const;
+
+  SlamOptions options_;
+  ActiveSubmaps submaps_;
+  CorrelativeScanMatcher correlative_;
+  CeresScanMatcher ceres_;
+  LocalSlamStats stats_;
+  std::optional<sensors::Timestamp> last_time_;
+  std::optional<geometry::Pose2> last_odometry_;
+  geometry::Pose2 last_pose_;
+  std::optional<sensors::Timestamp> last_insert_time_;
+  geometry::Pose2 last_insert_pose_;
+};
+
+}  // namespace cicerone::slam

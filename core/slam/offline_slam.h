@@ -1,0 +1,50 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/common/result.h"
+#include "core/sensors/message.h"
+#include "core/slam/local_slam.h"
+#include "core/slam/pose_graph.h"
+
+namespace cicerone::slam {
+
+struct TrajectoryPose {
+  sensors::Timestamp time = 0.0;
+  geometry::Pose2 pose;  ///< T_map_base, final (optimised)
+};
+
+struct OfflineSlamReport {
+  std::size_t scans = 0;
+  std::size_t skipped_other_lasers = 0;  ///< scans of a second laser (not used yet)
+  LocalSlamStats local;
+  PoseGraphStats graph;
+  double log_seconds = 0.0;   ///< last minus first scan time
+  double wall_seconds = 0.0;
+  double local_seconds = 0.0; ///< time spent in local SLAM (matching and insertion)
+  double realTimeFactor() const { return wall_seconds > 0 ? log_seconds / wall_seconds : 0.0; }
+  std::string toString() const;
+};
+
+struct OfflineSlamResult {
+  std::vector<TrajectoryPose> trajectory;  ///< one per scan of the first laser, in log order
+  OfflineSlamReport report;
+  ProbabilityGrid map{0.05, Eigen::Vector2d::Zero(), 1};
+};
+
+/// Runs local and global SLAM over messages sorted by time (as io::readCarmenLog gives them):
+/// the scans of the first laser seen, with their odometry poses. Deterministic for a given
+/// input and options. `progress(done, total)` is called now and then, if given.
+OfflineSlamResult runOfflineSlam(const std::vector<sensors::Message>& messages,
+                                 const SlamOptions& options,
+                                 const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// Re-inserts every node's scan at its global pose into one grid: the final map.
+ProbabilityGrid renderMap(const PoseGraph& graph, const GridOptions& options);
+
+/// "timestamp x y theta" per line, timestamps with 6 decimals.
+Status writeTrajectory(const std::vector<TrajectoryPose>& trajectory, const std::string& path);
+
+}  // namespace cicerone::slam

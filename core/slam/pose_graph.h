@@ -1,0 +1,104 @@
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include "core/slam/constraint.h"
+#include "core/slam/fast_correlative_scan_matcher.h"
+#include "core/slam/local_slam.h"
+#include "core/slam/pose_graph_optimizer.h"
+#include "core/slam/thread_pool.h"
+
+namespace cicerone::slam {
+
+struct PoseGraphStats {
+  std::size_t nodes = 0;
+  std::size_t submaps = 0;
+  std::size_t searches = 0;             ///< loop-closure searches scheduled
+  std::size_t inter_constraints = 0;    ///< accepted matches of nodes in other submaps
+  std::size_t loop_closures = 0;        ///< of those, between parts of the run far apart in time
+  std::size_t rejected_constraints = 0; ///< switched off by the optimiser as outliers
+  std::size_t optimizations = 0;
+  double search_seconds = 0.0;        ///< CPU time in loop-closure searches
+  double optimization_seconds = 0.0;  ///< CPU time in optimisations
+};
+
+/// Global SLAM (the "backend"): nodes (inserted scans) and submaps, constraints between them
+/// from local matching and from loop-closure searches in worker threads, and a sparse pose
+/// graph optimisation, also in a worker. addNode() never waits for a search or an optimisation
+/// unless `deterministic` is set; then results are taken at fixed node counts, which makes a
+/// run repeatable whatever the number of threads and their timing.
+class PoseGraph {
+ public:
+  explicit PoseGraph(const SlamOptions& options);
+  ~PoseGraph();
+
+  /// Adds an inserted scan (result.inserted must be true). Returns its node id (0, 1, ...).
+  int addNode(const LocalSlamResult& result);
+  /// Waits for all background work and runs the final optimisation.
+  void finish();
+
+  std::size_t numNodes() const { return nodes_.size(); }
+  const geometry::Pose2& nodeGlobalPose(int node) const { return node_poses_[size_t(node)]; }
+  const geometry::Pose2& nodeLocalPose(int node) const { return nodes_[size_t(node)].local_pose; }
+  const RangeData& nodeRangeData(int node) const { return *nodes_[size_t(node)].data; }
+  const std::vector<geometry::Pose2>& submapGlobalPoses() const { return submap_poses_; }
+  const std::vector<Constraint>& constraints() const { return constraints_; }
+  PoseGraphStats stats() const;
+
+ private:
+  struct SubmapEntry {
+    std::shared_ptr<const Submap> submap;
+    bool finished = false;
+    std::vector<int> nodes;
+    Eigen::Vector2d centre_in_submap = Eigen::Vector2d::Zero();  ///< mean node position, submap frame
+    std::size_t pulses = 0, samples = 0;  ///< fixed-ratio sampling of searches
+    std::once_flag matcher_once;
+    std::unique_ptr<FastCorrelativeScanMatcher> matcher;
+  };
+  struct NodeEntry {
+    sensors::Timestamp time = 0.0;
+    geometry::Pose2 local_pose;
+    std::shared_ptr<const RangeData> data;
+    std::shared_ptr<const std::vector<Eigen::Vector2f>> search_points;
+    std::vector<int> submaps;
+  };
+  struct OptimizationResult {
+    std::vector<geometry::Pose2> submaps, nodes;
+    std::vector<bool> active;  ///< per constraint of the snapshot
+    OptimizationSummary summary;
+  };
+
+  int submapId(const std::shared_ptr<const Submap>& submap, const geometry::Pose2& T_global_local);
+  bool sample(SubmapEntry& entry);
+  /// Centre of a submap (mean of its nodes) in the global frame.
+  Eigen::Vector2d submapCentre(int submap) const;
+  void searchNewNode(int node);
+  void scheduleSearch(int node, int submap);
+  void collectFoundConstraints();
+  void launchOptimization(int max_iterations);
+  void applyOptimizationResult();
+
+  SlamOptions options_;
+  std::vector<std::unique_ptr<SubmapEntry>> submaps_;
+  std::map<const Submap*, int> submap_ids_;
+  std::vector<NodeEntry> nodes_;
+  std::vector<geometry::Pose2> node_poses_;    ///< global
+  std::vector<geometry::Pose2> submap_poses_;  ///< global
+  std::vector<Constraint> constraints_;
+  std::size_t searches_ = 0, optimizations_ = 0;
+
+  mutable std::mutex results_mutex_;
+  std::vector<Constraint> found_;                   ///< from searches, not yet in the graph
+  std::optional<OptimizationResult> optimization_;  ///< finished, not yet applied
+  std::atomic<bool> optimizing_{false};
+  double search_seconds_ = 0.0, optimization_seconds_ = 0.0;  ///< under results_mutex_
+
+  ThreadPool pool_;  ///< last: its threads are joined before the state they use is destroyed
+};
+
+}  // namespace cicerone::slam

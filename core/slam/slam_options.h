@@ -1,0 +1,123 @@
+#pragma once
+
+#include <string>
+
+namespace cicerone::slam {
+
+/// How a raw scan becomes the points that are matched and inserted.
+struct ScanFilterOptions {
+  float min_range = 0.1f;    ///< m; closer returns are the robot itself or noise
+  float max_range = 30.0f;   ///< m; farther returns (SICK up to 80 m) are too sparse to help
+  float voxel_size = 0.025f; ///< m; one point per voxel keeps dense near walls from dominating
+  /// No-return beams (max-range, NaN, inf) clear free space along this length only: a missing
+  /// return proves little about far space (glass, black surfaces, open doors).
+  float miss_ray_length = 5.0f;
+  /// A scan with fewer valid points is "empty": it gets the predicted pose, is not inserted.
+  int min_points = 20;
+};
+
+/// Log-odds occupancy update (probabilities are converted to log-odds internally).
+struct GridOptions {
+  double resolution = 0.05;       ///< m per cell
+  float hit_probability = 0.55f;  ///< P(occupied | hit in this cell)
+  float miss_probability = 0.49f; ///< P(occupied | beam passed through this cell)
+};
+
+/// Scans per submap: each scan goes into two overlapping submaps, a submap is finished after
+/// 2 * num_range_data insertions and a new one starts every num_range_data.
+struct SubmapOptions {
+  int num_range_data = 60;
+};
+
+/// A scan becomes a pose-graph node (and is inserted into the submaps) only after this much motion.
+struct MotionFilterOptions {
+  double max_time = 5.0;      ///< s
+  double max_distance = 0.1;  ///< m
+  double max_angle = 0.0175;  ///< rad (1 deg)
+};
+
+/// Brute-force correlative search around the odometry prediction (Olson 2009, "real-time CSM").
+struct CorrelativeMatcherOptions {
+  bool enabled = true;
+  double linear_window = 0.15;     ///< m, half width
+  double angular_window = 0.3;     ///< rad, half width (~17 deg)
+  /// Scores are scaled by exp(-(w_t |dt|^2 + w_r |dtheta|^2)) to prefer the prediction in ties.
+  double translation_delta_cost_weight = 1e-1;
+  double rotation_delta_cost_weight = 1e-1;
+};
+
+/// Least-squares refinement against the bicubically interpolated probability grid.
+struct CeresMatcherOptions {
+  double occupied_space_weight = 1.0;
+  double translation_weight = 1.0;  ///< pull towards the correlative estimate
+  double rotation_weight = 4.0;
+  int max_iterations = 20;
+};
+
+/// Odometry sanity: a step larger than this between two scans is a jump and is ignored.
+struct OdometryOptions {
+  double max_linear_speed = 3.0;   ///< m/s
+  double max_angular_speed = 6.0;  ///< rad/s
+  double min_jump = 0.3;           ///< m or rad; steps below this are never jumps
+};
+
+/// Loop closure: branch-and-bound correlative search (Hess et al. 2016) of nodes in finished
+/// submaps, then a Ceres refinement; accepted above a score.
+struct LoopClosureOptions {
+  float voxel_size = 0.1f;              ///< m; the (coarser) point set used for the search
+  double sampling_ratio = 0.3;          ///< fraction of (node, submap) pairs that are searched
+  double max_constraint_distance = 15.0;///< m, between node and submap centre (global estimate)
+  /// A new node is searched in (at most) this many of the nearest finished submaps, so that the
+  /// cost per node stays bounded however long the run.
+  int max_submaps_per_node = 4;
+  double linear_search_window = 7.0;    ///< m, half width
+  double angular_search_window = 0.52;  ///< rad, half width (30 deg)
+  int branch_and_bound_depth = 8;
+  double min_score = 0.55;              ///< mean probability at the matched points
+  int min_points = 50;                  ///< nodes with fewer points are not searched
+  /// Standard deviations of a loop-closure constraint, and the Huber scale in those units.
+  double translation_sigma = 0.02;
+  double rotation_sigma = 0.01;
+  double huber_scale = 2.0;
+};
+
+/// Sparse pose graph optimisation.
+struct OptimizationOptions {
+  int optimize_every_n_nodes = 90;
+  int max_iterations = 15;
+  int final_max_iterations = 100;
+  /// Standard deviations of the constraints from local matching (node in its submaps).
+  double intra_translation_sigma = 0.02;
+  double intra_rotation_sigma = 0.01;
+  /// After optimising, a loop closure whose residual is still beyond this many sigmas is
+  /// switched off and the problem solved again: one wrong closure must not bend the map.
+  double outlier_sigmas = 10.0;
+};
+
+/// Everything, with defaults meant for SICK LMS 200-class and Hokuyo-class lidars alike.
+struct SlamOptions {
+  ScanFilterOptions filter;
+  GridOptions grid;
+  SubmapOptions submaps;
+  MotionFilterOptions motion_filter;
+  CorrelativeMatcherOptions correlative;
+  CeresMatcherOptions ceres;
+  OdometryOptions odometry;
+  LoopClosureOptions loop_closure;
+  OptimizationOptions optimization;
+  bool loop_closure_enabled = true;
+  /// Worker threads for loop-closure search and optimisation (0: local SLAM only, no pose graph).
+  int threads = 2;
+  /// Offline: background results are applied at fixed node counts, so a log always gives the
+  /// same map bit for bit. Live: results are applied as soon as they are ready.
+  bool deterministic = true;
+};
+
+/// "key = value" lines, one per option: printed before a run and saved beside its results.
+std::string toString(const SlamOptions& options);
+
+/// Sets one option from its key (as printed by toString) and text value; false if the key is
+/// unknown or the value does not parse.
+bool setOption(SlamOptions& options, const std::string& key, const std::string& value);
+
+}  // namespace cicerone::slam

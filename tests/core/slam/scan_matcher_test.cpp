@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include "core/slam/active_submaps.h"
+#include "core/slam/ceres_scan_matcher.h"
+#include "core/slam/correlative_scan_matcher.h"
+#include "core/slam/fast_correlative_scan_matcher.h"
+#include "core/slam/scan_filter.h"
+#include "synthetic_world.h"
+
+using namespace cicerone;
+using namespace cicerone::slam;
+using geometry::Pose2;
+
+namespace {
+
+/// A submap of the room built from scans at known poses, and the scan at `truth` to match.
+struct Fixture {
+  Fixture() : submaps(SubmapOptions{}, GridOptions{}) {
+    const auto walls = synthetic::roomWalls();
+    for (const Pose2& p : {Pose2(3, 3, 0), Pose2(4, 2.5, 0.5), Pose2(5, 3.2, 1.6),
+                           Pose2(6.5, 4.5, -2.0), Pose2(4, 1, 3.0)}) {
+      for (int k = 0; k < 10; ++k) insertAt(p);  // a well-observed map, as after a while
+    }
+    const RangeData data = filterScan(synthetic::simulateScan(walls, truth), {}, stats);
+    points = voxelFilter(data.returns, 0.025f);
+  }
+  void insertAt(const Pose2& pose) {
+    const RangeData data = filterScan(synthetic::simulateScan(synthetic::roomWalls(), pose), {}, stats);
+    submaps.insert(transformRangeData(pose, data), pose, nullptr);
+  }
+  const ProbabilityGrid& grid() const { return submaps.matchingSubmap()->grid(); }
+
+  ActiveSubmaps submaps;
+  ScanInputStats stats;
+  Pose2 truth{4.3123, 3.1311, 0.3};
+  std::vector<Eigen::Vector2f> points;
+};
+
+void expectNear(const Pose2& a, const Pose2& b, double dxy, double dtheta) {
+  EXPECT_NEAR(a.x(), b.x(), dxy);
+  EXPECT_NEAR(a.y(), b.y(), dxy);
+  EXPECT_NEAR(geometry::angleDiff(a.theta(), b.theta()), 0.0, dtheta);
+}
+
+}  // namespace
+
+TEST(ScanMatcher, CorrelativeThenCeresRecoverKnownOffset) {
+  Fixture f;
+  const Pose2 initial(f.truth.x() + 0.11, f.truth.y() - 0.08, f.truth.theta() + 0.12);
+  CorrelativeScanMatcher correlative(CorrelativeMatcherOptions{});
+  const ScanMatch coarse = correlative.match(initial, f.points, f.grid());
+  expectNear(coarse.pose, f.truth, 0.051, 0.02);
+  CeresScanMatcher ceres(CeresMatcherOptions{});
+  const Pose2 fine = ceres.match(coarse.pose, coarse.pose, f.points, f.grid());
+  expectNear(fine, f.truth, 0.01, geometry::degToRad(0.3));
+  EXPECT_GT(scoreScan(f.grid(), fine, f.points), scoreScan(f.grid(), initial, f.points));
+}
+
+TEST(ScanMatcher, CeresAloneConvergesFromASmallOffset) {
+  Fixture f;
+  const Pose2 initial(f.truth.x() - 0.03, f.truth.y() + 0.02, f.truth.theta() - 0.01);
+  CeresScanMatcher ceres(CeresMatcherOptions{});
+  expectNear(ceres.match(initial, initial, f.points, f.grid()), f.truth, 0.01,
+             geometry::degToRad(0.3));
+}
+
+TEST(ScanMatcher, BranchAndBoundFindsLargeOffset) {
+  Fixture f;
+  LoopClosureOptions options;
+  FastCorrelativeScanMatcher matcher(f.grid(), options);
+  const auto coarse_points = voxelFilter(f.points, options.voxel_size);
+  const Pose2 initial(f.truth.x() - 1.2, f.truth.y() + 0.9, f.truth.theta() + 0.35);
+  ScanMatch match;
+  ASSERT_TRUE(matcher.match(initial, coarse_points, options.min_score, &match));
+  expectNear(match.pose, f.truth, 0.06, 0.02);
+  EXPECT_GT(match.score, 0.6);
+  // The bound is exact: brute force over the same discretisation finds nothing better.
+  EXPECT_NEAR(match.score, scoreScan(f.grid(), match.pose, coarse_points), 0.01);
+  // A scan of somewhere else (all points shifted far outside) is not matched.
+  std::vector<Eigen::Vector2f> far;
+  for (const auto& p : coarse_points) far.push_back(p + Eigen::Vector2f(40, 40));
+  EXPECT_FALSE(matcher.match(initial, far, options.min_score, &match));
+}
