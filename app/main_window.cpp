@@ -302,6 +302,7 @@ void MainWindow::onSnapshot(const pipeline::SnapshotPtr& snap) {
   camera_view_->setFrame(snap->camera);
   if (snap->ground_truth) model_view_->setRobotPose(snap->ground_truth->robot);
   const auto& st = snap->stats;
+  lidar_view_->setSensorScanRate(st.topics[0].rate_hz);
   rates_label_->setText(tr("laser %1 Hz · odometry %2 Hz · camera %3 Hz")
                             .arg(st.topics[0].rate_hz, 0, 'f', 1)
                             .arg(st.topics[1].rate_hz, 0, 'f', 0)

@@ -8,7 +8,9 @@
 namespace cicerone::app {
 
 SessionController::SessionController(QObject* parent) : QObject(parent) {
-  fast_timer_.setInterval(16);
+  // 40 Hz: smooth enough for a live scan, and every repaint of a window that holds an OpenGL
+  // widget is composed by OpenGL, which costs on a software renderer.
+  fast_timer_.setInterval(25);
   connect(&fast_timer_, &QTimer::timeout, this, &SessionController::pollFastPath);
 }
 

@@ -76,7 +76,7 @@ class SessionController : public QObject {
   bool started_ = false;
   double teleop_forward_ = 0.0, teleop_turn_ = 0.0;
 
-  QTimer fast_timer_;    ///< newest scan and teleop refresh, ~60 Hz
+  QTimer fast_timer_;    ///< newest scan and teleop refresh, 40 Hz
   std::mutex pending_mutex_;
   pipeline::SnapshotPtr pending_snapshot_;
   std::atomic<bool> delivery_posted_{false};

@@ -134,7 +134,7 @@ void LidarView::paintEvent(QPaintEvent*) {
   const QString info =
       scan_ ? tr("%1 beams  |  scan %2 Hz  |  view %3 fps  |  t = %4 s")
                   .arg(scan_->ranges.size())
-                  .arg(scanRateHz(), 0, 'f', 1)
+                  .arg(sensor_rate_hz_ > 0.0 ? sensor_rate_hz_ : scanRateHz(), 0, 'f', 1)
                   .arg(drawRateHz(), 0, 'f', 0)
                   .arg(scan_->timestamp, 0, 'f', 3)
             : tr("waiting for laser scans");

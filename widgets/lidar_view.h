@@ -17,6 +17,8 @@ class LidarView : public QWidget {
   explicit LidarView(QWidget* parent = nullptr);
 
   void setScan(std::shared_ptr<const sensors::LaserScan> scan);
+  /// The rate the laser delivers (the view may skip scans when they come faster than it draws).
+  void setSensorScanRate(double hz) { sensor_rate_hz_ = hz; }
   /// Pixels per metre.
   double scale() const { return scale_; }
   void setScale(double pixels_per_metre);
@@ -44,6 +46,7 @@ class LidarView : public QWidget {
 
   std::shared_ptr<const sensors::LaserScan> scan_;
   double scale_ = 40.0;
+  double sensor_rate_hz_ = 0.0;
   QPointF pan_{0.0, 0.0};
   QPoint drag_start_;
   QPointF pan_at_drag_;

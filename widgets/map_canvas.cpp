@@ -105,6 +105,8 @@ void MapCanvas::showSnapshot(const pipeline::Snapshot& snap) {
       }
     } else {
       auto* item = new PointChunkItem(chunks[k], point_color);
+      // A full chunk never changes: draw it once into a pixmap, again only when zoomed.
+      item->setCacheMode(QGraphicsItem::DeviceCoordinateCache);
       layerGroup(Layer::Points)->addToGroup(item);
       full_chunks_.push_back(item);
       full_chunk_ids_.push_back(chunks[k].get());

@@ -37,6 +37,8 @@ void PointChunkItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, Q
   pen.setCosmetic(true);  // same size on screen at any zoom
   pen.setWidthF(2.0);
   painter->setPen(pen);
+  // Antialiased wide points cost several times more and look no better at this size.
+  painter->setRenderHint(QPainter::Antialiasing, false);
   painter->drawPoints(cached_.data(), int(cached_.size()));
 }
 

@@ -164,6 +164,7 @@ struct ModelView::Impl {
   bool ground_truth_visible = true;
   bool robot_visible = true;
   bool robot_pose_known = false;
+  geometry::Pose2 last_robot_pose;
   double pixels_per_metre = 64.0;
   double bounds[6] = {-5.0, 5.0, -5.0, 5.0, 0.0, 3.0};  // of the site, for resetCamera
 
@@ -291,6 +292,11 @@ void ModelView::setGroundTruthVisible(bool visible) {
 bool ModelView::isGroundTruthVisible() const { return impl_->ground_truth_visible; }
 
 void ModelView::setRobotPose(const geometry::Pose2& pose) {
+  // A frame costs 10-20 ms on a software renderer: redraw only for a visible move.
+  if (impl_->robot_pose_known && pose.distanceTo(impl_->last_robot_pose) < 0.01 &&
+      std::abs(geometry::angleDiff(pose.theta(), impl_->last_robot_pose.theta())) < 0.01)
+    return;
+  impl_->last_robot_pose = pose;
   impl_->robot->SetPosition(pose.x(), pose.y(), 0.0);
   impl_->robot->SetOrientation(0.0, 0.0, pose.theta() * kRadToDeg);
   impl_->robot_pose_known = true;

@@ -3,13 +3,18 @@
 // (the largest gap between ticks of a 2 ms timer).
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QSettings>
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "app/main_window.h"
+#include "app/session_controller.h"
 #include "widgets/lidar_view.h"
+#include "widgets/map_canvas.h"
+#include "widgets/model_view.h"
 #include "widgets/vtk_widget.h"
 
 using namespace cicerone;
@@ -18,6 +23,7 @@ int main(int argc, char** argv) {
   widgets::VtkWidget::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setOrganizationName("CiceroneBench");
+  QSettings().clear();  // the default layout, whatever an earlier run left
   const double seconds = argc > 1 ? std::atof(argv[1]) : 20.0;
 
   app::MainWindow window;
@@ -27,6 +33,13 @@ int main(int argc, char** argv) {
   options.lidar = sim::LidarModel::sickLms200(80.0);
   options.lidar.rate_hz = 75.0;
   options.camera.rate_hz = 10.0;
+  // Optional switches to find out where the GUI thread's time goes.
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--no-camera") options.camera.enabled = false;
+    if (a == "--no-3d") window.modelView()->parentWidget()->hide();
+    if (a == "--no-map") window.mapCanvas()->hide();
+  }
   if (!window.openSimulator("museum", options)) return 1;
   window.startSession();
 
@@ -53,9 +66,11 @@ int main(int argc, char** argv) {
   std::sort(gaps_ms.begin(), gaps_ms.end());
   auto pct = [&](double q) { return gaps_ms.empty() ? 0.0 : gaps_ms[size_t(q * double(gaps_ms.size() - 1))]; };
   std::printf("measured %.1f s after a 2 s warm-up\n", measured);
-  std::printf("laser scans received by the view: %d (scan rate shown %.1f Hz)\n",
-              window.lidarView()->scansReceived(), window.lidarView()->scanRateHz());
+  const auto snap = window.session().latestSnapshot();
+  std::printf("laser: %.1f scans/s delivered by the simulator; the view drew %d distinct scans\n",
+              snap ? snap->stats.topics[0].rate_hz : 0.0, window.lidarView()->scansReceived());
   std::printf("lidar view: %.1f frames/s\n", frames / measured);
+  std::printf("3D view: %d frames in all\n", window.modelView()->framesRendered());
   std::printf("GUI thread gaps (2 ms timer): median %.2f ms, p99 %.2f ms, max %.2f ms\n", pct(0.5),
               pct(0.99), gaps_ms.empty() ? 0.0 : gaps_ms.back());
   return 0;
