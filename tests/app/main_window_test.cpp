@@ -97,10 +97,30 @@ void MainWindowTest::keyboardDrivesAndEmergencyStopHolds() {
   const double dist = std::hypot(moved.x() - x0, moved.y() - y0);
   qInfo("driven %.3f m with the Up key held for 2 s", dist);
   QVERIFY(dist > 0.3);
+  // Turn left in place, then on down the corridor: the map grows behind the robot.
+  QTest::keyPress(&w, Qt::Key_Left);
+  QTest::qWait(1200);
+  QTest::keyRelease(&w, Qt::Key_Left);
+  QTest::qWait(400);
+  const double theta_left = w.session().latestSnapshot()->odometry_pose.theta();
+  QTest::keyPress(&w, Qt::Key_Right);
+  QTest::qWait(1000);
+  QTest::keyRelease(&w, Qt::Key_Right);
+  QTest::qWait(400);
+  const double theta_right = w.session().latestSnapshot()->odometry_pose.theta();
+  qInfo("heading after Left %.3f rad, after Right %.3f rad", theta_left, theta_right);
+  QVERIFY(theta_left > 0.3);                  // counter-clockwise is positive
+  QVERIFY(theta_right < theta_left - 0.3);
+  QTest::keyPress(&w, Qt::Key_W);
+  QTest::qWait(2500);
+  QTest::keyRelease(&w, Qt::Key_W);
+  QTest::qWait(300);
+  w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_driven.png"));
 
   // Emergency stop from the keyboard latches: driving keys do nothing until it is released.
   QTest::keyClick(&w, Qt::Key_Space);
   QVERIFY(w.session().emergencyStopEngaged());
+  QTest::qWait(1000);  // the base brakes within its deceleration limit
   const auto before = w.session().latestSnapshot()->odometry_pose;
   QTest::keyPress(&w, Qt::Key_Up);
   QTest::qWait(1500);
