@@ -20,15 +20,8 @@ void CameraView::setFrame(std::shared_ptr<const sensors::CameraFrame> frame) {
   image_ = QImage(frame_->image->pixels.data(), img.width, img.height, img.width * 3,
                   QImage::Format_RGB888);
   ++frames_received_;
-  times_.push_back(frame_->timestamp);
-  while (times_.size() > 2 && times_.back() - times_.front() > 3.0) times_.pop_front();
+  rate_.tick(frame_->timestamp);
   update();
-}
-
-double CameraView::frameRateHz() const {
-  if (times_.size() < 2) return 0.0;
-  const double span = times_.back() - times_.front();
-  return span > 0 ? double(times_.size() - 1) / span : 0.0;
 }
 
 void CameraView::paintEvent(QPaintEvent*) {

@@ -3,9 +3,9 @@
 #include <QElapsedTimer>
 #include <QImage>
 #include <QWidget>
-#include <deque>
 #include <memory>
 
+#include "core/pipeline/rate_meter.h"
 #include "core/sensors/camera_frame.h"
 
 namespace cicerone::widgets {
@@ -19,7 +19,7 @@ class CameraView : public QWidget {
   void setFrame(std::shared_ptr<const sensors::CameraFrame> frame);
   int framesDrawn() const { return frames_drawn_; }
   int framesReceived() const { return frames_received_; }
-  double frameRateHz() const;
+  double frameRateHz() const { return rate_.rateHz(); }
   /// The image currently shown (shares the frame's pixels).
   const QImage& image() const { return image_; }
 
@@ -33,7 +33,7 @@ class CameraView : public QWidget {
   QImage image_;
   int frames_drawn_ = 0;
   int frames_received_ = 0;
-  std::deque<double> times_;
+  pipeline::RateMeter rate_{3.0};
 };
 
 }  // namespace cicerone::widgets

@@ -20,11 +20,7 @@ void LidarView::setScan(std::shared_ptr<const sensors::LaserScan> scan) {
   if (!scan || scan == scan_) return;
   scan_ = std::move(scan);
   ++scans_received_;
-  scan_times_.push_back(scan_->timestamp);
-  while (scan_times_.size() > 2 && scan_times_.back() - scan_times_.front() > 2.0)
-    scan_times_.pop_front();
-  if (scan_times_.size() > 1 && scan_times_.back() < scan_times_[scan_times_.size() - 2])
-    scan_times_.erase(scan_times_.begin(), scan_times_.end() - 1);
+  scan_rate_.tick(scan_->timestamp);
   update();
 }
 
@@ -37,18 +33,6 @@ void LidarView::resetView() {
   scale_ = 40.0;
   pan_ = {};
   update();
-}
-
-double LidarView::scanRateHz() const {
-  if (scan_times_.size() < 2) return 0.0;
-  const double span = scan_times_.back() - scan_times_.front();
-  return span > 0 ? double(scan_times_.size() - 1) / span : 0.0;
-}
-
-double LidarView::drawRateHz() const {
-  if (frame_times_.size() < 2) return 0.0;
-  const double span = double(frame_times_.back() - frame_times_.front()) / 1000.0;
-  return span > 0 ? double(frame_times_.size() - 1) / span : 0.0;
 }
 
 QPointF LidarView::origin() const {
@@ -125,9 +109,7 @@ void LidarView::paintEvent(QPaintEvent*) {
   }
 
   ++frames_drawn_;
-  frame_times_.push_back(clock_.elapsed());
-  while (frame_times_.size() > 2 && frame_times_.back() - frame_times_.front() > 2000)
-    frame_times_.pop_front();
+  draw_rate_.tick(double(clock_.elapsed()) / 1000.0);
 
   p.setPen(QColor(220, 220, 220));
   p.setFont(QFont(font().family(), 9));

@@ -2,9 +2,9 @@
 
 #include <QElapsedTimer>
 #include <QWidget>
-#include <deque>
 #include <memory>
 
+#include "core/pipeline/rate_meter.h"
 #include "core/sensors/laser_scan.h"
 
 namespace cicerone::widgets {
@@ -27,8 +27,8 @@ class LidarView : public QWidget {
   int framesDrawn() const { return frames_drawn_; }
   int scansReceived() const { return scans_received_; }
   int pointsDrawnLastFrame() const { return points_last_frame_; }
-  double scanRateHz() const;
-  double drawRateHz() const;
+  double scanRateHz() const { return scan_rate_.rateHz(); }
+  double drawRateHz() const { return draw_rate_.rateHz(); }
 
   QSize sizeHint() const override { return {420, 320}; }
 
@@ -53,8 +53,8 @@ class LidarView : public QWidget {
   int frames_drawn_ = 0;
   int scans_received_ = 0;
   int points_last_frame_ = 0;
-  std::deque<double> scan_times_;  ///< source time of recent scans
-  std::deque<qint64> frame_times_; ///< wall ms of recent frames
+  pipeline::RateMeter scan_rate_;  ///< over source time
+  pipeline::RateMeter draw_rate_;  ///< over wall time
   QElapsedTimer clock_;
 };
 
