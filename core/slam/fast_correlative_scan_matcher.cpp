@@ -35,12 +35,13 @@ float FastCorrelativeScanMatcher::score(const std::vector<Eigen::Array2i>& scan,
 
 bool FastCorrelativeScanMatcher::match(const geometry::Pose2& initial,
                                        const std::vector<Eigen::Vector2f>& points,
-                                       double min_score, ScanMatch* result) const {
+                                       double min_score, double linear_window,
+                                       double angular_window, ScanMatch* result) const {
   if (points.empty() || levels_.empty()) return false;
   const double res = grid_.resolution();
   const double step = angularSearchStep(res, points);
-  const int n_angles = int(std::ceil(options_.angular_search_window / step));
-  const int linear_cells = int(std::ceil(options_.linear_search_window / res));
+  const int n_angles = int(std::ceil(angular_window / step));
+  const int linear_cells = int(std::ceil(linear_window / res));
   // The scan rotated by each search angle and placed at the initial translation, in cells.
   std::vector<std::vector<Eigen::Array2i>> scans;
   scans.reserve(size_t(2 * n_angles + 1));

@@ -20,7 +20,14 @@ class FastCorrelativeScanMatcher {
   /// Searches around `initial` (pose of the scan in the grid frame); returns true and the best
   /// pose if its score exceeds `min_score`.
   bool match(const geometry::Pose2& initial, const std::vector<Eigen::Vector2f>& points,
-             double min_score, ScanMatch* result) const;
+             double min_score, ScanMatch* result) const {
+    return match(initial, points, min_score, options_.linear_search_window,
+                 options_.angular_search_window, result);
+  }
+  /// The same in a window of the given half widths (m, rad).
+  bool match(const geometry::Pose2& initial, const std::vector<Eigen::Vector2f>& points,
+             double min_score, double linear_window, double angular_window,
+             ScanMatch* result) const;
 
  private:
   struct Candidate {

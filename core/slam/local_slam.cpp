@@ -12,26 +12,24 @@ LocalSlam::LocalSlam(const SlamOptions& options)
       correlative_(options.correlative),
       ceres_(options.ceres) {}
 
-geometry::Pose2 LocalSlam::predict(const sensors::LaserScan& scan) {
+geometry::Pose2 LocalSlam::predict(const sensors::LaserScan& scan, bool& suspect) {
+  suspect = false;
   geometry::Pose2 delta;
   if (scan.has_odometry_pose) {
-    if (last_odometry_) {
-      delta = last_odometry_->between(scan.odometry_pose);
-      const double dt = last_time_ ? std::max(0.0, scan.timestamp - *last_time_) : 0.0;
-      const double max_step =
-          std::max(options_.odometry.min_jump, options_.odometry.max_linear_speed * dt);
-      const double max_turn =
-          std::max(options_.odometry.min_jump, options_.odometry.max_angular_speed * dt);
-      const bool finite = std::isfinite(delta.x()) && std::isfinite(delta.y()) &&
-                          std::isfinite(delta.theta());
-      if (!finite || std::hypot(delta.x(), delta.y()) > max_step ||
-          std::abs(delta.theta()) > max_turn) {
-        ++stats_.odometry_jumps;  // trust the scan matcher alone for this step
-        delta = geometry::Pose2();
-      }
-    }
     const geometry::Pose2& o = scan.odometry_pose;
-    if (std::isfinite(o.x()) && std::isfinite(o.y()) && std::isfinite(o.theta())) {
+    const bool finite = std::isfinite(o.x()) && std::isfinite(o.y()) && std::isfinite(o.theta());
+    if (!finite) {
+      suspect = true;
+    } else {
+      if (last_odometry_) {
+        delta = last_odometry_->between(o);
+        const double dt = last_time_ ? std::abs(scan.timestamp - *last_time_) : 0.0;
+        const double max_step =
+            std::max(options_.odometry.min_jump_distance, options_.odometry.max_linear_speed * dt);
+        const double max_turn =
+            std::max(options_.odometry.min_jump_angle, options_.odometry.max_angular_speed * dt);
+        suspect = std::hypot(delta.x(), delta.y()) > max_step || std::abs(delta.theta()) > max_turn;
+      }
       last_odometry_ = o;
     }
   }
@@ -54,7 +52,8 @@ LocalSlamResult LocalSlam::addScan(const sensors::LaserScan& scan) {
 
   RangeData data = filterScan(scan, options_.filter, stats_.input);
   data.returns = voxelFilter(data.returns, options_.filter.voxel_size);
-  const geometry::Pose2 predicted = predict(scan);
+  bool suspect = false;
+  geometry::Pose2 predicted = predict(scan, suspect);
   if (!backwards) last_time_ = scan.timestamp;
 
   result.local_pose = predicted;
@@ -67,9 +66,21 @@ LocalSlamResult LocalSlam::addScan(const sensors::LaserScan& scan) {
     if (options_.correlative.enabled) {
       // A coarser point set is plenty for the exhaustive search.
       const auto coarse = voxelFilter(data.returns, 4.0f * options_.filter.voxel_size);
-      initial = correlative_.match(predicted, coarse, grid).pose;
+      ScanMatch match = correlative_.match(predicted, coarse, grid);
+      if (suspect) {
+        const ScanMatch stay = correlative_.match(last_pose_, coarse, grid);
+        if (stay.score > match.score) {
+          ++stats_.odometry_jumps;
+          match = stay;
+          predicted = last_pose_;
+        }
+      }
+      initial = match.pose;
     }
-    result.local_pose = ceres_.match(initial, initial, data.returns, grid);
+    // The translation prior is the odometry prediction (it anchors the match along corridors,
+    // where the scan alone is degenerate); the rotation prior is the correlative estimate.
+    const geometry::Pose2 prior(predicted.x(), predicted.y(), initial.theta());
+    result.local_pose = ceres_.match(prior, initial, data.returns, grid);
     result.score = scoreScan(grid, result.local_pose, data.returns);
     result.matched = true;
   }

@@ -29,7 +29,7 @@ struct LocalSlamStats {
   std::size_t scans = 0;
   std::size_t empty_scans = 0;       ///< fewer than ScanFilterOptions::min_points returns
   std::size_t time_backwards = 0;    ///< earlier than the scan before: matched, never inserted
-  std::size_t odometry_jumps = 0;    ///< odometry step beyond OdometryOptions: ignored
+  std::size_t odometry_jumps = 0;    ///< implausible odometry step that matching rejected
   std::size_t nodes = 0;
   std::size_t submaps = 0;
   ScanInputStats input;
@@ -48,7 +48,8 @@ class LocalSlam {
   const ActiveSubmaps& activeSubmaps() const { return submaps_; }
 
  private:
-  geometry::Pose2 predict(const sensors::LaserScan& scan);
+  /// The odometry prediction; `suspect` is set when the odometry step is implausible.
+  geometry::Pose2 predict(const sensors::LaserScan& scan, bool& suspect);
   bool motionFilterAccepts(sensors::Timestamp time, const geometry::Pose2& pose) const;
 
   SlamOptions options_;

@@ -76,7 +76,10 @@ int PoseGraph::addNode(const LocalSlamResult& result) {
   }
   if (options_.loop_closure_enabled) searchNewNode(id);
 
-  if ((id + 1) % std::max(1, options_.optimization.optimize_every_n_nodes) == 0) {
+  const int new_nodes = id + 1 - last_optimization_nodes_;
+  if (new_nodes >= options_.optimization.optimize_every_n_nodes &&
+      new_nodes >= options_.optimization.min_growth * (id + 1)) {
+    last_optimization_nodes_ = id + 1;
     if (options_.deterministic) pool_.waitIdle();
     applyOptimizationResult();
     collectFoundConstraints();
@@ -139,7 +142,11 @@ void PoseGraph::scheduleSearch(int node, int submap) {
       entry->matcher = std::make_unique<FastCorrelativeScanMatcher>(entry->submap->grid(), lc);
     });
     ScanMatch match;
-    if (!entry->matcher->match(initial, *points, lc.min_score, &match)) {
+    const bool found =
+        entry->matcher->match(initial, *points, lc.min_score, lc.local_linear_search_window,
+                              lc.local_angular_search_window, &match) ||
+        entry->matcher->match(initial, *points, lc.min_score, &match);
+    if (!found) {
       std::lock_guard lock(results_mutex_);
       search_seconds_ += elapsed();
       return;

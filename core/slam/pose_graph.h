@@ -91,6 +91,7 @@ class PoseGraph {
   std::vector<geometry::Pose2> submap_poses_;  ///< global
   std::vector<Constraint> constraints_;
   std::size_t searches_ = 0, optimizations_ = 0;
+  int last_optimization_nodes_ = 0;  ///< graph size at the last optimisation point
 
   mutable std::mutex results_mutex_;
   std::vector<Constraint> found_;                   ///< from searches, not yet in the graph

@@ -33,7 +33,8 @@ void visitOptions(Options& o, Visit&& kv) {
   kv("ceres.max_iterations", o.ceres.max_iterations);
   kv("odometry.max_linear_speed", o.odometry.max_linear_speed);
   kv("odometry.max_angular_speed", o.odometry.max_angular_speed);
-  kv("odometry.min_jump", o.odometry.min_jump);
+  kv("odometry.min_jump_distance", o.odometry.min_jump_distance);
+  kv("odometry.min_jump_angle", o.odometry.min_jump_angle);
   kv("loop_closure_enabled", o.loop_closure_enabled);
   kv("loop_closure.voxel_size", o.loop_closure.voxel_size);
   kv("loop_closure.sampling_ratio", o.loop_closure.sampling_ratio);
@@ -41,6 +42,8 @@ void visitOptions(Options& o, Visit&& kv) {
   kv("loop_closure.max_submaps_per_node", o.loop_closure.max_submaps_per_node);
   kv("loop_closure.linear_search_window", o.loop_closure.linear_search_window);
   kv("loop_closure.angular_search_window", o.loop_closure.angular_search_window);
+  kv("loop_closure.local_linear_search_window", o.loop_closure.local_linear_search_window);
+  kv("loop_closure.local_angular_search_window", o.loop_closure.local_angular_search_window);
   kv("loop_closure.branch_and_bound_depth", o.loop_closure.branch_and_bound_depth);
   kv("loop_closure.min_score", o.loop_closure.min_score);
   kv("loop_closure.min_points", o.loop_closure.min_points);
@@ -48,6 +51,7 @@ void visitOptions(Options& o, Visit&& kv) {
   kv("loop_closure.rotation_sigma", o.loop_closure.rotation_sigma);
   kv("loop_closure.huber_scale", o.loop_closure.huber_scale);
   kv("optimization.optimize_every_n_nodes", o.optimization.optimize_every_n_nodes);
+  kv("optimization.min_growth", o.optimization.min_growth);
   kv("optimization.max_iterations", o.optimization.max_iterations);
   kv("optimization.final_max_iterations", o.optimization.final_max_iterations);
   kv("optimization.intra_translation_sigma", o.optimization.intra_translation_sigma);

@@ -42,23 +42,28 @@ struct CorrelativeMatcherOptions {
   double linear_window = 0.15;     ///< m, half width
   double angular_window = 0.3;     ///< rad, half width (~17 deg)
   /// Scores are scaled by exp(-(w_t |dt|^2 + w_r |dtheta|^2)) to prefer the prediction in ties.
-  double translation_delta_cost_weight = 1e-1;
+  /// (strong enough that along a featureless corridor the odometry decides)
+  double translation_delta_cost_weight = 10.0;
   double rotation_delta_cost_weight = 1e-1;
 };
 
 /// Least-squares refinement against the bicubically interpolated probability grid.
 struct CeresMatcherOptions {
   double occupied_space_weight = 1.0;
-  double translation_weight = 1.0;  ///< pull towards the correlative estimate
-  double rotation_weight = 4.0;
+  double translation_weight = 10.0;  ///< pull towards the odometry prediction
+  double rotation_weight = 4.0;      ///< pull towards the correlative estimate
   int max_iterations = 20;
 };
 
-/// Odometry sanity: a step larger than this between two scans is a jump and is ignored.
+/// Odometry sanity. A step faster than these speeds (or non-finite) is suspect: the scan is
+/// matched both from the odometry prediction and from the previous pose, and the better match
+/// wins (a "jump" when it is the previous pose). Timestamps are not trusted for this (logs
+/// reorder scans that are milliseconds apart), so steps below min_jump_* are never suspect.
 struct OdometryOptions {
-  double max_linear_speed = 3.0;   ///< m/s
-  double max_angular_speed = 6.0;  ///< rad/s
-  double min_jump = 0.3;           ///< m or rad; steps below this are never jumps
+  double max_linear_speed = 3.0;    ///< m/s
+  double max_angular_speed = 6.0;   ///< rad/s
+  double min_jump_distance = 0.1;   ///< m
+  double min_jump_angle = 0.2;      ///< rad
 };
 
 /// Loop closure: branch-and-bound correlative search (Hess et al. 2016) of nodes in finished
@@ -72,6 +77,10 @@ struct LoopClosureOptions {
   int max_submaps_per_node = 4;
   double linear_search_window = 7.0;    ///< m, half width
   double angular_search_window = 0.52;  ///< rad, half width (30 deg)
+  /// First a search in this small window around the estimate (cheap, and usually enough once
+  /// the graph has been optimised); the full window only if it finds nothing.
+  double local_linear_search_window = 0.5;   ///< m
+  double local_angular_search_window = 0.1;  ///< rad
   int branch_and_bound_depth = 8;
   double min_score = 0.55;              ///< mean probability at the matched points
   int min_points = 50;                  ///< nodes with fewer points are not searched
@@ -84,7 +93,10 @@ struct LoopClosureOptions {
 /// Sparse pose graph optimisation.
 struct OptimizationOptions {
   int optimize_every_n_nodes = 90;
-  int max_iterations = 15;
+  /// ... and only once the graph has grown by this fraction since the last run, so that the
+  /// total optimisation cost stays near-linear in the length of the run.
+  double min_growth = 0.1;
+  int max_iterations = 10;
   int final_max_iterations = 100;
   /// Standard deviations of the constraints from local matching (node in its submaps).
   double intra_translation_sigma = 0.02;

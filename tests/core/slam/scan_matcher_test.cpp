@@ -42,6 +42,14 @@ void expectNear(const Pose2& a, const Pose2& b, double dxy, double dtheta) {
   EXPECT_NEAR(geometry::angleDiff(a.theta(), b.theta()), 0.0, dtheta);
 }
 
+/// Local SLAM pulls the translation towards odometry, which is right to within a centimetre
+/// between two scans; here the prior is off by a few centimetres, so it is made weak.
+CeresMatcherOptions weakPrior() {
+  CeresMatcherOptions o;
+  o.translation_weight = 1.0;
+  return o;
+}
+
 }  // namespace
 
 TEST(ScanMatcher, CorrelativeThenCeresRecoverKnownOffset) {
@@ -50,7 +58,7 @@ TEST(ScanMatcher, CorrelativeThenCeresRecoverKnownOffset) {
   CorrelativeScanMatcher correlative(CorrelativeMatcherOptions{});
   const ScanMatch coarse = correlative.match(initial, f.points, f.grid());
   expectNear(coarse.pose, f.truth, 0.051, 0.02);
-  CeresScanMatcher ceres(CeresMatcherOptions{});
+  CeresScanMatcher ceres(weakPrior());
   const Pose2 fine = ceres.match(coarse.pose, coarse.pose, f.points, f.grid());
   expectNear(fine, f.truth, 0.01, geometry::degToRad(0.3));
   EXPECT_GT(scoreScan(f.grid(), fine, f.points), scoreScan(f.grid(), initial, f.points));
@@ -59,7 +67,7 @@ TEST(ScanMatcher, CorrelativeThenCeresRecoverKnownOffset) {
 TEST(ScanMatcher, CeresAloneConvergesFromASmallOffset) {
   Fixture f;
   const Pose2 initial(f.truth.x() - 0.03, f.truth.y() + 0.02, f.truth.theta() - 0.01);
-  CeresScanMatcher ceres(CeresMatcherOptions{});
+  CeresScanMatcher ceres(weakPrior());
   expectNear(ceres.match(initial, initial, f.points, f.grid()), f.truth, 0.01,
              geometry::degToRad(0.3));
 }
