@@ -113,20 +113,22 @@ vtkSmartPointer<vtkPolyData> wallQuad(const Eigen::Vector2d& a, const Eigen::Vec
   return poly;
 }
 
-vtkSmartPointer<vtkActor> actorFor(vtkAlgorithmOutput* port) {
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(port);
+vtkSmartPointer<vtkActor> actorFor(vtkPolyDataMapper* mapper) {
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   return actor;
 }
 
+vtkSmartPointer<vtkActor> actorFor(vtkAlgorithmOutput* port) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(port);
+  return actorFor(mapper);
+}
+
 vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data) {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(data);
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  return actor;
+  return actorFor(mapper);
 }
 
 vtkSmartPointer<vtkActor> obstacleActor(const sim::Obstacle& o) {

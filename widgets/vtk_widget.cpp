@@ -380,7 +380,7 @@ void VtkWidget::wheelEvent(QWheelEvent* event) {
   event->accept();
 }
 
-void VtkWidget::keyPressEvent(QKeyEvent* event) {
+void VtkWidget::forwardKey(QKeyEvent* event, bool press) {
   const std::string sym = keySym(*event);
   const Qt::KeyboardModifiers m = event->modifiers();
   impl_->interactor->SetKeyEventInformation((m & Qt::ControlModifier) ? 1 : 0,
@@ -388,21 +388,13 @@ void VtkWidget::keyPressEvent(QKeyEvent* event) {
                                             event->isAutoRepeat() ? 1 : 0,
                                             sym.empty() ? nullptr : sym.c_str());
   impl_->interactor->SetAltKey((m & Qt::AltModifier) ? 1 : 0);
-  impl_->interactor->InvokeEvent(vtkCommand::KeyPressEvent);
-  if (keyCode(*event) != 0) impl_->interactor->InvokeEvent(vtkCommand::CharEvent);
+  impl_->interactor->InvokeEvent(press ? vtkCommand::KeyPressEvent : vtkCommand::KeyReleaseEvent);
+  if (press && keyCode(*event) != 0) impl_->interactor->InvokeEvent(vtkCommand::CharEvent);
   event->accept();
 }
 
-void VtkWidget::keyReleaseEvent(QKeyEvent* event) {
-  const std::string sym = keySym(*event);
-  const Qt::KeyboardModifiers m = event->modifiers();
-  impl_->interactor->SetKeyEventInformation((m & Qt::ControlModifier) ? 1 : 0,
-                                            (m & Qt::ShiftModifier) ? 1 : 0, keyCode(*event),
-                                            event->isAutoRepeat() ? 1 : 0,
-                                            sym.empty() ? nullptr : sym.c_str());
-  impl_->interactor->SetAltKey((m & Qt::AltModifier) ? 1 : 0);
-  impl_->interactor->InvokeEvent(vtkCommand::KeyReleaseEvent);
-  event->accept();
-}
+void VtkWidget::keyPressEvent(QKeyEvent* event) { forwardKey(event, true); }
+
+void VtkWidget::keyReleaseEvent(QKeyEvent* event) { forwardKey(event, false); }
 
 }  // namespace cicerone::widgets

@@ -64,6 +64,7 @@ class VtkWidget : public QOpenGLWidget {
 
  private:
   void cleanupContext();
+  void forwardKey(QKeyEvent* event, bool press);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;
