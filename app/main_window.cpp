@@ -281,6 +281,9 @@ void MainWindow::openLogDialog() {
 
 void MainWindow::onSourceChanged() {
   map_canvas_->clearMap();
+  lidar_view_->resetTimeOrigin();
+  camera_view_->resetTimeOrigin();
+  time_origin_.reset();
   std::vector<geometry::Segment2> walls;
   if (const sim::World* w = session_->world()) {
     // The map is drawn in the odometry frame, which starts at the robot's start pose.
@@ -310,13 +313,14 @@ void MainWindow::onSnapshot(const pipeline::SnapshotPtr& snap) {
   const auto& q = st.queues[0];
   queue_label_->setText(tr("mapping queue %1/%2, dropped %3").arg(q.depth).arg(q.capacity).arg(q.dropped));
   const auto& p = snap->odometry_pose;
+  if (!time_origin_ && snap->source_time != 0.0) time_origin_ = snap->source_time;
   pose_label_->setText(tr("pose %1, %2 m, %3°  ·  cmd %4 m/s %5°/s  ·  t %6 s")
                            .arg(p.x(), 0, 'f', 2)
                            .arg(p.y(), 0, 'f', 2)
                            .arg(geometry::radToDeg(p.theta()), 0, 'f', 1)
                            .arg(snap->command.linear, 0, 'f', 2)
                            .arg(geometry::radToDeg(snap->command.angular), 0, 'f', 0)
-                           .arg(snap->source_time, 0, 'f', 1));
+                           .arg(snap->source_time - time_origin_.value_or(0.0), 0, 'f', 1));
 }
 
 void MainWindow::updateRunState() {

@@ -2,6 +2,7 @@
 
 #include <QMainWindow>
 #include <memory>
+#include <optional>
 
 #include "core/pipeline/snapshot.h"
 #include "core/sim/simulator.h"
@@ -86,6 +87,7 @@ class MainWindow : public QMainWindow {
   QLabel* queue_label_ = nullptr;
   QLabel* cursor_label_ = nullptr;
 
+  std::optional<double> time_origin_;  ///< first source time of the session, for display
   bool keys_[4] = {false, false, false, false};  ///< up, down, left, right
 };
 

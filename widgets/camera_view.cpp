@@ -21,6 +21,7 @@ void CameraView::setFrame(std::shared_ptr<const sensors::CameraFrame> frame) {
                   QImage::Format_RGB888);
   ++frames_received_;
   rate_.tick(frame_->timestamp);
+  if (!time_origin_) time_origin_ = frame_->timestamp;
   update();
 }
 
@@ -42,7 +43,7 @@ void CameraView::paintEvent(QPaintEvent*) {
                            .arg(image_.width())
                            .arg(image_.height())
                            .arg(frameRateHz(), 0, 'f', 1)
-                           .arg(frame_->timestamp, 0, 'f', 3);
+                           .arg(frame_->timestamp - time_origin_.value_or(0.0), 0, 'f', 3);
   const QRect band(target.left(), target.bottom() - 20, target.width(), 20);
   p.fillRect(band, QColor(0, 0, 0, 140));
   p.setPen(QColor(235, 235, 235));

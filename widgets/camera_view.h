@@ -4,6 +4,7 @@
 #include <QImage>
 #include <QWidget>
 #include <memory>
+#include <optional>
 
 #include "core/pipeline/rate_meter.h"
 #include "core/sensors/camera_frame.h"
@@ -23,12 +24,16 @@ class CameraView : public QWidget {
   /// The image currently shown (shares the frame's pixels).
   const QImage& image() const { return image_; }
 
+  /// Times are shown from the first message of the session on (logs carry Unix times).
+  void resetTimeOrigin() { time_origin_.reset(); }
+
   QSize sizeHint() const override { return {400, 300}; }
 
  protected:
   void paintEvent(QPaintEvent* event) override;
 
  private:
+  std::optional<double> time_origin_;
   std::shared_ptr<const sensors::CameraFrame> frame_;
   QImage image_;
   int frames_drawn_ = 0;

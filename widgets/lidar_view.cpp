@@ -21,6 +21,7 @@ void LidarView::setScan(std::shared_ptr<const sensors::LaserScan> scan) {
   scan_ = std::move(scan);
   ++scans_received_;
   scan_rate_.tick(scan_->timestamp);
+  if (!time_origin_) time_origin_ = scan_->timestamp;
   update();
 }
 
@@ -118,7 +119,7 @@ void LidarView::paintEvent(QPaintEvent*) {
                   .arg(scan_->ranges.size())
                   .arg(sensor_rate_hz_ > 0.0 ? sensor_rate_hz_ : scanRateHz(), 0, 'f', 1)
                   .arg(drawRateHz(), 0, 'f', 0)
-                  .arg(scan_->timestamp, 0, 'f', 3)
+                  .arg(scan_->timestamp - time_origin_.value_or(0.0), 0, 'f', 3)
             : tr("waiting for laser scans");
   p.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignTop | Qt::AlignLeft, info);
 }

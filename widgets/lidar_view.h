@@ -3,6 +3,7 @@
 #include <QElapsedTimer>
 #include <QWidget>
 #include <memory>
+#include <optional>
 
 #include "core/pipeline/rate_meter.h"
 #include "core/sensors/laser_scan.h"
@@ -30,6 +31,9 @@ class LidarView : public QWidget {
   double scanRateHz() const { return scan_rate_.rateHz(); }
   double drawRateHz() const { return draw_rate_.rateHz(); }
 
+  /// Times are shown from the first message of the session on (logs carry Unix times).
+  void resetTimeOrigin() { time_origin_.reset(); }
+
   QSize sizeHint() const override { return {420, 320}; }
 
  protected:
@@ -40,6 +44,7 @@ class LidarView : public QWidget {
   void mouseDoubleClickEvent(QMouseEvent* event) override;
 
  private:
+  std::optional<double> time_origin_;
   QPointF toWidget(double x_forward, double y_left) const;
   QPointF origin() const;
   void drawRings(QPainter& p) const;

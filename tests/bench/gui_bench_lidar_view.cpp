@@ -58,7 +58,11 @@ int main(int argc, char** argv) {
     last = now;
   });
   probe.start();
-  QTimer::singleShot(int(seconds * 1000), &app, &QApplication::quit);
+  pipeline::SnapshotPtr snap;  // taken before quitting: Qt 6 closes the windows on quit
+  QTimer::singleShot(int(seconds * 1000), &app, [&] {
+    snap = window.session().latestSnapshot();
+    QApplication::quit();
+  });
   app.exec();
 
   const double measured = seconds - 2.0;  // the first 2 s (start-up, shader compile) are left out
@@ -66,9 +70,10 @@ int main(int argc, char** argv) {
   std::sort(gaps_ms.begin(), gaps_ms.end());
   auto pct = [&](double q) { return gaps_ms.empty() ? 0.0 : gaps_ms[size_t(q * double(gaps_ms.size() - 1))]; };
   std::printf("measured %.1f s after a 2 s warm-up\n", measured);
-  const auto snap = window.session().latestSnapshot();
-  std::printf("laser: %.1f scans/s delivered by the simulator; the view drew %d distinct scans\n",
-              snap ? snap->stats.topics[0].rate_hz : 0.0, window.lidarView()->scansReceived());
+  std::printf("laser: %llu scans delivered in %.1f s of simulated time (%.1f Hz); the view drew %d "
+              "distinct scans\n", snap ? snap->stats.topics[0].count : 0ULL,
+              snap ? snap->source_time : 0.0, snap ? snap->stats.topics[0].rate_hz : 0.0,
+              window.lidarView()->scansReceived());
   std::printf("lidar view: %.1f frames/s\n", frames / measured);
   std::printf("3D view: %d frames in all\n", window.modelView()->framesRendered());
   std::printf("GUI thread gaps (2 ms timer): median %.2f ms, p99 %.2f ms, max %.2f ms\n", pct(0.5),
