@@ -9,21 +9,26 @@ namespace cicerone::slam {
 namespace {
 
 /// The grid as Ceres' interpolator sees it: row = y cell, column = x cell, value = 1 - p.
-/// Unknown and outside cells cost the most, so points are never pulled into the unknown.
+/// Unknown and outside cells cost 1 - unknown_probability.
 struct FreeSpaceGrid {
   enum { DATA_DIMENSION = 1 };
-  explicit FreeSpaceGrid(const ProbabilityGrid& g) : grid(g) {}
+  FreeSpaceGrid(const ProbabilityGrid& g, float unknown) : grid(g), unknown(unknown) {}
   void GetValue(int row, int column, double* f) const {
-    *f = 1.0 - grid.probability(Eigen::Array2i(column, row));
+    *f = 1.0 - grid.probabilityOr(Eigen::Array2i(column, row), unknown);
   }
   const ProbabilityGrid& grid;
+  float unknown;
 };
 
 class OccupiedSpaceCost {
  public:
   OccupiedSpaceCost(double scale, const std::vector<Eigen::Vector2f>& points,
-                    const ProbabilityGrid& grid)
-      : scale_(scale), points_(points), grid_(grid), adapter_(grid), interpolator_(adapter_) {}
+                    const ProbabilityGrid& grid, float unknown)
+      : scale_(scale),
+        points_(points),
+        grid_(grid),
+        adapter_(grid, unknown),
+        interpolator_(adapter_) {}
 
   template <typename T>
   bool operator()(const T* pose, T* residual) const {
@@ -85,7 +90,7 @@ geometry::Pose2 CeresScanMatcher::match(const geometry::Pose2& prior,
   problem.AddResidualBlock(
       new ceres::AutoDiffCostFunction<OccupiedSpaceCost, ceres::DYNAMIC, 3>(
           new OccupiedSpaceCost(options_.occupied_space_weight / std::sqrt(double(points.size())),
-                                points, grid),
+                                points, grid, options_.unknown_probability),
           int(points.size())),
       nullptr, pose);
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TranslationDeltaCost, 2, 3>(

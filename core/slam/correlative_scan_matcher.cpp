@@ -40,6 +40,7 @@ void CorrelativeScanMatcher::search(const geometry::Pose2& initial,
   const double res = grid.resolution();
   const int n = int(std::ceil(options_.linear_window / res));
   const int w = grid.width(), h = grid.height();
+  const float unknown = options_.unknown_probability;
   std::vector<int> cx(points.size()), cy(points.size());
   for (double dtheta : angles) {
     const double theta = initial.theta() + dtheta;
@@ -57,8 +58,8 @@ void CorrelativeScanMatcher::search(const geometry::Pose2& initial,
         for (size_t i = 0; i < points.size(); ++i) {
           const int x = cx[i] + dx, y = cy[i] + dy;
           sum += (unsigned(x) < unsigned(w) && unsigned(y) < unsigned(h))
-                     ? grid.probabilityAt(y * w + x)
-                     : ProbabilityGrid::kMinProbability;
+                     ? grid.probabilityAtOr(y * w + x, unknown)
+                     : unknown;
         }
         const double d2 = (dx * dx + dy * dy) * res * res;
         const double score = sum / double(points.size()) *

@@ -47,7 +47,17 @@ class ProbabilityGrid {
   float probability(const Eigen::Array2i& c) const {
     return contains(c) ? probabilityOfValue(log_odds_[flatIndex(c)]) : kMinProbability;
   }
+  /// The same, with `unknown` for unknown and outside cells.
+  float probabilityOr(const Eigen::Array2i& c, float unknown) const {
+    if (!contains(c)) return unknown;
+    const int16_t v = log_odds_[flatIndex(c)];
+    return v == kUnknown ? unknown : probability_table_[v];
+  }
   float probabilityAt(int flat_index) const { return probabilityOfValue(log_odds_[flat_index]); }
+  float probabilityAtOr(int flat_index, float unknown) const {
+    const int16_t v = log_odds_[flat_index];
+    return v == kUnknown ? unknown : probability_table_[v];
+  }
   /// Stored log-odds (ln(p / (1 - p))) of a known cell.
   float logOdds(const Eigen::Array2i& c) const { return log_odds_[flatIndex(c)] / kLogOddsScale; }
 

@@ -27,10 +27,12 @@ void visitOptions(Options& o, Visit&& kv) {
   kv("correlative.angular_window", o.correlative.angular_window);
   kv("correlative.translation_delta_cost_weight", o.correlative.translation_delta_cost_weight);
   kv("correlative.rotation_delta_cost_weight", o.correlative.rotation_delta_cost_weight);
+  kv("correlative.unknown_probability", o.correlative.unknown_probability);
   kv("ceres.occupied_space_weight", o.ceres.occupied_space_weight);
   kv("ceres.translation_weight", o.ceres.translation_weight);
   kv("ceres.rotation_weight", o.ceres.rotation_weight);
   kv("ceres.max_iterations", o.ceres.max_iterations);
+  kv("ceres.unknown_probability", o.ceres.unknown_probability);
   kv("odometry.max_linear_speed", o.odometry.max_linear_speed);
   kv("odometry.max_angular_speed", o.odometry.max_angular_speed);
   kv("odometry.min_jump_distance", o.odometry.min_jump_distance);

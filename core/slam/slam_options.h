@@ -19,7 +19,7 @@ struct ScanFilterOptions {
 /// Log-odds occupancy update (probabilities are converted to log-odds internally).
 struct GridOptions {
   double resolution = 0.05;       ///< m per cell
-  float hit_probability = 0.55f;  ///< P(occupied | hit in this cell)
+  float hit_probability = 0.6f;  ///< P(occupied | hit in this cell)
   float miss_probability = 0.49f; ///< P(occupied | beam passed through this cell)
 };
 
@@ -45,14 +45,21 @@ struct CorrelativeMatcherOptions {
   /// (strong enough that along a featureless corridor the odometry decides)
   double translation_delta_cost_weight = 10.0;
   double rotation_delta_cost_weight = 1e-1;
+  /// What a never-seen cell counts as. Neutral (0.5) ranks it between seen-free and seen-
+  /// occupied: a young submap, or the unexplored end of a corridor, then neither repels nor
+  /// attracts the points. (Loop closure, which needs real overlap, counts unknown as free.)
+  float unknown_probability = 0.5f;
 };
 
 /// Least-squares refinement against the bicubically interpolated probability grid.
 struct CeresMatcherOptions {
   double occupied_space_weight = 1.0;
-  double translation_weight = 10.0;  ///< pull towards the odometry prediction
+  double translation_weight = 3.0;   ///< pull towards the odometry prediction
   double rotation_weight = 4.0;      ///< pull towards the correlative estimate
   int max_iterations = 20;
+  /// Here unknown counts as free (the minimum): a wall seen from one side only is then
+  /// symmetric (free | occupied | "free"), and the interpolated optimum is not biased outwards.
+  float unknown_probability = 0.1f;
 };
 
 /// Odometry sanity. A step faster than these speeds (or non-finite) is suspect: the scan is
@@ -74,9 +81,9 @@ struct LoopClosureOptions {
   double max_constraint_distance = 15.0;///< m, between node and submap centre (global estimate)
   /// A new node is searched in (at most) this many of the nearest finished submaps, so that the
   /// cost per node stays bounded however long the run.
-  int max_submaps_per_node = 4;
-  double linear_search_window = 7.0;    ///< m, half width
-  double angular_search_window = 0.52;  ///< rad, half width (30 deg)
+  int max_submaps_per_node = 2;
+  double linear_search_window = 4.0;    ///< m, half width
+  double angular_search_window = 0.35;  ///< rad, half width (20 deg)
   /// First a search in this small window around the estimate (cheap, and usually enough once
   /// the graph has been optimised); the full window only if it finds nothing.
   double local_linear_search_window = 0.5;   ///< m

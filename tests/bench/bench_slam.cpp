@@ -1,6 +1,6 @@
 // Offline 2D SLAM over a CARMEN log: writes the trajectory (for slam_eval.py) and the map, and
 // prints scans, loop closures, wall time, real-time factor and peak memory.
-//   bench_slam --log FILE [--out TRAJ] [--map PREFIX] [--threads N] [--max-scans N]
+//   bench_slam --log FILE [--out TRAJ] [--map PREFIX] [--threads N] [--max-scans N] [--relations FILE]
 //              [--no-loop-closure] [--live] [--set key=value]...
 #include <sys/resource.h>
 
@@ -13,11 +13,12 @@
 #include "core/io/carmen_reader.h"
 #include "core/slam/map_writer.h"
 #include "core/slam/offline_slam.h"
+#include "core/slam/relations_metric.h"
 
 using namespace cicerone;
 
 int main(int argc, char** argv) {
-  std::string log_path, traj_path, map_prefix;
+  std::string log_path, traj_path, map_prefix, relations_path;
   long max_scans = -1;
   slam::SlamOptions options;
   for (int i = 1; i < argc; ++i) {
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
     if (a == "--log") log_path = next();
     else if (a == "--out") traj_path = next();
     else if (a == "--map") map_prefix = next();
+    else if (a == "--relations") relations_path = next();
     else if (a == "--threads") options.threads = std::stoi(next());
     else if (a == "--max-scans") max_scans = std::stol(next());
     else if (a == "--no-loop-closure") options.loop_closure_enabled = false;
@@ -46,7 +48,7 @@ int main(int argc, char** argv) {
     }
     else {
       std::cerr << "usage: bench_slam --log FILE [--out TRAJ] [--map PREFIX] [--threads N]"
-                   " [--max-scans N] [--no-loop-closure] [--live] [--set key=value]...\n";
+                   " [--max-scans N] [--relations FILE] [--no-loop-closure] [--live] [--set key=value]...\n";
       return 2;
     }
   }
@@ -76,6 +78,18 @@ int main(int argc, char** argv) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("peak memory: %.1f MiB\n", double(usage.ru_maxrss) / 1024.0);
+  if (!relations_path.empty()) {
+    auto relations = slam::readRelations(relations_path);
+    if (!relations) {
+      std::cerr << relations.error().message << '\n';
+      return 1;
+    }
+    const auto e = slam::evaluateRelations(result.trajectory, *relations);
+    std::printf("relations: %zu used, %zu skipped; translation %.4f +/- %.4f m (max %.3f); "
+                "rotation %.3f +/- %.3f deg (max %.2f)\n",
+                e.used, e.skipped, e.translation_mean, e.translation_std, e.translation_max,
+                e.rotation_mean, e.rotation_std, e.rotation_max);
+  }
   if (!traj_path.empty()) {
     if (auto s = slam::writeTrajectory(result.trajectory, traj_path); !s) {
       std::cerr << s.error().message << '\n';

@@ -64,10 +64,11 @@ TEST(RangeDataInserter, BayesianUpdateAccumulatesAndClamps) {
   const auto free = g.cellIndex({0.525, 0.025});
   inserter.insert(beam({1.025f, 0.025f}, true), g);
   inserter.insert(beam({1.025f, 0.025f}, true), g);
-  // Two hits: log-odds add up, p = 1 / (1 + ((1 - 0.55) / 0.55)^2).
-  const double odds = std::pow(0.55 / 0.45, 2);
+  // Two hits: log-odds add up, odds = (p_hit / (1 - p_hit))^2.
+  const double p = options.hit_probability;
+  const double odds = std::pow(p / (1 - p), 2);
   EXPECT_NEAR(g.probability(hit), odds / (1 + odds), 2e-3);
-  EXPECT_NEAR(g.logOdds(hit), 2 * std::log(0.55 / 0.45), 2e-3);
+  EXPECT_NEAR(g.logOdds(hit), 2 * std::log(p / (1 - p)), 2e-3);
   for (int i = 0; i < 200; ++i) inserter.insert(beam({1.025f, 0.025f}, true), g);
   EXPECT_NEAR(g.probability(hit), ProbabilityGrid::kMaxProbability, 1e-3);
   EXPECT_NEAR(g.probability(free), ProbabilityGrid::kMinProbability, 1e-3);
