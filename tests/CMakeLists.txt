@@ -20,11 +20,15 @@ function(cicerone_gtest name subdir)
 endfunction()
 
 # One test program per core module, so a module's tests build without the others.
-foreach(module common geometry io sim pipeline slam)
+foreach(module common geometry io sim people pipeline slam)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/${module})
     cicerone_gtest(cicerone_${module}_tests core/${module} cicerone_${module})
   endif()
 endforeach()
+# The people tests score the tracker against the simulator's ground truth.
+if(TARGET cicerone_people_tests)
+  target_link_libraries(cicerone_people_tests PRIVATE cicerone_sim)
+endif()
 cicerone_gtest(cicerone_driver_tests drivers cicerone_drivers)
 
 add_subdirectory(bench)

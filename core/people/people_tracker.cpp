@@ -1,0 +1,260 @@
+#include "core/people/people_tracker.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+namespace cicerone::people {
+namespace {
+
+struct Pairing {
+  int track;
+  int candidate;
+  double distance;
+};
+
+}  // namespace
+
+PeopleTracker::PeopleTracker(PeopleTrackerOptions options)
+    : options_(options), detector_(options.detector), clutter_(options.clutter) {}
+
+void PeopleTracker::reset() {
+  tracks_.clear();
+  clutter_.clear();
+  frame_ = {};
+  has_time_ = false;
+}
+
+double PeopleTracker::gateOf(const Track& track) const {
+  // The gate widens with the position uncertainty, so a person coasting behind a pillar can
+  // be picked up again where she reappears.
+  const Eigen::Matrix2d P = track.kf.positionCovariance();
+  const double largest =
+      0.5 * (P.trace() + std::sqrt(std::pow(P(0, 0) - P(1, 1), 2) + 4.0 * P(0, 1) * P(0, 1)));
+  return std::min(options_.gate + 1.5 * std::sqrt(std::max(largest, 0.0)), options_.max_gate);
+}
+
+void PeopleTracker::associate(bool confirmed_pass, double t) {
+  std::vector<Pairing> pairs;
+  // Static clutter is nobody's leg: a person walking past a chair must not carry its leg away.
+  // (Her own legs never feed the clutter map, so she may stand as long as she likes.)
+  static_.assign(candidates_odom_.size(), false);
+  for (size_t c = 0; c < candidates_odom_.size(); ++c)
+    static_[c] = owner_[c] < 0 && clutter_.isStatic(candidates_odom_[c], t);
+  for (int k = 0; k < int(tracks_.size()); ++k) {
+    const Track& tr = tracks_[size_t(k)];
+    if ((tr.id > 0) != confirmed_pass) continue;
+    const double gate = gateOf(tr);
+    const Eigen::Vector2d p = tr.kf.position();
+    for (int c = 0; c < int(candidates_odom_.size()); ++c) {
+      if (owner_[size_t(c)] >= 0 || static_[size_t(c)]) continue;
+      const double d = (candidates_odom_[size_t(c)] - p).norm();
+      if (d < gate) pairs.push_back({k, c, d});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pairing& a, const Pairing& b) {
+    return a.distance < b.distance || (a.distance == b.distance && a.candidate < b.candidate);
+  });
+  for (const Pairing& pr : pairs) {
+    if (owner_[size_t(pr.candidate)] >= 0) continue;
+    Track& tr = tracks_[size_t(pr.track)];
+    const LegCandidate& cand = frame_.candidates[size_t(pr.candidate)];
+    const Eigen::Vector2d& c = candidates_odom_[size_t(pr.candidate)];
+    if (tr.leg_count >= 2) continue;
+    const double separation =
+        tr.id > 0 ? options_.max_leg_separation : options_.tentative_leg_separation;
+    if (tr.leg_count == 1 && (cand.both_legs || (tr.legs[0] - c).norm() > separation)) continue;
+    owner_[size_t(pr.candidate)] = pr.track;
+    tr.legs[size_t(tr.leg_count++)] = c;
+    if (cand.both_legs) tr.legs[size_t(tr.leg_count++)] = c;
+  }
+}
+
+void PeopleTracker::confirm(Track& tr, double t) {
+  if (tr.id > 0) return;
+  // A candidate standing on static clutter is dropped (a person standing there is found again
+  // when she walks away).
+  // (All of its legs: a walker's planted foot may stand long enough to look static.)
+  bool on_clutter = tr.leg_count > 0;
+  for (int l = 0; l < tr.leg_count; ++l) on_clutter &= clutter_.isStatic(tr.legs[size_t(l)], t);
+  if (on_clutter) {
+    tr.last_seen = -1e300;  // removed below
+    return;
+  }
+  if (tr.history.size() < 6 || tr.hits < options_.min_hits) return;
+  const double span = tr.history.back().t - tr.history.front().t;
+  if (span < 0.8 * options_.motion_window) return;
+  // Means of the window's thirds: a person walks steadily one way, while a candidate that
+  // flickers between one and two legs, or between neighbouring chair and table legs, jitters
+  // without travelling.
+  Eigen::Vector2d m[3] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                          Eigen::Vector2d::Zero()};
+  double tm[3] = {0, 0, 0};
+  int n[3] = {0, 0, 0};
+  const size_t count = tr.history.size();
+  for (size_t i = 0; i < count; ++i) {
+    const size_t k = std::min<size_t>(2, 3 * i / count);
+    m[k] += tr.history[i].centre;
+    tm[k] += tr.history[i].t;
+    ++n[k];
+  }
+  for (int k = 0; k < 3; ++k) {
+    m[k] /= double(n[k]);
+    tm[k] /= double(n[k]);
+  }
+  const Eigen::Vector2d d1 = m[1] - m[0], d2 = m[2] - m[1];
+  const double displacement = (m[2] - m[0]).norm();
+  const double speed = displacement / std::max(tm[2] - tm[0], 1e-3);
+  const double step = 0.25 * options_.min_displacement;
+  const bool steady =
+      d1.norm() >= step && d2.norm() >= step && d1.dot(d2) > 0.5 * d1.norm() * d2.norm();
+  // And one leg itself has moved (§3.1: a leg-shaped region displaced at a leg's speed): a pair
+  // of table legs whose midpoint wanders as one or the other is seen has no such leg.
+  double leg_moved = 0.0;
+  const auto& last = tr.history.back();
+  for (int a = 0; a < last.leg_count; ++a) {
+    double nearest = 1e9;
+    for (size_t i = 0; i < std::max<size_t>(1, count / 3); ++i)
+      for (int b = 0; b < tr.history[i].leg_count; ++b)
+        nearest = std::min(nearest, (last.legs[size_t(a)] - tr.history[i].legs[size_t(b)]).norm());
+    leg_moved = std::max(leg_moved, nearest);
+  }
+  if (steady && leg_moved >= options_.min_displacement &&
+      displacement >= options_.min_displacement && speed >= options_.min_speed &&
+      speed <= options_.max_speed) {
+    tr.id = next_id_++;
+  }
+}
+
+const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
+                                         const geometry::Pose2& T_odom_base) {
+  const double t = scan.timestamp;
+  if (has_time_ && t < last_time_) reset();  // time went backwards: a new log or a restart
+  const double dt = has_time_ ? t - last_time_ : 0.0;
+  has_time_ = true;
+  last_time_ = t;
+
+  frame_.timestamp = t;
+  frame_.T_odom_laser = T_odom_base * scan.T_base_laser;
+  detector_.detect(scan, frame_.candidates);
+  candidates_odom_.resize(frame_.candidates.size());
+  for (size_t c = 0; c < frame_.candidates.size(); ++c)
+    candidates_odom_[c] = frame_.T_odom_laser * frame_.candidates[c].position;
+  owner_.assign(frame_.candidates.size(), -1);
+
+  for (Track& tr : tracks_) {
+    tr.kf.predict(dt, options_.accel_sigma);
+    tr.seen = false;
+    tr.leg_count = 0;
+  }
+  // Confirmed people choose first: a tentative candidate must not steal a known person's leg.
+  associate(true, t);
+  associate(false, t);
+
+  // Every leg-shaped return that no confirmed person took feeds the clutter map.
+  for (size_t c = 0; c < candidates_odom_.size(); ++c) {
+    const int o = owner_[c];
+    if (o < 0 || tracks_[size_t(o)].id == 0) clutter_.observe(candidates_odom_[c], t);
+  }
+  for (Track& tr : tracks_) {
+    if (tr.leg_count == 0) continue;
+    const Eigen::Vector2d z =
+        tr.leg_count == 2 ? Eigen::Vector2d(0.5 * (tr.legs[0] + tr.legs[1])) : tr.legs[0];
+    tr.kf.update(z, tr.leg_count == 2 ? options_.two_leg_sigma : options_.one_leg_sigma);
+    tr.seen = true;
+    tr.last_seen = t;
+    ++tr.hits;
+    tr.history.push_back({t, z, tr.legs, tr.leg_count});
+    while (tr.history.size() > 2 && t - tr.history[1].t >= options_.motion_window)
+      tr.history.pop_front();
+    confirm(tr, t);
+  }
+
+  // Births from candidates nobody took, two legs close together making one person.
+  for (int c = 0; c < int(candidates_odom_.size()); ++c) {
+    if (owner_[size_t(c)] >= 0) continue;
+    const Eigen::Vector2d& pc = candidates_odom_[size_t(c)];
+    bool near_person = false;
+    for (const Track& tr : tracks_)
+      if (tr.id > 0 && (tr.kf.position() - pc).norm() < options_.no_birth_near_person)
+        near_person = true;
+    if (near_person) continue;
+    if (clutter_.isStatic(pc, t)) continue;  // static clutter: no person is born there
+    Track tr;
+    tr.key = next_key_++;
+    tr.legs[0] = pc;
+    tr.leg_count = frame_.candidates[size_t(c)].both_legs ? 2 : 1;
+    tr.legs[1] = pc;
+    owner_[size_t(c)] = int(tracks_.size());
+    if (tr.leg_count == 1 && !frame_.candidates[size_t(c)].both_legs) {
+      int best = -1;
+      double best_d = options_.birth_pair_distance;
+      for (int o = c + 1; o < int(candidates_odom_.size()); ++o) {
+        if (owner_[size_t(o)] >= 0 || frame_.candidates[size_t(o)].both_legs) continue;
+        const double d = (candidates_odom_[size_t(o)] - pc).norm();
+        if (d < best_d) best_d = d, best = o;
+      }
+      if (best >= 0) {
+        owner_[size_t(best)] = int(tracks_.size());
+        tr.legs[1] = candidates_odom_[size_t(best)];
+        tr.leg_count = 2;
+      }
+    }
+    const Eigen::Vector2d z = 0.5 * (tr.legs[0] + tr.legs[1]);
+    tr.kf =
+        KalmanTrack(z, tr.leg_count == 2 ? options_.two_leg_sigma : options_.one_leg_sigma, 1.0);
+    tr.born = tr.last_seen = t;
+    tr.hits = 1;
+    tr.seen = true;
+    tr.history.push_back({t, z, tr.legs, tr.leg_count});
+    tracks_.push_back(std::move(tr));
+  }
+
+  if (std::fmod(t, 5.0) < 0.1) clutter_.expire(t);  // now and then: it is a linear sweep
+  // Deaths, then duplicates (one person split in two tracks): the older identity survives.
+  std::erase_if(tracks_, [&](const Track& tr) {
+    return tr.last_seen == -1e300 ||
+           t - tr.last_seen > (tr.id > 0 ? options_.occlusion_timeout : options_.tentative_timeout);
+  });
+  for (size_t a = 0; a < tracks_.size(); ++a) {
+    for (size_t b = 0; b < tracks_.size(); ++b) {
+      if (a == b || tracks_[a].id == 0) continue;
+      Track& ta = tracks_[a];
+      Track& tb = tracks_[b];
+      const bool b_younger = tb.id == 0 || tb.id > ta.id;
+      if (b_younger && (ta.kf.position() - tb.kf.position()).norm() < options_.duplicate_distance)
+        tb.last_seen = -1e300;  // marked for removal below
+    }
+  }
+  std::erase_if(tracks_, [](const Track& tr) { return tr.last_seen == -1e300; });
+
+  // The frame: confirmed people in the odom frame and in this scan's laser frame.
+  const geometry::Pose2 T_laser_odom = frame_.T_odom_laser.inverse();
+  const double c = std::cos(T_laser_odom.theta()), s = std::sin(T_laser_odom.theta());
+  const Eigen::Matrix2d R_laser_odom = (Eigen::Matrix2d() << c, -s, s, c).finished();
+  frame_.people.clear();
+  frame_.legs_laser.clear();
+  for (const Track& tr : tracks_) {
+    if (tr.id == 0) continue;
+    TrackedPerson p;
+    p.id = tr.id;
+    p.position = tr.kf.position();
+    p.velocity = tr.kf.velocity();
+    p.covariance = tr.kf.positionCovariance();
+    p.position_laser = T_laser_odom * p.position;
+    p.velocity_laser = R_laser_odom * p.velocity;
+    p.seen = tr.seen;
+    p.last_seen = tr.last_seen;
+    p.leg_count = tr.seen ? tr.leg_count : 0;
+    for (int l = 0; l < p.leg_count; ++l) {
+      p.legs_laser[size_t(l)] = T_laser_odom * tr.legs[size_t(l)];
+      frame_.legs_laser.push_back(p.legs_laser[size_t(l)]);
+    }
+    frame_.people.push_back(p);
+  }
+  std::sort(frame_.people.begin(), frame_.people.end(),
+            [](const TrackedPerson& a, const TrackedPerson& b) { return a.id < b.id; });
+  return frame_;
+}
+
+}  // namespace cicerone::people

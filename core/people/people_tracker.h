@@ -1,0 +1,96 @@
+#pragma once
+
+#include <deque>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+#include "core/people/kalman_track.h"
+#include "core/people/leg_detector.h"
+#include "core/people/people_frame.h"
+#include "core/people/static_clutter_map.h"
+#include "core/sensors/laser_scan.h"
+
+namespace cicerone::people {
+
+struct PeopleTrackerOptions {
+  LegDetectorOptions detector;
+  double gate = 0.45;     ///< m, a leg this far from a person's predicted centre can be hers
+  double max_gate = 1.0;  ///< m, the gate grows with uncertainty while coasting
+  double max_leg_separation = 0.75;  ///< m between the two legs of one person (a long stride)
+  double birth_pair_distance = 0.5;  ///< m, two new legs this close are born as one person
+  /// m between the two legs of a not yet confirmed person (0.5 m keeps two table legs 0.7 m
+  /// apart from passing for one person, but loses walkers in mid-stride: see docs/people.md).
+  double tentative_leg_separation = 0.75;
+  double no_birth_near_person = 0.7;  ///< m, no new person this close to a confirmed one
+  double accel_sigma = 2.5;           ///< m/s², how abruptly people change velocity
+  double two_leg_sigma = 0.06;        ///< m, measurement noise of a leg pair's midpoint
+  double one_leg_sigma = 0.16;        ///< m, of one leg (the other one may be a stride away)
+  // Motion confirmation (§3.1): a candidate becomes a person when it moves at a leg's speed.
+  double min_speed = 0.2;           ///< m/s, the paper's lower leg speed
+  double max_speed = 1.5;           ///< m/s, mean over the window (a swing leg is faster)
+  double motion_window = 0.6;       ///< s over which the mean speed is measured
+  double min_displacement = 0.15;   ///< m over that window, well above the detector's jitter
+  int min_hits = 4;                 ///< scans that saw a candidate before it can be confirmed
+  double tentative_timeout = 0.35;  ///< s unseen before a candidate is dropped
+  /// s a confirmed person may stay unseen (one leg behind the other, behind a pillar) and keep
+  /// the identity; the issue asks for 1 s.
+  double occlusion_timeout = 1.5;
+  /// Two confirmed people closer than this are one person tracked twice: the younger goes.
+  double duplicate_distance = 0.25;
+  StaticClutterOptions clutter;
+};
+
+/// Leg detection plus multi-person tracking: one Kalman filter per person in the odom frame
+/// (so the robot's own motion is compensated before motion is judged), gated nearest-neighbour
+/// association of legs to people, motion-confirmed births, deaths after an occlusion timeout.
+/// Leg-shaped things that never move (chair and table legs, easels, door frames) stay
+/// unconfirmed candidates and never become people.
+class PeopleTracker {
+ public:
+  explicit PeopleTracker(PeopleTrackerOptions options = {});
+
+  /// Processes one scan taken at base pose `T_odom_base` (odometry) and returns the frame.
+  const PeopleFrame& update(const sensors::LaserScan& scan, const geometry::Pose2& T_odom_base);
+  const PeopleFrame& frame() const { return frame_; }
+  void reset();
+  const PeopleTrackerOptions& options() const { return options_; }
+  const StaticClutterMap& clutter() const { return clutter_; }
+
+ private:
+  struct Track {
+    int key = 0;  ///< internal
+    int id = 0;   ///< public identity, 0 while tentative
+    KalmanTrack kf;
+    double born = 0.0;
+    double last_seen = 0.0;
+    int hits = 0;
+    bool seen = false;
+    int leg_count = 0;
+    std::array<Eigen::Vector2d, 2> legs{};  ///< odom frame
+    struct Sample {
+      double t;
+      Eigen::Vector2d centre;
+      std::array<Eigen::Vector2d, 2> legs;
+      int leg_count;
+    };
+    std::deque<Sample> history;  ///< measurements within the motion window
+  };
+  void associate(bool confirmed_pass, double t);
+  void confirm(Track& track, double t);
+  double gateOf(const Track& track) const;
+
+  PeopleTrackerOptions options_;
+  LegDetector detector_;
+  PeopleFrame frame_;
+  std::vector<Track> tracks_;
+  StaticClutterMap clutter_;
+  std::vector<Eigen::Vector2d> candidates_odom_;
+  std::vector<int> owner_;    ///< per candidate: index into tracks_, or -1
+  std::vector<bool> static_;  ///< per candidate: on static clutter
+  double last_time_ = 0.0;
+  bool has_time_ = false;
+  int next_key_ = 1;
+  int next_id_ = 1;
+};
+
+}  // namespace cicerone::people

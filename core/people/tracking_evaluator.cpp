@@ -1,0 +1,108 @@
+#include "core/people/tracking_evaluator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace cicerone::people {
+
+double TrackingEvaluator::rmsPositionError() const {
+  return tp_ ? std::sqrt(error_sq_sum_ / double(tp_)) : 0.0;
+}
+
+int TrackingEvaluator::identitySwitchesOf(int true_id) const {
+  const auto it = history_.find(true_id);
+  return it == history_.end() ? 0 : it->second.switches;
+}
+
+double TrackingEvaluator::trackedDistanceOf(int true_id) const {
+  const auto it = history_.find(true_id);
+  return it == history_.end() ? 0.0 : it->second.distance;
+}
+
+void TrackingEvaluator::add(const PeopleFrame& frame, const sensors::LaserScan& scan,
+                            const sensors::GroundTruth& truth) {
+  const geometry::Pose2 T_laser_map = (truth.robot * scan.T_base_laser).inverse();
+  struct Truth {
+    int id;
+    Eigen::Vector2d position;  // laser frame
+    bool visible;
+    bool in_band;
+  };
+  std::vector<Truth> people;
+  for (const auto& p : truth.people) {
+    Truth t{p.id, T_laser_map * p.position, false, false};
+    const double r = t.position.norm();
+    t.in_band = r >= options_.min_range && r <= options_.max_range;
+    const Eigen::Vector2d legs[2] = {T_laser_map * p.left_leg, T_laser_map * p.right_leg};
+    int beams = 0;
+    for (size_t i = 0; i < scan.ranges.size() && beams < options_.min_visible_beams; ++i) {
+      if (!scan.isValid(i)) continue;
+      const Eigen::Vector2d q = scan.point(i).cast<double>();
+      // Leg radii are at most 7 cm; the margin covers the laser noise.
+      if ((q - legs[0]).norm() < 0.1 || (q - legs[1]).norm() < 0.1) ++beams;
+    }
+    t.visible = beams >= options_.min_visible_beams;
+    people.push_back(t);
+  }
+  std::vector<const TrackedPerson*> reported;
+  for (const auto& p : frame.people)
+    if (p.seen || frame.timestamp - p.last_seen <= options_.max_coast) reported.push_back(&p);
+
+  // Greedy nearest matching, closest pairs first.
+  struct Pair {
+    size_t truth, report;
+    double d;
+  };
+  std::vector<Pair> pairs;
+  for (size_t a = 0; a < people.size(); ++a)
+    for (size_t b = 0; b < reported.size(); ++b) {
+      const double d = (people[a].position - reported[b]->position_laser).norm();
+      if (d < options_.match_distance) pairs.push_back({a, b, d});
+    }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.d < y.d; });
+  std::vector<int> truth_match(people.size(), -1), report_match(reported.size(), -1);
+  for (const Pair& p : pairs) {
+    if (truth_match[p.truth] >= 0 || report_match[p.report] >= 0) continue;
+    truth_match[p.truth] = int(p.report);
+    report_match[p.report] = int(p.truth);
+  }
+  for (size_t a = 0; a < people.size(); ++a) {
+    const Truth& t = people[a];
+    PersonHistory& h = history_[t.id];
+    const Eigen::Vector2d world = truth.people[a].position;
+    if (truth_match[a] >= 0) {
+      const TrackedPerson& r = *reported[size_t(truth_match[a])];
+      if (t.in_band) {
+        ++tp_;
+        const double e = (t.position - r.position_laser).norm();
+        error_sum_ += e;
+        error_sq_sum_ += e * e;
+      }
+      if (h.has_last && h.last_track != r.id) {
+        ++h.switches;
+        ++switches_;
+      }
+      h.last_track = r.id;
+      h.has_last = true;
+      if (h.has_position) {
+        const double step = (world - h.last_position).norm();
+        h.distance += step;
+        tracked_distance_ += step;
+      }
+    } else if (t.in_band && t.visible) {
+      ++fn_;
+    }
+    h.last_position = world;
+    h.has_position = true;
+  }
+  for (size_t b = 0; b < reported.size(); ++b) {
+    if (report_match[b] >= 0) continue;
+    const double r = reported[b]->position_laser.norm();
+    if (r >= options_.min_range && r <= options_.max_range) {
+      ++fp_;
+    }
+  }
+}
+
+}  // namespace cicerone::people

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <map>
+
+#include "core/geometry/pose2.h"
+#include "core/people/people_frame.h"
+#include "core/sensors/ground_truth.h"
+#include "core/sensors/laser_scan.h"
+
+namespace cicerone::people {
+
+struct TrackingEvaluatorOptions {
+  double min_range = 0.5;  ///< m from the laser: the issue's 0.5–6 m band
+  double max_range = 6.0;
+  double match_distance = 0.5;  ///< m between a reported person and a true one
+  /// A reported person unseen for longer than this is not reported (it is coasting).
+  double max_coast = 0.2;
+  /// A true person counts only when the scan shows her: this many beams end on her legs.
+  int min_visible_beams = 2;
+};
+
+/// Scores tracking against ground truth, scan by scan: precision and recall of people in the
+/// range band, position error, and identity switches per distance walked.
+class TrackingEvaluator {
+ public:
+  explicit TrackingEvaluator(TrackingEvaluatorOptions options = {}) : options_(options) {}
+
+  /// `truth` at the scan's time (map frame); the frame's laser-frame positions are compared.
+  void add(const PeopleFrame& frame, const sensors::LaserScan& scan,
+           const sensors::GroundTruth& truth);
+
+  long truePositives() const { return tp_; }
+  long falsePositives() const { return fp_; }
+  long falseNegatives() const { return fn_; }
+  double precision() const { return tp_ + fp_ ? double(tp_) / double(tp_ + fp_) : 1.0; }
+  double recall() const { return tp_ + fn_ ? double(tp_) / double(tp_ + fn_) : 1.0; }
+  double meanPositionError() const { return tp_ ? error_sum_ / double(tp_) : 0.0; }
+  double rmsPositionError() const;
+  int identitySwitches() const { return switches_; }
+  /// Metres walked by true people while they were matched (the denominator of switches/100 m).
+  double trackedDistance() const { return tracked_distance_; }
+  double switchesPer100m() const {
+    return tracked_distance_ > 0 ? 100.0 * switches_ / tracked_distance_ : 0.0;
+  }
+  /// Identity switches of one true person (e.g. the curator, id 0).
+  int identitySwitchesOf(int true_id) const;
+  double trackedDistanceOf(int true_id) const;
+
+ private:
+  struct PersonHistory {
+    int last_track = 0;
+    bool has_last = false;
+    Eigen::Vector2d last_position = Eigen::Vector2d::Zero();
+    bool has_position = false;
+    int switches = 0;
+    double distance = 0.0;
+  };
+  TrackingEvaluatorOptions options_;
+  long tp_ = 0, fp_ = 0, fn_ = 0;
+  double error_sum_ = 0.0, error_sq_sum_ = 0.0;
+  int switches_ = 0;
+  double tracked_distance_ = 0.0;
+  std::map<int, PersonHistory> history_;
+};
+
+}  // namespace cicerone::people
