@@ -47,20 +47,21 @@ io::CarmenLog* IntelPrefix::log_ = nullptr;
 
 }  // namespace
 
-// The first 2500 scans (about 490 s) include the first loops around the lab. With the options
-// of this build, shared/tools/slam_eval.py gives 0.0153 m / 0.24 deg on the 437 relations inside
-// the prefix (bench_slam --max-scans 2500); the thresholds leave room for small changes, and
-// are far below what local SLAM alone reaches (the long relations would be off by metres).
+// The first 2500 scans (about 490 s) include the first loops around the lab. With the default
+// options, shared/tools/slam_eval.py gives 0.0157 +/- 0.0096 m (max 0.077) and 0.238 deg on the
+// 401 relations inside the prefix (bench_slam --max-scans 2500 --out T; slam_eval.py T
+// intel.relations). The thresholds are the Intel targets (0.020 m, 0.30 deg); local
+// SLAM alone is off by decimetres on the long relations of this prefix.
 TEST_F(IntelPrefix, AccuracyOnTheRelationsInThePrefix) {
   const auto relations = readRelations(kIntelRelations);
   ASSERT_TRUE(relations.ok());
   const auto result = runOfflineSlam(prefix(*log_, 2500), SlamOptions{});
   ASSERT_EQ(result.trajectory.size(), 2500u);
   const RelationsError e = evaluateRelations(result.trajectory, *relations);
-  EXPECT_GT(e.used, 400u);
-  EXPECT_LT(e.translation_mean, 0.025);
-  EXPECT_LT(e.rotation_mean, 0.4);
-  EXPECT_LT(e.translation_max, 0.25);
+  EXPECT_EQ(e.used, 401u);
+  EXPECT_LT(e.translation_mean, 0.020);
+  EXPECT_LT(e.rotation_mean, 0.30);
+  EXPECT_LT(e.translation_max, 0.15);
   EXPECT_GT(result.report.graph.loop_closures, 50u);
 }
 
