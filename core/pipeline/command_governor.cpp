@@ -26,7 +26,10 @@ sensors::VelocityCommand CommandGovernor::update(const sensors::VelocityCommand&
   const double want_w = std::isfinite(requested.angular)
                             ? std::clamp(requested.angular, -limits_.max_angular, limits_.max_angular)
                             : 0.0;
-  current_.linear = approach(current_.linear, want_v, limits_.max_linear_accel * dt);
+  const bool slowing = std::abs(want_v) < std::abs(current_.linear) || want_v * current_.linear < 0;
+  current_.linear = approach(current_.linear, want_v,
+                             (slowing ? std::max(limits_.max_linear_decel, limits_.max_linear_accel)
+                                      : limits_.max_linear_accel) * dt);
   current_.angular = approach(current_.angular, want_w, limits_.max_angular_accel * dt);
   current_.timestamp = t;
   return current_;

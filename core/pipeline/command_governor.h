@@ -12,6 +12,9 @@ struct MotionLimits {
   double max_angular_accel = 2.0;  ///< rad/s^2
   bool allow_reverse = false;      ///< the laser looks forward: never back into the unseen
   double max_reverse = 0.1;        ///< m/s, when reverse is allowed (teleoperation only)
+  /// m/s^2 when slowing down: a stop (target lost, obstacle) takes 0.17 s from 0.5 m/s, so that
+  /// with one scan (0.1 s) to notice the loss the robot stands within 0.3 s.
+  double max_linear_decel = 3.0;
 };
 
 /// Turns a requested velocity into one that respects speed and acceleration limits, step by

@@ -20,6 +20,7 @@ Engine::Engine(EngineOptions options)
       mapping_queue_(options.mapping_queue_capacity, options.mapping_overflow),
       tracking_queue_(options.tracking_queue_capacity, OverflowPolicy::DropOldest),
       odometry_map_(options.odometry_map),
+      tracking_(options.tracking),
       governor_(options.limits) {
   snapshot_ = std::make_shared<Snapshot>();
 }
@@ -86,6 +87,7 @@ void Engine::push(sensors::Message message) {
   auto item = std::make_shared<const sensors::Message>(std::move(message));
   const double t = sensors::timestampOf(*item);
   bool for_workers = false;
+  bool for_tracking = false;  // the sonar ring: obstacle avoidance only
   {
     std::lock_guard lock(latest_mutex_);
     source_time_ = t;
@@ -107,6 +109,9 @@ void Engine::push(sensors::Message message) {
           } else if constexpr (std::is_same_v<T, sensors::GroundTruth>) {
             latest_ground_truth_ = v;
             ground_truth_rate_.tick(t);
+          } else if constexpr (std::is_same_v<T, sensors::SonarRing>) {
+            other_rate_.tick(t);
+            for_tracking = true;
           } else if constexpr (std::is_same_v<T, sensors::Inclination>) {
             latest_inclination_ = v;
             other_rate_.tick(t);
@@ -119,6 +124,8 @@ void Engine::push(sensors::Message message) {
   if (for_workers) {
     tracking_queue_.push(item);
     mapping_queue_.push(std::move(item));
+  } else if (for_tracking) {
+    tracking_queue_.push(std::move(item));
   }
 }
 
@@ -158,6 +165,7 @@ void Engine::trackingLoop() {
       continue;
     }
     last_message_wall = Clock::now();
+    tracking_.process(**item);
     control(sensors::timestampOf(**item));
     tracking_queue_.done();
   }
@@ -170,6 +178,11 @@ void Engine::control(double t) {
   sensors::VelocityCommand cmd;
   if (emergency_stop_) {
     cmd = governor_.stopNow(t);
+  } else if (const auto follow = tracking_.followRequest()) {
+    // FOLLOW drives; the governor still applies the limits and never lets it reverse.
+    sensors::VelocityCommand want = *follow;
+    want.timestamp = t;
+    cmd = governor_.update(want, t);
   } else {
     sensors::VelocityCommand want{t, fresh ? teleop_linear_ : 0.0, fresh ? teleop_angular_ : 0.0};
     cmd = governor_.update(want, t);
@@ -182,6 +195,7 @@ void Engine::control(double t) {
     command_sent_once_ = true;
     if (command_listener_) command_listener_(cmd);
   }
+  tracking_.commandSent(cmd);
 }
 
 void Engine::setTeleop(double linear, double angular) {
@@ -193,6 +207,7 @@ void Engine::setTeleop(double linear, double angular) {
 
 void Engine::setEmergencyStop(bool engaged) {
   emergency_stop_ = engaged;
+  tracking_.setEmergencyStop(engaged);
   if (!engaged) return;
   std::lock_guard lock(control_mutex_);
   teleop_linear_ = teleop_angular_ = 0.0;
@@ -259,6 +274,8 @@ void Engine::publish() {
     std::lock_guard lock(control_mutex_);
     snap->command = last_command_;
   }
+  snap->people = tracking_.latestFrame();
+  snap->follow = tracking_.followStatus();
   SnapshotPtr published;
   {
     std::lock_guard lock(snapshot_mutex_);

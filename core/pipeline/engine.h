@@ -12,6 +12,7 @@
 #include "core/pipeline/odometry_map_builder.h"
 #include "core/pipeline/rate_meter.h"
 #include "core/pipeline/snapshot.h"
+#include "core/pipeline/tracking_worker.h"
 
 namespace cicerone::pipeline {
 
@@ -26,6 +27,7 @@ struct EngineOptions {
   double teleop_timeout_seconds = 0.5;
   MotionLimits limits;
   OdometryMapOptions odometry_map;
+  TrackingWorkerOptions tracking;  ///< leg detection, people tracking, FOLLOW
 };
 
 /// The core engine: receives every message from a data source, runs the workers (tracking and
@@ -58,6 +60,12 @@ class Engine {
   /// Latched emergency stop: commands are zero until released.
   void setEmergencyStop(bool engaged);
   bool emergencyStopEngaged() const { return emergency_stop_; }
+  /// FOLLOW on/off (thread-safe). While on, the follow controller drives instead of teleop.
+  void setFollow(bool engaged) { tracking_.setFollow(engaged); }
+  /// The curator picked a person (track id) to follow; engages FOLLOW.
+  void selectFollowTarget(int id) { tracking_.selectTarget(id); }
+  people::FollowStatus followStatus() const { return tracking_.followStatus(); }
+  std::shared_ptr<const people::PeopleFrame> latestPeople() const { return tracking_.latestFrame(); }
 
   SnapshotPtr latestSnapshot() const;
   /// The newest scan as soon as it arrives (for the live lidar view, faster than snapshots).
@@ -92,6 +100,9 @@ class Engine {
   RateMeter scan_rate_, odometry_rate_, camera_rate_, ground_truth_rate_, other_rate_;
   unsigned long long messages_ = 0;
   unsigned long long invalid_messages_ = 0;
+
+  // People tracking and FOLLOW (fed by the tracking thread).
+  TrackingWorker tracking_;
 
   // Control.
   mutable std::mutex control_mutex_;

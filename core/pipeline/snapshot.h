@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "core/geometry/pose2.h"
+#include "core/people/follow_state.h"
+#include "core/people/people_frame.h"
 #include "core/pipeline/chunked_log.h"
 #include "core/sensors/message.h"
 #include "core/sensors/velocity_command.h"
@@ -53,6 +55,8 @@ struct Snapshot {
   ChunkedLog<geometry::Pose2>::View trajectory;        ///< odom frame
   ChunkedLog<Eigen::Vector2f>::View map_points;        ///< odom frame, thinned
   sensors::VelocityCommand command;                    ///< last command sent to the base
+  std::shared_ptr<const people::PeopleFrame> people;   ///< legs and people of the newest scan
+  people::FollowStatus follow;                         ///< what FOLLOW is doing
   EngineStats stats;
 };
 

@@ -16,7 +16,10 @@ void DiffDriveBase::setCommand(const sensors::VelocityCommand& command) {
 }
 
 void DiffDriveBase::accelerate(double dt) {
-  const double dv = model_.max_linear_accel * dt, dw = model_.max_angular_accel * dt;
+  const bool braking = std::abs(cmd_v_) < std::abs(v_) || cmd_v_ * v_ < 0.0;
+  const double dv = (braking ? std::max(model_.max_linear_decel, model_.max_linear_accel)
+                             : model_.max_linear_accel) * dt;
+  const double dw = model_.max_angular_accel * dt;
   v_ += std::clamp(cmd_v_ - v_, -dv, dv);
   w_ += std::clamp(cmd_w_ - w_, -dw, dw);
 }

@@ -36,6 +36,7 @@ struct RobotModel {
   double max_linear = 0.8;          ///< m/s
   double max_angular = 1.75;        ///< rad/s (100 deg/s)
   double max_linear_accel = 0.6;    ///< m/s^2
+  double max_linear_decel = 3.0;    ///< m/s^2 when braking
   double max_angular_accel = 2.0;   ///< rad/s^2
   double height = 1.3;              ///< m; it passes under nothing lower (table tops collide)
 };

@@ -1,0 +1,116 @@
+#include <gtest/gtest.h>
+
+#include "core/people/follow_controller.h"
+#include "people_test_util.h"
+
+using namespace cicerone;
+using namespace cicerone::people;
+using namespace cicerone::people::testing;
+
+namespace {
+
+/// A frame with one confirmed, moving person at `p` (odom = base = laser frame: robot at 0).
+PeopleFrame frameWith(double t, Eigen::Vector2d p, int id = 1, bool seen = true,
+                      double last_seen = -1.0) {
+  PeopleFrame f;
+  f.timestamp = t;
+  TrackedPerson person;
+  person.id = id;
+  person.position = person.position_laser = p;
+  person.velocity = {0.5, 0.0};
+  person.seen = seen;
+  person.last_seen = last_seen < 0 ? t : last_seen;
+  f.people.push_back(person);
+  return f;
+}
+
+sensors::LaserScan openSpace(double t) { return syntheticScan({}, 20.0, t); }
+
+}  // namespace
+
+TEST(FollowController, PicksTheClosestMovingPersonWithinOneMetreInFront) {
+  FollowController f;
+  f.engage();
+  auto far = frameWith(0.0, {2.5, 0.0}, 1);
+  f.update(far, openSpace(0.0), {});
+  EXPECT_EQ(f.status().state, FollowState::Searching);  // 2.2 m from the front: too far
+  auto both = frameWith(0.1, {2.5, 0.0}, 1);
+  TrackedPerson near = both.people[0];
+  near.id = 2;
+  near.position = near.position_laser = {1.1, 0.1};
+  both.people.push_back(near);
+  const auto cmd = f.update(both, openSpace(0.1), {});
+  EXPECT_EQ(f.status().target_id, 2);
+  EXPECT_EQ(f.status().state, FollowState::Following);
+  EXPECT_GE(cmd.linear, 0.0);
+}
+
+TEST(FollowController, KeepsTheDistanceAndNeverReverses) {
+  FollowController f;
+  f.selectTarget(1);
+  const auto ahead = f.update(frameWith(0.0, {2.5, 0.0}), openSpace(0.0), {});
+  EXPECT_GT(ahead.linear, 0.3);  // 1 m too far: drive
+  const auto close = f.update(frameWith(0.1, {0.9, 0.0}), openSpace(0.1), {});
+  EXPECT_EQ(close.linear, 0.0);  // too close: stop, never back up
+  FollowController g;
+  g.selectTarget(1);
+  const auto left = g.update(frameWith(0.2, {1.5, 1.0}), openSpace(0.2), {});
+  EXPECT_GT(left.angular, 0.0);  // she is to the left: turn left
+  EXPECT_LE(left.angular, f.options().max_angular + 1e-9);
+}
+
+TEST(FollowController, StopsAndWaitsForTheSameIdentityWhenLost) {
+  FollowController f;
+  f.selectTarget(1);
+  EXPECT_GT(f.update(frameWith(0.0, {2.5, 0.0}), openSpace(0.0), {}).linear, 0.0);
+  // She is not seen at 0.2 s (last seen at 0.0): stop at once.
+  const auto lost = f.update(frameWith(0.2, {2.6, 0.0}, 1, false, 0.0), openSpace(0.2), {});
+  EXPECT_EQ(lost.linear, 0.0);
+  EXPECT_EQ(f.status().state, FollowState::Waiting);
+  EXPECT_EQ(f.status().losses, 1);
+  // Someone else walks right in front: not followed.
+  f.update(frameWith(0.3, {1.2, 0.0}, 7), openSpace(0.3), {});
+  EXPECT_EQ(f.status().state, FollowState::Waiting);
+  EXPECT_EQ(f.status().target_id, 1);
+  // She is back: following again.
+  EXPECT_GT(f.update(frameWith(0.4, {2.6, 0.0}), openSpace(0.4), {}).linear, 0.0);
+  EXPECT_EQ(f.status().state, FollowState::Following);
+}
+
+TEST(FollowController, StopsForAnObstacleInTheSafetyRadius) {
+  FollowController f;
+  f.selectTarget(1);
+  // A thin post 0.3 m in front of the laser (0.3 m from the base centre here).
+  const auto cmd =
+      f.update(frameWith(0.0, {2.5, 0.0}), syntheticScan({{{0.3, 0.1}, 0.02}}, 20.0), {});
+  EXPECT_EQ(cmd.linear, 0.0);
+  EXPECT_EQ(cmd.angular, 0.0);
+  EXPECT_EQ(f.status().state, FollowState::ObstacleStop);
+}
+
+TEST(FollowController, SlowsForWhatIsAhead) {
+  FollowController f;
+  f.selectTarget(1);
+  // A wall 0.8 m ahead beyond her: she is 2.5 m away, but the way is free for 0.5 m only.
+  const auto cmd = f.update(frameWith(0.0, {2.5, 0.6}), syntheticScan({}, 0.8), {});
+  EXPECT_LT(cmd.linear, 0.25);
+}
+
+TEST(FollowController, EmergencyStopHasPriority) {
+  FollowController f;
+  f.selectTarget(1);
+  f.setEmergencyStop(true);
+  const auto cmd = f.update(frameWith(0.0, {2.5, 0.0}), openSpace(0.0), {});
+  EXPECT_EQ(cmd.linear, 0.0);
+  EXPECT_EQ(f.status().state, FollowState::EmergencyStop);
+  f.setEmergencyStop(false);
+  EXPECT_GT(f.update(frameWith(0.1, {2.5, 0.0}), openSpace(0.1), {}).linear, 0.0);
+}
+
+TEST(FollowController, DistanceIsClampedToItsRange) {
+  FollowOptions o;
+  o.distance = 5.0;
+  EXPECT_DOUBLE_EQ(FollowController(o).options().distance, 2.5);
+  o.distance = 0.2;
+  EXPECT_DOUBLE_EQ(FollowController(o).options().distance, 1.0);
+}
