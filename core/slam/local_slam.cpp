@@ -57,7 +57,10 @@ LocalSlamResult LocalSlam::addScan(const sensors::LaserScan& scan) {
   if (!backwards) last_time_ = scan.timestamp;
 
   result.local_pose = predicted;
-  const auto grid_submap = submaps_.matchingSubmap();
+  auto grid_submap = submaps_.matchingSubmap();
+  if (grid_submap && grid_submap->numRangeData() < options_.submaps.min_range_data_for_matching) {
+    grid_submap = nullptr;
+  }
   const bool enough_points = int(data.returns.size()) >= options_.filter.min_points;
   if (!enough_points) ++stats_.empty_scans;
   if (grid_submap && enough_points) {

@@ -19,6 +19,7 @@ void visitOptions(Options& o, Visit&& kv) {
   kv("grid.hit_probability", o.grid.hit_probability);
   kv("grid.miss_probability", o.grid.miss_probability);
   kv("submaps.num_range_data", o.submaps.num_range_data);
+  kv("submaps.min_range_data_for_matching", o.submaps.min_range_data_for_matching);
   kv("motion_filter.max_time", o.motion_filter.max_time);
   kv("motion_filter.max_distance", o.motion_filter.max_distance);
   kv("motion_filter.max_angle", o.motion_filter.max_angle);

@@ -27,6 +27,10 @@ struct GridOptions {
 /// 2 * num_range_data insertions and a new one starts every num_range_data.
 struct SubmapOptions {
   int num_range_data = 60;
+  /// Until the first submap holds this many scans, scans take the odometry pose: a map of one
+  /// scan has too little contrast (p 0.6 against 0.49) and pulls the next scan back towards
+  /// where it was seen from (4 cm in the synthetic drive of local_slam_test).
+  int min_range_data_for_matching = 3;
 };
 
 /// A scan becomes a pose-graph node (and is inserted into the submaps) only after this much motion.

@@ -78,6 +78,10 @@ int main(int argc, char** argv) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("peak memory: %.1f MiB\n", double(usage.ru_maxrss) / 1024.0);
+  // CPU time too: wall time on a shared machine says as much about the neighbours as about us.
+  std::printf("cpu time: user %.1f s, system %.1f s (including reading the log)\n",
+              double(usage.ru_utime.tv_sec) + 1e-6 * double(usage.ru_utime.tv_usec),
+              double(usage.ru_stime.tv_sec) + 1e-6 * double(usage.ru_stime.tv_usec));
   if (!relations_path.empty()) {
     auto relations = slam::readRelations(relations_path);
     if (!relations) {
