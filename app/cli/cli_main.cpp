@@ -15,6 +15,7 @@ void printUsage() {
       "Commands:\n"
       "  replay    --log FILE [--speed max|X]   replay a CARMEN log through the engine\n"
       "  simulate  [--sim WORLD] [--duration S] [--speed max|X]  run the simulator headless\n"
+      "  slam      --log FILE [--out TRAJ] [--map PREFIX] [--threads N]  2D laser SLAM\n"
       "  help      this text; 'cicerone-cli <command> --help' for a command's options\n");
 }
 
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   const QString command = args.takeAt(1);
   if (command == "replay") return cli::runReplay(args);
   if (command == "simulate") return cli::runSimulate(args);
+  if (command == "slam") return cli::runSlam(args);
   std::fprintf(stderr, "cicerone-cli: unknown command '%s'\n\n", qPrintable(command));
   printUsage();
   return 2;

@@ -7,5 +7,6 @@ namespace cicerone::cli {
 /// Each command takes the program's arguments without the command word; returns the exit code.
 int runReplay(const QStringList& args);
 int runSimulate(const QStringList& args);
+int runSlam(const QStringList& args);
 
 }  // namespace cicerone::cli

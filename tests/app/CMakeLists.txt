@@ -26,3 +26,13 @@ set_tests_properties(cli.simulate_museum PROPERTIES
 
 # No Qt5 library may be loaded by any of our programs.
 cicerone_check_no_qt5(cicerone cicerone-cli cicerone_app_tests)
+
+# SLAM from the command line over the whole ACES log, with trajectory and map files.
+add_test(NAME cli.slam_aces
+  COMMAND cicerone-cli slam --log ${CICERONE_DATASETS_DIR}/aces/aces.clf
+          --out ${CICERONE_ARTIFACTS_DIR}/aces.traj --map ${CICERONE_ARTIFACTS_DIR}/aces_map)
+set_tests_properties(cli.slam_aces PROPERTIES
+  PASS_REGULAR_EXPRESSION "laser scans: +7374\n.*loop closures: +[1-9][0-9]+\n" TIMEOUT 300)
+add_test(NAME cli.slam_bad_option
+  COMMAND cicerone-cli slam --log ${CICERONE_DATASETS_DIR}/aces/aces.clf --set no_such_key=1)
+set_tests_properties(cli.slam_bad_option PROPERTIES WILL_FAIL TRUE)
