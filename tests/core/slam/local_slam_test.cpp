@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "synthetic_world.h"
 
 using namespace cicerone;
@@ -71,4 +73,29 @@ TEST(LocalSlam, RobustToAPersonWalkingThrough) {
     for (int dy = -1; dy <= 1; ++dy) best = std::max(best, grid.probability(wall + Eigen::Array2i(dx, dy)));
   }
   EXPECT_GT(best, 0.9f);
+}
+
+// The same defaults on a Hokuyo-class scanner (240 deg, 0.36 deg, 5.6 m): in the 10 m x 6 m room
+// many beams see nothing, and the scans are more than twice as dense.
+TEST(LocalSlam, HokuyoClassScannerWithTheSameDefaults) {
+  LocalSlam slam(SlamOptions{});
+  const auto room = synthetic::roomWalls();
+  const Pose2 start(1.5, 1.2, 0.2);
+  int no_return_scans = 0;
+  for (int i = 0; i < 100; ++i) {
+    const Pose2 truth(1.5 + 0.07 * i, 1.2 + 0.03 * i, 0.2 + 0.006 * i);
+    sensors::LaserScan scan =
+        synthetic::simulateScan(room, truth, 5.6f, 667, geometry::degToRad(240.0));
+    scan.timestamp = 0.1 * i;
+    scan.has_odometry_pose = true;
+    const Pose2 rel = start.between(truth);
+    scan.odometry_pose = Pose2(0.97 * rel.x(), 0.97 * rel.y(), 0.95 * rel.theta());
+    no_return_scans += std::count_if(scan.ranges.begin(), scan.ranges.end(),
+                                     [](float r) { return r > 5.6f; }) > 0;
+    const LocalSlamResult r = slam.addScan(scan);
+    EXPECT_LT(r.local_pose.distanceTo(rel), 0.03) << i;
+    EXPECT_LT(std::abs(geometry::angleDiff(r.local_pose.theta(), rel.theta())), 0.01) << i;
+  }
+  EXPECT_GT(no_return_scans, 50);
+  EXPECT_GT(slam.stats().input.no_return, 0u);
 }

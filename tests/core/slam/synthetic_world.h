@@ -25,12 +25,14 @@ inline std::vector<Wall> roomWalls() {
   return walls;
 }
 
-/// A 180-beam, 1-degree scan from `pose` (laser = base), like a SICK LMS 200.
+/// A scan from `pose` (laser = base): by default 180 beams at 1 degree, like a SICK LMS 200.
+/// Readings beyond max_range come back as max_range + 1 (a "no return").
 inline sensors::LaserScan simulateScan(const std::vector<Wall>& walls, const geometry::Pose2& pose,
-                                       float max_range = 80.0f, int beams = 180) {
+                                       float max_range = 80.0f, int beams = 180,
+                                       double fov = std::numbers::pi) {
   sensors::LaserScan scan;
-  scan.angle_min = float(-std::numbers::pi / 2);
-  scan.angle_increment = float(std::numbers::pi / beams);
+  scan.angle_min = float(-fov / 2);
+  scan.angle_increment = float(fov / beams);
   scan.range_min = 0.01f;
   scan.range_max = max_range;
   for (int i = 0; i < beams; ++i) {
