@@ -48,7 +48,7 @@ io::CarmenLog* IntelPrefix::log_ = nullptr;
 }  // namespace
 
 // The first 2500 scans (about 490 s) include the first loops around the lab. With the default
-// options, shared/tools/slam_eval.py gives 0.0157 +/- 0.0096 m (max 0.077) and 0.238 deg on the
+// options, shared/tools/slam_eval.py gives 0.0161 +/- 0.0101 m (max 0.074) and 0.229 deg on the
 // 401 relations inside the prefix (bench_slam --max-scans 2500 --out T; slam_eval.py T
 // intel.relations). The thresholds are the Intel targets (0.020 m, 0.30 deg); local
 // SLAM alone is off by decimetres on the long relations of this prefix.
