@@ -74,7 +74,10 @@ int PoseGraph::addNode(const LocalSlamResult& result) {
           entry.submap->localPose().inverse() * Eigen::Vector2d(sum / double(entry.nodes.size()));
     }
   }
-  if (options_.loop_closure_enabled) searchNewNode(id);
+  if (options_.loop_closure_enabled) {
+    searchNewNode(id);
+    if (finished >= 0) searchFinishedSubmap(finished);
+  }
 
   const int new_nodes = id + 1 - last_optimization_nodes_;
   if (new_nodes >= options_.optimization.optimize_every_n_nodes &&
@@ -119,6 +122,25 @@ void PoseGraph::searchNewNode(int node) {
   for (const auto& [d, s] : candidates) {
     if (sample(*submaps_[size_t(s)])) scheduleSearch(node, s);
   }
+}
+
+void PoseGraph::searchFinishedSubmap(int submap) {
+  const int limit = options_.loop_closure.max_nodes_per_finished_submap;
+  const auto& members = submaps_[size_t(submap)]->nodes;
+  if (limit <= 0 || members.empty()) return;
+  // Older nodes only, and not the neighbours in time, which local matching ties already.
+  const int last = members.front() - 2 * options_.submaps.num_range_data;
+  const Eigen::Vector2d centre = submapCentre(submap);
+  std::vector<int> candidates;
+  for (int n = 0; n < last; ++n) {
+    if (int(nodes_[size_t(n)].search_points->size()) < options_.loop_closure.min_points) continue;
+    if ((node_poses_[size_t(n)].translation() - centre).norm() <=
+        options_.loop_closure.max_constraint_distance) {
+      candidates.push_back(n);
+    }
+  }
+  const size_t k = std::min(candidates.size(), size_t(limit));
+  for (size_t i = 0; i < k; ++i) scheduleSearch(candidates[i * candidates.size() / k], submap);
 }
 
 void PoseGraph::scheduleSearch(int node, int submap) {

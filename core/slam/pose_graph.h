@@ -78,6 +78,7 @@ class PoseGraph {
   /// Centre of a submap (mean of its nodes) in the global frame.
   Eigen::Vector2d submapCentre(int submap) const;
   void searchNewNode(int node);
+  void searchFinishedSubmap(int submap);
   void scheduleSearch(int node, int submap);
   void collectFoundConstraints();
   void launchOptimization(int max_iterations);

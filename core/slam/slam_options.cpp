@@ -43,6 +43,7 @@ void visitOptions(Options& o, Visit&& kv) {
   kv("loop_closure.sampling_ratio", o.loop_closure.sampling_ratio);
   kv("loop_closure.max_constraint_distance", o.loop_closure.max_constraint_distance);
   kv("loop_closure.max_submaps_per_node", o.loop_closure.max_submaps_per_node);
+  kv("loop_closure.max_nodes_per_finished_submap", o.loop_closure.max_nodes_per_finished_submap);
   kv("loop_closure.linear_search_window", o.loop_closure.linear_search_window);
   kv("loop_closure.angular_search_window", o.loop_closure.angular_search_window);
   kv("loop_closure.local_linear_search_window", o.loop_closure.local_linear_search_window);

@@ -86,6 +86,9 @@ struct LoopClosureOptions {
   /// A new node is searched in (at most) this many of the nearest finished submaps, so that the
   /// cost per node stays bounded however long the run.
   int max_submaps_per_node = 2;
+  /// When a submap is finished, up to this many older nodes near it (evenly spread over the
+  /// candidates) are searched in it: this finds a revisit one submap earlier.
+  int max_nodes_per_finished_submap = 0;
   double linear_search_window = 4.0;    ///< m, half width
   double angular_search_window = 0.35;  ///< rad, half width (20 deg)
   /// First a search in this small window around the estimate (cheap, and usually enough once
