@@ -47,6 +47,10 @@ class PoseGraph {
   const geometry::Pose2& nodeLocalPose(int node) const { return nodes_[size_t(node)].local_pose; }
   const RangeData& nodeRangeData(int node) const { return *nodes_[size_t(node)].data; }
   const std::vector<geometry::Pose2>& submapGlobalPoses() const { return submap_poses_; }
+  std::size_t numSubmaps() const { return submaps_.size(); }
+  const std::shared_ptr<const Submap>& submap(int id) const { return submaps_[size_t(id)]->submap; }
+  /// Centre of a submap (mean of its nodes) in the global frame.
+  Eigen::Vector2d submapCentre(int submap) const;
   const std::vector<Constraint>& constraints() const { return constraints_; }
   PoseGraphStats stats() const;
 
@@ -75,8 +79,6 @@ class PoseGraph {
 
   int submapId(const std::shared_ptr<const Submap>& submap, const geometry::Pose2& T_global_local);
   bool sample(SubmapEntry& entry);
-  /// Centre of a submap (mean of its nodes) in the global frame.
-  Eigen::Vector2d submapCentre(int submap) const;
   void searchNewNode(int node);
   void searchFinishedSubmap(int submap);
   void scheduleSearch(int node, int submap);

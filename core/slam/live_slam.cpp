@@ -1,0 +1,94 @@
+#include "core/slam/live_slam.h"
+
+namespace cicerone::slam {
+
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+SlamOptions liveOptions(SlamOptions options) {
+  options.deterministic = false;  // never wait for a background result while live
+  if (options.threads < 1) options.threads = 1;
+  return options;
+}
+
+}  // namespace
+
+LiveSlam::LiveSlam(SlamOptions options)
+    : options_(liveOptions(std::move(options))), local_(options_), graph_(options_) {
+  view_ = std::make_shared<SlamMapView>();
+}
+
+LiveSlam::~LiveSlam() = default;
+
+void LiveSlam::addScan(const sensors::LaserScan& scan) {
+  if (laser_.empty()) laser_ = scan.sensor;
+  if (scan.sensor != laser_) return;  // one laser per trajectory, as offline
+  const auto t0 = Clock::now();
+  const LocalSlamResult r = local_.addScan(scan);
+  if (r.inserted) last_node_ = graph_.addNode(r);
+  match_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+  ++scans_;
+  last_local_pose_ = r.local_pose;
+  publish(r.finished_submap != nullptr);
+}
+
+void LiveSlam::publish(bool force) {
+  // Rendering the active submaps costs about a millisecond: a few times a second is plenty.
+  const auto now = Clock::now();
+  if (!force && now - last_publish_ < std::chrono::milliseconds(200) &&
+      graph_.numNodes() < nodes_at_publish_ + 20)
+    return;
+  last_publish_ = now;
+  nodes_at_publish_ = graph_.numNodes();
+
+  auto view = std::make_shared<SlamMapView>();
+  const auto& submap_poses = graph_.submapGlobalPoses();
+  for (std::size_t i = 0; i < graph_.numSubmaps(); ++i) {
+    const int id = int(i);
+    const auto& submap = graph_.submap(id);
+    auto cached = finished_images_.find(id);
+    if (cached != finished_images_.end()) {
+      // Same pixels, moved to where the latest optimisation put the submap.
+      SubmapImage moved = cached->second;
+      moved.T_map_grid = submap_poses[i] * cached->second.T_map_grid;  // stored: T_submap_grid
+      view->submaps.push_back(std::move(moved));
+      continue;
+    }
+    SubmapImage image = renderSubmapImage(*submap, submap_poses[i], id);
+    if (submap->finished()) {
+      // Keep it in the submap's own frame so that later optimisations only move it.
+      SubmapImage stored = image;
+      stored.T_map_grid = submap_poses[i].inverse() * image.T_map_grid;
+      finished_images_.emplace(id, std::move(stored));
+    }
+    view->submaps.push_back(std::move(image));
+  }
+  view->trajectory.reserve(graph_.numNodes());
+  for (std::size_t n = 0; n < graph_.numNodes(); ++n)
+    view->trajectory.push_back(graph_.nodeGlobalPose(int(n)));
+  for (const auto& c : graph_.constraints()) {
+    if (c.kind != Constraint::Kind::kLoopClosure || !c.active) continue;
+    view->loop_closures.emplace_back(graph_.submapCentre(c.submap),
+                                     graph_.nodeGlobalPose(c.node).translation());
+  }
+  if (last_node_ >= 0) {
+    view->current_pose = graph_.nodeGlobalPose(last_node_) *
+                         graph_.nodeLocalPose(last_node_).between(last_local_pose_);
+  } else {
+    view->current_pose = last_local_pose_;
+  }
+  view->has_pose = scans_ > 0;
+  view->local = local_.stats();
+  view->graph = graph_.stats();
+  view->mean_match_ms = scans_ ? 1000.0 * match_seconds_ / double(scans_) : 0.0;
+  std::lock_guard lock(view_mutex_);
+  view_ = std::move(view);
+}
+
+std::shared_ptr<const SlamMapView> LiveSlam::view() const {
+  std::lock_guard lock(view_mutex_);
+  return view_;
+}
+
+}  // namespace cicerone::slam

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "core/slam/local_slam.h"
+#include "core/slam/pose_graph.h"
+#include "core/slam/slam_map_view.h"
+
+namespace cicerone::slam {
+
+/// SLAM in a running session: local matching in the caller's thread (the engine's mapping
+/// worker), loop closure and optimisation in the pose graph's own threads, applied as soon as
+/// they are ready (never waited for). Publishes an immutable SlamMapView for the views.
+class LiveSlam {
+ public:
+  explicit LiveSlam(SlamOptions options);
+  ~LiveSlam();
+
+  /// Matches and inserts one scan; call from one thread only.
+  void addScan(const sensors::LaserScan& scan);
+  /// The latest picture; safe from any thread.
+  std::shared_ptr<const SlamMapView> view() const;
+
+ private:
+  void publish(bool force);
+
+  SlamOptions options_;
+  LocalSlam local_;
+  PoseGraph graph_;
+  std::string laser_;
+  int last_node_ = -1;
+  geometry::Pose2 last_local_pose_;
+  std::size_t scans_ = 0;
+  double match_seconds_ = 0.0;
+  std::size_t nodes_at_publish_ = 0;
+  std::chrono::steady_clock::time_point last_publish_;
+  /// Finished submaps never change: their images are rendered once, keyed by submap id.
+  std::map<int, SubmapImage> finished_images_;
+  std::map<const Submap*, int> ids_;
+
+  mutable std::mutex view_mutex_;
+  std::shared_ptr<const SlamMapView> view_;
+};
+
+}  // namespace cicerone::slam

@@ -1,0 +1,77 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+#include <thread>
+
+#include "core/slam/live_slam.h"
+#include "synthetic_world.h"
+
+using namespace cicerone;
+using namespace cicerone::slam;
+using geometry::Pose2;
+
+namespace {
+
+double distanceToWalls(const std::vector<synthetic::Wall>& walls, const Eigen::Vector2d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& w : walls) {
+    const Eigen::Vector2d e = w.b - w.a;
+    const double t = std::clamp((p - w.a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (p - (w.a + t * e)).norm());
+  }
+  return best;
+}
+
+}  // namespace
+
+// Drives a loop in the synthetic room with drifting odometry; the live view must place the
+// robot and the occupied pixels of every submap where the truth is.
+TEST(LiveSlam, ViewPlacesRobotAndWallsWhereTheyAre) {
+  LiveSlam slam(SlamOptions{});
+  const auto room = synthetic::roomWalls();
+  // One and a half laps of a 1.8 m circle around (4.2, 2.9), odometry drifting 2 % / 3 %.
+  const int kScans = 900;
+  const double step = 2.0 * 3.14159265358979 / 600.0;
+  const Pose2 start(4.2, 2.9 - 1.8, 0.0);
+  Pose2 truth = start, odometry;
+  for (int i = 0; i < kScans; ++i) {
+    if (i > 0) {
+      const Pose2 delta(1.8 * step, 0.0, step);
+      truth = truth * delta;
+      odometry = odometry * Pose2(1.02 * delta.x(), 0.0, 1.03 * delta.theta());
+    }
+    if (i == kScans - 1) std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    sensors::LaserScan scan = synthetic::simulateScan(room, truth);
+    scan.timestamp = 0.1 * i;
+    scan.has_odometry_pose = true;
+    scan.odometry_pose = odometry;
+    slam.addScan(scan);
+  }
+  const Pose2 rel = start.between(truth);
+
+  const auto view = slam.view();  // the last scan came after the publishing interval
+  ASSERT_TRUE(view && view->has_pose);
+  EXPECT_LT(view->current_pose.distanceTo(rel), 0.05);
+  EXPECT_LT(std::abs(geometry::angleDiff(view->current_pose.theta(), rel.theta())), 0.02);
+  ASSERT_GE(view->submaps.size(), 2u);
+  EXPECT_TRUE(view->submaps.front().finished);
+  EXPECT_GT(view->trajectory.size(), 20u);
+  EXPECT_GT(view->mean_match_ms, 0.0);
+  int occupied = 0, off_wall = 0;
+  for (const auto& image : view->submaps) {
+    ASSERT_EQ(image.pixels->size(), std::size_t(image.width) * std::size_t(image.height));
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) {
+        if ((*image.pixels)[std::size_t(y) * std::size_t(image.width) + std::size_t(x)] != 0)
+          continue;
+        ++occupied;
+        const Eigen::Vector2d in_map = image.T_map_grid * Eigen::Vector2d((x + 0.5) * image.resolution,
+                                                                          (y + 0.5) * image.resolution);
+        if (distanceToWalls(room, start * in_map) > 0.1) ++off_wall;
+      }
+  }
+  EXPECT_GT(occupied, 200);
+  EXPECT_LT(off_wall, occupied / 50) << off_wall << " of " << occupied
+                                     << " occupied pixels off the walls";
+}
