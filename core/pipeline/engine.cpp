@@ -1,5 +1,7 @@
 #include "core/pipeline/engine.h"
 
+#include "core/slam/live_slam.h"
+
 #include <cmath>
 
 namespace cicerone::pipeline {
@@ -22,6 +24,7 @@ Engine::Engine(EngineOptions options)
       odometry_map_(options.odometry_map),
       tracking_(options.tracking),
       governor_(options.limits) {
+  if (options.slam_enabled) slam_ = std::make_unique<slam::LiveSlam>(options.slam);
   snapshot_ = std::make_shared<Snapshot>();
 }
 
@@ -59,6 +62,7 @@ void Engine::stop() {
 void Engine::flush() {
   mapping_queue_.waitUntilDrained();
   tracking_queue_.waitUntilDrained();
+  if (slam_) slam_->publishPending();
   publish();
 }
 
@@ -144,6 +148,10 @@ void Engine::mappingLoop() {
         odometry_map_.addScan(*s);
       }
     }
+    // Outside the mapping mutex: matching takes a millisecond or two, and the publisher
+    // takes LiveSlam's own published view.
+    if (slam_)
+      if (const auto* s = std::get_if<sensors::LaserScan>(item->get())) slam_->addScan(*s);
     mapping_queue_.done();
   }
 }
@@ -269,6 +277,7 @@ void Engine::publish() {
     snap->odometry_pose = odometry_map_.latestPose();
     snap->trajectory = odometry_map_.trajectory().view();
     snap->map_points = odometry_map_.points().view();
+    if (slam_) snap->slam = slam_->view();
   }
   {
     std::lock_guard lock(control_mutex_);

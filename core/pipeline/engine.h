@@ -10,9 +10,14 @@
 #include "core/pipeline/bounded_queue.h"
 #include "core/pipeline/command_governor.h"
 #include "core/pipeline/odometry_map_builder.h"
+#include "core/slam/slam_options.h"
 #include "core/pipeline/rate_meter.h"
 #include "core/pipeline/snapshot.h"
 #include "core/pipeline/tracking_worker.h"
+
+namespace cicerone::slam {
+class LiveSlam;
+}
 
 namespace cicerone::pipeline {
 
@@ -27,6 +32,9 @@ struct EngineOptions {
   double teleop_timeout_seconds = 0.5;
   MotionLimits limits;
   OdometryMapOptions odometry_map;
+  /// Live SLAM in the mapping worker (sessions in the GUI); off for plain replays.
+  bool slam_enabled = false;
+  slam::SlamOptions slam;
   TrackingWorkerOptions tracking;  ///< leg detection, people tracking, FOLLOW
 };
 
@@ -88,6 +96,7 @@ class Engine {
   // Mapping state, owned by the mapping thread; the publisher copies views under the mutex.
   mutable std::mutex mapping_mutex_;
   OdometryMapBuilder odometry_map_;
+  std::unique_ptr<slam::LiveSlam> slam_;  ///< fed by the mapping thread; its view() is thread-safe
 
   // Latest sensor data, for snapshots.
   mutable std::mutex latest_mutex_;

@@ -14,6 +14,10 @@
 #include "core/sensors/message.h"
 #include "core/sensors/velocity_command.h"
 
+namespace cicerone::slam {
+struct SlamMapView;  // core/slam/slam_map_view.h
+}
+
 namespace cicerone::pipeline {
 
 /// Counters of one kind of message.
@@ -54,6 +58,7 @@ struct Snapshot {
   geometry::Pose2 odometry_pose;
   ChunkedLog<geometry::Pose2>::View trajectory;        ///< odom frame
   ChunkedLog<Eigen::Vector2f>::View map_points;        ///< odom frame, thinned
+  std::shared_ptr<const slam::SlamMapView> slam;       ///< live SLAM map, when it runs
   sensors::VelocityCommand command;                    ///< last command sent to the base
   std::shared_ptr<const people::PeopleFrame> people;   ///< legs and people of the newest scan
   people::FollowStatus follow;                         ///< what FOLLOW is doing

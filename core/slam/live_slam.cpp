@@ -22,6 +22,7 @@ LiveSlam::LiveSlam(SlamOptions options)
 LiveSlam::~LiveSlam() = default;
 
 void LiveSlam::addScan(const sensors::LaserScan& scan) {
+  std::lock_guard lock(state_mutex_);
   if (laser_.empty()) laser_ = scan.sensor;
   if (scan.sensor != laser_) return;  // one laser per trajectory, as offline
   const auto t0 = Clock::now();
@@ -30,17 +31,24 @@ void LiveSlam::addScan(const sensors::LaserScan& scan) {
   match_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
   ++scans_;
   last_local_pose_ = r.local_pose;
+  dirty_ = true;
   publish(r.finished_submap != nullptr);
+}
+
+void LiveSlam::publishPending() {
+  std::lock_guard lock(state_mutex_);
+  if (dirty_) publish(true);
 }
 
 void LiveSlam::publish(bool force) {
   // Rendering the active submaps costs about a millisecond: a few times a second is plenty.
   const auto now = Clock::now();
-  if (!force && now - last_publish_ < std::chrono::milliseconds(200) &&
+  if (!force && now - last_publish_ < std::chrono::milliseconds(100) &&
       graph_.numNodes() < nodes_at_publish_ + 20)
     return;
   last_publish_ = now;
   nodes_at_publish_ = graph_.numNodes();
+  dirty_ = false;
 
   auto view = std::make_shared<SlamMapView>();
   const auto& submap_poses = graph_.submapGlobalPoses();

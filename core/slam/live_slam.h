@@ -19,8 +19,10 @@ class LiveSlam {
   explicit LiveSlam(SlamOptions options);
   ~LiveSlam();
 
-  /// Matches and inserts one scan; call from one thread only.
+  /// Matches and inserts one scan (the engine's mapping thread).
   void addScan(const sensors::LaserScan& scan);
+  /// Publishes what is not published yet, e.g. when a replay is flushed; any thread.
+  void publishPending();
   /// The latest picture; safe from any thread.
   std::shared_ptr<const SlamMapView> view() const;
 
@@ -28,6 +30,7 @@ class LiveSlam {
   void publish(bool force);
 
   SlamOptions options_;
+  std::mutex state_mutex_;  ///< the matching state below; held while a scan is added
   LocalSlam local_;
   PoseGraph graph_;
   std::string laser_;
@@ -36,6 +39,7 @@ class LiveSlam {
   std::size_t scans_ = 0;
   double match_seconds_ = 0.0;
   std::size_t nodes_at_publish_ = 0;
+  bool dirty_ = false;  ///< scans added since the last publish
   std::chrono::steady_clock::time_point last_publish_;
   /// Finished submaps never change: their images are rendered once, keyed by submap id.
   std::map<int, SubmapImage> finished_images_;
