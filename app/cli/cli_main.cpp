@@ -14,8 +14,10 @@ void printUsage() {
       "Usage: cicerone-cli <command> [options]\n\n"
       "Commands:\n"
       "  replay    --log FILE [--speed max|X]   replay a CARMEN log through the engine\n"
-      "  simulate  [--sim WORLD] [--duration S] [--speed max|X]  run the simulator headless\n"
+      "  simulate  [--world WORLD] [--tour NAME] [--follow --report FILE] [--duration S] [--speed max|X]\n"
+      "            run the simulator headless (with --follow: a whole guided tour)\n"
       "  slam      --log FILE [--out TRAJ] [--map PREFIX] [--threads N]  2D laser SLAM\n"
+      "  people    --log FILE --out TRACKS.csv [--truth CSV]  detect and track people in a log\n"
       "  help      this text; 'cicerone-cli <command> --help' for a command's options\n");
 }
 
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
   if (command == "replay") return cli::runReplay(args);
   if (command == "simulate") return cli::runSimulate(args);
   if (command == "slam") return cli::runSlam(args);
+  if (command == "people") return cli::runPeople(args);
   std::fprintf(stderr, "cicerone-cli: unknown command '%s'\n\n", qPrintable(command));
   printUsage();
   return 2;

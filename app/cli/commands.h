@@ -8,5 +8,6 @@ namespace cicerone::cli {
 int runReplay(const QStringList& args);
 int runSimulate(const QStringList& args);
 int runSlam(const QStringList& args);
+int runPeople(const QStringList& args);
 
 }  // namespace cicerone::cli

@@ -8,7 +8,9 @@ namespace cicerone::cli {
 
 FollowReport::FollowReport(const sim::World& world, double robot_radius, double curator_min,
                            double curator_max)
-    : scene_(world), robot_radius_(robot_radius), curator_min_(curator_min),
+    : scene_(world),
+      robot_radius_(robot_radius),
+      curator_min_(curator_min),
       curator_max_(curator_max) {}
 
 void FollowReport::add(const sensors::GroundTruth& truth, const people::FollowStatus& status,
@@ -24,8 +26,8 @@ void FollowReport::add(const sensors::GroundTruth& truth, const people::FollowSt
   if (truth.robot_in_collision && !in_collision_) ++collisions_;
   in_collision_ = truth.robot_in_collision;
   // Clearance from the robot's footprint to walls and things (searched up to 2 m).
-  min_obstacle_clearance_ =
-      std::min(min_obstacle_clearance_, scene_.clearance(robot, robot_radius_ + 2.0, 1.3) - robot_radius_);
+  min_obstacle_clearance_ = std::min(
+      min_obstacle_clearance_, scene_.clearance(robot, robot_radius_ + 2.0, 1.3) - robot_radius_);
   const sensors::GroundTruth::Person* curator = nullptr;
   for (const auto& p : truth.people) {
     if (p.is_curator) curator = &p;
@@ -64,7 +66,8 @@ QJsonObject FollowReport::toJson(double wall_seconds, bool tour_finished) const 
   std::vector<double> sorted = distances_;
   std::sort(sorted.begin(), sorted.end());
   auto pct = [&](double q) {
-    return sorted.empty() ? 0.0 : sorted[size_t(std::min<double>(sorted.size() - 1, q * sorted.size()))];
+    return sorted.empty() ? 0.0
+                          : sorted[size_t(std::min<double>(sorted.size() - 1, q * sorted.size()))];
   };
   o["simulated_seconds"] = last_time_ - std::max(0.0, first_time_);
   o["wall_seconds"] = wall_seconds;
@@ -113,12 +116,13 @@ std::string FollowReport::summary() const {
                 "losses:           %d, slowest stop %.2f s\n"
                 "identity:         curator switches %d over %.1f m; target changes %d\n"
                 "detection:        precision %.3f recall %.3f error %.3f m\n",
-                100.0 * double(tracked_) / n, distances_.empty() ? 0.0 : distance_sum_ / double(distances_.size()),
-                distances_.empty() ? 0.0 : distance_min_, distance_max_, 100.0 * double(within_) / n,
-                min_obstacle_clearance_, min_people_clearance_, collisions_, last_status_.losses,
-                last_status_.max_stop_time, evaluator_.identitySwitchesOf(0),
-                evaluator_.trackedDistanceOf(0), target_changes_, evaluator_.precision(),
-                evaluator_.recall(), evaluator_.meanPositionError());
+                100.0 * double(tracked_) / n,
+                distances_.empty() ? 0.0 : distance_sum_ / double(distances_.size()),
+                distances_.empty() ? 0.0 : distance_min_, distance_max_,
+                100.0 * double(within_) / n, min_obstacle_clearance_, min_people_clearance_,
+                collisions_, last_status_.losses, last_status_.max_stop_time,
+                evaluator_.identitySwitchesOf(0), evaluator_.trackedDistanceOf(0), target_changes_,
+                evaluator_.precision(), evaluator_.recall(), evaluator_.meanPositionError());
   return buf;
 }
 

@@ -1,6 +1,11 @@
 #include <QCommandLineParser>
+#include <QFile>
+#include <QJsonDocument>
 #include <chrono>
 #include <cstdio>
+#include <mutex>
+
+#include "app/cli/follow_report.h"
 
 #include "app/cli/commands.h"
 #include "app/simulator_options_cli.h"
@@ -8,13 +13,137 @@
 #include "drivers/simulator_source.h"
 
 namespace cicerone::cli {
+namespace {
+
+/// A whole guided tour with FOLLOW, stepped in lock-step with the engine (every message is
+/// processed before the simulator steps on), so a run is deterministic and as fast as the CPU.
+int runFollowTour(sim::World world, sim::SimulatorOptions options, double duration,
+                  const QString& report_path, double follow_distance,
+                  const QString& record_path) {
+  // --record: the tour as a CARMEN log (FLASER + ODOM) and the people's true legs beside it.
+  std::FILE* log = nullptr;
+  std::FILE* truth_csv = nullptr;
+  if (!record_path.isEmpty()) {
+    log = std::fopen(qPrintable(record_path), "w");
+    truth_csv = std::fopen(qPrintable(record_path + ".truth.csv"), "w");
+    if (!log || !truth_csv) {
+      std::fprintf(stderr, "simulate: cannot write %s\n", qPrintable(record_path));
+      return 1;
+    }
+    std::fprintf(log, "# Cicerone simulator recording: world %s; people in %s.truth.csv\n",
+                 world.name.c_str(), qPrintable(record_path));
+    std::fprintf(truth_csv, "timestamp,person_id,x,y,left_x,left_y,right_x,right_y\n");
+  }
+  geometry::Pose2 odometry_pose;
+  pipeline::EngineOptions engine_options;
+  engine_options.mapping_overflow = pipeline::OverflowPolicy::Block;
+  engine_options.tracking.follow.distance = follow_distance;
+  engine_options.tracking.follow.robot_radius = options.robot.radius;
+  pipeline::Engine engine(engine_options);
+  std::mutex command_mutex;
+  std::optional<sensors::VelocityCommand> command;
+  engine.setCommandListener([&](const sensors::VelocityCommand& c) {
+    std::lock_guard lock(command_mutex);
+    command = c;
+  });
+  const std::string world_name = world.name;
+  FollowReport report(world, options.robot.radius);
+  sim::Simulator simulator(std::move(world), options);
+  engine.start();
+  engine.setFollow(true);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<sensors::Message> out;
+  double finished_at = -1.0;
+  while (simulator.time() < duration) {
+    {
+      std::lock_guard lock(command_mutex);
+      if (command) simulator.setCommand(*command);
+      command.reset();
+    }
+    out.clear();
+    simulator.step(out);
+    std::optional<sensors::GroundTruth> truth;
+    const sensors::LaserScan* recorded = nullptr;
+    for (auto& m : out) {
+      if (auto* g = std::get_if<sensors::GroundTruth>(&m)) truth = *g;
+      if (auto* od = std::get_if<sensors::Odometry>(&m)) {
+        odometry_pose = od->pose;
+        if (log)
+          std::fprintf(log, "ODOM %.6f %.6f %.6f %.6f %.6f 0 %.6f sim %.6f\n", od->pose.x(),
+                       od->pose.y(), od->pose.theta(), od->linear_velocity, od->angular_velocity,
+                       od->timestamp, od->timestamp);
+      }
+      if (auto* s = std::get_if<sensors::LaserScan>(&m); s && log) {
+        const geometry::Pose2 laser = odometry_pose * s->T_base_laser;
+        std::fprintf(log, "FLASER %zu", s->ranges.size());
+        for (float r : s->ranges) std::fprintf(log, " %.3f", std::isfinite(r) ? double(r) : 0.0);
+        std::fprintf(log, " %.6f %.6f %.6f %.6f %.6f %.6f %.6f sim %.6f\n", laser.x(), laser.y(),
+                     laser.theta(), odometry_pose.x(), odometry_pose.y(), odometry_pose.theta(),
+                     s->timestamp, s->timestamp);
+        recorded = s;
+      }
+    }
+    if (truth_csv && truth && recorded) {
+      const geometry::Pose2 T_laser_map = (truth->robot * recorded->T_base_laser).inverse();
+      for (const auto& p : truth->people) {
+        const Eigen::Vector2d c = T_laser_map * p.position, l = T_laser_map * p.left_leg,
+                              r = T_laser_map * p.right_leg;
+        std::fprintf(truth_csv, "%.6f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", recorded->timestamp,
+                     p.id, c.x(), c.y(), l.x(), l.y(), r.x(), r.y());
+      }
+    }
+    for (auto& m : out) {
+      engine.push(std::move(m));
+    }
+    if (!out.empty()) engine.flush();
+    if (truth) {
+      const auto frame = engine.latestPeople();
+      const auto scan = engine.latestScan();
+      const bool same_time = frame && scan && std::abs(frame->timestamp - truth->timestamp) < 1e-6;
+      report.add(*truth, engine.followStatus(), same_time ? frame.get() : nullptr,
+                 same_time ? scan.get() : nullptr);
+    }
+    if (simulator.tourFinished() && finished_at < 0) finished_at = simulator.time();
+    if (finished_at >= 0 && simulator.time() > finished_at + 5.0) break;  // she has arrived
+  }
+  engine.stop();
+  if (log) std::fclose(log);
+  if (truth_csv) std::fclose(truth_csv);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const QJsonObject json = report.toJson(wall, finished_at >= 0);
+  std::printf("world:            %s, tour %s\n", world_name.c_str(),
+              options.tour.empty() ? "(first)" : options.tour.c_str());
+  std::printf("simulated time:   %.1f s (%s), wall %.1f s\n", simulator.time(),
+              finished_at >= 0 ? "tour finished" : "tour NOT finished", wall);
+  std::printf("%s", report.summary().c_str());
+  if (!report_path.isEmpty()) {
+    QFile f(report_path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+      std::fprintf(stderr, "simulate: cannot write %s\n", qPrintable(report_path));
+      return 1;
+    }
+    f.write(QJsonDocument(json).toJson());
+    std::printf("report:           %s\n", qPrintable(report_path));
+  }
+  return 0;
+}
+
+}  // namespace
 
 int runSimulate(const QStringList& args) {
   QCommandLineParser parser;
   parser.setApplicationDescription("Runs the simulator headless through the engine.");
   parser.addHelpOption();
   app_cli::addSimulatorOptions(parser);
-  parser.addOption({"duration", "Simulated seconds (default: 60).", "s", "60"});
+  parser.addOption({"duration", "Simulated seconds (default: 60; with --follow: the whole tour, "
+                    "at most 1800).", "s", "60"});
+  parser.addOption({"follow", "FOLLOW the curator through her tour (headless, lock-step)."});
+  parser.addOption({"report", "With --follow: write the tour's report (JSON) to this file.", "file"});
+  parser.addOption({"record", "With --follow: also write the tour as a CARMEN log (FLASER, ODOM) "
+                    "with the people's true positions in FILE.truth.csv.", "file"});
+  parser.addOption({"distance", "With --follow: distance kept to the curator (1-2.5 m).", "m", "1.5"});
+  parser.addOption({"curator-waits", "With --follow: the curator waits while the robot is farther "
+                    "than this behind her (m; 0 = never).", "m", "2.3"});
   parser.process(args);
   auto options = app_cli::simulatorOptionsFrom(parser);
   auto speed = app_cli::speedFrom(parser, 0.0);
@@ -31,6 +160,19 @@ int runSimulate(const QStringList& args) {
   if (!world) {
     std::fprintf(stderr, "simulate: %s\n", world.error().message.c_str());
     return 1;
+  }
+  if (parser.isSet("follow")) {
+    auto o = options.value();
+    if (!parser.isSet("camera-rate")) o.camera.enabled = false;  // not needed, and costly
+    o.curator_waits_beyond = parser.value("curator-waits").toDouble();
+    if (!o.tour.empty() && !world->findTour(o.tour)) {
+      std::fprintf(stderr, "simulate: no tour named '%s' in %s\n", o.tour.c_str(),
+                   world->name.c_str());
+      return 1;
+    }
+    const double limit = parser.isSet("duration") ? duration : 1800.0;
+    return runFollowTour(std::move(world.value()), o, limit, parser.value("report"),
+                         parser.value("distance").toDouble(), parser.value("record"));
   }
   pipeline::EngineOptions engine_options;
   engine_options.mapping_overflow = pipeline::OverflowPolicy::Block;

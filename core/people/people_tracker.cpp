@@ -154,7 +154,12 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
   // Every leg-shaped return that no confirmed person took feeds the clutter map.
   for (size_t c = 0; c < candidates_odom_.size(); ++c) {
     const int o = owner_[c];
-    if (o < 0 || tracks_[size_t(o)].id == 0) clutter_.observe(candidates_odom_[c], t);
+    if (o >= 0 && tracks_[size_t(o)].id > 0) continue;
+    // Nor near a confirmed person: her legs while she is briefly missed are not clutter.
+    bool near_person = false;
+    for (const Track& tr : tracks_)
+      near_person |= tr.id > 0 && (tr.kf.position() - candidates_odom_[c]).norm() < 0.5;
+    if (!near_person) clutter_.observe(candidates_odom_[c], t);
   }
   for (Track& tr : tracks_) {
     if (tr.leg_count == 0) continue;

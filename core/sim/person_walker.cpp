@@ -43,6 +43,13 @@ Eigen::Vector2d PersonWalker::neutralLeg(int leg) const {
   return position_ + side * body_.stance_half_width * unit(heading_ + 1.5707963267948966);
 }
 
+void PersonWalker::detour(const std::vector<Eigen::Vector2d>& via) {
+  if (walk_.waypoints.empty() || finished_) return;
+  const double speed = std::min(0.6, target().speed);
+  auto at = walk_.waypoints.begin() + target_;
+  for (auto it = via.rbegin(); it != via.rend(); ++it) at = walk_.waypoints.insert(at, {*it, speed, 0.0});
+}
+
 void PersonWalker::update(double t, double dt, bool blocked) {
   const Eigen::Vector2d before = position_;
   if (t >= walk_.start_delay) started_ = true;

@@ -30,6 +30,9 @@ class PersonWalker {
   /// robot), so the person waits where they are instead of walking on.
   void update(double t, double dt, bool blocked = false);
 
+  /// Walks via these points before going on to the current waypoint (around the robot).
+  void detour(const std::vector<Eigen::Vector2d>& via);
+
   bool present() const { return present_; }
   /// The walk is over (for a loop: never).
   bool finished() const { return finished_; }

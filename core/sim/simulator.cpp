@@ -47,7 +47,11 @@ struct Person {
   int id;
   bool curator;
   PersonWalker walker;
+  double blocked_for = 0.0;  ///< s the robot has stood in her way
+  double turning_away = 0.0;  ///< s left to turn towards a detour before the robot blocks again
 };
+
+constexpr double kPatience = 1.5;  // s a person waits for the robot before walking around it
 
 /// A sensor that fires at k / rate for k = 1, 2, ...; exact for rates that divide the step.
 struct Schedule {
@@ -129,6 +133,39 @@ struct Simulator::Impl {
     return worst;
   }
 
+  /// A person the robot keeps blocking steps around it: beside it, then past it, on the freer side.
+  bool inSight(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const {
+    const Eigen::Vector2d d = to - from;
+    const double n = d.norm();
+    if (n < 1e-6) return true;
+    return scene.castRay(from, d / n, n, kLegTop * 0.5, false).kind == RayHit::Kind::None;
+  }
+
+  bool walkAround(Person& p, const Eigen::Vector2d& robot) {
+    const Eigen::Vector2d h(std::cos(p.walker.heading()), std::sin(p.walker.heading()));
+    const Eigen::Vector2d n(-h.y(), h.x());
+    const double body = p.walker.body().body_radius;
+    double best = -1.0;
+    std::vector<Eigen::Vector2d> via;
+    // As wide a berth as the room allows, but wide enough not to brush the robot.
+    for (double extra : {0.45, 0.3, 0.2, 0.12}) {
+      const double side = options.robot.radius + body + extra;
+      for (double s : {1.0, -1.0}) {
+        const Eigen::Vector2d a = robot + s * side * n - 0.2 * h, b = robot + s * side * n + 0.8 * h;
+        const double room =
+            std::min(scene.clearance(a, 1.0, kLegTop), scene.clearance(b, 1.0, kLegTop));
+        if (room > body + 0.12 && room > best) {  // her legs reach out a little beyond her body
+          best = room;
+          via = {a, b};
+        }
+      }
+      if (!via.empty()) break;
+    }
+    if (via.empty()) return false;
+    p.walker.detour(via);
+    return true;
+  }
+
   void physics(double dt) {
     const double t_next = double(steps + 1) * dt;
     const Eigen::Vector2d robot = base.pose().translation();
@@ -136,11 +173,26 @@ struct Simulator::Impl {
       // People do not walk through the robot: one about to bump into it waits.
       const Eigen::Vector2d to_robot = robot - p.walker.position();
       const Eigen::Vector2d facing(std::cos(p.walker.heading()), std::sin(p.walker.heading()));
+      // A curator leading the robot waits for it when it falls behind, or before she would step
+      // out of its sight (round a door frame).
+      const bool lagging = p.curator && options.curator_waits_beyond > 0.0 && p.walker.present() &&
+                           (to_robot.norm() > options.curator_waits_beyond ||
+                            (to_robot.norm() > 1.0 && !inSight(robot, p.walker.position() + 0.4 * facing)));
       const bool blocked =
-          p.walker.present() &&
-          to_robot.norm() < options.robot.radius + p.walker.body().body_radius + kPersonMargin &&
-          facing.dot(to_robot) > 0.0;
-      p.walker.update(t_next, dt, blocked);
+          lagging ||
+          (p.walker.present() &&
+           to_robot.norm() < options.robot.radius + p.walker.body().body_radius + kPersonMargin &&
+           facing.dot(to_robot) > 0.0 &&
+           // only when her straight way would touch it: walking around it is not blocked
+           std::abs(facing.x() * to_robot.y() - facing.y() * to_robot.x()) <
+               options.robot.radius + p.walker.body().body_radius + 0.05);
+      p.turning_away = std::max(0.0, p.turning_away - dt);
+      p.blocked_for = blocked && !lagging ? p.blocked_for + dt : 0.0;
+      if (p.blocked_for > kPatience) {
+        if (walkAround(p, robot)) p.turning_away = 1.0;
+        p.blocked_for = 0.0;
+      }
+      p.walker.update(t_next, dt, blocked && (lagging || p.turning_away <= 0.0));
     }
 
     base.accelerate(dt);

@@ -68,6 +68,9 @@ struct SimulatorOptions {
   double physics_dt = 0.01;  ///< s
   std::string tour;          ///< curator's tour; empty = the world's first
   bool visitors = true;      ///< other visitors walk through
+  /// A curator leading the robot waits while it is farther than this behind her (m); 0 = she
+  /// walks her tour regardless (the robot's 0.5 m/s cannot keep up with her 0.8 m/s).
+  double curator_waits_beyond = 0.0;
 };
 
 /// The virtual museum: robot, sensors and people, stepped at a fixed rate. Deterministic for a

@@ -36,3 +36,22 @@ set_tests_properties(cli.slam_aces PROPERTIES
 add_test(NAME cli.slam_bad_option
   COMMAND cicerone-cli slam --log ${CICERONE_DATASETS_DIR}/aces/aces.clf --set no_such_key=1)
 set_tests_properties(cli.slam_bad_option PROPERTIES WILL_FAIL TRUE)
+
+# FOLLOW through the museum tour, headless, and the people command on a recorded scene.
+add_test(NAME cli.simulate_follow_museum
+  COMMAND cicerone-cli simulate --world museum --follow --duration 60
+          --report ${CICERONE_ARTIFACTS_DIR}/follow_museum_60s.json)
+set_tests_properties(cli.simulate_follow_museum PROPERTIES
+  PASS_REGULAR_EXPRESSION "collisions 0\n" TIMEOUT 120)
+add_test(NAME cli.people_record_scene
+  COMMAND cicerone-cli simulate --world museum --follow --duration 60
+          --record ${CICERONE_ARTIFACTS_DIR}/people_museum_60s.clf)
+set_tests_properties(cli.people_record_scene PROPERTIES FIXTURES_SETUP people_scene TIMEOUT 120)
+add_test(NAME cli.people_log
+  COMMAND cicerone-cli people --log ${CICERONE_ARTIFACTS_DIR}/people_museum_60s.clf
+          --out ${CICERONE_ARTIFACTS_DIR}/people_museum_60s_tracks.csv
+          --truth ${CICERONE_ARTIFACTS_DIR}/people_museum_60s.clf.truth.csv)
+set_tests_properties(cli.people_log PROPERTIES FIXTURES_REQUIRED people_scene
+  PASS_REGULAR_EXPRESSION "laser scans: +600\n.*recall: +0\\.9" TIMEOUT 120)
+add_test(NAME cli.people_missing_file COMMAND cicerone-cli people --log /nonexistent/x.clf --out /tmp/x.csv)
+set_tests_properties(cli.people_missing_file PROPERTIES WILL_FAIL TRUE)

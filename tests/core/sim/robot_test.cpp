@@ -110,17 +110,26 @@ TEST(Robot, OdometryErrorGrowsWithDistance) {
   EXPECT_GT(err8, 3.0 * err1);
 }
 
-TEST(Robot, PeopleWaitInsteadOfWalkingThroughIt) {
+TEST(Robot, PeopleWaitInsteadOfWalkingThroughItThenWalkAround) {
   World w = handBuiltWorld({straightWall("w", {20, -5}, {20, 5})}, {}, {3.0, 0.0});
   Walk tour;
   tour.name = "towards the robot";
   tour.waypoints = {{{-3.0, 0.0}, 1.0, 0.0}};
   w.tours.push_back(tour);
   Simulator sim(w, exactOptions());
-  runFor(sim, 10.0);
-  const auto truth = sim.groundTruth();
-  const double gap = (truth.people.front().position - truth.robot.translation()).norm();
+  runFor(sim, 3.2);  // she reaches the robot after about 2.4 s and waits
+  auto truth = sim.groundTruth();
+  double gap = (truth.people.front().position - truth.robot.translation()).norm();
   EXPECT_GT(gap, 0.28 + 0.18);
   EXPECT_LT(gap, 1.0);
-  EXPECT_FALSE(sim.tourFinished());
+  // After a moment's patience she walks around it, never touching it, and goes on.
+  double closest = 1e9;
+  for (int k = 0; k < 150; ++k) {
+    runFor(sim, 0.1);
+    truth = sim.groundTruth();
+    if (truth.people.empty()) break;
+    closest = std::min(closest, (truth.people.front().position - truth.robot.translation()).norm());
+  }
+  EXPECT_GT(closest, 0.28 + 0.18);
+  EXPECT_TRUE(sim.tourFinished());
 }

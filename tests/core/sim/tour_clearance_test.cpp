@@ -62,10 +62,11 @@ void checkWorld(const std::string& file) {
     for (const Waypoint& wp : v.waypoints) pts.push_back(wp.position);
     checkWalk(w, "visitor " + v.name, pts, v.loop);
   }
-  // The robot starts in free space with the curator about 1.5 m in front of it.
+  // The robot starts in free space with the curator about 0.9 m in front of it: inside the 1 m
+  // zone in front of the robot where FOLLOW picks up the person to follow.
   const RobotModel robot;
   EXPECT_GE(worldDistance(w, w.robot_start.translation()), robot.radius + 0.2);
-  const Eigen::Vector2d ahead = w.robot_start * Eigen::Vector2d(1.5, 0.0);
+  const Eigen::Vector2d ahead = w.robot_start * Eigen::Vector2d(0.9, 0.0);
   EXPECT_LT((w.curator_start - ahead).norm(), 0.3);
 }
 
