@@ -17,6 +17,7 @@
 
 #include "app/session_controller.h"
 #include "core/geometry/angle.h"
+#include "core/slam/slam_map_view.h"
 #include "drivers/simulator_source.h"
 #include "widgets/camera_view.h"
 #include "widgets/lidar_view.h"
@@ -156,18 +157,26 @@ void MainWindow::buildMenus() {
   view_menu_ = menuBar()->addMenu(tr("&View"));
   for (auto* d : findChildren<QDockWidget*>()) view_menu_->addAction(d->toggleViewAction());
   view_menu_->addSeparator();
-  auto layer = [this](const QString& text, widgets::MapCanvas::Layer l) {
+  auto layer = [this](const QString& text, widgets::MapCanvas::Layer l, bool shown) {
     auto* a = view_menu_->addAction(text);
     a->setCheckable(true);
-    a->setChecked(true);
+    a->setChecked(shown);
+    map_canvas_->setLayerVisible(l, shown);
     connect(a, &QAction::toggled, this, [this, l](bool v) {
       map_canvas_->setLayerVisible(l, v);
       if (l == widgets::MapCanvas::Layer::GroundTruth) model_view_->setGroundTruthVisible(v);
+      if (l == widgets::MapCanvas::Layer::Occupancy)
+        map_canvas_->setLayerVisible(widgets::MapCanvas::Layer::OccupancyWalls, v);
     });
   };
-  layer(tr("Ground truth (simulator)"), widgets::MapCanvas::Layer::GroundTruth);
-  layer(tr("Scan points"), widgets::MapCanvas::Layer::Points);
-  layer(tr("Trajectory"), widgets::MapCanvas::Layer::Trajectory);
+  layer(tr("SLAM map"), widgets::MapCanvas::Layer::Occupancy, true);
+  layer(tr("Submap outlines"), widgets::MapCanvas::Layer::SubmapOutlines, true);
+  layer(tr("SLAM trajectory"), widgets::MapCanvas::Layer::SlamTrajectory, true);
+  layer(tr("Loop closures"), widgets::MapCanvas::Layer::LoopClosures, false);
+  layer(tr("Ground truth (simulator)"), widgets::MapCanvas::Layer::GroundTruth, true);
+  // Odometry alone drifts: its points and path are for comparison, off unless asked for.
+  layer(tr("Scan points by odometry"), widgets::MapCanvas::Layer::Points, false);
+  layer(tr("Odometry trajectory"), widgets::MapCanvas::Layer::Trajectory, false);
   view_menu_->addAction(fit_action_);
   view_menu_->addSeparator();
   auto* lang = view_menu_->addMenu(tr("&Language"));
@@ -311,7 +320,13 @@ void MainWindow::onSnapshot(const pipeline::SnapshotPtr& snap) {
                             .arg(st.topics[1].rate_hz, 0, 'f', 0)
                             .arg(st.topics[2].rate_hz, 0, 'f', 1));
   const auto& q = st.queues[0];
-  queue_label_->setText(tr("mapping queue %1/%2, dropped %3").arg(q.depth).arg(q.capacity).arg(q.dropped));
+  QString mapping = tr("mapping queue %1/%2, dropped %3").arg(q.depth).arg(q.capacity).arg(q.dropped);
+  if (snap->slam)
+    mapping += tr(" · SLAM %1 submaps, %2 loop closures, %3 ms/scan")
+                   .arg(snap->slam->submaps.size())
+                   .arg(snap->slam->graph.loop_closures)
+                   .arg(snap->slam->mean_match_ms, 0, 'f', 1);
+  queue_label_->setText(mapping);
   const auto& p = snap->odometry_pose;
   if (!time_origin_ && snap->source_time != 0.0) time_origin_ = snap->source_time;
   pose_label_->setText(tr("pose %1, %2 m, %3°  ·  cmd %4 m/s %5°/s  ·  t %6 s")

@@ -39,6 +39,7 @@ void SessionController::installSource(std::unique_ptr<drivers::DataSource> sourc
   pipeline::EngineOptions options;
   // A live session never stalls its source; a log waits for the engine and loses nothing.
   options.mapping_overflow = world_ ? pipeline::OverflowPolicy::DropOldest : pipeline::OverflowPolicy::Block;
+  options.slam_enabled = true;  // every session maps: simulator and log playback alike
   engine_ = std::make_unique<pipeline::Engine>(options);
   source_ = std::move(source);
   auto* src = source_.get();
@@ -48,9 +49,8 @@ void SessionController::installSource(std::unique_ptr<drivers::DataSource> sourc
       std::lock_guard lock(pending_mutex_);
       pending_snapshot_ = std::move(snap);
     }
-    // At most one delivery waits in the GUI's queue: a slow GUI skips snapshots, never piles up.
-    if (!delivery_posted_.exchange(true))
-      QMetaObject::invokeMethod(this, &SessionController::deliverSnapshot, Qt::QueuedConnection);
+    // Picked up by the GUI's next tick (pollFastPath): a slow GUI skips snapshots instead of
+    // piling them up, and all views change in the same tick, so the window is composed once.
   });
   engine_->start();
   started_ = false;
@@ -138,7 +138,6 @@ unsigned long long SessionController::sourceErrors() const {
 }
 
 void SessionController::deliverSnapshot() {
-  delivery_posted_ = false;
   pipeline::SnapshotPtr snap;
   {
     std::lock_guard lock(pending_mutex_);
@@ -149,6 +148,7 @@ void SessionController::deliverSnapshot() {
 
 void SessionController::pollFastPath() {
   if (!engine_) return;
+  deliverSnapshot();
   auto scan = engine_->latestScan();
   if (scan && scan != last_scan_) {
     last_scan_ = scan;

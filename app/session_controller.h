@@ -79,7 +79,6 @@ class SessionController : public QObject {
   QTimer fast_timer_;    ///< newest scan and teleop refresh, 40 Hz
   std::mutex pending_mutex_;
   pipeline::SnapshotPtr pending_snapshot_;
-  std::atomic<bool> delivery_posted_{false};
   std::shared_ptr<const sensors::LaserScan> last_scan_;
 };
 

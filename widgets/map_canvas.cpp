@@ -10,6 +10,8 @@
 
 #include "core/geometry/angle.h"
 #include "widgets/map_canvas_items.h"
+#include "widgets/slam_map_layer.h"
+#include "core/slam/slam_map_view.h"
 
 namespace cicerone::widgets {
 
@@ -19,8 +21,11 @@ constexpr double kDefaultPixelsPerMetre = 30.0;
 
 MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), scene_(new QGraphicsScene(this)) {
   setScene(scene_);
-  setBackgroundBrush(QColor(250, 250, 247));
-  setRenderHint(QPainter::Antialiasing, true);
+  // Unknown space is grey, as in map_server maps; free space is drawn white over it.
+  setBackgroundBrush(QColor(205, 205, 200));
+  // No antialiasing: stroking long antialiased paths (trajectories, constraints) costs the GUI
+  // thread tens of milliseconds per frame on a software renderer.
+  setRenderHint(QPainter::Antialiasing, false);
   setDragMode(QGraphicsView::ScrollHandDrag);
   setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
   setResizeAnchor(QGraphicsView::AnchorViewCenter);
@@ -31,10 +36,9 @@ MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), scene_(new QGraph
   scene_->setSceneRect(-500, -500, 1000, 1000);
   setToolTip(tr("Wheel: zoom about the cursor, drag: pan"));
 
-  const double z_of[] = {0.0, 10.0, 20.0, 30.0};
-  for (double z : z_of) {
+  for (int layer = 0; layer < int(Layer::kCount); ++layer) {
     auto* group = new QGraphicsItemGroup;
-    group->setZValue(z);
+    group->setZValue(10.0 * layer);
     group->setHandlesChildEvents(false);
     scene_->addItem(group);
     layers_.push_back(group);
@@ -53,6 +57,10 @@ MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), scene_(new QGraph
   ground_truth_item_->setPen(gt_pen);
   layerGroup(Layer::GroundTruth)->addToGroup(ground_truth_item_);
 
+  slam_layer_ = std::make_unique<SlamMapLayer>(SlamMapLayer::Groups{
+      layerGroup(Layer::Occupancy), layerGroup(Layer::OccupancyWalls), layerGroup(Layer::SubmapOutlines),
+      layerGroup(Layer::SlamTrajectory), layerGroup(Layer::LoopClosures)});
+
   robot_item_ = new RobotItem;
   robot_item_->setVisible(false);
   layerGroup(Layer::Robot)->addToGroup(robot_item_);
@@ -65,6 +73,8 @@ QGraphicsItemGroup* MapCanvas::layerGroup(Layer layer) const { return layers_[si
 void MapCanvas::setLayerVisible(Layer layer, bool visible) { layerGroup(layer)->setVisible(visible); }
 
 bool MapCanvas::isLayerVisible(Layer layer) const { return layerGroup(layer)->isVisible(); }
+
+std::size_t MapCanvas::submapsShown() const { return slam_layer_->submapsShown(); }
 
 std::size_t MapCanvas::pointsShown() const {
   std::size_t n = tail_chunk_ ? tail_chunk_->count() : 0;
@@ -80,6 +90,7 @@ void MapCanvas::clearMap() {
   tail_chunk_ = nullptr;
   trajectory_item_->setPath({});
   trajectory_poses_ = 0;
+  slam_layer_->clear();
   robot_item_->setVisible(false);
   fitted_once_ = false;
 }
@@ -131,7 +142,9 @@ void MapCanvas::showSnapshot(const pipeline::Snapshot& snap) {
     trajectory_poses_ = n;
   }
 
-  const auto& pose = snap.odometry_pose;
+  if (snap.slam) slam_layer_->show(*snap.slam);
+  // With SLAM the robot is where SLAM puts it in the map; without, where odometry does.
+  const auto& pose = snap.slam && snap.slam->has_pose ? snap.slam->current_pose : snap.odometry_pose;
   robot_item_->setVisible(snap.odometry.has_value() || n > 0);
   robot_item_->setPos(pose.x(), pose.y());
   robot_item_->setRotation(geometry::radToDeg(pose.theta()));

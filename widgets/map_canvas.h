@@ -15,6 +15,7 @@ namespace cicerone::widgets {
 
 class PointChunkItem;
 class RobotItem;
+class SlamMapLayer;
 
 /// The map: a scene in metres (y up) with one layer per kind of content, zoom about the
 /// cursor, pan, and a scale bar. Today it shows the odometry trajectory and the scan points
@@ -22,7 +23,19 @@ class RobotItem;
 class MapCanvas : public QGraphicsView {
   Q_OBJECT
  public:
-  enum class Layer { GroundTruth, Points, Trajectory, Robot };
+  /// Drawing order is the order here, bottom first.
+  enum class Layer {
+    Occupancy,       ///< SLAM submaps: free space
+    OccupancyWalls,  ///< SLAM submaps: occupied cells
+    SubmapOutlines,
+    GroundTruth,     ///< walls known to be true (simulator)
+    Points,          ///< scan points accumulated with odometry
+    Trajectory,      ///< odometry trajectory
+    SlamTrajectory,  ///< optimised trajectory
+    LoopClosures,
+    Robot,
+    kCount
+  };
 
   explicit MapCanvas(QWidget* parent = nullptr);
   ~MapCanvas() override;
@@ -41,6 +54,7 @@ class MapCanvas : public QGraphicsView {
   int updatesShown() const { return updates_shown_; }
   std::size_t pointsShown() const;
   std::size_t trajectoryPosesShown() const { return trajectory_poses_; }
+  std::size_t submapsShown() const;
   /// Metres per pixel at the current zoom.
   double metresPerPixel() const;
 
@@ -65,6 +79,7 @@ class MapCanvas : public QGraphicsView {
   QGraphicsPathItem* trajectory_item_ = nullptr;
   QGraphicsPathItem* ground_truth_item_ = nullptr;
   RobotItem* robot_item_ = nullptr;
+  std::unique_ptr<SlamMapLayer> slam_layer_;
   std::size_t trajectory_poses_ = 0;
   int updates_shown_ = 0;
   bool follow_robot_ = false;

@@ -15,7 +15,10 @@ SlamOptions liveOptions(SlamOptions options) {
 }  // namespace
 
 LiveSlam::LiveSlam(SlamOptions options)
-    : options_(liveOptions(std::move(options))), local_(options_), graph_(options_) {
+    : options_(liveOptions(std::move(options))),
+      local_(options_),
+      graph_(options_),
+      compositor_(options_.grid.resolution) {
   view_ = std::make_shared<SlamMapView>();
 }
 
@@ -51,27 +54,31 @@ void LiveSlam::publish(bool force) {
   dirty_ = false;
 
   auto view = std::make_shared<SlamMapView>();
+  view->composite = compositor_.latest();
+  const std::size_t in_composite = view->composite ? view->composite->submaps : 0;
   const auto& submap_poses = graph_.submapGlobalPoses();
+  std::vector<SubmapImage> finished;
   for (std::size_t i = 0; i < graph_.numSubmaps(); ++i) {
     const int id = int(i);
     const auto& submap = graph_.submap(id);
     auto cached = finished_images_.find(id);
-    if (cached != finished_images_.end()) {
-      // Same pixels, moved to where the latest optimisation put the submap.
-      SubmapImage moved = cached->second;
-      moved.T_map_grid = submap_poses[i] * cached->second.T_map_grid;  // stored: T_submap_grid
-      view->submaps.push_back(std::move(moved));
+    if (cached == finished_images_.end() && submap->finished()) {
+      // Rendered once, kept in the submap's own frame: optimisations only move it.
+      SubmapImage image = renderSubmapImage(*submap, submap_poses[i], id);
+      image.T_map_grid = submap_poses[i].inverse() * image.T_map_grid;
+      cached = finished_images_.emplace(id, std::move(image)).first;
+    }
+    if (cached == finished_images_.end()) {  // active: rendered afresh, it is still growing
+      view->submaps.push_back(renderSubmapImage(*submap, submap_poses[i], id));
       continue;
     }
-    SubmapImage image = renderSubmapImage(*submap, submap_poses[i], id);
-    if (submap->finished()) {
-      // Keep it in the submap's own frame so that later optimisations only move it.
-      SubmapImage stored = image;
-      stored.T_map_grid = submap_poses[i].inverse() * image.T_map_grid;
-      finished_images_.emplace(id, std::move(stored));
-    }
-    view->submaps.push_back(std::move(image));
+    SubmapImage placed = cached->second;
+    placed.T_map_grid = submap_poses[i] * cached->second.T_map_grid;
+    finished.push_back(placed);
+    if (i < in_composite) placed.pixels.reset();  // drawn by the composite
+    view->submaps.push_back(std::move(placed));
   }
+  requestComposite(finished, submap_poses);
   view->trajectory.reserve(graph_.numNodes());
   for (std::size_t n = 0; n < graph_.numNodes(); ++n)
     view->trajectory.push_back(graph_.nodeGlobalPose(int(n)));
@@ -92,6 +99,22 @@ void LiveSlam::publish(bool force) {
   view->mean_match_ms = scans_ ? 1000.0 * match_seconds_ / double(scans_) : 0.0;
   std::lock_guard lock(view_mutex_);
   view_ = std::move(view);
+}
+
+void LiveSlam::requestComposite(std::vector<SubmapImage>& finished,
+                                const std::vector<geometry::Pose2>& poses) {
+  // A new composite when submaps finished, or when the pose graph moved one by more than a
+  // cell; at most once a second (it takes tens of milliseconds on a large map).
+  bool moved = finished.size() != composited_submaps_;
+  for (std::size_t i = 0; !moved && i < composited_poses_.size(); ++i)
+    moved = poses[i].distanceTo(composited_poses_[i]) > options_.grid.resolution ||
+            std::abs(geometry::angleDiff(poses[i].theta(), composited_poses_[i].theta())) > 0.003;
+  const auto now = Clock::now();
+  if (!moved || now - last_composite_request_ < std::chrono::seconds(1)) return;
+  last_composite_request_ = now;
+  composited_submaps_ = finished.size();
+  composited_poses_.assign(poses.begin(), poses.begin() + std::ptrdiff_t(finished.size()));
+  compositor_.request(std::move(finished));
 }
 
 std::shared_ptr<const SlamMapView> LiveSlam::view() const {

@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "core/slam/local_slam.h"
+#include "core/slam/map_compositor.h"
 #include "core/slam/pose_graph.h"
 #include "core/slam/slam_map_view.h"
 
@@ -28,6 +29,8 @@ class LiveSlam {
 
  private:
   void publish(bool force);
+  void requestComposite(std::vector<SubmapImage>& finished,
+                        const std::vector<geometry::Pose2>& poses);
 
   SlamOptions options_;
   std::mutex state_mutex_;  ///< the matching state below; held while a scan is added
@@ -43,7 +46,10 @@ class LiveSlam {
   std::chrono::steady_clock::time_point last_publish_;
   /// Finished submaps never change: their images are rendered once, keyed by submap id.
   std::map<int, SubmapImage> finished_images_;
-  std::map<const Submap*, int> ids_;
+  MapCompositor compositor_;
+  std::size_t composited_submaps_ = 0;            ///< finished submaps in the last request
+  std::vector<geometry::Pose2> composited_poses_; ///< their poses then
+  std::chrono::steady_clock::time_point last_composite_request_;
 
   mutable std::mutex view_mutex_;
   std::shared_ptr<const SlamMapView> view_;

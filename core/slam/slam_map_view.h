@@ -26,9 +26,14 @@ struct SubmapImage {
   std::shared_ptr<const std::vector<std::uint8_t>> pixels;
 };
 
+struct CompositeImage;  // core/slam/map_compositor.h
+
 /// What live SLAM looks like at one moment: immutable, shared with the views.
 struct SlamMapView {
+  /// Every submap; the pixels are left out (null) of those already in `composite`.
   std::vector<SubmapImage> submaps;
+  /// The finished submaps 0 … composite->submaps - 1 pasted into one image at their poses.
+  std::shared_ptr<const CompositeImage> composite;
   std::vector<geometry::Pose2> trajectory;  ///< optimised node poses, map frame
   /// Loop-closure constraints as segments from the submap centre to the node (map frame).
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> loop_closures;

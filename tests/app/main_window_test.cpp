@@ -56,15 +56,17 @@ void MainWindowTest::allViewsShowTheSimulator() {
       [&] {
         return w.lidarView()->framesDrawn() > 10 && w.lidarView()->pointsDrawnLastFrame() > 100 &&
                w.cameraView()->framesDrawn() > 3 && w.mapCanvas()->updatesShown() > 10 &&
-               w.mapCanvas()->pointsShown() > 200 && w.modelView()->framesRendered() > 0;
+               w.mapCanvas()->pointsShown() > 200 && w.mapCanvas()->submapsShown() > 0 &&
+               w.modelView()->framesRendered() > 0;
       },
       15000);
   QDir().mkpath(CICERONE_ARTIFACTS_DIR);
   w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_museum.png"));
-  qInfo("lidar frames %d (points %d), camera frames %d, map updates %d (points %zu), 3D frames %d",
+  qInfo("lidar frames %d (points %d), camera frames %d, map updates %d (points %zu, SLAM submaps "
+        "%zu), 3D frames %d",
         w.lidarView()->framesDrawn(), w.lidarView()->pointsDrawnLastFrame(),
         w.cameraView()->framesDrawn(), w.mapCanvas()->updatesShown(), w.mapCanvas()->pointsShown(),
-        w.modelView()->framesRendered());
+        w.mapCanvas()->submapsShown(), w.modelView()->framesRendered());
   QVERIFY(all);
   // The camera shows the museum, not a blank frame: its pixels vary.
   const QImage img = w.cameraView()->image();

@@ -40,7 +40,17 @@ int main(int argc, char** argv) {
     if (a == "--no-3d") window.modelView()->parentWidget()->hide();
     if (a == "--no-map") window.mapCanvas()->hide();
   }
-  if (!window.openSimulator("museum", options)) return 1;
+  // --log FILE [speed]: replay a log instead (SLAM live on a large map).
+  QString log_path;
+  double log_speed = 0.0;
+  for (int i = 2; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--log") {
+      log_path = argv[i + 1];
+      if (i + 2 < argc) log_speed = std::atof(argv[i + 2]);
+    }
+  if (!(log_path.isEmpty() ? window.openSimulator("museum", options) : window.openLog(log_path)))
+    return 1;
+  if (!log_path.isEmpty()) window.setSpeed(log_speed);
   window.startSession();
 
   std::vector<double> gaps_ms;

@@ -60,6 +60,7 @@ TEST(LiveSlam, ViewPlacesRobotAndWallsWhereTheyAre) {
   EXPECT_GT(view->mean_match_ms, 0.0);
   int occupied = 0, off_wall = 0;
   for (const auto& image : view->submaps) {
+    if (!image.pixels) continue;  // in the composite, checked below
     ASSERT_EQ(image.pixels->size(), std::size_t(image.width) * std::size_t(image.height));
     for (int y = 0; y < image.height; ++y)
       for (int x = 0; x < image.width; ++x) {
@@ -74,4 +75,32 @@ TEST(LiveSlam, ViewPlacesRobotAndWallsWhereTheyAre) {
   EXPECT_GT(occupied, 200);
   EXPECT_LT(off_wall, occupied / 50) << off_wall << " of " << occupied
                                      << " occupied pixels off the walls";
+
+  // The finished submaps are pasted into one composite image in the background.
+  std::shared_ptr<const SlamMapView> later;
+  for (int i = 0; i < 60 && !(later && later->composite); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    slam.publishPending();
+    sensors::LaserScan again = synthetic::simulateScan(room, truth);
+    again.timestamp = 100.0 + i;
+    again.has_odometry_pose = true;
+    again.odometry_pose = odometry;
+    slam.addScan(again);
+    later = slam.view();
+  }
+  ASSERT_TRUE(later && later->composite);
+  const auto& composite = *later->composite;
+  EXPECT_GE(composite.submaps, 1u);
+  int composite_walls = 0, composite_off = 0;
+  for (int y = 0; y < composite.height; ++y)
+    for (int x = 0; x < composite.width; ++x) {
+      if ((*composite.pixels)[std::size_t(y) * std::size_t(composite.width) + std::size_t(x)] != 0)
+        continue;
+      ++composite_walls;
+      const Eigen::Vector2d in_map =
+          composite.origin + composite.resolution * Eigen::Vector2d(x + 0.5, y + 0.5);
+      if (distanceToWalls(room, start * in_map) > 0.1) ++composite_off;
+    }
+  EXPECT_GT(composite_walls, 200);
+  EXPECT_LT(composite_off, composite_walls / 50);
 }
