@@ -170,7 +170,7 @@ void MainWindow::buildMenus() {
     });
   };
   layer(tr("SLAM map"), widgets::MapCanvas::Layer::Occupancy, true);
-  layer(tr("Submap outlines"), widgets::MapCanvas::Layer::SubmapOutlines, true);
+  layer(tr("Submap outlines"), widgets::MapCanvas::Layer::SubmapOutlines, false);
   layer(tr("SLAM trajectory"), widgets::MapCanvas::Layer::SlamTrajectory, true);
   layer(tr("Loop closures"), widgets::MapCanvas::Layer::LoopClosures, false);
   layer(tr("Ground truth (simulator)"), widgets::MapCanvas::Layer::GroundTruth, true);

@@ -46,7 +46,10 @@ CompositeImage compositeSubmaps(const std::vector<SubmapImage>& submaps, double 
         const int cx = int(ox + c * u - sn * w), cy = int(oy + sn * u + c * w);
         if (cx < 0 || cy < 0 || cx >= out.width || cy >= out.height) continue;
         std::uint8_t& dst = (*pixels)[std::size_t(cy) * std::size_t(out.width) + std::size_t(cx)];
-        if (dst == SubmapImage::kUnknownPixel || v < dst) dst = v;  // more occupied wins
+        // A cell any submap is sure is occupied stays a wall; otherwise the clearest view
+        // wins, so that people walking through and grazing beams do not grey out free space.
+        if (dst == SubmapImage::kUnknownPixel || v == 0) dst = v;
+        else if (dst != 0) dst = std::max(dst, v);
       }
     }
     ++out.submaps;

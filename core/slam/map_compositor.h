@@ -11,8 +11,8 @@
 namespace cicerone::slam {
 
 /// One axis-aligned image of many submaps in the map frame, in the SubmapImage pixel
-/// convention: per cell the most occupied value any submap saw (walls win over free space,
-/// free space over unknown).
+/// convention: a cell is a wall if any submap is sure of it, else the clearest value any
+/// submap saw; unknown only where no submap saw it.
 struct CompositeImage {
   int width = 0;
   int height = 0;
