@@ -50,9 +50,10 @@ MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), scene_(new QGraph
   trajectory_item_->setPen(traj_pen);
   layerGroup(Layer::Trajectory)->addToGroup(trajectory_item_);
 
-  QPen gt_pen(QColor(150, 150, 160));
+  // Thin and see-through: the mapped walls must show under the true ones.
+  QPen gt_pen(QColor(40, 170, 90, 150));
   gt_pen.setCosmetic(true);
-  gt_pen.setWidthF(3.0);
+  gt_pen.setWidthF(1.5);
   ground_truth_item_ = new QGraphicsPathItem;
   ground_truth_item_->setPen(gt_pen);
   layerGroup(Layer::GroundTruth)->addToGroup(ground_truth_item_);
