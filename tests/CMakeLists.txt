@@ -30,6 +30,8 @@ if(TARGET cicerone_people_tests)
   target_link_libraries(cicerone_people_tests PRIVATE cicerone_sim)
 endif()
 cicerone_gtest(cicerone_driver_tests drivers cicerone_drivers)
+# End-to-end tests across core modules (simulator + SLAM + ...).
+cicerone_gtest(cicerone_e2e_tests core/e2e cicerone_core)
 
 add_subdirectory(bench)
 if(CICERONE_BUILD_GUI)
