@@ -28,40 +28,67 @@ void installTranslations(QApplication& app, const QString& language) {
     app.installTranslator(qt);
 }
 
-}  // namespace
+const QCommandLineOption kLogOption("log", "Replay a CARMEN log (.clf, .gz, .bz2).", "file");
+const QCommandLineOption kLangOption("lang", "Interface language (en, it).", "code");
+const QCommandLineOption kShotOption("screenshot", "Save a screenshot of the window.", "png");
+const QCommandLineOption kQuitOption("quit-after", "Quit after this many seconds.", "s");
 
-int main(int argc, char** argv) {
-  // VTK needs an OpenGL 3.2 core context: the default format must be set before the app exists.
-  widgets::VtkWidget::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName(QStringLiteral("Cicerone"));
-  QApplication::setApplicationName(QStringLiteral("Cicerone"));
-  QApplication::setApplicationVersion(QStringLiteral(CICERONE_VERSION));
-
-  QCommandLineParser parser;
+void setUpParser(QCommandLineParser& parser) {
   parser.setApplicationDescription(QStringLiteral(
       "Cicerone: supervised robot mapping of cultural-heritage sites. Without options it opens "
       "the museum simulator."));
   parser.addHelpOption();
   parser.addVersionOption();
   app_cli::addSimulatorOptions(parser);
-  const QCommandLineOption log_option("log", "Replay a CARMEN log (.clf, .gz, .bz2).", "file");
-  const QCommandLineOption lang_option("lang", "Interface language (en, it).", "code");
-  const QCommandLineOption shot_option("screenshot", "Save a screenshot of the window.", "png");
-  const QCommandLineOption quit_option("quit-after", "Quit after this many seconds.", "s");
-  parser.addOptions({log_option, lang_option, shot_option, quit_option});
+  parser.addOptions({kLogOption, kLangOption, kShotOption, kQuitOption});
+}
+
+void setApplicationNames() {
+  QCoreApplication::setOrganizationName(QStringLiteral("Cicerone"));
+  QCoreApplication::setApplicationName(QStringLiteral("Cicerone"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(CICERONE_VERSION));
+}
+
+/// --help and --version must work without a display (over ssh, in scripts): they are answered
+/// before any window system is touched.
+bool asksForHelpOrVersion(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const QByteArray a(argv[i]);
+    if (a == "--help" || a == "-h" || a == "-?" || a == "--help-all" || a == "--version" || a == "-v")
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (asksForHelpOrVersion(argc, argv)) {
+    QCoreApplication core(argc, argv);
+    setApplicationNames();
+    QCommandLineParser parser;
+    setUpParser(parser);
+    parser.process(core);  // prints and exits
+    return 0;
+  }
+  // VTK needs an OpenGL 3.2 core context: the default format must be set before the app exists.
+  widgets::VtkWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  setApplicationNames();
+  QCommandLineParser parser;
+  setUpParser(parser);
   parser.process(app);
 
-  const QString language = parser.isSet(lang_option)
-                               ? parser.value(lang_option)
+  const QString language = parser.isSet(kLangOption)
+                               ? parser.value(kLangOption)
                                : QSettings().value("ui/language", QLocale::system().name()).toString();
   installTranslations(app, language);
 
   app::MainWindow window;
   window.show();
   bool opened = false;
-  if (parser.isSet(log_option)) {
-    opened = window.openLog(parser.value(log_option));
+  if (parser.isSet(kLogOption)) {
+    opened = window.openLog(parser.value(kLogOption));
   } else {
     auto options = app_cli::simulatorOptionsFrom(parser);
     if (!options) {
@@ -78,9 +105,9 @@ int main(int argc, char** argv) {
   window.setSpeed(*speed);
   if (opened) window.startSession();
 
-  if (parser.isSet(quit_option)) {
-    const int ms = int(parser.value(quit_option).toDouble() * 1000.0);
-    const QString shot = parser.value(shot_option);
+  if (parser.isSet(kQuitOption)) {
+    const int ms = int(parser.value(kQuitOption).toDouble() * 1000.0);
+    const QString shot = parser.value(kShotOption);
     QTimer::singleShot(ms, &window, [&window, shot] {
       if (!shot.isEmpty()) window.grab().save(shot);
       window.close();

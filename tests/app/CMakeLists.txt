@@ -55,3 +55,8 @@ set_tests_properties(cli.people_log PROPERTIES FIXTURES_REQUIRED people_scene
   PASS_REGULAR_EXPRESSION "laser scans: +600\n.*recall: +0\\.9" TIMEOUT 120)
 add_test(NAME cli.people_missing_file COMMAND cicerone-cli people --log /nonexistent/x.clf --out /tmp/x.csv)
 set_tests_properties(cli.people_missing_file PROPERTIES WILL_FAIL TRUE)
+
+# --help works without a display.
+add_test(NAME app.help_without_display COMMAND cicerone --help)
+set_tests_properties(app.help_without_display PROPERTIES ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM="
+  PASS_REGULAR_EXPRESSION "--sim, --world <world>")
