@@ -106,7 +106,9 @@ void MapCanvas::showSnapshot(const pipeline::Snapshot& snap) {
   if (i < full_chunk_ids_.size()) clearMap();  // a different map (new session): start over
   const std::size_t full_in_snapshot =
       snap.map_points.last_is_partial ? chunks.size() - 1 : chunks.size();
-  for (std::size_t k = full_chunk_ids_.size(); k < chunks.size(); ++k) {
+  // Hidden layers are not kept up to date on the GUI thread; they catch up when shown.
+  const bool points_shown = isLayerVisible(Layer::Points);
+  for (std::size_t k = full_chunk_ids_.size(); points_shown && k < chunks.size(); ++k) {
     const bool is_tail = (k + 1 == chunks.size()) && (k >= full_in_snapshot);
     if (is_tail) {
       if (!tail_chunk_) {
@@ -126,9 +128,9 @@ void MapCanvas::showSnapshot(const pipeline::Snapshot& snap) {
   }
   if (tail_chunk_ && full_chunk_ids_.size() == chunks.size()) tail_chunk_->setPoints(nullptr);
 
-  // Trajectory: rebuilt only when it grew.
+  // Trajectory: rebuilt only when it grew, and only while it is shown.
   const std::size_t n = snap.trajectory.size();
-  if (n != trajectory_poses_) {
+  if (n != trajectory_poses_ && isLayerVisible(Layer::Trajectory)) {
     QPainterPath path;
     bool first = true;
     snap.trajectory.forEach([&](const geometry::Pose2& p) {

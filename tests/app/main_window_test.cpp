@@ -50,6 +50,9 @@ void MainWindowTest::allViewsShowTheSimulator() {
   w.resize(1500, 950);
   w.show();
   QVERIFY(QTest::qWaitForWindowExposed(&w));
+  // The odometry-only layers are off by default (SLAM is the map); this test checks them too.
+  w.mapCanvas()->setLayerVisible(widgets::MapCanvas::Layer::Points, true);
+  w.mapCanvas()->setLayerVisible(widgets::MapCanvas::Layer::Trajectory, true);
   QVERIFY(w.openSimulator("museum", testOptions()));
   w.startSession();
   const bool all = waitFor(
