@@ -23,6 +23,7 @@
 #include "widgets/lidar_view.h"
 #include "widgets/map_canvas.h"
 #include "widgets/model_view.h"
+#include "widgets/status_field.h"
 #include "widgets/teleop_pad.h"
 
 namespace cicerone::app {
@@ -47,7 +48,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(teleop_pad_, &widgets::TeleopPad::changed, this,
           [this](double f, double t) { session_->setTeleop(f, t); });
   connect(map_canvas_, &widgets::MapCanvas::cursorMoved, this, [this](double x, double y) {
-    cursor_label_->setText(tr("cursor %1, %2 m").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2));
+    cursor_label_->setStatusText(tr("cursor %1, %2 m").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2));
   });
   // Driving keys work wherever the focus is, except in text fields.
   qApp->installEventFilter(this);
@@ -223,10 +224,10 @@ void MainWindow::buildToolbars() {
 
 void MainWindow::buildStatusBar() {
   source_label_ = new QLabel(this);
-  rates_label_ = new QLabel(this);
-  queue_label_ = new QLabel(this);
-  pose_label_ = new QLabel(this);
-  cursor_label_ = new QLabel(this);
+  rates_label_ = new widgets::StatusField(this);
+  queue_label_ = new widgets::StatusField(this);
+  pose_label_ = new widgets::StatusField(this);
+  cursor_label_ = new widgets::StatusField(this);
   statusBar()->addWidget(source_label_);
   statusBar()->addPermanentWidget(rates_label_);
   statusBar()->addPermanentWidget(queue_label_);
@@ -315,7 +316,7 @@ void MainWindow::onSnapshot(const pipeline::SnapshotPtr& snap) {
   if (snap->ground_truth) model_view_->setRobotPose(snap->ground_truth->robot);
   const auto& st = snap->stats;
   lidar_view_->setSensorScanRate(st.topics[0].rate_hz);
-  rates_label_->setText(tr("laser %1 Hz · odometry %2 Hz · camera %3 Hz")
+  rates_label_->setStatusText(tr("laser %1 Hz · odometry %2 Hz · camera %3 Hz")
                             .arg(st.topics[0].rate_hz, 0, 'f', 1)
                             .arg(st.topics[1].rate_hz, 0, 'f', 0)
                             .arg(st.topics[2].rate_hz, 0, 'f', 1));
@@ -326,10 +327,10 @@ void MainWindow::onSnapshot(const pipeline::SnapshotPtr& snap) {
                    .arg(snap->slam->submaps.size())
                    .arg(snap->slam->graph.loop_closures)
                    .arg(snap->slam->mean_match_ms, 0, 'f', 1);
-  queue_label_->setText(mapping);
+  queue_label_->setStatusText(mapping);
   const auto& p = snap->odometry_pose;
   if (!time_origin_ && snap->source_time != 0.0) time_origin_ = snap->source_time;
-  pose_label_->setText(tr("pose %1, %2 m, %3°  ·  cmd %4 m/s %5°/s  ·  t %6 s")
+  pose_label_->setStatusText(tr("pose %1, %2 m, %3°  ·  cmd %4 m/s %5°/s  ·  t %6 s")
                            .arg(p.x(), 0, 'f', 2)
                            .arg(p.y(), 0, 'f', 2)
                            .arg(geometry::radToDeg(p.theta()), 0, 'f', 1)

@@ -17,6 +17,7 @@ class CameraView;
 class LidarView;
 class MapCanvas;
 class ModelView;
+class StatusField;
 class TeleopPad;
 }  // namespace cicerone::widgets
 
@@ -82,10 +83,10 @@ class MainWindow : public QMainWindow {
   QMenu* view_menu_ = nullptr;
 
   QLabel* source_label_ = nullptr;
-  QLabel* rates_label_ = nullptr;
-  QLabel* pose_label_ = nullptr;
-  QLabel* queue_label_ = nullptr;
-  QLabel* cursor_label_ = nullptr;
+  widgets::StatusField* rates_label_ = nullptr;
+  widgets::StatusField* pose_label_ = nullptr;
+  widgets::StatusField* queue_label_ = nullptr;
+  widgets::StatusField* cursor_label_ = nullptr;
 
   std::optional<double> time_origin_;  ///< first source time of the session, for display
   bool keys_[4] = {false, false, false, false};  ///< up, down, left, right

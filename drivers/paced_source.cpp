@@ -1,4 +1,5 @@
 #include "drivers/paced_source.h"
+#include "core/common/thread_role.h"
 
 #include <variant>
 
@@ -99,6 +100,7 @@ bool PacedSource::waitForDue(double t, std::unique_lock<std::mutex>& lock) {
 }
 
 void PacedSource::run() {
+  threads::setCurrentThreadRole(threads::Role::Sensor, "cic-source");
   std::vector<sensors::Message> batch;
   for (;;) {
     batch.clear();

@@ -21,6 +21,8 @@ constexpr double kDefaultPixelsPerMetre = 30.0;
 
 MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), scene_(new QGraphicsScene(this)) {
   setScene(scene_);
+  // Few items, some moving or growing at 10 Hz: a BSP index would be rebuilt all the time.
+  scene_->setItemIndexMethod(QGraphicsScene::NoIndex);
   // Unknown space is grey, as in map_server maps; free space is drawn white over it.
   setBackgroundBrush(QColor(205, 205, 200));
   // No antialiasing: stroking long antialiased paths (trajectories, constraints) costs the GUI
@@ -152,7 +154,8 @@ void MapCanvas::showSnapshot(const pipeline::Snapshot& snap) {
   robot_item_->setPos(pose.x(), pose.y());
   robot_item_->setRotation(geometry::radToDeg(pose.theta()));
   if (follow_robot_) centerOn(robot_item_);
-  if (auto_fit_ && (!fitted_once_ || updates_shown_ % 10 == 0)) {
+  // Refit only when the map outgrows the view: every zoom change redraws all cached items.
+  if (auto_fit_ && (!fitted_once_ || updates_shown_ % 10 == 0) && !visibleLayersFitInView()) {
     fitAll();
     fitted_once_ = true;
   }
@@ -168,13 +171,28 @@ void MapCanvas::setGroundTruthWalls(const std::vector<geometry::Segment2>& walls
   ground_truth_item_->setPath(path);
 }
 
-void MapCanvas::fitAll() {
+QRectF MapCanvas::visibleLayersBounds() const {
   // Layer groups report their children's bounds; hidden layers do not count.
   QRectF r;
   for (auto* layer : layers_)
     if (layer->isVisible()) r |= layer->childrenBoundingRect();
+  return r;
+}
+
+bool MapCanvas::visibleLayersFitInView() const {
+  const QRectF r = visibleLayersBounds();
+  if (r.isEmpty()) return true;
+  const QRectF shown = mapToScene(viewport()->rect()).boundingRect();
+  // Also refit when the map fills less than a third of the view (a new, smaller map).
+  return shown.contains(r) && r.width() * r.height() > shown.width() * shown.height() / 9.0;
+}
+
+void MapCanvas::fitAll() {
+  const QRectF r = visibleLayersBounds();
   if (r.isEmpty()) return;
-  fitInView(r.adjusted(-1, -1, 1, 1), Qt::KeepAspectRatio);
+  // A margin of 15 % on each side, so that a growing map is not refitted at every update.
+  const double margin = 0.15 * std::max(r.width(), r.height()) + 1.0;
+  fitInView(r.adjusted(-margin, -margin, margin, margin), Qt::KeepAspectRatio);
 }
 
 double MapCanvas::metresPerPixel() const {

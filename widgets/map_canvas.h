@@ -70,6 +70,8 @@ class MapCanvas : public QGraphicsView {
 
  private:
   QGraphicsItemGroup* layerGroup(Layer layer) const;
+  QRectF visibleLayersBounds() const;
+  bool visibleLayersFitInView() const;
 
   QGraphicsScene* scene_;
   std::vector<QGraphicsItemGroup*> layers_;

@@ -1,6 +1,7 @@
 #include "core/pipeline/engine.h"
 
 #include "core/slam/live_slam.h"
+#include "core/common/thread_role.h"
 
 #include <cmath>
 
@@ -134,6 +135,7 @@ void Engine::push(sensors::Message message) {
 }
 
 void Engine::mappingLoop() {
+  threads::setCurrentThreadRole(threads::Role::Mapping, "cic-mapping");
   for (;;) {
     auto item = mapping_queue_.pop(100ms);
     if (!item) {
@@ -157,6 +159,7 @@ void Engine::mappingLoop() {
 }
 
 void Engine::trackingLoop() {
+  threads::setCurrentThreadRole(threads::Role::Safety, "cic-tracking");
   auto last_message_wall = Clock::now();
   for (;;) {
     auto item = tracking_queue_.pop(50ms);
@@ -225,6 +228,7 @@ void Engine::setEmergencyStop(bool engaged) {
 }
 
 void Engine::publisherLoop() {
+  threads::setCurrentThreadRole(threads::Role::Mapping, "cic-snapshots");
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(1.0 / options_.snapshot_rate_hz));
   auto next = Clock::now() + period;

@@ -1,4 +1,5 @@
 #include "core/slam/map_compositor.h"
+#include "core/common/thread_role.h"
 
 #include <algorithm>
 #include <cmath>
@@ -86,6 +87,7 @@ std::shared_ptr<const CompositeImage> MapCompositor::latest() const {
 }
 
 void MapCompositor::run() {
+  threads::setCurrentThreadRole(threads::Role::Background, "cic-compositor");
   for (;;) {
     std::vector<SubmapImage> work;
     {

@@ -1,4 +1,5 @@
 #include "core/slam/thread_pool.h"
+#include "core/common/thread_role.h"
 
 namespace cicerone::slam {
 
@@ -33,6 +34,7 @@ void ThreadPool::waitIdle() {
 }
 
 void ThreadPool::run() {
+  threads::setCurrentThreadRole(threads::Role::Mapping, "cic-slam-pool");
   for (;;) {
     std::function<void()> job;
     {

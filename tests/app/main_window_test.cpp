@@ -14,6 +14,7 @@
 #include "widgets/map_canvas.h"
 #include "widgets/model_view.h"
 #include "widgets/vtk_widget.h"
+#include "widgets/vtk_window.h"
 
 using namespace cicerone;
 
@@ -22,6 +23,7 @@ class MainWindowTest : public QObject {
  private slots:
   void allViewsShowTheSimulator();
   void keyboardDrivesAndEmergencyStopHolds();
+  void emergencyStopWorksWhileThe3DViewHasFocus();
   void italianTranslationIsSelectable();
 };
 
@@ -136,6 +138,29 @@ void MainWindowTest::keyboardDrivesAndEmergencyStopHolds() {
   QVERIFY(w.session().emergencyStopEngaged());  // a second Space does not release it either
   QTest::keyClick(&w, Qt::Key_Space);
   QVERIFY(w.session().emergencyStopEngaged());
+}
+
+void MainWindowTest::emergencyStopWorksWhileThe3DViewHasFocus() {
+  // The 3D view is a native window of its own: keys pressed there must still stop the robot.
+  app::MainWindow w;
+  w.show();
+  w.activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(&w));
+  QVERIFY(w.openSimulator("museum", testOptions()));
+  w.startSession();
+  QWindow* view3d = w.modelView()->vtkWidget()->vtkWindow();
+  QTRY_VERIFY(view3d->isExposed());
+  QTest::mouseClick(view3d, Qt::LeftButton, Qt::NoModifier, QPoint(40, 40));
+  view3d->requestActivate();
+  QTRY_COMPARE(QGuiApplication::focusWindow(), view3d);
+  QVERIFY(!w.session().emergencyStopEngaged());
+  QTest::keyClick(view3d, Qt::Key_Escape);
+  QVERIFY(w.session().emergencyStopEngaged());
+  // Driving keys reach the robot from there too (and are refused while stopped).
+  QTest::keyPress(view3d, Qt::Key_Up);
+  QTest::qWait(600);
+  QTest::keyRelease(view3d, Qt::Key_Up);
+  QCOMPARE(w.session().latestSnapshot()->command.linear, 0.0);
 }
 
 void MainWindowTest::italianTranslationIsSelectable() {

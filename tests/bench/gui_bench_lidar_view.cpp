@@ -19,9 +19,45 @@
 
 using namespace cicerone;
 
+namespace {
+
+/// Times every event handled at the top of the event loop and reports the slow ones: which
+/// object and which event kept the GUI thread busy.
+class TracingApplication : public QApplication {
+ public:
+  TracingApplication(int& argc, char** argv) : QApplication(argc, argv) { since_start_.start(); }
+  double slow_ms = 0.0;  // 0: no tracing
+
+  bool notify(QObject* receiver, QEvent* event) override {
+    if (slow_ms <= 0.0 || depth_ > 0) return QApplication::notify(receiver, event);
+    ++depth_;
+    QElapsedTimer t;
+    t.start();
+    const int type = event->type();
+    // Taken before delivery: the event may delete its receiver (deferred deletes do).
+    const QByteArray receiver_class = receiver->metaObject()->className();
+    const QString receiver_name = receiver->objectName();
+    const bool result = QApplication::notify(receiver, event);
+    const double ms = double(t.nsecsElapsed()) / 1e6;
+    --depth_;
+    if (ms > slow_ms)
+      std::printf("slow event at %.2f s: %.1f ms, %s \"%s\", event type %d\n", double(since_start_.nsecsElapsed()) / 1e9, ms,
+                  receiver_class.constData(), qPrintable(receiver_name), type);
+    return result;
+  }
+
+ private:
+  int depth_ = 0;
+  QElapsedTimer since_start_;
+};
+
+}  // namespace
+
 int main(int argc, char** argv) {
   widgets::VtkWidget::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
+  TracingApplication app(argc, argv);
+  for (int i = 2; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--trace-slow") app.slow_ms = std::atof(argv[i + 1]);
   QApplication::setOrganizationName("CiceroneBench");
   QSettings().clear();  // the default layout, whatever an earlier run left
   const double seconds = argc > 1 ? std::atof(argv[1]) : 20.0;
@@ -52,6 +88,9 @@ int main(int argc, char** argv) {
     return 1;
   if (!log_path.isEmpty()) window.setSpeed(log_speed);
   window.startSession();
+  // --drive: the robot drives a slow circle, so the 3D view renders all the time.
+  for (int i = 2; i < argc; ++i)
+    if (std::string(argv[i]) == "--drive") window.session().setTeleop(0.3, 0.25);
 
   std::vector<double> gaps_ms;
   QElapsedTimer clock;
@@ -85,7 +124,8 @@ int main(int argc, char** argv) {
               snap ? snap->source_time : 0.0, snap ? snap->stats.topics[0].rate_hz : 0.0,
               window.lidarView()->scansReceived());
   std::printf("lidar view: %.1f frames/s\n", frames / measured);
-  std::printf("3D view: %d frames in all\n", window.modelView()->framesRendered());
+  std::printf("3D view: %d frames in all, last VTK render %.1f ms\n", window.modelView()->framesRendered(),
+              window.modelView()->vtkWidget()->lastFrameMilliseconds());
   std::printf("GUI thread gaps (2 ms timer): median %.2f ms, p99 %.2f ms, max %.2f ms\n", pct(0.5),
               pct(0.99), gaps_ms.empty() ? 0.0 : gaps_ms.back());
   return 0;

@@ -28,6 +28,7 @@ function(cicerone_widget_test test_name test_class)
 endfunction()
 cicerone_widget_test(widget_vtk_widget VtkWidgetTest)
 cicerone_widget_test(widget_model_view ModelViewTest)
+cicerone_widget_test(widget_status_field StatusFieldTest)
 
 # ---- no_qt5_in_binaries ---------------------------------------------------------------------
 # Fails if `ldd` of any listed binary names a Qt5 library (Debian builds VTK's Qt module,

@@ -1,4 +1,5 @@
-// VtkWidget: VTK renders into a Qt6 QOpenGLWidget, survives context loss, takes mouse input.
+// VtkWidget: VTK renders into a Qt6 QOpenGLWindow inside a widget, survives re-parenting,
+// takes mouse input, and shows up in widget grabs.
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkNew.h>
@@ -18,6 +19,7 @@
 
 #include "tests/widgets/widget_test_registry.h"
 #include "widgets/vtk_widget.h"
+#include "widgets/vtk_window.h"
 
 using cicerone::widgets::VtkWidget;
 
@@ -64,7 +66,7 @@ void checkRedSphere(const QImage& image) {
     if (QTest::currentTestFailed()) return;   \
   } while (false)
 
-void sendMouse(QWidget* w, QEvent::Type type, QPoint pos, Qt::MouseButton button,
+void sendMouse(QWindow* w, QEvent::Type type, QPoint pos, Qt::MouseButton button,
                Qt::MouseButtons buttons) {
   QMouseEvent event(type, QPointF(pos), w->mapToGlobal(QPointF(pos)), button, buttons,
                     Qt::NoModifier);
@@ -89,14 +91,14 @@ class VtkWidgetTest : public QObject {
     QTRY_VERIFY(w.framesRendered() >= 1);
     qInfo("first frame: %.1f ms after show (VTK render %.1f ms)", double(timer.elapsed()),
           w.lastFrameMilliseconds());
-    const QSurfaceFormat f = w.context()->format();
+    const QSurfaceFormat f = w.vtkWindow()->context()->format();
     qInfo("context: OpenGL %d.%d %s, depth %d, stencil %d, alpha %d, samples %d", f.majorVersion(),
           f.minorVersion(), f.profile() == QSurfaceFormat::CoreProfile ? "core" : "compat",
           f.depthBufferSize(), f.stencilBufferSize(), f.alphaBufferSize(), f.samples());
     QVERIFY(f.version() >= qMakePair(3, 2));
     QCOMPARE(f.profile(), QSurfaceFormat::CoreProfile);
     CHECK_RED_SPHERE(w.grabFramebuffer());
-    // grab() goes through Qt's widget compositing rather than the FBO: same picture.
+    // grab() goes through Qt's widget painting (the native window is not in it): same picture.
     CHECK_RED_SPHERE(w.grab().toImage());
   }
 
@@ -146,7 +148,7 @@ class VtkWidgetTest : public QObject {
     CHECK_RED_SPHERE(w->grabFramebuffer());
     QCOMPARE(w->contextInitializations(), 1);
 
-    // Into another top-level window: Qt destroys the GL context and makes a new one.
+    // Into another top-level window: the GL context (and VTK's textures in it) stays.
     QWidget second;
     auto* layout = new QVBoxLayout(&second);
     second.resize(340, 260);
@@ -155,9 +157,10 @@ class VtkWidgetTest : public QObject {
     int frames = w->framesRendered();
     layout->addWidget(w);
     QTRY_VERIFY(w->isVisible());
-    QTRY_COMPARE(w->contextInitializations(), 2);
-    QTRY_VERIFY(w->framesRendered() > frames);
+    QTRY_VERIFY(w->vtkWindow()->isExposed());
+    QTRY_VERIFY(w->framesRendered() > frames);  // new size: rendered again
     CHECK_RED_SPHERE(w->grabFramebuffer());
+    CHECK_RED_SPHERE(second.grab().toImage().copy(w->geometry()));
     first.close();
 
     // Floating on its own (like an undocked dock widget), then back.
@@ -166,16 +169,17 @@ class VtkWidgetTest : public QObject {
     w->resize(300, 220);
     w->show();
     QVERIFY(QTest::qWaitForWindowExposed(w));
-    QTRY_COMPARE(w->contextInitializations(), 3);
+    QTRY_VERIFY(w->vtkWindow()->isExposed());
     QTRY_VERIFY(w->framesRendered() > frames);
     CHECK_RED_SPHERE(w->grabFramebuffer());
 
     frames = w->framesRendered();
     layout->addWidget(w);
     QTRY_VERIFY(w->isVisible());
-    QTRY_COMPARE(w->contextInitializations(), 4);
+    QTRY_VERIFY(w->vtkWindow()->isExposed());
     QTRY_VERIFY(w->framesRendered() > frames);
     CHECK_RED_SPHERE(w->grabFramebuffer());
+    QCOMPARE(w->contextInitializations(), 1);
     // `second` deletes the widget: its destructor finalizes VTK while the context exists.
   }
 
@@ -191,11 +195,12 @@ class VtkWidgetTest : public QObject {
     const int frames = w.framesRendered();
 
     // Left drag rotates the trackball camera.
-    sendMouse(&w, QEvent::MouseButtonPress, {150, 100}, Qt::LeftButton, Qt::LeftButton);
+    QWindow* target = w.vtkWindow();
+    sendMouse(target, QEvent::MouseButtonPress, {150, 100}, Qt::LeftButton, Qt::LeftButton);
     for (int x = 155; x <= 220; x += 5) {
-      sendMouse(&w, QEvent::MouseMove, {x, 100}, Qt::NoButton, Qt::LeftButton);
+      sendMouse(target, QEvent::MouseMove, {x, 100}, Qt::NoButton, Qt::LeftButton);
     }
-    sendMouse(&w, QEvent::MouseButtonRelease, {220, 100}, Qt::LeftButton, Qt::NoButton);
+    sendMouse(target, QEvent::MouseButtonRelease, {220, 100}, Qt::LeftButton, Qt::NoButton);
     double after[3];
     w.renderer()->GetActiveCamera()->GetPosition(after);
     QVERIFY(std::abs(after[0] - before[0]) + std::abs(after[1] - before[1]) +
@@ -208,7 +213,7 @@ class VtkWidgetTest : public QObject {
     const double distance = w.renderer()->GetActiveCamera()->GetDistance();
     QWheelEvent wheel(QPointF(150, 100), w.mapToGlobal(QPointF(150, 100)), QPoint(),
                       QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
-    QCoreApplication::sendEvent(&w, &wheel);
+    QCoreApplication::sendEvent(target, &wheel);
     QVERIFY(w.renderer()->GetActiveCamera()->GetDistance() < distance);
   }
 
@@ -229,10 +234,10 @@ class VtkWidgetTest : public QObject {
       const QImage image = w.grabFramebuffer();  // paints: render + blit + read back
       vtk_ms += w.lastFrameMilliseconds();
     }
-    w.makeCurrent();
+    w.vtkWindow()->makeCurrent();
     qInfo("800x600 sphere on %s: %.2f ms per frame including read-back, VTK render %.2f ms",
           qPrintable(QString::fromLatin1(reinterpret_cast<const char*>(
-              w.context()->functions()->glGetString(GL_RENDERER)))),
+              w.vtkWindow()->context()->functions()->glGetString(GL_RENDERER)))),
           double(timer.elapsed()) / kFrames, vtk_ms / kFrames);
   }
 };
