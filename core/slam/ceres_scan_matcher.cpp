@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 #include <ceres/cubic_interpolation.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace cicerone::slam {
@@ -90,7 +91,8 @@ geometry::Pose2 CeresScanMatcher::match(const geometry::Pose2& prior,
   problem.AddResidualBlock(
       new ceres::AutoDiffCostFunction<OccupiedSpaceCost, ceres::DYNAMIC, 3>(
           new OccupiedSpaceCost(options_.occupied_space_weight / std::sqrt(double(points.size())),
-                                points, grid, options_.unknown_probability),
+                                points, grid,
+                                std::max(options_.unknown_probability, grid.lowestProbability())),
           int(points.size())),
       nullptr, pose);
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TranslationDeltaCost, 2, 3>(

@@ -84,7 +84,9 @@ bool ProbabilityGrid::applyLogOdds(const Eigen::Array2i& c, int delta) {
   if (update_stamp_[size_t(i)] == generation_) return false;
   update_stamp_[size_t(i)] = generation_;
   const int old_value = log_odds_[size_t(i)] == kUnknown ? 0 : log_odds_[size_t(i)];
-  log_odds_[size_t(i)] = int16_t(std::clamp(old_value + delta, int(kMinValue), int(kMaxValue)));
+  const int16_t value = int16_t(std::clamp(old_value + delta, int(kMinValue), int(kMaxValue)));
+  log_odds_[size_t(i)] = value;
+  lowest_value_ = std::min(lowest_value_, value);
   return true;
 }
 

@@ -58,6 +58,11 @@ class ProbabilityGrid {
     const int16_t v = log_odds_[flat_index];
     return v == kUnknown ? unknown : probability_table_[v];
   }
+  /// The lowest P(occupied) any cell has held (0.5 before the first update): how sure of free
+  /// space this grid is. Young grids are barely below 0.5, well-observed ones reach the minimum.
+  float lowestProbability() const {
+    return lowest_value_ > 0 ? 0.5f : probability_table_[lowest_value_];
+  }
   /// Stored log-odds (ln(p / (1 - p))) of a known cell.
   float logOdds(const Eigen::Array2i& c) const { return log_odds_[flatIndex(c)] / kLogOddsScale; }
 
@@ -92,6 +97,7 @@ class ProbabilityGrid {
   std::vector<int16_t> log_odds_;
   std::vector<uint8_t> update_stamp_;  ///< per cell: the update generation it was last changed in
   uint8_t generation_ = 0;
+  int16_t lowest_value_ = INT16_MAX;
 };
 
 }  // namespace cicerone::slam

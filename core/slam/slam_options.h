@@ -27,10 +27,12 @@ struct GridOptions {
 /// 2 * num_range_data insertions and a new one starts every num_range_data.
 struct SubmapOptions {
   int num_range_data = 60;
-  /// Until the first submap holds this many scans, scans take the odometry pose: a map of one
-  /// scan has too little contrast (p 0.6 against 0.49) and pulls the next scan back towards
-  /// where it was seen from (4 cm in the synthetic drive of local_slam_test).
-  int min_range_data_for_matching = 3;
+  /// Until the first submap holds this many scans, scans take the odometry pose. 1: every scan
+  /// after the first is matched. A scan inserted at its odometry pose brings that pose's
+  /// heading error into the first submap, and every later match then holds the map frame at
+  /// that error (1.4 deg in the museum simulator, whose odometry heading wanders 0.5 deg per
+  /// scan, with 3 here).
+  int min_range_data_for_matching = 1;
 };
 
 /// A scan becomes a pose-graph node (and is inserted into the submaps) only after this much motion.
@@ -57,12 +59,18 @@ struct CorrelativeMatcherOptions {
 
 /// Least-squares refinement against the bicubically interpolated probability grid.
 struct CeresMatcherOptions {
+  /// The occupied-space residuals are scaled by 1/sqrt(N): their sum is the mean cost per point.
   double occupied_space_weight = 1.0;
   double translation_weight = 3.0;   ///< pull towards the odometry prediction
   double rotation_weight = 4.0;      ///< pull towards the correlative estimate
   int max_iterations = 20;
-  /// Here unknown counts as free (the minimum): a wall seen from one side only is then
-  /// symmetric (free | occupied | "free"), and the interpolated optimum is not biased outwards.
+  /// A never-seen cell counts as the freest cell seen in the grid, and at least this. Then the
+  /// unseen side of a wall seen from one side only is as unattractive as its free side, so the
+  /// interpolated optimum is not biased either way: in a well-observed grid unknown counts as
+  /// free (0.1; 0.5 there biased the synthetic room by 1.7 cm outwards), in a young grid as
+  /// once-seen free space (0.49). Counting unknown as 0.1 in a young grid made the seen side of
+  /// every wall far more attractive, so each scan was pulled back towards where the map had
+  /// been seen from (matched from its first scans, the museum robot "froze": 1.5 m behind).
   float unknown_probability = 0.1f;
 };
 

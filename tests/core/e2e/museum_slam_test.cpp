@@ -29,15 +29,17 @@ double distanceToWalls(const sim::World& world, const Eigen::Vector2d& p) {
 
 }  // namespace
 
-// DISABLED: it fails today, and that is a finding, not a flaky test. Measured with the default
-// options: mean trajectory error 0.110 m, max 0.208 m, heading max 1.68 deg; 2534 of 5108 wall
-// cells (50 %) within 0.1 m of a true wall. The map frame is rotated by 1.4 deg from the
-// first metres on: the first submap is built from odometry poses (min_range_data_for_matching
-// = 3) while the simulated odometry drifts 0.03 rad/m (wheel scales 1.005 / 0.995), and along
-// the corridor nothing turns it back. Matching from the first scan on (1 or 2) makes it worse
-// (1.5 m: the corridor is degenerate along its axis). See docs/slam.md, "Not done yet".
-// Run it with --gtest_also_run_disabled_tests.
-TEST(MuseumSlam, DISABLED_TrajectoryAndWallsMatchTheSimulatorsTruth) {
+// Thresholds, and why (measured with the default options: mean error 0.043 m, max 0.062 m,
+// heading max 0.31 deg, 97 % of the sure wall cells within 0.1 m of a true wall):
+// - The map frame is the start pose, so a heading error turns everything after it. Parallel
+//   corridor walls fix the heading well: 0.5 deg at most (it was 1.7 deg when the first submap
+//   was built from odometry poses, whose heading wanders 0.5 deg per scan in this simulator).
+// - Translation: along the corridor's axis only the far end wall and the door jambs constrain
+//   the pose, each seen in 5 cm cells, so about half a cell of offset (2.5 cm along, 2 cm
+//   across) is fixed in the first metre and kept. Mean 5 cm, max 8 cm.
+// - Walls: 90 %. The rest are real returns that are not walls (obstacles, people who stood
+//   still) and the cells at the far end seen at grazing angles.
+TEST(MuseumSlam, TrajectoryAndWallsMatchTheSimulatorsTruth) {
   auto world = sim::loadWorld(CICERONE_SOURCE_DIR "/resources/worlds/museum.json");
   ASSERT_TRUE(world) << world.error().message;
   sim::SimulatorOptions options;
@@ -79,9 +81,9 @@ TEST(MuseumSlam, DISABLED_TrajectoryAndWallsMatchTheSimulatorsTruth) {
   ASSERT_GT(farthest, 5.0) << "the robot did not get far down the corridor";
   ASSERT_GT(scans, 400);
   const double mean_error = sum_error / std::ceil(scans / 10.0);
-  EXPECT_LT(mean_error, 0.06) << "mean trajectory error";
-  EXPECT_LT(max_error, 0.15);
-  EXPECT_LT(geometry::radToDeg(max_heading_error), 3.0);
+  EXPECT_LT(mean_error, 0.05) << "mean trajectory error";
+  EXPECT_LT(max_error, 0.08);
+  EXPECT_LT(geometry::radToDeg(max_heading_error), 0.5);
 
   // The mapped walls: every cell SLAM is sure is occupied lies on a true wall or obstacle.
   std::shared_ptr<const slam::SlamMapView> view;
@@ -108,8 +110,7 @@ TEST(MuseumSlam, DISABLED_TrajectoryAndWallsMatchTheSimulatorsTruth) {
           view->composite->resolution,
           geometry::Pose2(view->composite->origin.x(), view->composite->origin.y(), 0.0));
   ASSERT_GT(walls, 300);
-  // Obstacles and the people who stood still are real returns but not walls: allow 15 %.
-  EXPECT_GT(double(on_wall) / walls, 0.85) << on_wall << " of " << walls << " wall cells on a wall";
+  EXPECT_GT(double(on_wall) / walls, 0.90) << on_wall << " of " << walls << " wall cells on a wall";
   std::printf("museum corridor (%.1f m out and back): mean error %.3f m, max %.3f m, heading max %.2f deg, %d of %d wall "
               "cells on true walls\n", farthest, mean_error, max_error, geometry::radToDeg(max_heading_error),
               on_wall, walls);
