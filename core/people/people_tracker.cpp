@@ -16,11 +16,12 @@ struct Pairing {
 }  // namespace
 
 PeopleTracker::PeopleTracker(PeopleTrackerOptions options)
-    : options_(options), detector_(options.detector), clutter_(options.clutter) {}
+    : options_(options), detector_(options.detector), clutter_(options.clutter), heading_(options.heading) {}
 
 void PeopleTracker::reset() {
   tracks_.clear();
   clutter_.clear();
+  heading_.reset();
   frame_ = {};
   has_time_ = false;
 }
@@ -70,6 +71,29 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
   }
 }
 
+bool PeopleTracker::leftAPlaceEmpty(const Track& tr) const {
+  if (!scan_) return false;
+  // Her legs now: her own, and any leg-shaped return within a stride of her (the other leg,
+  // which may hide her old place when she walks towards the laser).
+  std::vector<Eigen::Vector2d>& own = own_legs_scratch_;
+  own.clear();
+  for (int l = 0; l < tr.leg_count; ++l) own.push_back(T_laser_odom_ * tr.legs[size_t(l)]);
+  for (size_t c = 0; c < candidates_odom_.size(); ++c)
+    if ((candidates_odom_[c] - tr.kf.position()).norm() < options_.max_leg_separation)
+      own.push_back(frame_.candidates[c].position);
+  const std::span<const Eigen::Vector2d> own_legs(own);
+  // Any place she stood a moment ago will do: her first legs may have been a door jamb's.
+  const double now = tr.history.back().t;
+  for (const auto& sample : tr.history) {
+    if (now - sample.t < options_.vacated_age) break;
+    for (int l = 0; l < sample.leg_count; ++l)
+      if (placeEvidence(*scan_, T_laser_odom_ * sample.legs[size_t(l)], own_legs,
+                        options_.vacated) == PlaceEvidence::Vacated)
+        return true;
+  }
+  return false;
+}
+
 void PeopleTracker::confirm(Track& tr, double t) {
   if (tr.id > 0) return;
   // A candidate standing on static clutter is dropped (a person standing there is found again
@@ -81,7 +105,7 @@ void PeopleTracker::confirm(Track& tr, double t) {
     tr.last_seen = -1e300;  // removed below
     return;
   }
-  if (tr.history.size() < 6 || tr.hits < options_.min_hits) return;
+  if (int(tr.history.size()) < options_.min_samples || tr.hits < options_.min_hits) return;
   const double span = tr.history.back().t - tr.history.front().t;
   if (span < 0.8 * options_.motion_window) return;
   // Means of the window's thirds: a person walks steadily one way, while a candidate that
@@ -121,7 +145,7 @@ void PeopleTracker::confirm(Track& tr, double t) {
   }
   if (steady && leg_moved >= options_.min_displacement &&
       displacement >= options_.min_displacement && speed >= options_.min_speed &&
-      speed <= options_.max_speed) {
+      speed <= options_.max_speed && (!options_.require_vacated || leftAPlaceEmpty(tr))) {
     tr.id = next_id_++;
   }
 }
@@ -136,6 +160,9 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
 
   frame_.timestamp = t;
   frame_.T_odom_laser = T_odom_base * scan.T_base_laser;
+  if (options_.refine_heading) frame_.T_odom_laser = heading_.refine(scan, frame_.T_odom_laser);
+  T_laser_odom_ = frame_.T_odom_laser.inverse();
+  scan_ = &scan;
   detector_.detect(scan, frame_.candidates);
   candidates_odom_.resize(frame_.candidates.size());
   for (size_t c = 0; c < frame_.candidates.size(); ++c)
@@ -233,8 +260,9 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
   }
   std::erase_if(tracks_, [](const Track& tr) { return tr.last_seen == -1e300; });
 
+  scan_ = nullptr;
   // The frame: confirmed people in the odom frame and in this scan's laser frame.
-  const geometry::Pose2 T_laser_odom = frame_.T_odom_laser.inverse();
+  const geometry::Pose2 T_laser_odom = T_laser_odom_;
   const double c = std::cos(T_laser_odom.theta()), s = std::sin(T_laser_odom.theta());
   const Eigen::Matrix2d R_laser_odom = (Eigen::Matrix2d() << c, -s, s, c).finished();
   frame_.people.clear();

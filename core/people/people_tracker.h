@@ -4,10 +4,12 @@
 #include <vector>
 
 #include "core/geometry/pose2.h"
+#include "core/people/heading_refiner.h"
 #include "core/people/kalman_track.h"
 #include "core/people/leg_detector.h"
 #include "core/people/people_frame.h"
 #include "core/people/static_clutter_map.h"
+#include "core/people/vacated_space.h"
 #include "core/sensors/laser_scan.h"
 
 namespace cicerone::people {
@@ -30,6 +32,12 @@ struct PeopleTrackerOptions {
   double max_speed = 1.5;           ///< m/s, mean over the window (a swing leg is faster)
   double motion_window = 0.6;       ///< s over which the mean speed is measured
   double min_displacement = 0.15;   ///< m over that window, well above the detector's jitter
+  /// A candidate is confirmed only when the current scan sees through a place one of its legs
+  /// held at the start of the window (ego-motion artefacts leave their legs where they were).
+  bool require_vacated = true;
+  VacatedSpaceOptions vacated;
+  double vacated_age = 0.2;  ///< s: places held at least this long ago are checked
+  int min_samples = 6;  ///< measurements within the window before a candidate can be confirmed
   int min_hits = 4;                 ///< scans that saw a candidate before it can be confirmed
   double tentative_timeout = 0.35;  ///< s unseen before a candidate is dropped
   /// s a confirmed person may stay unseen (one leg behind the other, behind a pillar) and keep
@@ -38,6 +46,9 @@ struct PeopleTrackerOptions {
   /// Two confirmed people closer than this are one person tracked twice: the younger goes.
   double duplicate_distance = 0.25;
   StaticClutterOptions clutter;
+  /// Correct odometry's heading by aligning consecutive scans (wheel slip while turning).
+  bool refine_heading = true;
+  HeadingRefinerOptions heading;
 };
 
 /// Leg detection plus multi-person tracking: one Kalman filter per person in the odom frame
@@ -50,6 +61,8 @@ class PeopleTracker {
   explicit PeopleTracker(PeopleTrackerOptions options = {});
 
   /// Processes one scan taken at base pose `T_odom_base` (odometry) and returns the frame.
+  /// The frame's T_odom_laser is odometry's pose with the heading refined against the previous
+  /// scan: people's odom positions are in that frame (use it, not odometry, to compare).
   const PeopleFrame& update(const sensors::LaserScan& scan, const geometry::Pose2& T_odom_base);
   const PeopleFrame& frame() const { return frame_; }
   void reset();
@@ -78,13 +91,18 @@ class PeopleTracker {
   void associate(bool confirmed_pass, double t);
   void confirm(Track& track, double t);
   double gateOf(const Track& track) const;
+  bool leftAPlaceEmpty(const Track& track) const;
 
   PeopleTrackerOptions options_;
   LegDetector detector_;
   PeopleFrame frame_;
   std::vector<Track> tracks_;
   StaticClutterMap clutter_;
+  HeadingRefiner heading_;
   std::vector<Eigen::Vector2d> candidates_odom_;
+  const sensors::LaserScan* scan_ = nullptr;  ///< the scan being processed, during update()
+  geometry::Pose2 T_laser_odom_;
+  mutable std::vector<Eigen::Vector2d> own_legs_scratch_;
   std::vector<int> owner_;    ///< per candidate: index into tracks_, or -1
   std::vector<bool> static_;  ///< per candidate: on static clutter
   double last_time_ = 0.0;

@@ -24,7 +24,10 @@ bool TrackingWorker::process(const sensors::Message& message) {
       scan->has_odometry_pose ? scan->odometry_pose : odometry_pose_.value_or(geometry::Pose2{});
   const auto& frame = tracker_.update(*scan, T_odom_base);
   frame_ = std::make_shared<const people::PeopleFrame>(frame);
-  const auto cmd = follow_.update(frame, *scan, T_odom_base, sonar_ ? &*sonar_ : nullptr);
+  // The tracker's frame has odometry's heading refined by scan alignment: the controller must
+  // see the robot in that same frame as the people.
+  const geometry::Pose2 T_tracker_base = frame.T_odom_laser * scan->T_base_laser.inverse();
+  const auto cmd = follow_.update(frame, *scan, T_tracker_base, sonar_ ? &*sonar_ : nullptr);
   if (follow_.engaged())
     request_ = cmd;
   else

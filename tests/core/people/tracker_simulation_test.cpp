@@ -88,11 +88,12 @@ TEST(TrackerSimulation, StandingRobotAmongChairsAndTheEasel) {
   EXPECT_GE(a.recall(), 0.55);  // not yet the target, as above
 }
 
-// Known gap (docs/people.md): while the robot turns, table legs coming into view pair up and
-// their midpoint seems to move; precision is far below the target. Disabled until fixed.
-TEST(TrackerSimulation, DISABLED_MovingRobotCompensatesEgoMotion) {
-  // Turning on the spot sweeps every static leg-shaped thing across the view: with odometry
-  // they stay still in the odom frame and never become people.
+TEST(TrackerSimulation, MovingRobotCompensatesEgoMotion) {
+  // Turning on the spot sweeps every static leg-shaped thing across the view. Two things made
+  // them people before: table legs coming into view one after the other (their pair's midpoint
+  // seemed to walk), and wheel slip (odometry's heading drifts by up to 0.05 rad/s while
+  // turning, so a table leg 3 m away moves 0.15 m/s in the odom frame). The heading is now
+  // refined by scan alignment, and a candidate must have left a place empty.
   const auto e = run(museum(), {6.5, 3.0, 0.0}, 60.0, {0.0, 0.0, 0.5});
   print("turning", e);
   EXPECT_GE(e.precision(), 0.95);
