@@ -32,6 +32,7 @@ const QCommandLineOption kLogOption("log", "Replay a CARMEN log (.clf, .gz, .bz2
 const QCommandLineOption kLangOption("lang", "Interface language (en, it).", "code");
 const QCommandLineOption kShotOption("screenshot", "Save a screenshot of the window.", "png");
 const QCommandLineOption kQuitOption("quit-after", "Quit after this many seconds.", "s");
+const QCommandLineOption kFollowOption("follow", "Engage FOLLOW as soon as the session starts.");
 
 void setUpParser(QCommandLineParser& parser) {
   parser.setApplicationDescription(QStringLiteral(
@@ -40,7 +41,7 @@ void setUpParser(QCommandLineParser& parser) {
   parser.addHelpOption();
   parser.addVersionOption();
   app_cli::addSimulatorOptions(parser);
-  parser.addOptions({kLogOption, kLangOption, kShotOption, kQuitOption});
+  parser.addOptions({kLogOption, kLangOption, kShotOption, kQuitOption, kFollowOption});
 }
 
 void setApplicationNames() {
@@ -104,6 +105,7 @@ int main(int argc, char** argv) {
   }
   window.setSpeed(*speed);
   if (opened) window.startSession();
+  if (opened && parser.isSet(kFollowOption)) window.setFollowEngaged(true);
 
   if (parser.isSet(kQuitOption)) {
     const int ms = int(parser.value(kQuitOption).toDouble() * 1000.0);

@@ -1,6 +1,7 @@
 #include "app/main_window.h"
 
 #include <QAction>
+#include <algorithm>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -11,6 +12,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
@@ -43,10 +45,18 @@ MainWindow::MainWindow(QWidget* parent)
 
   connect(session_.get(), &SessionController::snapshotReady, this, &MainWindow::onSnapshot);
   connect(session_.get(), &SessionController::scanReady, lidar_view_, &widgets::LidarView::setScan);
+  connect(session_.get(), &SessionController::peopleReady, lidar_view_, &widgets::LidarView::setPeople);
+  connect(session_.get(), &SessionController::followStatusChanged, this, &MainWindow::showFollowStatus);
+  connect(lidar_view_, &widgets::LidarView::personClicked, this, [this](int id) {
+    session_->selectFollowTarget(id);
+    statusBar()->showMessage(tr("Following person #%1.").arg(id), 5000);
+  });
   connect(session_.get(), &SessionController::sourceChanged, this, &MainWindow::onSourceChanged);
   connect(session_.get(), &SessionController::runStateChanged, this, &MainWindow::updateRunState);
-  connect(teleop_pad_, &widgets::TeleopPad::changed, this,
-          [this](double f, double t) { session_->setTeleop(f, t); });
+  connect(teleop_pad_, &widgets::TeleopPad::changed, this, [this](double f, double t) {
+    if (f != 0.0 || t != 0.0) takeOverFromFollow();
+    session_->setTeleop(f, t);
+  });
   connect(map_canvas_, &widgets::MapCanvas::cursorMoved, this, [this](double x, double y) {
     cursor_label_->setStatusText(tr("cursor %1, %2 m").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2));
   });
@@ -117,6 +127,14 @@ void MainWindow::buildActions() {
                                "(Space or Esc engages; click to release)"));
   connect(estop_action_, &QAction::triggered, this, &MainWindow::toggleEmergencyStop);
 
+  follow_action_ = new QAction(tr("FOLLOW"), this);
+  follow_action_->setCheckable(true);
+  follow_action_->setShortcut(Qt::Key_F);
+  follow_action_->setToolTip(tr("Follow the curator: the nearest moving person within 1 m in "
+                                "front of the robot, or the person you click in the lidar view "
+                                "(F). Driving by hand ends it."));
+  connect(follow_action_, &QAction::triggered, this, &MainWindow::setFollow);
+
   fit_action_ = new QAction(tr("&Fit map"), this);
   fit_action_->setShortcut(Qt::CTRL | Qt::Key_0);
   connect(fit_action_, &QAction::triggered, map_canvas_, &widgets::MapCanvas::fitAll);
@@ -137,6 +155,68 @@ void MainWindow::toggleEmergencyStop(bool engaged) {
   updateRunState();
 }
 
+void MainWindow::setFollow(bool engaged) {
+  session_->setFollow(engaged);
+  if (engaged) teleop_pad_->setKeyState(false, false, false, false);
+  statusBar()->showMessage(engaged ? tr("FOLLOW on: walk in front of the robot, within 1 m.")
+                                   : tr("FOLLOW off."),
+                           5000);
+}
+
+void MainWindow::setFollowEngaged(bool engaged) {
+  follow_action_->setChecked(engaged);
+  setFollow(engaged);
+}
+
+void MainWindow::takeOverFromFollow() {
+  if (!follow_action_->isChecked()) return;
+  follow_action_->setChecked(false);
+  session_->setFollow(false);
+  statusBar()->showMessage(tr("Driving by hand: FOLLOW is off."), 5000);
+}
+
+void MainWindow::showFollowStatus(const people::FollowStatus& st) {
+  lidar_view_->setFollowStatus(st);
+  QString text;
+  QString colour;
+  switch (st.state) {
+    case people::FollowState::Off:
+      text = tr("follow: off");
+      colour = "#d8d8d8";
+      break;
+    case people::FollowState::Searching:
+      text = tr("follow: searching");
+      colour = "#9cc8ff";
+      break;
+    case people::FollowState::Following:
+      text = tr("following #%1 · %2 m").arg(st.target_id).arg(st.distance, 0, 'f', 2);
+      colour = "#8fe09a";
+      break;
+    case people::FollowState::Waiting:
+      text = tr("target #%1 lost · waiting").arg(st.target_id);
+      colour = "#ffd36b";
+      break;
+    case people::FollowState::ObstacleStop:
+      text = tr("obstacle at %1 m · stopped").arg(st.clearance, 0, 'f', 2);
+      colour = "#ffa060";
+      break;
+    case people::FollowState::EmergencyStop:
+      text = tr("emergency stop");
+      colour = "#ff8080";
+      break;
+  }
+  follow_state_label_->setText(text);
+  follow_state_label_->setStyleSheet(
+      QStringLiteral("QLabel { background: %1; color: black; padding: 2px 8px; border-radius: 3px; }")
+          .arg(colour));
+  // The button shows whether FOLLOW is engaged, whoever engaged it (a click on a person does).
+  const bool engaged = st.state != people::FollowState::Off;
+  if (follow_action_->isChecked() != engaged) {
+    QSignalBlocker block(follow_action_);
+    follow_action_->setChecked(engaged);
+  }
+}
+
 void MainWindow::buildMenus() {
   auto* file = menuBar()->addMenu(tr("&File"));
   auto* worlds = file->addMenu(tr("&Simulator"));
@@ -153,6 +233,7 @@ void MainWindow::buildMenus() {
   auto* session = menuBar()->addMenu(tr("&Session"));
   session->addActions({start_action_, pause_action_, step_action_, stop_action_});
   session->addSeparator();
+  session->addAction(follow_action_);
   session->addAction(estop_action_);
 
   view_menu_ = menuBar()->addMenu(tr("&View"));
@@ -215,11 +296,30 @@ void MainWindow::buildToolbars() {
   safety->toggleViewAction()->setEnabled(false);
   safety->toggleViewAction()->setVisible(false);
   addToolBar(Qt::TopToolBarArea, safety);
+  // FOLLOW and its state sit here too: what the robot is doing must always be visible.
+  auto* follow_button = new QToolButton(safety);
+  follow_button->setDefaultAction(follow_action_);
+  follow_button->setObjectName("followButton");
+  follow_button->setMinimumHeight(34);
+  follow_button->setStyleSheet("QToolButton { font-weight: bold; padding: 4px 12px; }"
+                               "QToolButton:checked { background: #2a9d3a; color: white; }");
+  safety->addWidget(follow_button);
+  follow_state_label_ = new QLabel(safety);
+  follow_state_label_->setObjectName("followState");
+  // Fixed size: the distance changes 40 times a second and must not relayout the window.
+  int widest = 0;
+  for (const QString& t : {tr("target #%1 lost · waiting").arg(999), tr("following #%1 · %2 m").arg(999).arg(10.0, 0, 'f', 2),
+                           tr("obstacle at %1 m · stopped").arg(10.0, 0, 'f', 2), tr("follow: searching"), tr("emergency stop")})
+    widest = std::max(widest, follow_state_label_->fontMetrics().horizontalAdvance(t));
+  follow_state_label_->setFixedSize(widest + 30, 26);
+  safety->addWidget(follow_state_label_);
+  safety->addSeparator();
   estop_button_ = new QToolButton(safety);
   estop_button_->setDefaultAction(estop_action_);
   estop_button_->setObjectName("emergencyStopButton");
   estop_button_->setMinimumHeight(34);
   safety->addWidget(estop_button_);
+  showFollowStatus({});
 }
 
 void MainWindow::buildStatusBar() {
@@ -376,6 +476,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     default: return QMainWindow::eventFilter(watched, event);
   }
   const bool down = event->type() == QEvent::KeyPress;
+  if (down) takeOverFromFollow();
   if (keys_[index] != down) {
     keys_[index] = down;
     teleop_pad_->setKeyState(keys_[0], keys_[1], keys_[2], keys_[3]);

@@ -40,6 +40,8 @@ class MainWindow : public QMainWindow {
   void startSession();
   /// Playback or simulation speed (0 = as fast as possible), as chosen in the toolbar.
   void setSpeed(double factor);
+  /// FOLLOW on or off, as the toolbar button does.
+  void setFollowEngaged(bool engaged);
 
   widgets::LidarView* lidarView() const { return lidar_view_; }
   widgets::CameraView* cameraView() const { return camera_view_; }
@@ -61,6 +63,10 @@ class MainWindow : public QMainWindow {
   void onSnapshot(const pipeline::SnapshotPtr& snapshot);
   void updateRunState();
   void toggleEmergencyStop(bool engaged);
+  void setFollow(bool engaged);
+  void showFollowStatus(const people::FollowStatus& status);
+  /// The curator takes over with the pad or the keys: FOLLOW lets go.
+  void takeOverFromFollow();
   void openLogDialog();
   void showAbout();
   void setLanguage(const QString& code);
@@ -78,6 +84,8 @@ class MainWindow : public QMainWindow {
   QAction* stop_action_ = nullptr;
   QAction* estop_action_ = nullptr;
   QAction* fit_action_ = nullptr;
+  QAction* follow_action_ = nullptr;
+  QLabel* follow_state_label_ = nullptr;
   QComboBox* speed_box_ = nullptr;
   QToolButton* estop_button_ = nullptr;
   QMenu* view_menu_ = nullptr;

@@ -70,6 +70,8 @@ void SessionController::close() {
   world_.reset();
   started_ = false;
   last_scan_.reset();
+  last_people_.reset();
+  last_follow_ = {};
 }
 
 QString SessionController::sourceName() const {
@@ -125,6 +127,18 @@ void SessionController::setEmergencyStop(bool engaged) {
   emit runStateChanged();
 }
 
+void SessionController::setFollow(bool engaged) {
+  if (engine_) engine_->setFollow(engaged);
+}
+
+void SessionController::selectFollowTarget(int id) {
+  if (engine_) engine_->selectFollowTarget(id);
+}
+
+people::FollowStatus SessionController::followStatus() const {
+  return engine_ ? engine_->followStatus() : people::FollowStatus{};
+}
+
 bool SessionController::emergencyStopEngaged() const {
   return engine_ && engine_->emergencyStopEngaged();
 }
@@ -153,6 +167,18 @@ void SessionController::pollFastPath() {
   if (scan && scan != last_scan_) {
     last_scan_ = scan;
     emit scanReady(scan);
+  }
+  // People and the follow state at the lidar view's pace: they are what the curator watches.
+  auto people = engine_->latestPeople();
+  if (people && people != last_people_) {
+    last_people_ = people;
+    emit peopleReady(people);
+  }
+  const people::FollowStatus follow = engine_->followStatus();
+  if (follow.state != last_follow_.state || follow.target_id != last_follow_.target_id ||
+      follow.distance != last_follow_.distance || follow.clearance != last_follow_.clearance) {
+    last_follow_ = follow;
+    emit followStatusChanged(follow);
   }
   // Held controls are repeated: the engine treats a request it stops hearing as "let go".
   if (teleop_forward_ != 0.0 || teleop_turn_ != 0.0)

@@ -51,6 +51,11 @@ class SessionController : public QObject {
   /// Fractions of the teleoperation speeds (-1..1); repeated by the controller while held.
   void setTeleop(double forward, double turn);
   void setEmergencyStop(bool engaged);
+  /// FOLLOW on or off; while on, the follow controller drives instead of teleoperation.
+  void setFollow(bool engaged);
+  /// Follow this person (a track identity from the lidar view); engages FOLLOW.
+  void selectFollowTarget(int id);
+  people::FollowStatus followStatus() const;
   bool emergencyStopEngaged() const;
 
   pipeline::SnapshotPtr latestSnapshot() const;
@@ -62,6 +67,8 @@ class SessionController : public QObject {
  signals:
   void snapshotReady(cicerone::pipeline::SnapshotPtr snapshot);
   void scanReady(std::shared_ptr<const cicerone::sensors::LaserScan> scan);
+  void peopleReady(std::shared_ptr<const cicerone::people::PeopleFrame> frame);
+  void followStatusChanged(cicerone::people::FollowStatus status);
   void sourceChanged();
   void runStateChanged();
 
@@ -80,6 +87,8 @@ class SessionController : public QObject {
   std::mutex pending_mutex_;
   pipeline::SnapshotPtr pending_snapshot_;
   std::shared_ptr<const sensors::LaserScan> last_scan_;
+  std::shared_ptr<const people::PeopleFrame> last_people_;
+  people::FollowStatus last_follow_;
 };
 
 }  // namespace cicerone::app

@@ -12,7 +12,8 @@ namespace cicerone::widgets {
 LidarView::LidarView(QWidget* parent) : QWidget(parent) {
   setAttribute(Qt::WA_OpaquePaintEvent);
   setMinimumSize(160, 120);
-  setToolTip(tr("Laser scan in the robot frame. Wheel: zoom, drag: pan, double-click: reset."));
+  setToolTip(tr("Laser scan in the robot frame. Wheel: zoom, drag: pan, double-click: reset, "
+                "click a person: follow her."));
   clock_.start();
 }
 
@@ -22,6 +23,18 @@ void LidarView::setScan(std::shared_ptr<const sensors::LaserScan> scan) {
   ++scans_received_;
   scan_rate_.tick(scan_->timestamp);
   if (!time_origin_) time_origin_ = scan_->timestamp;
+  update();
+}
+
+void LidarView::setPeople(std::shared_ptr<const people::PeopleFrame> frame) {
+  // The tracker works in the laser frame; the view draws the base frame.
+  const geometry::Pose2 T_base_laser = scan_ ? scan_->T_base_laser : geometry::Pose2();
+  overlay_.setFrame(std::move(frame), T_base_laser);
+  update();
+}
+
+void LidarView::setFollowStatus(const people::FollowStatus& status) {
+  overlay_.setFollowStatus(status);
   update();
 }
 
@@ -108,6 +121,8 @@ void LidarView::paintEvent(QPaintEvent*) {
     p.drawPoints(pts.data(), int(pts.size()));
     points_last_frame_ = int(pts.size());
   }
+  overlay_.draw(p, [this](double x, double y) { return toWidget(x, y); }, scale_);
+  drawFollowBanner(p);
 
   ++frames_drawn_;
   draw_rate_.tick(double(clock_.elapsed()) / 1000.0);
@@ -137,15 +152,55 @@ void LidarView::wheelEvent(QWheelEvent* event) {
   event->accept();
 }
 
+void LidarView::drawFollowBanner(QPainter& p) const {
+  const auto& st = overlay_.followStatus();
+  if (st.state == people::FollowState::Off) return;
+  QString text;
+  switch (st.state) {
+    case people::FollowState::Searching:
+      text = tr("FOLLOW: searching (nearest moving person within 1 m in front, or click one)");
+      break;
+    case people::FollowState::Following:
+      text = tr("FOLLOW: following #%1 at %2 m").arg(st.target_id).arg(st.distance, 0, 'f', 2);
+      break;
+    case people::FollowState::Waiting:
+      text = tr("FOLLOW: #%1 lost, stopped and waiting for her").arg(st.target_id);
+      break;
+    case people::FollowState::ObstacleStop:
+      text = tr("FOLLOW: stopped, obstacle at %1 m").arg(st.clearance, 0, 'f', 2);
+      break;
+    case people::FollowState::EmergencyStop:
+      text = tr("FOLLOW: emergency stop engaged");
+      break;
+    case people::FollowState::Off:
+      break;
+  }
+  const bool moving = st.state == people::FollowState::Following;
+  p.setPen(moving ? QColor(140, 230, 150) : QColor(255, 200, 60));
+  p.setFont(QFont(font().family(), 9, QFont::Bold));
+  p.drawText(rect().adjusted(6, 4, -6, -6), Qt::AlignBottom | Qt::AlignLeft, text);
+}
+
 void LidarView::mousePressEvent(QMouseEvent* event) {
   drag_start_ = event->pos();
   pan_at_drag_ = pan_;
+  dragged_ = false;
 }
 
 void LidarView::mouseMoveEvent(QMouseEvent* event) {
   if (!(event->buttons() & Qt::LeftButton)) return;
+  if ((event->pos() - drag_start_).manhattanLength() > 4) dragged_ = true;
   pan_ = pan_at_drag_ + QPointF(event->pos() - drag_start_);
   update();
+}
+
+void LidarView::mouseReleaseEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton || dragged_) return;
+  // A click, not a drag: is there a person under it?
+  const QPointF o = origin();
+  const double x_forward = (o.y() - event->position().y()) / scale_;
+  const double y_left = (o.x() - event->position().x()) / scale_;
+  if (const int id = overlay_.personAt(x_forward, y_left, 0.5)) emit personClicked(id);
 }
 
 void LidarView::mouseDoubleClickEvent(QMouseEvent*) { resetView(); }

@@ -7,17 +7,25 @@
 
 #include "core/pipeline/rate_meter.h"
 #include "core/sensors/laser_scan.h"
+#include "widgets/people_overlay.h"
 
 namespace cicerone::widgets {
 
 /// The current laser scan in the robot frame (forward is up), with range rings, zoom about the
-/// cursor (wheel), pan (drag), and the scan and drawing rates.
+/// cursor (wheel), pan (drag), and the scan and drawing rates; over it, the legs and people the
+/// robot tracks and the FOLLOW target. A click on a person picks her as the target.
 class LidarView : public QWidget {
   Q_OBJECT
  public:
   explicit LidarView(QWidget* parent = nullptr);
 
   void setScan(std::shared_ptr<const sensors::LaserScan> scan);
+  /// Legs and people of the newest scan the tracker has processed (laser frame).
+  void setPeople(std::shared_ptr<const people::PeopleFrame> frame);
+  void setFollowStatus(const people::FollowStatus& status);
+  const PeopleOverlay& peopleOverlay() const { return overlay_; }
+  /// Widget pixel of a point in the robot's base frame (x forward, y left).
+  QPointF toWidget(double x_forward, double y_left) const;
   /// The rate the laser delivers (the view may skip scans when they come faster than it draws).
   void setSensorScanRate(double hz) { sensor_rate_hz_ = hz; }
   /// Pixels per metre.
@@ -42,14 +50,21 @@ class LidarView : public QWidget {
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+
+ signals:
+  /// A click landed on (or within 0.5 m of) the confirmed person with this identity.
+  void personClicked(int id);
 
  private:
   std::optional<double> time_origin_;
-  QPointF toWidget(double x_forward, double y_left) const;
   QPointF origin() const;
+  void drawFollowBanner(QPainter& p) const;
   void drawRings(QPainter& p) const;
 
   std::shared_ptr<const sensors::LaserScan> scan_;
+  PeopleOverlay overlay_;
+  bool dragged_ = false;
   double scale_ = 40.0;
   double sensor_rate_hz_ = 0.0;
   QPointF pan_{0.0, 0.0};

@@ -2,6 +2,7 @@
 // the keyboard must drive the robot, and the emergency stop must hold it.
 #include <QApplication>
 #include <QDir>
+#include <QLabel>
 #include <QMenuBar>
 #include <QToolButton>
 #include <QTranslator>
@@ -24,6 +25,7 @@ class MainWindowTest : public QObject {
   void allViewsShowTheSimulator();
   void keyboardDrivesAndEmergencyStopHolds();
   void emergencyStopWorksWhileThe3DViewHasFocus();
+  void followFromTheToolbarAndTakeOverByHand();
   void italianTranslationIsSelectable();
 };
 
@@ -161,6 +163,44 @@ void MainWindowTest::emergencyStopWorksWhileThe3DViewHasFocus() {
   QTest::qWait(600);
   QTest::keyRelease(view3d, Qt::Key_Up);
   QCOMPARE(w.session().latestSnapshot()->command.linear, 0.0);
+}
+
+void MainWindowTest::followFromTheToolbarAndTakeOverByHand() {
+  app::MainWindow w;
+  w.resize(1280, 800);
+  w.show();
+  w.activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(&w));
+  QVERIFY(w.openSimulator("museum", testOptions()));
+  w.startSession();
+  auto* button = w.findChild<QToolButton*>("followButton");
+  auto* state = w.findChild<QLabel*>("followState");
+  QVERIFY(button && state);
+  QVERIFY(button->isVisible() && state->isVisible());
+  QVERIFY(state->text().contains("off"));
+  QVERIFY(waitFor([&] { return w.session().latestSnapshot() && w.session().latestSnapshot()->odometry; }, 5000));
+  const auto start = w.session().latestSnapshot()->odometry_pose;
+
+  // F engages FOLLOW; the curator starts 0.9 m in front of the robot and walks her tour.
+  QTest::keyClick(&w, Qt::Key_F);
+  QVERIFY(button->isChecked());
+  QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Following; }, 8000));
+  QVERIFY(waitFor([&] { return state->text().contains("following"); }, 1000));
+  QVERIFY(waitFor([&] { return w.lidarView()->peopleOverlay().peopleDrawn() >= 1; }, 2000));
+  QTest::qWait(3000);
+  const auto followed = w.session().latestSnapshot()->odometry_pose;
+  const double moved = std::hypot(followed.x() - start.x(), followed.y() - start.y());
+  qInfo("FOLLOW: robot moved %.2f m in 3 s behind person #%d, state '%s'", moved,
+        w.session().followStatus().target_id, qPrintable(state->text()));
+  QVERIFY(moved > 0.3);
+  w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_following.png"));
+
+  // A driving key is a take-over: FOLLOW lets go at once and the keys drive.
+  QTest::keyPress(&w, Qt::Key_Left);
+  QVERIFY(!button->isChecked());
+  QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Off; }, 1000));
+  QTest::keyRelease(&w, Qt::Key_Left);
+  QVERIFY(waitFor([&] { return state->text().contains("off"); }, 1000));
 }
 
 void MainWindowTest::italianTranslationIsSelectable() {

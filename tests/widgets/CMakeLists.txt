@@ -29,6 +29,7 @@ endfunction()
 cicerone_widget_test(widget_vtk_widget VtkWidgetTest)
 cicerone_widget_test(widget_model_view ModelViewTest)
 cicerone_widget_test(widget_status_field StatusFieldTest)
+cicerone_widget_test(widget_people_overlay PeopleOverlayTest)
 
 # ---- no_qt5_in_binaries ---------------------------------------------------------------------
 # Fails if `ldd` of any listed binary names a Qt5 library (Debian builds VTK's Qt module,
