@@ -153,8 +153,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::printf("live SLAM, %s\n", speed > 0.0 ? ("paced at " + std::to_string(speed) + "x").c_str()
-                                               : "scans fed as fast as they are matched");
+  if (speed > 0.0) std::printf("live SLAM, scans paced at %gx their own clock\n", speed);
+  else std::printf("live SLAM, scans fed as fast as they are matched\n");
   if (drives > 0) print("museum simulator", run(museumScans(drives), options, speed));
   if (!log_path.empty()) {
     const std::string name = log_path.substr(log_path.rfind('/') + 1);
