@@ -1,0 +1,45 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+#include "core/sensors/timestamp.h"
+
+namespace cicerone::topology {
+
+/// A place on the path where the robot kept its data while following: the front image, the
+/// scan and the pose. R-nodes are put on dump points.
+struct DumpPoint {
+  int index = 0;
+  sensors::Timestamp timestamp = 0.0;
+  geometry::Pose2 odometry_pose;  ///< as measured
+  double path_length = 0.0;       ///< m travelled since the session started, up to here
+};
+
+struct DumpOptions {
+  double min_distance = 0.3;  ///< m of travel between dumps
+  double min_turn = 0.1745;   ///< rad of turn between dumps (10°)
+};
+
+/// Decides where the robot dumps its data: every 0.3 m of travel and every 10° of turn.
+class DumpRecorder {
+ public:
+  explicit DumpRecorder(DumpOptions options = {}) : options_(options) {}
+
+  /// Offers the robot's pose at a time; returns the new dump point when one is due.
+  std::optional<DumpPoint> offer(sensors::Timestamp t, const geometry::Pose2& odometry_pose);
+
+  /// A dump now, whatever the motion since the last one (a node is being made here).
+  DumpPoint dumpNow(sensors::Timestamp t, const geometry::Pose2& odometry_pose);
+
+  const std::vector<DumpPoint>& dumps() const { return dumps_; }
+
+ private:
+  DumpOptions options_;
+  std::vector<DumpPoint> dumps_;
+  std::optional<geometry::Pose2> last_pose_;  ///< of the last offer, for the path length
+  double path_length_ = 0.0;
+};
+
+}  // namespace cicerone::topology

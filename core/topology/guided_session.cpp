@@ -1,0 +1,54 @@
+#include "core/topology/guided_session.h"
+
+namespace cicerone::topology {
+
+void GuidedSession::onPose(sensors::Timestamp t, const geometry::Pose2& odometry_pose) {
+  if (!active_) return;
+  last_pose_ = odometry_pose;
+  last_time_ = t;
+  recorder_.offer(t, odometry_pose);
+}
+
+int GuidedSession::createNodeHere(sensors::Timestamp t, const Eigen::Vector2d& curator_in_base,
+                                  const std::string& label, NodeCategory category,
+                                  const std::string& notes) {
+  return createUserNode(t, geometry::Pose2(curator_in_base.x(), curator_in_base.y(), 0.0), label,
+                        category, notes);
+}
+
+int GuidedSession::createNodeThere(sensors::Timestamp t, const std::string& label,
+                                   NodeCategory category, const std::string& notes) {
+  return createUserNode(t, geometry::Pose2(), label, category, notes);
+}
+
+int GuidedSession::createUserNode(sensors::Timestamp t, const geometry::Pose2& offset,
+                                  const std::string& label, NodeCategory category,
+                                  const std::string& notes) {
+  if (!active_ || !last_pose_) return 0;
+  const DumpPoint here = recorder_.dumpNow(t, *last_pose_);
+  // R-nodes on the path since the previous U-node (none before the first one).
+  if (last_node_dump_ >= 0) {
+    const auto& all = recorder_.dumps();
+    const std::vector<DumpPoint> path(all.begin() + last_node_dump_, all.begin() + here.index + 1);
+    for (int k : placeRobotNodes(path, r_options_)) {
+      Node r;
+      r.type = NodeType::Robot;
+      r.label = "R" + std::to_string(++r_nodes_made_);
+      r.created = path[k].timestamp;
+      r.anchor_time = path[k].timestamp;
+      map_.addNode(r);
+    }
+  }
+  Node u;
+  u.type = NodeType::User;
+  u.label = label;
+  u.category = category;
+  u.notes = notes;
+  u.created = t;
+  u.anchor_time = t;
+  u.offset = offset;
+  last_node_dump_ = here.index;
+  return map_.addNode(u);
+}
+
+}  // namespace cicerone::topology

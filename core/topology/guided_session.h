@@ -1,0 +1,52 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "core/topology/dump_recorder.h"
+#include "core/topology/hybrid_map.h"
+#include "core/topology/r_node_planner.h"
+
+namespace cicerone::topology {
+
+/// The curator's guidance (the "User's Guidance" process of Human Augmented Mapping): while the
+/// robot follows, it dumps its data along the path; CREATE-A-NODE-HERE and -THERE register a
+/// U-node, and each U-node makes the robot place R-nodes on the path since the previous node;
+/// QUIT ends it. Not thread-safe: one thread (the engine's mapping worker) owns it.
+class GuidedSession {
+ public:
+  explicit GuidedSession(DumpOptions dumps = {}, RNodeOptions r_nodes = {})
+      : recorder_(dumps), r_options_(r_nodes) {}
+
+  /// The robot's odometry pose at a time (every scan): dumps are taken from here.
+  void onPose(sensors::Timestamp t, const geometry::Pose2& odometry_pose);
+
+  /// A U-node at the curator's position, seen from the robot (base frame, m). Returns its id.
+  int createNodeHere(sensors::Timestamp t, const Eigen::Vector2d& curator_in_base,
+                     const std::string& label, NodeCategory category, const std::string& notes = {});
+  /// A U-node at the robot's own position. Returns its id.
+  int createNodeThere(sensors::Timestamp t, const std::string& label, NodeCategory category,
+                      const std::string& notes = {});
+  /// Ends the guidance: no more dumps or nodes (the map stays for review).
+  void quit() { active_ = false; }
+  bool active() const { return active_; }
+
+  HybridMap& map() { return map_; }
+  const HybridMap& map() const { return map_; }
+  const std::vector<DumpPoint>& dumps() const { return recorder_.dumps(); }
+
+ private:
+  int createUserNode(sensors::Timestamp t, const geometry::Pose2& offset, const std::string& label,
+                     NodeCategory category, const std::string& notes);
+
+  DumpRecorder recorder_;
+  RNodeOptions r_options_;
+  HybridMap map_;
+  bool active_ = true;
+  std::optional<geometry::Pose2> last_pose_;
+  sensors::Timestamp last_time_ = 0.0;
+  int last_node_dump_ = -1;  ///< dump index of the newest U-node (-1: none yet)
+  int r_nodes_made_ = 0;
+};
+
+}  // namespace cicerone::topology

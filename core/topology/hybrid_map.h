@@ -1,0 +1,52 @@
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/topology/node.h"
+
+namespace cicerone::topology {
+
+/// The hybrid map of a guided session: a topological graph of U- and R-nodes with edges, each
+/// node hanging on the robot's trajectory. A plain value: copy it to keep a state (undo).
+class HybridMap {
+ public:
+  /// The robot's map-frame pose at a time (the optimised SLAM trajectory); nullopt if unknown.
+  using PoseAt = std::function<std::optional<geometry::Pose2>(sensors::Timestamp)>;
+
+  /// Adds a node and an edge from the node added before it (the path order); returns its id.
+  int addNode(Node node);
+  /// Inserts a node into the chain between two connected nodes (an R-node placed afterwards).
+  int insertBetween(int from, int to, Node node);
+
+  /// Recomputes every node pose from its anchor (corrections win) and every edge's relative pose.
+  void updatePoses(const PoseAt& pose_at);
+
+  // The curator's corrections. Each returns false (and changes nothing) for an unknown id.
+  bool moveNode(int id, const geometry::Pose2& pose);
+  bool relabel(int id, const std::string& label, NodeCategory category, const std::string& notes);
+  /// Deletes a node; its neighbours along the path are joined so the path stays connected.
+  bool removeNode(int id);
+  /// Merges `removed` into `kept`: kept takes its edges (one place seen twice).
+  bool mergeNodes(int kept, int removed);
+  bool addEdge(int from, int to);
+
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const std::vector<Edge>& edges() const { return edges_; }
+  const Node* find(int id) const;
+  int lastNodeId() const { return last_node_; }
+  bool connected(int a, int b) const;
+
+ private:
+  Node* findMutable(int id);
+  void removeEdge(int a, int b);
+
+  std::vector<Node> nodes_;
+  std::vector<Edge> edges_;
+  int next_id_ = 1;
+  int last_node_ = 0;  ///< the newest node along the path (0: none)
+};
+
+}  // namespace cicerone::topology

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/geometry/pose2.h"
+#include "core/sensors/timestamp.h"
+
+namespace cicerone::topology {
+
+/// U-nodes are the places the curator registers; R-nodes the robot adds along the path.
+enum class NodeType { User, Robot };
+
+enum class NodeCategory { Exhibit, Room, Door, Corner, Exit, Other };
+
+const char* nodeCategoryName(NodeCategory category);
+/// Parses a name as nodeCategoryName() prints it; nullopt if unknown.
+std::optional<NodeCategory> nodeCategoryFromName(const std::string& name);
+
+/// A place of the hybrid map. Its pose is not stored as such: it is an anchor on the robot's
+/// trajectory (the SLAM pose at a time) and an offset from that pose, so that every pose-graph
+/// optimisation moves the node with the map. A curator's correction overrides both.
+struct Node {
+  int id = 0;
+  NodeType type = NodeType::Robot;
+  std::string label;
+  NodeCategory category = NodeCategory::Other;
+  std::string notes;
+  sensors::Timestamp created = 0.0;  ///< source time when it was made
+
+  sensors::Timestamp anchor_time = 0.0;  ///< the trajectory pose it hangs on
+  /// Where the node is relative to the robot at anchor_time (identity: at the robot; for
+  /// CREATE-A-NODE-HERE, the curator's position seen from the robot).
+  geometry::Pose2 offset;
+  /// The curator moved it: this map-frame pose wins over the anchor.
+  std::optional<geometry::Pose2> corrected_pose;
+
+  /// Map-frame pose from the anchor, as of the last update; see HybridMap::updatePoses.
+  geometry::Pose2 pose;
+};
+
+/// An edge between two nodes, with the relative pose from `from` to `to` as last computed.
+struct Edge {
+  int from = 0;
+  int to = 0;
+  geometry::Pose2 relative;
+  bool added_by_curator = false;
+};
+
+}  // namespace cicerone::topology
