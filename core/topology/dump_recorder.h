@@ -5,6 +5,7 @@
 
 #include "core/geometry/pose2.h"
 #include "core/sensors/timestamp.h"
+#include "core/topology/node.h"
 
 namespace cicerone::topology {
 
@@ -14,6 +15,7 @@ struct DumpPoint {
   int index = 0;
   sensors::Timestamp timestamp = 0.0;
   geometry::Pose2 odometry_pose;  ///< as measured
+  Anchor anchor;                  ///< the robot's pose on the SLAM trajectory then
   double path_length = 0.0;       ///< m travelled since the session started, up to here
 };
 
@@ -28,10 +30,12 @@ class DumpRecorder {
   explicit DumpRecorder(DumpOptions options = {}) : options_(options) {}
 
   /// Offers the robot's pose at a time; returns the new dump point when one is due.
-  std::optional<DumpPoint> offer(sensors::Timestamp t, const geometry::Pose2& odometry_pose);
+  std::optional<DumpPoint> offer(sensors::Timestamp t, const geometry::Pose2& odometry_pose,
+                                 const Anchor& anchor = {});
 
   /// A dump now, whatever the motion since the last one (a node is being made here).
-  DumpPoint dumpNow(sensors::Timestamp t, const geometry::Pose2& odometry_pose);
+  DumpPoint dumpNow(sensors::Timestamp t, const geometry::Pose2& odometry_pose,
+                    const Anchor& anchor = {});
 
   const std::vector<DumpPoint>& dumps() const { return dumps_; }
 

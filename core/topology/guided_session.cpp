@@ -2,11 +2,13 @@
 
 namespace cicerone::topology {
 
-void GuidedSession::onPose(sensors::Timestamp t, const geometry::Pose2& odometry_pose) {
+void GuidedSession::onPose(sensors::Timestamp t, const geometry::Pose2& odometry_pose,
+                           const Anchor& anchor) {
   if (!active_) return;
   last_pose_ = odometry_pose;
+  last_anchor_ = anchor;
   last_time_ = t;
-  recorder_.offer(t, odometry_pose);
+  recorder_.offer(t, odometry_pose, anchor);
 }
 
 int GuidedSession::createNodeHere(sensors::Timestamp t, const Eigen::Vector2d& curator_in_base,
@@ -25,7 +27,7 @@ int GuidedSession::createUserNode(sensors::Timestamp t, const geometry::Pose2& o
                                   const std::string& label, NodeCategory category,
                                   const std::string& notes) {
   if (!active_ || !last_pose_) return 0;
-  const DumpPoint here = recorder_.dumpNow(t, *last_pose_);
+  const DumpPoint here = recorder_.dumpNow(t, *last_pose_, last_anchor_);
   // R-nodes on the path since the previous U-node (none before the first one).
   if (last_node_dump_ >= 0) {
     const auto& all = recorder_.dumps();
@@ -35,7 +37,7 @@ int GuidedSession::createUserNode(sensors::Timestamp t, const geometry::Pose2& o
       r.type = NodeType::Robot;
       r.label = "R" + std::to_string(++r_nodes_made_);
       r.created = path[k].timestamp;
-      r.anchor_time = path[k].timestamp;
+      r.anchor = path[k].anchor;
       map_.addNode(r);
     }
   }
@@ -45,7 +47,7 @@ int GuidedSession::createUserNode(sensors::Timestamp t, const geometry::Pose2& o
   u.category = category;
   u.notes = notes;
   u.created = t;
-  u.anchor_time = t;
+  u.anchor = last_anchor_;
   u.offset = offset;
   last_node_dump_ = here.index;
   return map_.addNode(u);

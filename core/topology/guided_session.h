@@ -18,8 +18,9 @@ class GuidedSession {
   explicit GuidedSession(DumpOptions dumps = {}, RNodeOptions r_nodes = {})
       : recorder_(dumps), r_options_(r_nodes) {}
 
-  /// The robot's odometry pose at a time (every scan): dumps are taken from here.
-  void onPose(sensors::Timestamp t, const geometry::Pose2& odometry_pose);
+  /// The robot's odometry pose at a time (every scan), and where it hangs on the SLAM
+  /// trajectory: dumps are taken from here.
+  void onPose(sensors::Timestamp t, const geometry::Pose2& odometry_pose, const Anchor& anchor = {});
 
   /// A U-node at the curator's position, seen from the robot (base frame, m). Returns its id.
   int createNodeHere(sensors::Timestamp t, const Eigen::Vector2d& curator_in_base,
@@ -44,6 +45,7 @@ class GuidedSession {
   HybridMap map_;
   bool active_ = true;
   std::optional<geometry::Pose2> last_pose_;
+  Anchor last_anchor_;
   sensors::Timestamp last_time_ = 0.0;
   int last_node_dump_ = -1;  ///< dump index of the newest U-node (-1: none yet)
   int r_nodes_made_ = 0;

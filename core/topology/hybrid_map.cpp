@@ -26,8 +26,8 @@ void HybridMap::updatePoses(const PoseAt& pose_at) {
   for (Node& n : nodes_) {
     if (n.corrected_pose) {
       n.pose = *n.corrected_pose;
-    } else if (auto robot = pose_at(n.anchor_time)) {
-      n.pose = *robot * n.offset;
+    } else if (auto key_pose = pose_at(n.anchor.key)) {
+      n.pose = *key_pose * n.anchor.relative * n.offset;
     }
   }
   for (Edge& e : edges_) {

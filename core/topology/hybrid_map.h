@@ -13,8 +13,9 @@ namespace cicerone::topology {
 /// node hanging on the robot's trajectory. A plain value: copy it to keep a state (undo).
 class HybridMap {
  public:
-  /// The robot's map-frame pose at a time (the optimised SLAM trajectory); nullopt if unknown.
-  using PoseAt = std::function<std::optional<geometry::Pose2>(sensors::Timestamp)>;
+  /// The map-frame pose of an anchor key (a node of the optimised SLAM trajectory); nullopt if
+  /// unknown.
+  using PoseAt = std::function<std::optional<geometry::Pose2>(int key)>;
 
   /// Adds a node and an edge from the node added before it (the path order); returns its id.
   int addNode(Node node);

@@ -17,9 +17,17 @@ const char* nodeCategoryName(NodeCategory category);
 /// Parses a name as nodeCategoryName() prints it; nullopt if unknown.
 std::optional<NodeCategory> nodeCategoryFromName(const std::string& name);
 
+/// Where a pose hangs on the robot's trajectory: a trajectory pose (a SLAM node) by its key,
+/// and the pose relative to it. Every pose-graph optimisation moves the key's pose, and all
+/// that hangs on it moves along.
+struct Anchor {
+  int key = -1;                 ///< -1: not anchored (no SLAM yet)
+  geometry::Pose2 relative;     ///< the robot's base relative to the key's pose
+};
+
 /// A place of the hybrid map. Its pose is not stored as such: it is an anchor on the robot's
-/// trajectory (the SLAM pose at a time) and an offset from that pose, so that every pose-graph
-/// optimisation moves the node with the map. A curator's correction overrides both.
+/// trajectory and an offset from the robot's pose there, so that every pose-graph optimisation
+/// moves the node with the map. A curator's correction overrides both.
 struct Node {
   int id = 0;
   NodeType type = NodeType::Robot;
@@ -28,7 +36,7 @@ struct Node {
   std::string notes;
   sensors::Timestamp created = 0.0;  ///< source time when it was made
 
-  sensors::Timestamp anchor_time = 0.0;  ///< the trajectory pose it hangs on
+  Anchor anchor;  ///< the robot's pose when and where the node was made
   /// Where the node is relative to the robot at anchor_time (identity: at the robot; for
   /// CREATE-A-NODE-HERE, the curator's position seen from the robot).
   geometry::Pose2 offset;

@@ -10,9 +10,9 @@ using namespace cicerone::topology;
 
 namespace {
 
-Node anchored(sensors::Timestamp t, geometry::Pose2 offset = {}) {
+Node anchored(int key, geometry::Pose2 offset = {}) {
   Node n;
-  n.anchor_time = t;
+  n.anchor.key = key;
   n.offset = offset;
   return n;
 }
@@ -21,20 +21,20 @@ Node anchored(sensors::Timestamp t, geometry::Pose2 offset = {}) {
 
 TEST(HybridMap, NodesMoveWithTheOptimisedTrajectory) {
   HybridMap map;
-  const int a = map.addNode(anchored(1.0));
-  const int b = map.addNode(anchored(2.0, geometry::Pose2(1.0, 0.5, 0.0)));  // 1 m ahead, 0.5 left
+  const int a = map.addNode(anchored(1));
+  const int b = map.addNode(anchored(2, geometry::Pose2(1.0, 0.5, 0.0)));  // 1 m ahead, 0.5 left
   ASSERT_TRUE(map.connected(a, b));
-  // The trajectory says: at t=1 the robot is at the origin, at t=2 at (4, 0) facing north.
-  auto first = [](sensors::Timestamp t) -> std::optional<geometry::Pose2> {
-    return t < 1.5 ? geometry::Pose2(0, 0, 0) : geometry::Pose2(4, 0, M_PI / 2);
+  // The trajectory says: at node 1 the robot is at the origin, at node 2 at (4, 0) facing north.
+  auto first = [](int key) -> std::optional<geometry::Pose2> {
+    return key < 2 ? geometry::Pose2(0, 0, 0) : geometry::Pose2(4, 0, M_PI / 2);
   };
   map.updatePoses(first);
   EXPECT_NEAR(map.find(b)->pose.x(), 3.5, 1e-12);  // left of a north-facing robot is west
   EXPECT_NEAR(map.find(b)->pose.y(), 1.0, 1e-12);
   EXPECT_NEAR(map.edges()[0].relative.x(), 3.5, 1e-12);
   // A loop closure shifts the second part of the map by 0.2 m: the node goes with it.
-  auto optimised = [](sensors::Timestamp t) -> std::optional<geometry::Pose2> {
-    return t < 1.5 ? geometry::Pose2(0, 0, 0) : geometry::Pose2(4, 0.2, M_PI / 2);
+  auto optimised = [](int key) -> std::optional<geometry::Pose2> {
+    return key < 2 ? geometry::Pose2(0, 0, 0) : geometry::Pose2(4, 0.2, M_PI / 2);
   };
   map.updatePoses(optimised);
   EXPECT_NEAR(map.find(b)->pose.y(), 1.2, 1e-12);
@@ -75,23 +75,26 @@ TEST(HybridMap, DeleteAndMergeKeepThePathConnected) {
 TEST(GuidedSession, UserNodesBringRobotNodesAlongThePath) {
   GuidedSession session;
   double t = 0.0;
+  // Every pose is its own anchor key here (a perfect robot: the trajectory is the odometry).
+  std::vector<geometry::Pose2> trajectory;
+  auto pose = [&](double time, geometry::Pose2 p) {
+    trajectory.push_back(p);
+    session.onPose(time, p, Anchor{int(trajectory.size()) - 1, {}});
+  };
   // 12 m east, node THERE at the end; then 5 m north with the curator 1.5 m ahead: node HERE.
-  session.onPose(t, geometry::Pose2(0, 0, 0));
+  pose(t, geometry::Pose2(0, 0, 0));
   const int entrance = session.createNodeThere(t, "Entrance", NodeCategory::Door);
-  for (double x = 0.05; x <= 12.0 + 1e-9; x += 0.05) session.onPose(t += 0.1, geometry::Pose2(x, 0, 0));
+  for (double x = 0.05; x <= 12.0 + 1e-9; x += 0.05) pose(t += 0.1, geometry::Pose2(x, 0, 0));
   for (double a = 0.0; a < M_PI / 2 - 1e-9; a += 0.035)
-    session.onPose(t += 0.1, geometry::Pose2(12, 0, std::min(a + 0.035, M_PI / 2)));
-  for (double y = 0.05; y <= 5.0 + 1e-9; y += 0.05) session.onPose(t += 0.1, geometry::Pose2(12, y, M_PI / 2));
+    pose(t += 0.1, geometry::Pose2(12, 0, std::min(a + 0.035, M_PI / 2)));
+  for (double y = 0.05; y <= 5.0 + 1e-9; y += 0.05) pose(t += 0.1, geometry::Pose2(12, y, M_PI / 2));
   const int painting = session.createNodeHere(t, Eigen::Vector2d(1.5, 0.0), "Madonna", NodeCategory::Exhibit);
   ASSERT_GT(entrance, 0);
   ASSERT_GT(painting, entrance);
 
-  // The trajectory is the odometry here (a perfect robot): look poses up in the dumps.
-  const auto& dumps = session.dumps();
-  session.map().updatePoses([&](sensors::Timestamp when) -> std::optional<geometry::Pose2> {
-    for (const auto& d : dumps)
-      if (d.timestamp == when) return d.odometry_pose;
-    return std::nullopt;
+  session.map().updatePoses([&](int key) -> std::optional<geometry::Pose2> {
+    if (key < 0 || key >= int(trajectory.size())) return std::nullopt;
+    return trajectory[size_t(key)];
   });
   const auto& nodes = session.map().nodes();
   const Node* u = session.map().find(painting);
