@@ -39,12 +39,13 @@ double distanceToWalls(const sim::World& world, const Eigen::Vector2d& p) {
 //   across) is fixed in the first metre and kept. Mean 5 cm, max 8 cm.
 // - Walls: 90 %. The rest are real returns that are not walls (obstacles, people who stood
 //   still) and the cells at the far end seen at grazing angles.
-TEST(MuseumSlam, TrajectoryAndWallsMatchTheSimulatorsTruth) {
+void driveTheCorridorAndCompareWithTheTruth(const sim::LidarModel& lidar) {
   auto world = sim::loadWorld(CICERONE_SOURCE_DIR "/resources/worlds/museum.json");
   ASSERT_TRUE(world) << world.error().message;
   sim::SimulatorOptions options;
   options.camera.enabled = false;
   options.seed = 3;
+  options.lidar = lidar;
   sim::Simulator simulator(*world, options);
   slam::LiveSlam slam{slam::SlamOptions{}};
 
@@ -111,7 +112,25 @@ TEST(MuseumSlam, TrajectoryAndWallsMatchTheSimulatorsTruth) {
           geometry::Pose2(view->composite->origin.x(), view->composite->origin.y(), 0.0));
   ASSERT_GT(walls, 300);
   EXPECT_GT(double(on_wall) / walls, 0.90) << on_wall << " of " << walls << " wall cells on a wall";
-  std::printf("museum corridor (%.1f m out and back): mean error %.3f m, max %.3f m, heading max %.2f deg, %d of %d wall "
-              "cells on true walls\n", farthest, mean_error, max_error, geometry::radToDeg(max_heading_error),
+  std::printf("museum corridor, %s (%.1f m out and back): mean error %.3f m, max %.3f m, heading max %.2f deg, %d of %d wall "
+              "cells on true walls\n", lidar.name.c_str(), farthest, mean_error, max_error, geometry::radToDeg(max_heading_error),
               on_wall, walls);
+}
+
+TEST(MuseumSlam, TrajectoryAndWallsMatchTheSimulatorsTruth) {
+  driveTheCorridorAndCompareWithTheTruth(sim::LidarModel::sickLms200());
+}
+
+// DISABLED: it fails, and that is a finding. The same drive with a Hokuyo-class lidar (240 deg,
+// 5.6 m) and the same defaults: heading max 0.28 deg (fine), but the robot lags along the
+// corridor's axis by 2.5 % of the distance (mean error 0.111 m, max 0.189 m; 84 % of wall cells
+// on true walls). Within 5.6 m a 2 m wide corridor offers few features along its axis. The likely
+// cause: new points on the side walls, beyond the known end of those walls, fall in unknown
+// cells and pull each scan back onto the known wall. Consistent with that, counting unknown as
+// 0.5 gives 0.063 m, and matching only points on known cells 0.088 m. A Ceres translation
+// weight of 10 (Cartographer's) gives 0.029 m here, but Intel 0.0195 m / 0.309 deg and ACES
+// 0.0419 m, so it is not the default.
+// See docs/slam.md, "Not done yet".
+TEST(MuseumSlam, DISABLED_SameWithAHokuyoClassLidar) {
+  driveTheCorridorAndCompareWithTheTruth(sim::LidarModel::hokuyoUrg04lx());
 }
