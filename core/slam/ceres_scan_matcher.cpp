@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
 
 namespace cicerone::slam {
 namespace {
@@ -55,14 +58,17 @@ class OccupiedSpaceCost {
   ceres::BiCubicInterpolator<FreeSpaceGrid> interpolator_;
 };
 
+/// sqrt(W) (t - t_prior) for a symmetric 2x2 square-root weight.
 struct TranslationDeltaCost {
   template <typename T>
   bool operator()(const T* pose, T* residual) const {
-    residual[0] = weight * (pose[0] - x);
-    residual[1] = weight * (pose[1] - y);
+    const T dx = pose[0] - x, dy = pose[1] - y;
+    residual[0] = w(0, 0) * dx + w(0, 1) * dy;
+    residual[1] = w(1, 0) * dx + w(1, 1) * dy;
     return true;
   }
-  double weight, x, y;
+  Eigen::Matrix2d w;
+  double x, y;
 };
 
 struct RotationDeltaCost {
@@ -78,6 +84,36 @@ struct RotationDeltaCost {
 
 CeresScanMatcher::CeresScanMatcher(const CeresMatcherOptions& options) : options_(options) {}
 
+Eigen::Matrix2d CeresScanMatcher::translationPriorWeight(const ceres::CostFunction& occupied,
+                                                         const double* pose) const {
+  const double base = options_.translation_weight;
+  if (options_.degenerate_translation_weight <= base) return base * Eigen::Matrix2d::Identity();
+  // What the scan says about the translation (Gauss-Newton information, rotation marginalised
+  // out). Along a direction it constrains less than degenerate_ratio times the best one (a
+  // corridor's axis), the odometry prior grows towards degenerate_translation_weight.
+  const int n = occupied.num_residuals();
+  std::vector<double> residuals(static_cast<size_t>(n)), jacobian(3 * static_cast<size_t>(n));
+  double* jacobians[1] = {jacobian.data()};
+  const double* parameters[1] = {pose};
+  if (!occupied.Evaluate(parameters, residuals.data(), jacobians))
+    return base * Eigen::Matrix2d::Identity();
+  const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>> J(
+      jacobian.data(), n, 3);
+  const Eigen::Matrix3d H = J.transpose() * J;
+  Eigen::Matrix2d Ht = H.topLeftCorner<2, 2>();
+  if (H(2, 2) > 1e-12) Ht -= H.topRightCorner<2, 1>() * H.bottomLeftCorner<1, 2>() / H(2, 2);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(Ht);
+  const double best = std::max(eig.eigenvalues()(1), 1e-12);
+  Eigen::Matrix2d w = Eigen::Matrix2d::Zero();
+  for (int i = 0; i < 2; ++i) {
+    const double ratio = eig.eigenvalues()(i) / best / options_.degenerate_ratio;
+    const double degenerate = 1.0 - std::clamp(ratio, 0.0, 1.0);
+    const double weight = base + (options_.degenerate_translation_weight - base) * degenerate;
+    w += weight * eig.eigenvectors().col(i) * eig.eigenvectors().col(i).transpose();
+  }
+  return w;
+}
+
 geometry::Pose2 CeresScanMatcher::match(const geometry::Pose2& prior,
                                         const geometry::Pose2& initial,
                                         const std::vector<Eigen::Vector2f>& points,
@@ -88,16 +124,15 @@ geometry::Pose2 CeresScanMatcher::match(const geometry::Pose2& prior,
   const double prior_theta = initial.theta() + geometry::angleDiff(prior.theta(), initial.theta());
   ceres::Problem::Options problem_options;
   ceres::Problem problem(problem_options);
-  problem.AddResidualBlock(
-      new ceres::AutoDiffCostFunction<OccupiedSpaceCost, ceres::DYNAMIC, 3>(
-          new OccupiedSpaceCost(options_.occupied_space_weight / std::sqrt(double(points.size())),
-                                points, grid,
-                                std::max(options_.unknown_probability, grid.lowestProbability())),
-          int(points.size())),
-      nullptr, pose);
+  auto* occupied = new ceres::AutoDiffCostFunction<OccupiedSpaceCost, ceres::DYNAMIC, 3>(
+      new OccupiedSpaceCost(options_.occupied_space_weight / std::sqrt(double(points.size())),
+                            points, grid,
+                            std::max(options_.unknown_probability, grid.lowestProbability())),
+      int(points.size()));
+  problem.AddResidualBlock(occupied, nullptr, pose);
+  const Eigen::Matrix2d sqrt_weight = translationPriorWeight(*occupied, pose);
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TranslationDeltaCost, 2, 3>(
-                               new TranslationDeltaCost{options_.translation_weight, prior.x(),
-                                                        prior.y()}),
+                               new TranslationDeltaCost{sqrt_weight, prior.x(), prior.y()}),
                            nullptr, pose);
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RotationDeltaCost, 1, 3>(
                                new RotationDeltaCost{options_.rotation_weight, prior_theta}),

@@ -1,9 +1,14 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "core/slam/scan_match.h"
 #include "core/slam/slam_options.h"
+
+namespace ceres {
+class CostFunction;
+}
 
 namespace cicerone::slam {
 
@@ -19,6 +24,10 @@ class CeresScanMatcher {
                         const ProbabilityGrid& grid) const;
 
  private:
+  /// sqrt of the 2x2 information of the odometry translation prior.
+  Eigen::Matrix2d translationPriorWeight(const ceres::CostFunction& occupied,
+                                         const double* pose) const;
+
   CeresMatcherOptions options_;
 };
 

@@ -31,6 +31,8 @@ void visitOptions(Options& o, Visit&& kv) {
   kv("correlative.unknown_probability", o.correlative.unknown_probability);
   kv("ceres.occupied_space_weight", o.ceres.occupied_space_weight);
   kv("ceres.translation_weight", o.ceres.translation_weight);
+  kv("ceres.degenerate_translation_weight", o.ceres.degenerate_translation_weight);
+  kv("ceres.degenerate_ratio", o.ceres.degenerate_ratio);
   kv("ceres.rotation_weight", o.ceres.rotation_weight);
   kv("ceres.max_iterations", o.ceres.max_iterations);
   kv("ceres.unknown_probability", o.ceres.unknown_probability);

@@ -62,6 +62,13 @@ struct CeresMatcherOptions {
   /// The occupied-space residuals are scaled by 1/sqrt(N): their sum is the mean cost per point.
   double occupied_space_weight = 1.0;
   double translation_weight = 3.0;   ///< pull towards the odometry prediction
+  /// ... and along a direction the scan hardly constrains, up to this (Cartographer's 10). The
+  /// scan's information along each axis of the translation is compared with its best axis; at a
+  /// ratio below degenerate_ratio the weight grows linearly towards this value. Without it a
+  /// 5.6 m lidar lagged 2.5 % along the museum corridor (0.111 m mean error, now 0.052 m). A
+  /// uniform weight of 10 did as well there but cost Intel 0.0195 m and ACES 0.0419 m.
+  double degenerate_translation_weight = 10.0;
+  double degenerate_ratio = 0.1;
   double rotation_weight = 4.0;      ///< pull towards the correlative estimate
   int max_iterations = 20;
   /// A never-seen cell counts as the freest cell seen in the grid, and at least this. Then the

@@ -121,16 +121,13 @@ TEST(MuseumSlam, TrajectoryAndWallsMatchTheSimulatorsTruth) {
   driveTheCorridorAndCompareWithTheTruth(sim::LidarModel::sickLms200());
 }
 
-// DISABLED: it fails, and that is a finding. The same drive with a Hokuyo-class lidar (240 deg,
-// 5.6 m) and the same defaults: heading max 0.28 deg (fine), but the robot lags along the
-// corridor's axis by 2.5 % of the distance (mean error 0.111 m, max 0.189 m; 84 % of wall cells
-// on true walls). Within 5.6 m a 2 m wide corridor offers few features along its axis. The likely
-// cause: new points on the side walls, beyond the known end of those walls, fall in unknown
-// cells and pull each scan back onto the known wall. Consistent with that, counting unknown as
-// 0.5 gives 0.063 m, and matching only points on known cells 0.088 m. A Ceres translation
-// weight of 10 (Cartographer's) gives 0.029 m here, but Intel 0.0195 m / 0.309 deg and ACES
-// 0.0419 m, so it is not the default.
-// See docs/slam.md, "Not done yet".
+// DISABLED: it fails, narrowly, and that is a finding. The same drive with a Hokuyo-class lidar
+// (240 deg, 5.6 m) and the same defaults: heading max 0.28 deg (fine), mean error 0.052 m, max
+// 0.087 m, 89 % of the wall cells on true walls. Within 5.6 m a 2 m wide corridor offers few
+// features along its axis. New points on the side walls, beyond the known end of those walls,
+// fall in unknown cells and most likely pull each scan back. With a uniform odometry prior the
+// robot lagged 2.5 % of the distance (0.111 m); the prior that grows along degenerate directions
+// (ceres.degenerate_translation_weight) halved that. See docs/slam.md, "Not done yet".
 TEST(MuseumSlam, DISABLED_SameWithAHokuyoClassLidar) {
   driveTheCorridorAndCompareWithTheTruth(sim::LidarModel::hokuyoUrg04lx());
 }
