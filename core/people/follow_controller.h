@@ -1,6 +1,7 @@
 #pragma once
 
 #include <deque>
+#include <vector>
 
 #include "core/geometry/pose2.h"
 #include "core/people/follow_state.h"
@@ -24,11 +25,31 @@ struct FollowOptions {
   double bearing_gain = 1.8;       ///< (rad/s) per rad of heading error
   /// s the target may go unseen before the robot stops and waits: the first scan without her.
   double lost_after = 0.05;
-  double safety_radius = 0.42;  ///< m from the base centre: anything nearer stops the robot
+  double safety_radius = 0.42;  ///< m from the base centre: anything nearer stops the robot...
+  double beside = 0.1;          ///< ...when more than this ahead of the axle (m); else it crawls
+  double crawl_speed = 0.1;     ///< m/s past something beside it inside the safety radius
+  /// Stopped by something ahead in the safety radius: turn on the spot away from it (slowly).
+  bool turn_away_when_blocked = true;
   double slow_margin = 0.35;    ///< m of free way ahead, beyond the footprint, at which v = 0
   double slow_gain = 1.0;       ///< (m/s) per m of free way beyond slow_margin
   double lookahead = 0.6;       ///< m: the robot steers to her trail this far ahead
   double trail_spacing = 0.1;   ///< m between remembered points of her path
+  double way_margin = 0.2;      ///< m beside the footprint that a straight way must leave free
+  // Waiting: after the stop, turn in place (never translate) towards where she was last seen,
+  // or where she was heading, so that a curator who stepped out of the 180° view round a door
+  // frame comes back into it. A turn on the spot is not driving into the unseen.
+  bool turn_while_waiting = true;
+  double wait_settle = 0.5;      ///< s stopped before the turn starts (the stop comes first)
+  double wait_turn_rate = 0.4;   ///< rad/s, slow: someone may be standing beside the robot
+  double wait_turn_gain = 1.0;   ///< (rad/s) per rad of her predicted bearing
+  double wait_aligned = 0.2;     ///< rad: she is predicted this close to straight ahead: stop turning
+  double wait_predict = 1.0;     ///< s her last velocity is carried forward (she walked on)
+  // ...and before turning, creep forward along her trail (space she walked through, seen free)
+  // towards where she was last seen: the robot looks round the door frame she turned behind.
+  bool creep_while_waiting = true;
+  double creep_speed = 0.15;      ///< m/s
+  double creep_stop_short = 0.8;  ///< m before her last sighting
+  double creep_heading = 0.5;     ///< rad: turn in place first when the trail is farther off
 };
 
 /// The people-following control loop (Milella et al. §3.2): locks on to one identity, keeps a
@@ -57,6 +78,14 @@ class FollowController {
 
  private:
   sensors::VelocityCommand stop(double t, FollowState state);
+  /// Waiting: stopped, then turning in place towards her predicted position.
+  sensors::VelocityCommand wait(double t, const TrackedPerson* coasting,
+                                const geometry::Pose2& T_base_odom);
+  /// Nothing in a corridor as wide as the robot (plus way_margin) from the robot to `to`,
+  /// apart from her legs (both in the base frame).
+  bool wayIsFree(const Eigen::Vector2d& to, const Eigen::Vector2d& her) const;
+  void pruneTrail(const geometry::Pose2& T_base_odom);
+  void updateTrail(const Eigen::Vector2d& her_odom, const geometry::Pose2& T_base_odom);
 
   FollowOptions options_;
   FollowStatus status_;
@@ -66,6 +95,12 @@ class FollowController {
   std::deque<Eigen::Vector2d> trail_;  ///< odom frame, her path not yet reached
   double loss_time_ = -1.0;            ///< when the current stop started; < 0: none pending
   double last_seen_ = 0.0;             ///< the target's last sighting while following
+  Eigen::Vector2d last_position_ = Eigen::Vector2d::Zero();  ///< odom, at that sighting
+  Eigen::Vector2d last_velocity_ = Eigen::Vector2d::Zero();
+  bool has_last_ = false;
+  std::vector<Eigen::Vector2d> obstacles_;  ///< this scan's returns, base frame
+  double free_ahead_ = 0.0;                  ///< m of free way straight ahead, this scan
+  double wait_since_ = -1.0;  ///< when the current wait began; < 0: not waiting
 };
 
 }  // namespace cicerone::people

@@ -20,6 +20,7 @@ PeopleTracker::PeopleTracker(PeopleTrackerOptions options)
 
 void PeopleTracker::reset() {
   tracks_.clear();
+  lost_.clear();
   clutter_.clear();
   heading_.reset();
   frame_ = {};
@@ -48,7 +49,8 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
     const double gate = gateOf(tr);
     const Eigen::Vector2d p = tr.kf.position();
     for (int c = 0; c < int(candidates_odom_.size()); ++c) {
-      if (owner_[size_t(c)] >= 0 || static_[size_t(c)]) continue;
+      if (owner_[size_t(c)] >= 0) continue;
+      if (static_[size_t(c)]) continue;
       const double d = (candidates_odom_[size_t(c)] - p).norm();
       if (d < gate) pairs.push_back({k, c, d});
     }
@@ -94,6 +96,49 @@ bool PeopleTracker::leftAPlaceEmpty(const Track& tr) const {
   return false;
 }
 
+double PeopleTracker::reidDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& position,
+                                   const Eigen::Vector2d& velocity, double last_seen,
+                                   double t) const {
+  const double unseen = std::max(0.0, t - last_seen);
+  const Eigen::Vector2d predicted = position + velocity * std::min(unseen, options_.reid_predict);
+  const double radius =
+      std::min(options_.reid_radius + options_.reid_growth * unseen, options_.reid_max_radius);
+  // Where she was last seen counts as much as where she was heading: she may have stopped.
+  return std::min((p - predicted).norm(), (p - position).norm()) / radius;
+}
+
+int PeopleTracker::reidentify(const Track& tr, double t) {
+  const Eigen::Vector2d p = tr.kf.position();
+  double best = 1.0;
+  int best_lost = -1, best_track = -1;
+  for (int k = 0; k < int(lost_.size()); ++k) {
+    const LostPerson& l = lost_[size_t(k)];
+    const double d = reidDistance(p, l.position, l.velocity, l.last_seen, t);
+    if (d < best) best = d, best_lost = k, best_track = -1;
+  }
+  // A confirmed person unseen in this scan whose legs a new track took (she turned sharply and
+  // her filter overshot): the new track is her.
+  for (int k = 0; k < int(tracks_.size()); ++k) {
+    const Track& o = tracks_[size_t(k)];
+    if (o.id == 0 || o.seen || &o == &tr) continue;
+    const double d = reidDistance(p, o.seen_position, o.seen_velocity, o.last_seen, t);
+    if (d < best) best = d, best_track = k, best_lost = -1;
+  }
+  if (best_lost >= 0) {
+    const int id = lost_[size_t(best_lost)].id;
+    lost_.erase(lost_.begin() + best_lost);
+    return id;
+  }
+  if (best_track >= 0) {
+    Track& o = tracks_[size_t(best_track)];
+    const int id = o.id;
+    o.id = 0;
+    o.last_seen = -1e300;  // removed below
+    return id;
+  }
+  return 0;
+}
+
 void PeopleTracker::confirm(Track& tr, double t) {
   if (tr.id > 0) return;
   // A candidate standing on static clutter is dropped (a person standing there is found again
@@ -104,6 +149,15 @@ void PeopleTracker::confirm(Track& tr, double t) {
   if (on_clutter) {
     tr.last_seen = -1e300;  // removed below
     return;
+  }
+  // A lost person seen again where she could be keeps her identity without walking first.
+  if (tr.hits >= options_.reacquire_hits) {
+    if (const int id = reidentify(tr, t)) {
+      tr.id = id;
+      tr.confirmed_at = t;
+      tr.confirmed_position = tr.kf.position();
+      return;
+    }
   }
   if (int(tr.history.size()) < options_.min_samples || tr.hits < options_.min_hits) return;
   const double span = tr.history.back().t - tr.history.front().t;
@@ -146,7 +200,10 @@ void PeopleTracker::confirm(Track& tr, double t) {
   if (steady && leg_moved >= options_.min_displacement &&
       displacement >= options_.min_displacement && speed >= options_.min_speed &&
       speed <= options_.max_speed && (!options_.require_vacated || leftAPlaceEmpty(tr))) {
-    tr.id = next_id_++;
+    const int id = reidentify(tr, t);
+    tr.id = id ? id : next_id_++;
+    tr.confirmed_at = t;
+    tr.confirmed_position = tr.kf.position();
   }
 }
 
@@ -186,6 +243,10 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
     bool near_person = false;
     for (const Track& tr : tracks_)
       near_person |= tr.id > 0 && (tr.kf.position() - candidates_odom_[c]).norm() < 0.5;
+    // Nor where a lost person may stand waiting: she must not become clutter before she is
+    // found again.
+    for (const LostPerson& l : lost_)
+      near_person |= reidDistance(candidates_odom_[c], l.position, l.velocity, l.last_seen, t) < 1.0;
     if (!near_person) clutter_.observe(candidates_odom_[c], t);
   }
   for (Track& tr : tracks_) {
@@ -193,6 +254,8 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
     const Eigen::Vector2d z =
         tr.leg_count == 2 ? Eigen::Vector2d(0.5 * (tr.legs[0] + tr.legs[1])) : tr.legs[0];
     tr.kf.update(z, tr.leg_count == 2 ? options_.two_leg_sigma : options_.one_leg_sigma);
+    tr.seen_position = tr.kf.position();
+    tr.seen_velocity = tr.kf.velocity();
     tr.seen = true;
     tr.last_seen = t;
     ++tr.hits;
@@ -244,6 +307,27 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
 
   if (std::fmod(t, 5.0) < 0.1) clutter_.expire(t);  // now and then: it is a linear sweep
   // Deaths, then duplicates (one person split in two tracks): the older identity survives.
+  // Confirmed people unseen for too long are lost, but remembered for re-identification.
+  for (Track& tr : tracks_) {
+    if (tr.id == 0 || tr.last_seen == -1e300 || t - tr.last_seen <= options_.occlusion_timeout)
+      continue;
+    // Someone confirmed since she vanished, where she could have been then, is her (her
+    // filter overshot a sharp turn and her legs made a new track).
+    Track* successor = nullptr;
+    for (Track& o : tracks_)
+      if (o.id > 0 && o.confirmed_at > tr.last_seen && o.id > tr.id &&
+          reidDistance(o.confirmed_position, tr.seen_position, tr.seen_velocity, tr.last_seen,
+                       o.confirmed_at) < 1.0 &&
+          (!successor || o.confirmed_at < successor->confirmed_at))
+        successor = &o;
+    if (successor) {
+      successor->id = tr.id;
+      tr.id = 0;
+      continue;
+    }
+    lost_.push_back({tr.id, tr.seen_position, tr.seen_velocity, tr.last_seen});
+  }
+  std::erase_if(lost_, [&](const LostPerson& l) { return t - l.last_seen > options_.reid_time; });
   std::erase_if(tracks_, [&](const Track& tr) {
     return tr.last_seen == -1e300 ||
            t - tr.last_seen > (tr.id > 0 ? options_.occlusion_timeout : options_.tentative_timeout);

@@ -46,6 +46,18 @@ struct PeopleTrackerOptions {
   /// Two confirmed people closer than this are one person tracked twice: the younger goes.
   double duplicate_distance = 0.25;
   StaticClutterOptions clutter;
+  // Re-identification: a person who was lost (occluded for longer than occlusion_timeout, or
+  // split in two tracks when she turned sharply) and reappears where she could have walked
+  // keeps her identity. FOLLOW waits for that identity, so a curator who stepped behind a door
+  // frame for a few seconds is followed again when she is back in view.
+  double reid_time = 10.0;        ///< s a lost identity is remembered
+  double reid_radius = 0.5;       ///< m around her predicted position, at once
+  double reid_growth = 0.5;       ///< m per s unseen that the region grows
+  double reid_max_radius = 1.2;   ///< m
+  double reid_predict = 1.0;      ///< s her last velocity is carried on
+  /// Scans that must see a candidate before it takes a lost identity without walking first
+  /// (she may stand and wait for the robot).
+  int reacquire_hits = 3;
   /// Correct odometry's heading by aligning consecutive scans (wheel slip while turning).
   bool refine_heading = true;
   HeadingRefinerOptions heading;
@@ -87,16 +99,33 @@ class PeopleTracker {
       int leg_count;
     };
     std::deque<Sample> history;  ///< measurements within the motion window
+    Eigen::Vector2d seen_position = Eigen::Vector2d::Zero();  ///< filter state at last_seen
+    Eigen::Vector2d seen_velocity = Eigen::Vector2d::Zero();
+    double confirmed_at = 0.0;  ///< when it became a person
+    Eigen::Vector2d confirmed_position = Eigen::Vector2d::Zero();
+  };
+  struct LostPerson {
+    int id;
+    Eigen::Vector2d position, velocity;  ///< odom frame, at her last sighting
+    double last_seen;
   };
   void associate(bool confirmed_pass, double t);
   void confirm(Track& track, double t);
   double gateOf(const Track& track) const;
   bool leftAPlaceEmpty(const Track& track) const;
+  /// The identity a newly confirmed track takes over (0: none), removed from the lost list or
+  /// from the coasting track that held it.
+  int reidentify(const Track& track, double t);
+  /// Distance to where a person last seen at `position` with `velocity` at `last_seen` could
+  /// be now, relative to the re-identification radius (< 1: inside).
+  double reidDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& position,
+                      const Eigen::Vector2d& velocity, double last_seen, double t) const;
 
   PeopleTrackerOptions options_;
   LegDetector detector_;
   PeopleFrame frame_;
   std::vector<Track> tracks_;
+  std::vector<LostPerson> lost_;
   StaticClutterMap clutter_;
   HeadingRefiner heading_;
   std::vector<Eigen::Vector2d> candidates_odom_;

@@ -52,6 +52,9 @@ struct Person {
 };
 
 constexpr double kPatience = 1.5;  // s a person waits for the robot before walking around it
+// m: a curator walks round a door frame when the robot is this close behind her (it follows
+// her trail); farther, she waits in its sight first.
+constexpr double kFollowsRoundCorners = 1.8;
 
 /// A sensor that fires at k / rate for k = 1, 2, ...; exact for rates that divide the step.
 struct Schedule {
@@ -177,7 +180,8 @@ struct Simulator::Impl {
       // out of its sight (round a door frame).
       const bool lagging = p.curator && options.curator_waits_beyond > 0.0 && p.walker.present() &&
                            (to_robot.norm() > options.curator_waits_beyond ||
-                            (to_robot.norm() > 1.0 && !inSight(robot, p.walker.position() + 0.4 * facing)));
+                            (to_robot.norm() > kFollowsRoundCorners &&
+                             !inSight(robot, p.walker.position() + 0.4 * facing)));
       const bool blocked =
           lagging ||
           (p.walker.present() &&

@@ -84,7 +84,8 @@ TEST(FollowController, StopsForAnObstacleInTheSafetyRadius) {
   const auto cmd =
       f.update(frameWith(0.0, {2.5, 0.0}), syntheticScan({{{0.3, 0.1}, 0.02}}, 20.0), {});
   EXPECT_EQ(cmd.linear, 0.0);
-  EXPECT_EQ(cmd.angular, 0.0);
+  EXPECT_LT(cmd.angular, 0.0);  // on the spot, away from the post on its left
+  EXPECT_LE(std::abs(cmd.angular), f.options().wait_turn_rate + 1e-9);
   EXPECT_EQ(f.status().state, FollowState::ObstacleStop);
 }
 
@@ -113,4 +114,66 @@ TEST(FollowController, DistanceIsClampedToItsRange) {
   EXPECT_DOUBLE_EQ(FollowController(o).options().distance, 2.5);
   o.distance = 0.2;
   EXPECT_DOUBLE_EQ(FollowController(o).options().distance, 1.0);
+}
+
+TEST(FollowController, WhileWaitingTurnsInPlaceTowardsWhereSheWasLastSeen) {
+  FollowController f;
+  f.selectTarget(1);
+  // She walks off to the left at 2 m and is lost (round a door frame, out of the 180° view).
+  f.update(frameWith(0.0, {1.2, 1.6}), openSpace(0.0), {});
+  PeopleFrame gone;
+  gone.timestamp = 0.1;
+  const auto first = f.update(gone, openSpace(0.1), {});
+  EXPECT_EQ(first.linear, 0.0);  // the stop comes first...
+  EXPECT_EQ(first.angular, 0.0);
+  EXPECT_EQ(f.status().state, FollowState::Waiting);
+  gone.timestamp = 0.8;  // ...then, stopped, a slow turn on the spot towards her
+  const auto later = f.update(gone, openSpace(0.8), {});
+  EXPECT_EQ(f.status().state, FollowState::Waiting);
+  EXPECT_EQ(later.linear, 0.0);
+  EXPECT_GT(later.angular, 0.0);
+  EXPECT_LE(later.angular, f.options().wait_turn_rate + 1e-9);
+  EXPECT_TRUE(f.status().turning_to_last_seen);
+}
+
+TEST(FollowController, WhileWaitingCreepsAlongHerTrailButNeverBackwards) {
+  FollowController f;
+  f.selectTarget(1);
+  // She walked straight ahead to 3 m and vanished there (through a door).
+  for (int k = 0; k <= 10; ++k)
+    f.update(frameWith(0.1 * k, {1.5 + 0.15 * k, 0.0}), openSpace(0.1 * k), {});
+  PeopleFrame gone;
+  gone.timestamp = 1.2;
+  EXPECT_EQ(f.update(gone, openSpace(1.2), {}).linear, 0.0);  // stop at once
+  gone.timestamp = 2.0;
+  const auto creep = f.update(gone, openSpace(2.0), {});
+  EXPECT_GT(creep.linear, 0.0);
+  EXPECT_LE(creep.linear, f.options().creep_speed + 1e-9);
+  EXPECT_TRUE(f.status().creeping_along_trail);
+  EXPECT_EQ(f.status().state, FollowState::Waiting);
+  // Her trail behind the robot is never driven: the robot turns on the spot instead.
+  FollowController g;
+  g.selectTarget(1);
+  g.update(frameWith(0.0, {-2.0, 0.3}), openSpace(0.0), {});
+  gone.timestamp = 0.1;
+  g.update(gone, openSpace(0.1), {});
+  gone.timestamp = 1.0;
+  const auto behind = g.update(gone, openSpace(1.0), {});
+  EXPECT_EQ(behind.linear, 0.0);
+  EXPECT_NE(behind.angular, 0.0);
+}
+
+TEST(FollowController, CrawlsPastAJambBesideItButStopsForOneAhead) {
+  FollowController f;
+  f.selectTarget(1);
+  // A jamb 0.38 m to the left of the base centre, level with the axle (laser at x = 0 here).
+  const auto beside =
+      f.update(frameWith(0.0, {2.5, 0.0}), syntheticScan({{{0.0, 0.4}, 0.02}}, 20.0), {});
+  EXPECT_EQ(f.status().state, FollowState::Following);
+  EXPECT_GT(beside.linear, 0.0);
+  EXPECT_LE(beside.linear, f.options().crawl_speed + 1e-9);
+  const auto ahead =
+      f.update(frameWith(0.1, {2.5, 0.0}), syntheticScan({{{0.3, 0.2}, 0.02}}, 20.0, 0.1), {});
+  EXPECT_EQ(ahead.linear, 0.0);
+  EXPECT_EQ(f.status().state, FollowState::ObstacleStop);
 }
