@@ -51,18 +51,23 @@ geometry::Pose2 HeadingRefiner::refine(const sensors::LaserScan& scan,
       }
       double best = std::numeric_limits<double>::infinity(), best_delta = 0.0;
       int best_matches = 0;
-      const int steps = int(std::lround(options_.search / options_.step));
-      for (int s = -steps; s <= steps; ++s) {
+      auto tryDelta = [&](double delta) {
         int matches = 0;
-        const double c = cost(double(s) * options_.step, matches);
+        const double c = cost(delta, matches);
         // Mean cost, so that a rotation pushing beams out of the overlap gains nothing.
         const double mean = matches > 0 ? c / double(matches) : best;
         if (matches >= options_.min_matches && mean < best) {
           best = mean;
-          best_delta = double(s) * options_.step;
+          best_delta = delta;
           best_matches = matches;
         }
-      }
+      };
+      // Coarse to fine: every 4th step over the whole range, then the steps around the best.
+      const int steps = int(std::lround(options_.search / options_.step));
+      for (int s = -steps; s <= steps; s += 4) tryDelta(double(s) * options_.step);
+      const double coarse = best_delta;
+      for (int s = -3; s <= 3; ++s)
+        if (s != 0) tryDelta(coarse + double(s) * options_.step);
       if (best_matches >= options_.min_matches && std::abs(best_delta) < options_.search) {
         // Sub-step refinement: the vertex of the parabola through the best and its neighbours.
         int m0 = 0, m1 = 0;
