@@ -28,7 +28,7 @@ cicerone_core_module(sim DEPENDS cicerone_sensors PRIVATE nlohmann_json::nlohman
 cicerone_core_module(people DEPENDS cicerone_sensors)
 cicerone_core_module(slam DEPENDS cicerone_sensors cicerone_io PRIVATE Ceres::ceres)
 cicerone_core_module(topology DEPENDS cicerone_geometry cicerone_sensors)
-cicerone_core_module(pipeline DEPENDS cicerone_sensors cicerone_people cicerone_slam)
+cicerone_core_module(pipeline DEPENDS cicerone_sensors cicerone_people cicerone_slam cicerone_topology)
 
 add_library(cicerone_core INTERFACE)
 target_link_libraries(cicerone_core INTERFACE

@@ -142,6 +142,7 @@ void Engine::mappingLoop() {
       if (!running_) break;
       continue;
     }
+    geometry::Pose2 odometry_pose;
     {
       std::lock_guard lock(mapping_mutex_);
       if (const auto* o = std::get_if<sensors::Odometry>(item->get())) {
@@ -149,11 +150,21 @@ void Engine::mappingLoop() {
       } else if (const auto* s = std::get_if<sensors::LaserScan>(item->get())) {
         odometry_map_.addScan(*s);
       }
+      odometry_pose = odometry_map_.latestPose();
     }
     // Outside the mapping mutex: matching takes a millisecond or two, and the publisher
     // takes LiveSlam's own published view.
     if (slam_)
-      if (const auto* s = std::get_if<sensors::LaserScan>(item->get())) slam_->addScan(*s);
+      if (const auto* s = std::get_if<sensors::LaserScan>(item->get())) {
+        slam_->addScan(*s);
+        // The guidance hangs its nodes on the trajectory SLAM has just extended.
+        const auto anchor = slam_->latestAnchor();
+        const auto view = slam_->view();
+        const auto people = tracking_.latestFrame();
+        guidance_.onScan(*s, s->has_odometry_pose ? s->odometry_pose : odometry_pose,
+                         topology::Anchor{anchor.node, anchor.relative}, view.get(), people.get(),
+                         tracking_.followStatus().target_id);
+      }
     mapping_queue_.done();
   }
 }
@@ -282,6 +293,7 @@ void Engine::publish() {
     snap->trajectory = odometry_map_.trajectory().view();
     snap->map_points = odometry_map_.points().view();
     if (slam_) snap->slam = slam_->view();
+    snap->topology = guidance_.view();
   }
   {
     std::lock_guard lock(control_mutex_);

@@ -13,6 +13,7 @@
 #include "core/slam/slam_options.h"
 #include "core/pipeline/rate_meter.h"
 #include "core/pipeline/snapshot.h"
+#include "core/pipeline/guidance_worker.h"
 #include "core/pipeline/tracking_worker.h"
 
 namespace cicerone::slam {
@@ -75,6 +76,15 @@ class Engine {
   people::FollowStatus followStatus() const { return tracking_.followStatus(); }
   std::shared_ptr<const people::PeopleFrame> latestPeople() const { return tracking_.latestFrame(); }
 
+  /// The curator's guidance (Human Augmented Mapping): CREATE-A-NODE-HERE/-THERE or a node at a
+  /// map point, made on the next scan and anchored on the SLAM trajectory (thread-safe).
+  void requestNode(GuidanceWorker::Command command) { guidance_.request(std::move(command)); }
+  /// QUIT: the guidance ends; the map stays.
+  void quitGuidance() { guidance_.quit(); }
+  std::shared_ptr<const topology::HybridMap> topology() const { return guidance_.view(); }
+  /// Why commands were refused since the last call.
+  std::vector<std::string> takeGuidanceMessages() { return guidance_.takeMessages(); }
+
   SnapshotPtr latestSnapshot() const;
   /// The newest scan as soon as it arrives (for the live lidar view, faster than snapshots).
   std::shared_ptr<const sensors::LaserScan> latestScan() const;
@@ -112,6 +122,7 @@ class Engine {
 
   // People tracking and FOLLOW (fed by the tracking thread).
   TrackingWorker tracking_;
+  GuidanceWorker guidance_;  ///< fed by the mapping thread
 
   // Control.
   mutable std::mutex control_mutex_;

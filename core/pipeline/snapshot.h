@@ -14,6 +14,9 @@
 #include "core/sensors/message.h"
 #include "core/sensors/velocity_command.h"
 
+namespace cicerone::topology {
+class HybridMap;  // core/topology/hybrid_map.h
+}
 namespace cicerone::slam {
 struct SlamMapView;  // core/slam/slam_map_view.h
 }
@@ -59,6 +62,7 @@ struct Snapshot {
   ChunkedLog<geometry::Pose2>::View trajectory;        ///< odom frame
   ChunkedLog<Eigen::Vector2f>::View map_points;        ///< odom frame, thinned
   std::shared_ptr<const slam::SlamMapView> slam;       ///< live SLAM map, when it runs
+  std::shared_ptr<const topology::HybridMap> topology; ///< the guided session's nodes
   sensors::VelocityCommand command;                    ///< last command sent to the base
   std::shared_ptr<const people::PeopleFrame> people;   ///< legs and people of the newest scan
   people::FollowStatus follow;                         ///< what FOLLOW is doing

@@ -34,8 +34,15 @@ void LiveSlam::addScan(const sensors::LaserScan& scan) {
   match_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
   ++scans_;
   last_local_pose_ = r.local_pose;
+  if (last_node_ >= 0)
+    anchor_ = {last_node_, graph_.nodeLocalPose(last_node_).inverse() * r.local_pose};
   dirty_ = true;
   publish(r.finished_submap != nullptr);
+}
+
+LiveSlam::TrajectoryAnchor LiveSlam::latestAnchor() {
+  std::lock_guard lock(state_mutex_);
+  return anchor_;
 }
 
 void LiveSlam::publishPending() {

@@ -27,6 +27,14 @@ class LiveSlam {
   /// The latest picture; safe from any thread.
   std::shared_ptr<const SlamMapView> view() const;
 
+  /// Where the latest scan's robot pose hangs on the trajectory: the newest pose-graph node and
+  /// the robot's pose relative to it, which stays right however the graph is optimised later.
+  struct TrajectoryAnchor {
+    int node = -1;  ///< -1: no node yet
+    geometry::Pose2 relative;
+  };
+  TrajectoryAnchor latestAnchor();
+
  private:
   void publish(bool force);
   void requestComposite(std::vector<SubmapImage>& finished,
@@ -39,6 +47,7 @@ class LiveSlam {
   std::string laser_;
   int last_node_ = -1;
   geometry::Pose2 last_local_pose_;
+  TrajectoryAnchor anchor_;
   std::size_t scans_ = 0;
   double match_seconds_ = 0.0;
   std::size_t nodes_at_publish_ = 0;

@@ -1,0 +1,96 @@
+#include "core/pipeline/guidance_worker.h"
+
+namespace cicerone::pipeline {
+
+void GuidanceWorker::request(Command command) {
+  std::lock_guard lock(mutex_);
+  pending_.push_back(std::move(command));
+}
+
+void GuidanceWorker::quit() {
+  std::lock_guard lock(mutex_);
+  quit_requested_ = true;
+}
+
+std::vector<std::string> GuidanceWorker::takeMessages() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(messages_, {});
+}
+
+std::shared_ptr<const topology::HybridMap> GuidanceWorker::view() const {
+  std::lock_guard lock(mutex_);
+  return view_;
+}
+
+void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose2& odometry_pose,
+                            const topology::Anchor& anchor, const slam::SlamMapView* slam,
+                            const people::PeopleFrame* people, int target_id) {
+  std::vector<Command> commands;
+  bool quit = false;
+  {
+    std::lock_guard lock(mutex_);
+    commands = std::exchange(pending_, {});
+    quit = std::exchange(quit_requested_, false);
+  }
+  session_.onPose(scan.timestamp, odometry_pose, anchor);
+  std::vector<std::string> refused;
+  for (const Command& c : commands) {
+    int id = 0;
+    switch (c.where) {
+      case Where::There:
+        id = session_.createNodeThere(scan.timestamp, c.label, c.category, c.notes);
+        break;
+      case Where::Here: {
+        const people::TrackedPerson* person = people ? people->find(target_id) : nullptr;
+        if (!person) {
+          refused.push_back("CREATE-A-NODE-HERE needs the curator in sight: follow her first");
+          continue;
+        }
+        // The tracker works in the laser frame; the node's offset is in the base frame.
+        const Eigen::Vector2d in_base = scan.T_base_laser * person->position_laser;
+        id = session_.createNodeHere(scan.timestamp, in_base, c.label, c.category, c.notes);
+        break;
+      }
+      case Where::AtMapPoint: {
+        if (!slam || !slam->has_pose) {
+          refused.push_back("a node on the map needs the SLAM map: wait for the first scans");
+          continue;
+        }
+        const Eigen::Vector2d in_base = slam->current_pose.inverse() * c.map_point;
+        id = session_.createNodeHere(scan.timestamp, in_base, c.label, c.category, c.notes);
+        break;
+      }
+    }
+    if (id == 0) refused.push_back("the guidance has ended (QUIT): no more nodes");
+    changed_ = true;
+  }
+  if (quit) {
+    session_.quit();
+    changed_ = true;
+  }
+  if (!refused.empty()) {
+    std::lock_guard lock(mutex_);
+    messages_.insert(messages_.end(), refused.begin(), refused.end());
+  }
+  publish(slam);
+}
+
+void GuidanceWorker::publish(const slam::SlamMapView* slam) {
+  // Poses change when nodes are added and whenever the trajectory is re-optimised.
+  const std::size_t trajectory_size = slam ? slam->trajectory.size() : 0;
+  if (!changed_ && trajectory_size == published_trajectory_size_) return;
+  // A node made on a scan newer than the SLAM view has no pose there yet: wait for the view.
+  for (const auto& n : session_.map().nodes())
+    if (!n.corrected_pose && n.anchor.key >= int(trajectory_size)) return;
+  changed_ = false;
+  published_trajectory_size_ = trajectory_size;
+  auto map = std::make_shared<topology::HybridMap>(session_.map());
+  map->updatePoses([slam](int key) -> std::optional<geometry::Pose2> {
+    if (!slam || key < 0 || key >= int(slam->trajectory.size())) return std::nullopt;
+    return slam->trajectory[size_t(key)];
+  });
+  std::lock_guard lock(mutex_);
+  view_ = std::move(map);
+}
+
+}  // namespace cicerone::pipeline

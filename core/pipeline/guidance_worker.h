@@ -1,0 +1,56 @@
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "core/people/people_frame.h"
+#include "core/sensors/laser_scan.h"
+#include "core/slam/slam_map_view.h"
+#include "core/topology/guided_session.h"
+
+namespace cicerone::pipeline {
+
+/// The curator's guidance inside the engine: the guided session fed with every scan (on the
+/// mapping thread, where the SLAM anchors are), the curator's commands from any thread, and an
+/// immutable hybrid map with poses from the latest optimised trajectory for the views.
+class GuidanceWorker {
+ public:
+  enum class Where { Here, There, AtMapPoint };
+  struct Command {
+    Where where = Where::There;
+    std::string label;
+    topology::NodeCategory category = topology::NodeCategory::Other;
+    std::string notes;
+    Eigen::Vector2d map_point = Eigen::Vector2d::Zero();  ///< for AtMapPoint
+  };
+
+  /// Queues a node for the next scan (any thread).
+  void request(Command command);
+  void quit();
+
+  /// The mapping thread, after SLAM has taken the scan. `people` and `target_id` give the
+  /// curator's position for CREATE-A-NODE-HERE.
+  void onScan(const sensors::LaserScan& scan, const geometry::Pose2& odometry_pose,
+              const topology::Anchor& anchor, const slam::SlamMapView* slam,
+              const people::PeopleFrame* people, int target_id);
+
+  std::shared_ptr<const topology::HybridMap> view() const;
+  /// Messages for the curator (a refused command and why), taken once.
+  std::vector<std::string> takeMessages();
+
+ private:
+  void publish(const slam::SlamMapView* slam);
+
+  mutable std::mutex mutex_;
+  std::vector<Command> pending_;
+  std::vector<std::string> messages_;
+  bool quit_requested_ = false;
+  topology::GuidedSession session_;  // mapping thread only
+  std::shared_ptr<const topology::HybridMap> view_ = std::make_shared<topology::HybridMap>();
+  std::size_t published_trajectory_size_ = 0;
+  bool changed_ = false;
+};
+
+}  // namespace cicerone::pipeline

@@ -1,0 +1,94 @@
+// The curator's guidance through the engine: nodes made on the next scan, placed where the
+// robot was on the SLAM map, R-nodes along the way, QUIT ends it.
+#include <gtest/gtest.h>
+
+#include "core/pipeline/engine.h"
+#include "core/pipeline/guidance_worker.h"
+#include "core/topology/hybrid_map.h"
+#include "../slam/synthetic_world.h"
+
+using namespace cicerone;
+
+namespace {
+
+struct Drive {
+  pipeline::Engine& engine;
+  geometry::Pose2 start{1.5, 1.5, 0.0};
+  std::vector<slam::synthetic::Wall> room = slam::synthetic::roomWalls();
+  int step = 0;
+
+  /// The robot's true pose after i steps: 3 cm forward per scan, drifting left by 0.1° a scan,
+  /// then a turn of 90° to the left. (A perfectly straight start freezes live SLAM at the
+  /// origin: that is a SLAM bug with its own test, SlamStraightStart.)
+  geometry::Pose2 truth(int i) const {
+    const int straight = 100;
+    if (i <= straight) return start * geometry::Pose2(0.03 * i, 0.0, 0.002 * i);
+    return start * geometry::Pose2(0.03 * straight, 0.0, 0.0) *
+           geometry::Pose2(0.0, 0.0, std::min(0.05 * (i - straight), M_PI / 2)) *
+           geometry::Pose2(i - straight > 32 ? 0.03 * (i - straight - 32) : 0.0, 0.0, 0.0);
+  }
+  void scans(int n) {
+    for (int k = 0; k < n; ++k, ++step) {
+      sensors::LaserScan scan = slam::synthetic::simulateScan(room, truth(step));
+      scan.timestamp = 10.0 + 0.1 * step;
+      scan.has_odometry_pose = true;
+      scan.odometry_pose = start.between(truth(step));
+      engine.push(std::move(scan));
+    }
+    engine.flush();
+  }
+};
+
+pipeline::GuidanceWorker::Command there(const std::string& label) {
+  pipeline::GuidanceWorker::Command c;
+  c.where = pipeline::GuidanceWorker::Where::There;
+  c.label = label;
+  c.category = topology::NodeCategory::Room;
+  return c;
+}
+
+}  // namespace
+
+TEST(EngineGuidance, NodesLandWhereTheRobotWasOnTheMap) {
+  pipeline::EngineOptions options;
+  options.slam_enabled = true;
+  pipeline::Engine engine(options);
+  engine.start();
+  Drive drive{engine};
+  drive.scans(5);
+  engine.requestNode(there("start"));
+  drive.scans(130);  // 3 m nearly straight, a 90° turn, and a little on
+  engine.requestNode(there("corner"));
+  drive.scans(20);
+  // HERE without anyone followed is refused, with a reason.
+  pipeline::GuidanceWorker::Command here;
+  here.where = pipeline::GuidanceWorker::Where::Here;
+  engine.requestNode(here);
+  drive.scans(3);
+  const auto messages = engine.takeGuidanceMessages();
+  ASSERT_EQ(messages.size(), 1u);
+  EXPECT_NE(messages[0].find("HERE"), std::string::npos);
+  engine.quitGuidance();
+  drive.scans(2);
+  engine.requestNode(there("too late"));
+  drive.scans(40);  // let the SLAM view catch up
+  const auto map = engine.topology();
+  ASSERT_TRUE(map);
+  const topology::Node* corner = nullptr;
+  int users = 0, robots = 0;
+  for (const auto& n : map->nodes()) {
+    (n.type == topology::NodeType::User ? users : robots)++;
+    if (n.label == "corner") corner = &n;
+  }
+  EXPECT_EQ(users, 2);
+  EXPECT_GE(robots, 1);  // 3 m + the turn: at least the turn gets one
+  ASSERT_NE(corner, nullptr);
+  // The map frame is the odometry frame at the start: the corner node is where the robot was
+  // when it was asked, within the SLAM error.
+  const geometry::Pose2 expected = drive.start.between(drive.truth(135));
+  EXPECT_LT(corner->pose.distanceTo(expected), 0.05)
+      << "corner at " << corner->pose.x() << ", " << corner->pose.y() << " key " << corner->anchor.key
+      << " expected " << expected.x() << ", " << expected.y();
+  EXPECT_EQ(engine.latestSnapshot()->topology, map);
+  engine.stop();
+}
