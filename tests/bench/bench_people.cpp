@@ -1,5 +1,6 @@
 // bench_people: leg detection + people tracking per 361-beam scan, on scans of the simulated
-// museum (curator, visitors, chairs, table, pillars), 2 x 120 s of scans.
+// museum (curator, visitors, chairs, table, pillars): 2 x 120 s with the robot standing and
+// 60 s turning on the spot in room A (every scan's heading is then refined by scan alignment).
 // Run pinned to one core:  taskset -c 0 build/default/tests/bench/bench_people
 #include <algorithm>
 #include <chrono>
@@ -22,15 +23,22 @@ int main() {
   sim::SimulatorOptions o;
   o.camera.enabled = false;
   std::vector<std::pair<sensors::LaserScan, geometry::Pose2>> scans;
-  // The entrance hall with the curator leaving, and room A facing its table and chairs.
-  for (const geometry::Pose2 start :
-       {geometry::Pose2{1.5, 7.5, 0.0}, geometry::Pose2{6.5, 3.0, 3.14159}}) {
+  // The entrance hall with the curator leaving, room A facing its table and chairs, and room A
+  // again while the robot turns.
+  struct Scene {
+    geometry::Pose2 start;
+    double turn;     // rad/s
+    double seconds;
+  };
+  for (const Scene scene : {Scene{{1.5, 7.5, 0.0}, 0.0, 120.0}, Scene{{6.5, 3.0, 3.14159}, 0.0, 120.0},
+                            Scene{{6.5, 3.0, 0.0}, 0.5, 60.0}}) {
     auto w = world.value();
-    w.robot_start = start;
+    w.robot_start = scene.start;
     sim::Simulator simulator(w, o);
+    simulator.setCommand({0.0, 0.0, scene.turn});
     geometry::Pose2 odom;
     std::vector<sensors::Message> out;
-    while (simulator.time() < 120.0) {
+    while (simulator.time() < scene.seconds) {
       out.clear();
       simulator.step(out);
       for (auto& m : out) {
