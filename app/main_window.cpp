@@ -17,6 +17,7 @@
 #include <QToolBar>
 #include <QToolButton>
 
+#include "app/node_dialog.h"
 #include "app/session_controller.h"
 #include "core/geometry/angle.h"
 #include "core/slam/slam_map_view.h"
@@ -27,6 +28,7 @@
 #include "widgets/model_view.h"
 #include "widgets/status_field.h"
 #include "widgets/teleop_pad.h"
+#include "widgets/topology_item.h"
 
 namespace cicerone::app {
 
@@ -57,6 +59,9 @@ MainWindow::MainWindow(QWidget* parent)
     if (f != 0.0 || t != 0.0) takeOverFromFollow();
     session_->setTeleop(f, t);
   });
+  connect(session_.get(), &SessionController::guidanceMessage, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+  connect(map_canvas_, &widgets::MapCanvas::mapClicked, this, &MainWindow::onMapClicked);
   connect(map_canvas_, &widgets::MapCanvas::cursorMoved, this, [this](double x, double y) {
     cursor_label_->setStatusText(tr("cursor %1, %2 m").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2));
   });
@@ -135,6 +140,26 @@ void MainWindow::buildActions() {
                                 "(F). Driving by hand ends it."));
   connect(follow_action_, &QAction::triggered, this, &MainWindow::setFollow);
 
+  node_here_action_ = new QAction(tr("Node HERE"), this);
+  node_here_action_->setShortcut(Qt::Key_N);
+  node_here_action_->setToolTip(tr("CREATE-A-NODE-HERE: register a place where the curator "
+                                   "stands (needs FOLLOW) (N)"));
+  connect(node_here_action_, &QAction::triggered, this,
+          [this] { askAndCreateNode(pipeline::GuidanceWorker::Where::Here); });
+  node_there_action_ = new QAction(tr("Node THERE"), this);
+  node_there_action_->setShortcut(Qt::SHIFT | Qt::Key_N);
+  node_there_action_->setToolTip(tr("CREATE-A-NODE-THERE: register a place where the robot is "
+                                    "(Shift+N). Shift+click on the map: a node there."));
+  connect(node_there_action_, &QAction::triggered, this,
+          [this] { askAndCreateNode(pipeline::GuidanceWorker::Where::There); });
+  quit_guidance_action_ = new QAction(tr("QUIT guidance"), this);
+  quit_guidance_action_->setToolTip(tr("End the guidance: no more nodes; the map stays for review"));
+  connect(quit_guidance_action_, &QAction::triggered, this, [this] {
+    setFollowEngaged(false);
+    session_->quitGuidance();
+    statusBar()->showMessage(tr("Guidance ended. The map and its nodes stay for review."), 8000);
+  });
+
   fit_action_ = new QAction(tr("&Fit map"), this);
   fit_action_->setShortcut(Qt::CTRL | Qt::Key_0);
   connect(fit_action_, &QAction::triggered, map_canvas_, &widgets::MapCanvas::fitAll);
@@ -166,6 +191,39 @@ void MainWindow::setFollow(bool engaged) {
 void MainWindow::setFollowEngaged(bool engaged) {
   follow_action_->setChecked(engaged);
   setFollow(engaged);
+}
+
+void MainWindow::createNode(bool here, const QString& label, topology::NodeCategory category,
+                            const QString& notes) {
+  pipeline::GuidanceWorker::Command c;
+  c.where = here ? pipeline::GuidanceWorker::Where::Here : pipeline::GuidanceWorker::Where::There;
+  c.label = label.toStdString();
+  c.category = category;
+  c.notes = notes.toStdString();
+  session_->requestNode(c);
+}
+
+void MainWindow::askAndCreateNode(pipeline::GuidanceWorker::Where where, Eigen::Vector2d map_point) {
+  const QString title = where == pipeline::GuidanceWorker::Where::Here ? tr("Node where the curator is")
+                        : where == pipeline::GuidanceWorker::Where::There ? tr("Node where the robot is")
+                                                                          : tr("Node on the map");
+  NodeDialog dialog(title, tr("Place %1").arg(++nodes_asked_), this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  pipeline::GuidanceWorker::Command c;
+  c.where = where;
+  c.map_point = map_point;
+  c.label = dialog.label().toStdString();
+  c.category = dialog.category();
+  c.notes = dialog.notes().toStdString();
+  session_->requestNode(c);
+}
+
+void MainWindow::onMapClicked(double x, double y, int node_id) {
+  if (QApplication::keyboardModifiers() & Qt::ShiftModifier) {
+    askAndCreateNode(pipeline::GuidanceWorker::Where::AtMapPoint, Eigen::Vector2d(x, y));
+    return;
+  }
+  map_canvas_->topologyItem()->setSelectedNode(node_id);
 }
 
 void MainWindow::takeOverFromFollow() {
@@ -234,6 +292,7 @@ void MainWindow::buildMenus() {
   session->addActions({start_action_, pause_action_, step_action_, stop_action_});
   session->addSeparator();
   session->addAction(follow_action_);
+  session->addActions({node_here_action_, node_there_action_, quit_guidance_action_});
   session->addAction(estop_action_);
 
   view_menu_ = menuBar()->addMenu(tr("&View"));
@@ -255,6 +314,10 @@ void MainWindow::buildMenus() {
   layer(tr("Submap outlines"), widgets::MapCanvas::Layer::SubmapOutlines, false);
   layer(tr("SLAM trajectory"), widgets::MapCanvas::Layer::SlamTrajectory, true);
   layer(tr("Loop closures"), widgets::MapCanvas::Layer::LoopClosures, false);
+  layer(tr("Nodes"), widgets::MapCanvas::Layer::Nodes, true);
+  auto* r_nodes = view_menu_->addAction(tr("Robot's nodes (R-nodes)"));
+  r_nodes->setCheckable(true);
+  connect(r_nodes, &QAction::toggled, map_canvas_, &widgets::MapCanvas::setRobotNodesVisible);
   layer(tr("Ground truth (simulator)"), widgets::MapCanvas::Layer::GroundTruth, true);
   // Odometry alone drifts: its points and path are for comparison, off unless asked for.
   layer(tr("Scan points by odometry"), widgets::MapCanvas::Layer::Points, false);
@@ -313,6 +376,9 @@ void MainWindow::buildToolbars() {
     widest = std::max(widest, follow_state_label_->fontMetrics().horizontalAdvance(t));
   follow_state_label_->setFixedSize(widest + 30, 26);
   safety->addWidget(follow_state_label_);
+  safety->addAction(node_here_action_);
+  safety->addAction(node_there_action_);
+  safety->addAction(quit_guidance_action_);
   safety->addSeparator();
   estop_button_ = new QToolButton(safety);
   estop_button_->setDefaultAction(estop_action_);

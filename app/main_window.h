@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/pipeline/guidance_worker.h"
 #include "core/pipeline/snapshot.h"
 #include "core/sim/simulator.h"
 
@@ -42,6 +43,9 @@ class MainWindow : public QMainWindow {
   void setSpeed(double factor);
   /// FOLLOW on or off, as the toolbar button does.
   void setFollowEngaged(bool engaged);
+  /// CREATE-A-NODE-HERE (at the followed curator) or -THERE (at the robot), without a dialog.
+  void createNode(bool here, const QString& label, topology::NodeCategory category,
+                  const QString& notes = {});
 
   widgets::LidarView* lidarView() const { return lidar_view_; }
   widgets::CameraView* cameraView() const { return camera_view_; }
@@ -67,6 +71,9 @@ class MainWindow : public QMainWindow {
   void showFollowStatus(const people::FollowStatus& status);
   /// The curator takes over with the pad or the keys: FOLLOW lets go.
   void takeOverFromFollow();
+  /// Asks for label, category and notes, then requests the node.
+  void askAndCreateNode(pipeline::GuidanceWorker::Where where, Eigen::Vector2d map_point = {});
+  void onMapClicked(double x, double y, int node_id);
   void openLogDialog();
   void showAbout();
   void setLanguage(const QString& code);
@@ -85,6 +92,9 @@ class MainWindow : public QMainWindow {
   QAction* estop_action_ = nullptr;
   QAction* fit_action_ = nullptr;
   QAction* follow_action_ = nullptr;
+  QAction* node_here_action_ = nullptr;
+  QAction* node_there_action_ = nullptr;
+  QAction* quit_guidance_action_ = nullptr;
   QLabel* follow_state_label_ = nullptr;
   QComboBox* speed_box_ = nullptr;
   QToolButton* estop_button_ = nullptr;
@@ -98,6 +108,7 @@ class MainWindow : public QMainWindow {
 
   std::optional<double> time_origin_;  ///< first source time of the session, for display
   bool keys_[4] = {false, false, false, false};  ///< up, down, left, right
+  int nodes_asked_ = 0;  ///< for default labels
 };
 
 }  // namespace cicerone::app

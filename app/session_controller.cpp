@@ -135,6 +135,14 @@ void SessionController::selectFollowTarget(int id) {
   if (engine_) engine_->selectFollowTarget(id);
 }
 
+void SessionController::requestNode(const pipeline::GuidanceWorker::Command& command) {
+  if (engine_) engine_->requestNode(command);
+}
+
+void SessionController::quitGuidance() {
+  if (engine_) engine_->quitGuidance();
+}
+
 people::FollowStatus SessionController::followStatus() const {
   return engine_ ? engine_->followStatus() : people::FollowStatus{};
 }
@@ -180,6 +188,7 @@ void SessionController::pollFastPath() {
     last_follow_ = follow;
     emit followStatusChanged(follow);
   }
+  for (const auto& m : engine_->takeGuidanceMessages()) emit guidanceMessage(QString::fromStdString(m));
   // Held controls are repeated: the engine treats a request it stops hearing as "let go".
   if (teleop_forward_ != 0.0 || teleop_turn_ != 0.0)
     engine_->setTeleop(teleop_forward_ * kTeleopLinear, teleop_turn_ * kTeleopAngular);

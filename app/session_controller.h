@@ -8,6 +8,7 @@
 #include <mutex>
 #include <optional>
 
+#include "core/pipeline/guidance_worker.h"
 #include "core/pipeline/snapshot.h"
 #include "core/sim/simulator.h"
 
@@ -56,6 +57,10 @@ class SessionController : public QObject {
   /// Follow this person (a track identity from the lidar view); engages FOLLOW.
   void selectFollowTarget(int id);
   people::FollowStatus followStatus() const;
+  /// CREATE-A-NODE-HERE/-THERE or a node at a map point (made on the next scan).
+  void requestNode(const pipeline::GuidanceWorker::Command& command);
+  /// QUIT: the guidance ends, the map stays.
+  void quitGuidance();
   bool emergencyStopEngaged() const;
 
   pipeline::SnapshotPtr latestSnapshot() const;
@@ -69,6 +74,8 @@ class SessionController : public QObject {
   void scanReady(std::shared_ptr<const cicerone::sensors::LaserScan> scan);
   void peopleReady(std::shared_ptr<const cicerone::people::PeopleFrame> frame);
   void followStatusChanged(cicerone::people::FollowStatus status);
+  /// The engine refused a guidance command, and why.
+  void guidanceMessage(QString message);
   void sourceChanged();
   void runStateChanged();
 

@@ -10,6 +10,7 @@
 
 #include "core/geometry/angle.h"
 #include "widgets/map_canvas_items.h"
+#include "widgets/topology_item.h"
 #include "widgets/slam_map_layer.h"
 #include "core/slam/slam_map_view.h"
 
@@ -64,10 +65,15 @@ MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), scene_(new QGraph
       layerGroup(Layer::Occupancy), layerGroup(Layer::OccupancyWalls), layerGroup(Layer::SubmapOutlines),
       layerGroup(Layer::SlamTrajectory), layerGroup(Layer::LoopClosures)});
 
+  topology_item_ = new TopologyItem;
+  layerGroup(Layer::Nodes)->addToGroup(topology_item_);
+
   robot_item_ = new RobotItem;
   robot_item_->setVisible(false);
   layerGroup(Layer::Robot)->addToGroup(robot_item_);
 }
+
+void MapCanvas::setRobotNodesVisible(bool visible) { topology_item_->setRobotNodesVisible(visible); }
 
 MapCanvas::~MapCanvas() = default;
 
@@ -94,6 +100,7 @@ void MapCanvas::clearMap() {
   trajectory_item_->setPath({});
   trajectory_poses_ = 0;
   slam_layer_->clear();
+  topology_item_->setMap(nullptr);
   robot_item_->setVisible(false);
   fitted_once_ = false;
 }
@@ -148,6 +155,7 @@ void MapCanvas::showSnapshot(const pipeline::Snapshot& snap) {
   }
 
   if (snap.slam) slam_layer_->show(*snap.slam);
+  topology_item_->setMap(snap.topology);
   // With SLAM the robot is where SLAM puts it in the map; without, where odometry does.
   const auto& pose = snap.slam && snap.slam->has_pose ? snap.slam->current_pose : snap.odometry_pose;
   robot_item_->setVisible(snap.odometry.has_value() || n > 0);
@@ -207,7 +215,17 @@ void MapCanvas::resizeEvent(QResizeEvent* event) {
 
 void MapCanvas::mousePressEvent(QMouseEvent* event) {
   auto_fit_ = false;
+  press_pos_ = event->pos();
   QGraphicsView::mousePressEvent(event);
+}
+
+void MapCanvas::mouseReleaseEvent(QMouseEvent* event) {
+  QGraphicsView::mouseReleaseEvent(event);
+  if (event->button() != Qt::LeftButton || (event->pos() - press_pos_).manhattanLength() > 4) return;
+  const QPointF p = mapToScene(event->pos());
+  // 12 px around the click, in metres at this zoom.
+  const int node = topology_item_->nodeAt(p, 12.0 * metresPerPixel());
+  emit mapClicked(p.x(), p.y(), node);
 }
 
 void MapCanvas::wheelEvent(QWheelEvent* event) {

@@ -16,6 +16,7 @@ namespace cicerone::widgets {
 class PointChunkItem;
 class RobotItem;
 class SlamMapLayer;
+class TopologyItem;
 
 /// The map: a scene in metres (y up) with one layer per kind of content, zoom about the
 /// cursor, pan, and a scale bar. Today it shows the odometry trajectory and the scan points
@@ -33,6 +34,7 @@ class MapCanvas : public QGraphicsView {
     Trajectory,      ///< odometry trajectory
     SlamTrajectory,  ///< optimised trajectory
     LoopClosures,
+    Nodes,           ///< the guided session's U-nodes and edges
     Robot,
     kCount
   };
@@ -50,6 +52,9 @@ class MapCanvas : public QGraphicsView {
   /// Zooms so that everything drawn fits.
   void fitAll();
   void setFollowRobot(bool follow) { follow_robot_ = follow; }
+  /// R-nodes are the robot's own; the curator sees them only when she asks.
+  void setRobotNodesVisible(bool visible);
+  TopologyItem* topologyItem() const { return topology_item_; }
 
   int updatesShown() const { return updates_shown_; }
   std::size_t pointsShown() const;
@@ -63,10 +68,13 @@ class MapCanvas : public QGraphicsView {
   void drawForeground(QPainter* painter, const QRectF& rect) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
 
  signals:
   void cursorMoved(double x, double y);
+  /// A click (not a drag) on the map, in map coordinates, and the node under it (0: none).
+  void mapClicked(double x, double y, int node_id);
 
  private:
   QGraphicsItemGroup* layerGroup(Layer layer) const;
@@ -81,6 +89,8 @@ class MapCanvas : public QGraphicsView {
   QGraphicsPathItem* trajectory_item_ = nullptr;
   QGraphicsPathItem* ground_truth_item_ = nullptr;
   RobotItem* robot_item_ = nullptr;
+  TopologyItem* topology_item_ = nullptr;
+  QPoint press_pos_;
   std::unique_ptr<SlamMapLayer> slam_layer_;
   std::size_t trajectory_poses_ = 0;
   int updates_shown_ = 0;

@@ -14,6 +14,9 @@
 #include "widgets/lidar_view.h"
 #include "widgets/map_canvas.h"
 #include "widgets/model_view.h"
+#include "widgets/topology_item.h"
+#include "core/topology/hybrid_map.h"
+#include "core/slam/slam_map_view.h"
 #include "widgets/vtk_widget.h"
 #include "widgets/vtk_window.h"
 
@@ -26,6 +29,7 @@ class MainWindowTest : public QObject {
   void keyboardDrivesAndEmergencyStopHolds();
   void emergencyStopWorksWhileThe3DViewHasFocus();
   void followFromTheToolbarAndTakeOverByHand();
+  void guidedTourLeavesLabelledNodesOnTheMap();
   void italianTranslationIsSelectable();
 };
 
@@ -201,6 +205,44 @@ void MainWindowTest::followFromTheToolbarAndTakeOverByHand() {
   QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Off; }, 1000));
   QTest::keyRelease(&w, Qt::Key_Left);
   QVERIFY(waitFor([&] { return state->text().contains("off"); }, 1000));
+}
+
+void MainWindowTest::guidedTourLeavesLabelledNodesOnTheMap() {
+  app::MainWindow w;
+  w.resize(1280, 800);
+  w.show();
+  w.activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(&w));
+  sim::SimulatorOptions options = testOptions();
+  QVERIFY(w.openSimulator("museum", options));
+  w.setSpeed(2.0);
+  w.startSession();
+  w.setFollowEngaged(true);
+  QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Following; }, 8000));
+  QTest::qWait(1500);
+  const auto at_here = w.session().latestSnapshot();
+  w.createNode(true, "Entrance hall", topology::NodeCategory::Room, "where the tour starts");
+  QTest::qWait(5000);
+  w.createNode(false, "Corridor", topology::NodeCategory::Corner);
+  auto topology_of = [&] { return w.session().latestSnapshot()->topology; };
+  QVERIFY(waitFor([&] { return topology_of() && topology_of()->nodes().size() >= 2; }, 4000));
+  const auto map = topology_of();
+  const topology::Node* here = nullptr;
+  int users = 0;
+  for (const auto& n : map->nodes()) {
+    if (n.type == topology::NodeType::User) ++users;
+    if (n.label == "Entrance hall") here = &n;
+  }
+  QCOMPARE(users, 2);
+  QVERIFY(here);
+  QCOMPARE(here->notes, std::string("where the tour starts"));
+  // HERE is the curator's place: about the follow distance in front of the robot then.
+  const auto& robot = at_here->slam->current_pose;
+  const double d = std::hypot(here->pose.x() - robot.x(), here->pose.y() - robot.y());
+  qInfo("node HERE %.2f m from the robot; %zu nodes, %zu edges", d, map->nodes().size(), map->edges().size());
+  QVERIFY(d > 0.6 && d < 3.0);
+  QVERIFY(waitFor([&] { return w.mapCanvas()->topologyItem()->map() == topology_of().get(); }, 2000));
+  w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_nodes.png"));
 }
 
 void MainWindowTest::italianTranslationIsSelectable() {
