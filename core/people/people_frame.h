@@ -22,7 +22,8 @@ struct TrackedPerson {
   bool seen = false;                            ///< legs of it were found in this very scan
   double last_seen = 0.0;                       ///< timestamp of the last scan that saw it
   int leg_count = 0;                            ///< legs found in this scan (0, 1 or 2)
-  std::array<Eigen::Vector2d, 2> legs_laser{};  ///< the first leg_count entries are valid
+  /// The first leg_count entries are valid (the others zero: Eigen leaves `{}` uninitialised).
+  std::array<Eigen::Vector2d, 2> legs_laser{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
 };
 
 /// What the leg detector and tracker produce for one scan: what the views draw and the follow
