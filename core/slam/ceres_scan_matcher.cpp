@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -26,9 +27,9 @@ struct FreeSpaceGrid {
 
 class OccupiedSpaceCost {
  public:
-  OccupiedSpaceCost(double scale, const std::vector<Eigen::Vector2f>& points,
+  OccupiedSpaceCost(std::vector<double> scale, const std::vector<Eigen::Vector2f>& points,
                     const ProbabilityGrid& grid, float unknown)
-      : scale_(scale),
+      : scale_(std::move(scale)),
         points_(points),
         grid_(grid),
         adapter_(grid, unknown),
@@ -45,13 +46,13 @@ class OccupiedSpaceCost {
       const T col = (x - grid_.origin().x()) * inv_res - 0.5;
       const T row = (y - grid_.origin().y()) * inv_res - 0.5;
       interpolator_.Evaluate(row, col, &residual[i]);
-      residual[i] = scale_ * residual[i];
+      residual[i] = scale_[i] * residual[i];
     }
     return true;
   }
 
  private:
-  double scale_;
+  std::vector<double> scale_;  ///< per point
   const std::vector<Eigen::Vector2f>& points_;
   const ProbabilityGrid& grid_;
   FreeSpaceGrid adapter_;
@@ -117,16 +118,25 @@ Eigen::Matrix2d CeresScanMatcher::translationPriorWeight(const ceres::CostFuncti
 geometry::Pose2 CeresScanMatcher::match(const geometry::Pose2& prior,
                                         const geometry::Pose2& initial,
                                         const std::vector<Eigen::Vector2f>& points,
-                                        const ProbabilityGrid& grid) const {
+                                        const ProbabilityGrid& grid,
+                                        const std::vector<float>& weights) const {
   if (points.empty()) return initial;
+  // Residual i is sqrt(w_i / sum w) (1 - p_i): the cost is the weighted mean per point.
+  std::vector<double> scale(points.size(), 1.0);
+  if (weights.size() == points.size()) {
+    for (size_t i = 0; i < points.size(); ++i) scale[i] = weights[i];
+  }
+  double weight_sum = 0.0;
+  for (double v : scale) weight_sum += v;
+  if (weight_sum <= 0.0) return initial;
+  for (double& v : scale) v = options_.occupied_space_weight * std::sqrt(v / weight_sum);
   // Unwrapped angle near the initial one, so that the prior's rotation residual is continuous.
   double pose[3] = {initial.x(), initial.y(), initial.theta()};
   const double prior_theta = initial.theta() + geometry::angleDiff(prior.theta(), initial.theta());
   ceres::Problem::Options problem_options;
   ceres::Problem problem(problem_options);
   auto* occupied = new ceres::AutoDiffCostFunction<OccupiedSpaceCost, ceres::DYNAMIC, 3>(
-      new OccupiedSpaceCost(options_.occupied_space_weight / std::sqrt(double(points.size())),
-                            points, grid,
+      new OccupiedSpaceCost(std::move(scale), points, grid,
                             std::max(options_.unknown_probability, grid.lowestProbability())),
       int(points.size()));
   problem.AddResidualBlock(occupied, nullptr, pose);

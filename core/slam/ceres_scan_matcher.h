@@ -19,9 +19,10 @@ class CeresScanMatcher {
   explicit CeresScanMatcher(const CeresMatcherOptions& options);
 
   /// Starts at `initial`, pulled towards `prior`; both are poses of the scan in the grid frame.
+  /// `weights` (one per point, or empty: all 1) weigh the points' costs.
   geometry::Pose2 match(const geometry::Pose2& prior, const geometry::Pose2& initial,
-                        const std::vector<Eigen::Vector2f>& points,
-                        const ProbabilityGrid& grid) const;
+                        const std::vector<Eigen::Vector2f>& points, const ProbabilityGrid& grid,
+                        const std::vector<float>& weights = {}) const;
 
  private:
   /// sqrt of the 2x2 information of the odometry translation prior.

@@ -15,33 +15,39 @@ CorrelativeScanMatcher::CorrelativeScanMatcher(const CorrelativeMatcherOptions& 
 
 ScanMatch CorrelativeScanMatcher::match(const geometry::Pose2& initial,
                                         const std::vector<Eigen::Vector2f>& points,
-                                        const ProbabilityGrid& grid) const {
+                                        const ProbabilityGrid& grid,
+                                        const std::vector<float>& weights) const {
   ScanMatch best{initial, -1.0};
   if (points.empty()) return best;
+  std::vector<float> w = weights;
+  if (w.size() != points.size()) w.assign(points.size(), 1.0f);
   const double fine = angularSearchStep(grid.resolution(), points);
   const double coarse = kCoarseFactor * fine;
   std::vector<double> angles;
   const int n_coarse = int(std::ceil(options_.angular_window / coarse));
   for (int k = -n_coarse; k <= n_coarse; ++k) angles.push_back(k * coarse);
-  search(initial, points, grid, angles, best);
+  search(initial, points, grid, w, angles, best);
   const double coarse_best = geometry::angleDiff(best.pose.theta(), initial.theta());
   angles.clear();
   for (int k = -kCoarseFactor + 1; k < kCoarseFactor; ++k) {
     if (k != 0) angles.push_back(coarse_best + k * fine);
   }
-  search(initial, points, grid, angles, best);
+  search(initial, points, grid, w, angles, best);
   return best;
 }
 
 void CorrelativeScanMatcher::search(const geometry::Pose2& initial,
                                     const std::vector<Eigen::Vector2f>& points,
-                                    const ProbabilityGrid& grid, const std::vector<double>& angles,
-                                    ScanMatch& best) const {
+                                    const ProbabilityGrid& grid, const std::vector<float>& weights,
+                                    const std::vector<double>& angles, ScanMatch& best) const {
   const double res = grid.resolution();
   const int n = int(std::ceil(options_.linear_window / res));
   const int w = grid.width(), h = grid.height();
   const float unknown = options_.unknown_probability;
   std::vector<int> cx(points.size()), cy(points.size());
+  double weight_sum = 0.0;
+  for (float v : weights) weight_sum += v;
+  if (weight_sum <= 0.0) return;
   for (double dtheta : angles) {
     const double theta = initial.theta() + dtheta;
     const double c = std::cos(theta), s = std::sin(theta);
@@ -57,12 +63,12 @@ void CorrelativeScanMatcher::search(const geometry::Pose2& initial,
         double sum = 0.0;
         for (size_t i = 0; i < points.size(); ++i) {
           const int x = cx[i] + dx, y = cy[i] + dy;
-          sum += (unsigned(x) < unsigned(w) && unsigned(y) < unsigned(h))
-                     ? grid.probabilityAtOr(y * w + x, unknown)
-                     : unknown;
+          sum += weights[i] * ((unsigned(x) < unsigned(w) && unsigned(y) < unsigned(h))
+                                   ? grid.probabilityAtOr(y * w + x, unknown)
+                                   : unknown);
         }
         const double d2 = (dx * dx + dy * dy) * res * res;
-        const double score = sum / double(points.size()) *
+        const double score = sum / weight_sum *
                              std::exp(-(options_.translation_delta_cost_weight * d2 + angle_cost));
         if (score > best.score) {
           best.score = score;

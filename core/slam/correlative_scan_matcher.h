@@ -16,14 +16,15 @@ class CorrelativeScanMatcher {
   explicit CorrelativeScanMatcher(const CorrelativeMatcherOptions& options);
 
   /// `initial` and the result are poses of the scan in the grid frame; points in the scan frame.
+  /// `weights` (one per point, or empty: all 1) weigh the points in the mean.
   ScanMatch match(const geometry::Pose2& initial, const std::vector<Eigen::Vector2f>& points,
-                  const ProbabilityGrid& grid) const;
+                  const ProbabilityGrid& grid, const std::vector<float>& weights = {}) const;
 
  private:
   /// Best offset over all angles in `angles` (relative to initial).
   void search(const geometry::Pose2& initial, const std::vector<Eigen::Vector2f>& points,
-              const ProbabilityGrid& grid, const std::vector<double>& angles,
-              ScanMatch& best) const;
+              const ProbabilityGrid& grid, const std::vector<float>& weights,
+              const std::vector<double>& angles, ScanMatch& best) const;
 
   CorrelativeMatcherOptions options_;
 };

@@ -51,7 +51,21 @@ LocalSlamResult LocalSlam::addScan(const sensors::LaserScan& scan) {
   if (backwards) ++stats_.time_backwards;
 
   RangeData data = filterScan(scan, options_.filter, stats_.input);
-  data.returns = voxelFilter(data.returns, options_.filter.voxel_size);
+  // The weights come from the beam-order spacing of all returns, before any thinning.
+  std::vector<float> weights = samplingWeights(data.returns, options_.filter.sampling_spacing);
+  {
+    const auto kept = voxelFilterIndices(data.returns, options_.filter.voxel_size);
+    std::vector<Eigen::Vector2f> points;
+    std::vector<float> kept_weights;
+    points.reserve(kept.size());
+    kept_weights.reserve(kept.size());
+    for (size_t i : kept) {
+      points.push_back(data.returns[i]);
+      kept_weights.push_back(weights[i]);
+    }
+    data.returns = std::move(points);
+    weights = std::move(kept_weights);
+  }
   bool suspect = false;
   geometry::Pose2 predicted = predict(scan, suspect);
   if (!backwards) last_time_ = scan.timestamp;
@@ -68,10 +82,18 @@ LocalSlamResult LocalSlam::addScan(const sensors::LaserScan& scan) {
     geometry::Pose2 initial = predicted;
     if (options_.correlative.enabled) {
       // A coarser point set is plenty for the exhaustive search.
-      const auto coarse = voxelFilter(data.returns, 4.0f * options_.filter.voxel_size);
-      ScanMatch match = correlative_.match(predicted, coarse, grid);
+      const auto kept = voxelFilterIndices(data.returns, 4.0f * options_.filter.voxel_size);
+      std::vector<Eigen::Vector2f> coarse;
+      std::vector<float> coarse_weights;
+      coarse.reserve(kept.size());
+      coarse_weights.reserve(kept.size());
+      for (size_t i : kept) {
+        coarse.push_back(data.returns[i]);
+        coarse_weights.push_back(weights[i]);
+      }
+      ScanMatch match = correlative_.match(predicted, coarse, grid, coarse_weights);
       if (suspect) {
-        const ScanMatch stay = correlative_.match(last_pose_, coarse, grid);
+        const ScanMatch stay = correlative_.match(last_pose_, coarse, grid, coarse_weights);
         if (stay.score > match.score) {
           ++stats_.odometry_jumps;
           match = stay;
@@ -83,7 +105,7 @@ LocalSlamResult LocalSlam::addScan(const sensors::LaserScan& scan) {
     // The translation prior is the odometry prediction (it anchors the match along corridors,
     // where the scan alone is degenerate); the rotation prior is the correlative estimate.
     const geometry::Pose2 prior(predicted.x(), predicted.y(), initial.theta());
-    result.local_pose = ceres_.match(prior, initial, data.returns, grid);
+    result.local_pose = ceres_.match(prior, initial, data.returns, grid, weights);
     result.score = scoreScan(grid, result.local_pose, data.returns);
     result.matched = true;
   }

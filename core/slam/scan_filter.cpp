@@ -1,7 +1,9 @@
 #include "core/slam/scan_filter.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <unordered_set>
 
 namespace cicerone::slam {
@@ -41,6 +43,31 @@ RangeData filterScan(const sensors::LaserScan& scan, const ScanFilterOptions& op
     }
   }
   return out;
+}
+
+std::vector<std::size_t> voxelFilterIndices(const std::vector<Eigen::Vector2f>& points, float size) {
+  std::unordered_set<int64_t> seen;
+  seen.reserve(points.size() * 2);
+  std::vector<std::size_t> out;
+  out.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& p = points[i];
+    const int64_t ix = int64_t(std::floor(p.x() / size)), iy = int64_t(std::floor(p.y() / size));
+    if (seen.insert((ix << 32) ^ (iy & 0xffffffff)).second) out.push_back(i);
+  }
+  return out;
+}
+
+std::vector<float> samplingWeights(const std::vector<Eigen::Vector2f>& returns, float spacing) {
+  std::vector<float> w(returns.size(), 1.0f);
+  if (spacing <= 0.0f || returns.size() < 2) return w;
+  for (std::size_t i = 0; i < returns.size(); ++i) {
+    float d = std::numeric_limits<float>::infinity();
+    if (i > 0) d = std::min(d, (returns[i] - returns[i - 1]).norm());
+    if (i + 1 < returns.size()) d = std::min(d, (returns[i + 1] - returns[i]).norm());
+    if (d > spacing) w[i] = spacing / d;
+  }
+  return w;
 }
 
 std::vector<Eigen::Vector2f> voxelFilter(const std::vector<Eigen::Vector2f>& points, float size) {

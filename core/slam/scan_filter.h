@@ -27,5 +27,16 @@ RangeData filterScan(const sensors::LaserScan& scan, const ScanFilterOptions& op
 /// Keeps the first point in each square voxel of side `size` (so the result depends only on
 /// the input order, not on hashing).
 std::vector<Eigen::Vector2f> voxelFilter(const std::vector<Eigen::Vector2f>& points, float size);
+/// The same, returning the indices of the kept points.
+std::vector<std::size_t> voxelFilterIndices(const std::vector<Eigen::Vector2f>& points, float size);
+
+/// A matching weight per return, from how densely the scan samples the surface there: 1 where
+/// the neighbouring returns (in beam order) are closer than `spacing`, spacing / d where the
+/// nearer neighbour is d away. Where a wall is sampled sparsely (seen at a grazing angle, or far
+/// off), where along the wall a return lands is an artefact of the beam angles, not of the wall:
+/// a later scan from a pose displaced along that wall reproduces the same pattern displaced with
+/// it, and a young grid (holding only the earlier pattern) rewards undoing the displacement.
+/// `spacing` <= 0: all weights 1.
+std::vector<float> samplingWeights(const std::vector<Eigen::Vector2f>& returns, float spacing);
 
 }  // namespace cicerone::slam

@@ -15,6 +15,7 @@ void visitOptions(Options& o, Visit&& kv) {
   kv("filter.voxel_size", o.filter.voxel_size);
   kv("filter.miss_ray_length", o.filter.miss_ray_length);
   kv("filter.min_points", o.filter.min_points);
+  kv("filter.sampling_spacing", o.filter.sampling_spacing);
   kv("grid.resolution", o.grid.resolution);
   kv("grid.hit_probability", o.grid.hit_probability);
   kv("grid.miss_probability", o.grid.miss_probability);

@@ -14,6 +14,9 @@ struct ScanFilterOptions {
   float miss_ray_length = 5.0f;
   /// A scan with fewer valid points is "empty": it gets the predicted pose, is not inserted.
   int min_points = 20;
+  /// m; in scan matching a return whose nearer neighbour (in beam order) is d > this away
+  /// weighs sampling_spacing / d (0: all weigh 1). See samplingWeights() in scan_filter.h.
+  float sampling_spacing = 0.1f;
 };
 
 /// Log-odds occupancy update (probabilities are converted to log-odds internally).
