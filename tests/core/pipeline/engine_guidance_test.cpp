@@ -17,12 +17,11 @@ struct Drive {
   std::vector<slam::synthetic::Wall> room = slam::synthetic::roomWalls();
   int step = 0;
 
-  /// The robot's true pose after i steps: 3 cm forward per scan, drifting left by 0.1° a scan,
-  /// then a turn of 90° to the left. (A perfectly straight start freezes live SLAM at the
-  /// origin: that is a SLAM bug with its own test, SlamStraightStart.)
+  /// The robot's true pose after i steps: 3 cm forward per scan, perfectly straight (that once
+  /// froze live SLAM at the origin: SlamStraightStart), then a turn of 90° to the left.
   geometry::Pose2 truth(int i) const {
     const int straight = 100;
-    if (i <= straight) return start * geometry::Pose2(0.03 * i, 0.0, 0.002 * i);
+    if (i <= straight) return start * geometry::Pose2(0.03 * i, 0.0, 0.0);
     return start * geometry::Pose2(0.03 * straight, 0.0, 0.0) *
            geometry::Pose2(0.0, 0.0, std::min(0.05 * (i - straight), M_PI / 2)) *
            geometry::Pose2(i - straight > 32 ? 0.03 * (i - straight - 32) : 0.0, 0.0, 0.0);
@@ -57,7 +56,7 @@ TEST(EngineGuidance, NodesLandWhereTheRobotWasOnTheMap) {
   Drive drive{engine};
   drive.scans(5);
   engine.requestNode(there("start"));
-  drive.scans(130);  // 3 m nearly straight, a 90° turn, and a little on
+  drive.scans(130);  // 3 m straight, a 90° turn, and a little on
   engine.requestNode(there("corner"));
   drive.scans(20);
   // HERE without anyone followed is refused, with a reason.
