@@ -15,7 +15,7 @@ namespace {
 sensors::LaserScan roomFrom(const geometry::Pose2& pose, double t) {
   const geometry::Pose2 inv = pose.inverse();
   std::vector<Disc> posts;
-  for (const Eigen::Vector2d p : {Eigen::Vector2d(3.0, 1.0), Eigen::Vector2d(2.0, -1.5),
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(3.0, 1.0), Eigen::Vector2d(2.0, -1.5),
                                   Eigen::Vector2d(4.0, -0.2), Eigen::Vector2d(1.5, 2.0)})
     posts.push_back({inv * p, 0.15});
   // The wall x = 5 in the room frame, seen from the laser: approximate by many small discs.
