@@ -43,7 +43,7 @@ int TopologyItem::nodeAt(const QPointF& p, double radius) const {
     const bool user = n.type == topology::NodeType::User;
     if (!user && !robot_nodes_visible_) continue;
     const double d = std::hypot(n.pose.x() - p.x(), n.pose.y() - p.y());
-    if (d > radius) continue;
+    if (d > radius || (best_is_user && !user)) continue;  // a U-node wins over any R-node
     if ((user && !best_is_user) || d < best_d) {
       best = n.id;
       best_d = d;
