@@ -6,10 +6,12 @@
 #include <mutex>
 
 #include "app/cli/follow_report.h"
+#include "app/cli/ham_report.h"
 
 #include "app/cli/commands.h"
 #include "app/simulator_options_cli.h"
 #include "core/pipeline/engine.h"
+#include "core/topology/session_evaluator.h"
 #include "drivers/simulator_source.h"
 
 namespace cicerone::cli {
@@ -17,9 +19,41 @@ namespace {
 
 /// A whole guided tour with FOLLOW, stepped in lock-step with the engine (every message is
 /// processed before the simulator steps on), so a run is deterministic and as fast as the CPU.
+/// The scripted curator's words, as the laptop would send them to the engine.
+void sayToEngine(const sim::CuratorCommand& c, pipeline::Engine& engine) {
+  using Kind = sim::CuratorCommand::Kind;
+  switch (c.kind) {
+    case Kind::Follow: engine.setFollow(true); return;
+    case Kind::Quit: engine.quitGuidance(); return;
+    case Kind::NodeHere:
+    case Kind::NodeThere: {
+      pipeline::GuidanceWorker::Command command;
+      command.where = c.kind == Kind::NodeHere ? pipeline::GuidanceWorker::Where::Here
+                                               : pipeline::GuidanceWorker::Where::There;
+      command.label = c.label;
+      command.category = topology::nodeCategoryFromName(c.category).value_or(topology::NodeCategory::Other);
+      command.notes = c.notes;
+      engine.requestNode(std::move(command));
+      return;
+    }
+  }
+}
+
+/// A tour's commands name known categories (checked before the run, not half-way).
+std::optional<std::string> checkTourCommands(const sim::World& world, const std::string& tour_name) {
+  const sim::Walk* tour = world.findTour(tour_name);
+  if (!tour) return std::nullopt;
+  for (std::size_t i = 0; i < tour->waypoints.size(); ++i)
+    for (const auto& c : tour->waypoints[i].commands)
+      if (!topology::nodeCategoryFromName(c.category))
+        return "world " + world.name + ", tour " + tour->name + ", waypoint " + std::to_string(i + 1) +
+               ": unknown node category \"" + c.category + "\"";
+  return std::nullopt;
+}
+
 int runFollowTour(sim::World world, sim::SimulatorOptions options, double duration,
                   const QString& report_path, double follow_distance,
-                  const QString& record_path) {
+                  const QString& record_path, bool ham) {
   // --record: the tour as a CARMEN log (FLASER + ODOM) and the people's true legs beside it.
   std::FILE* log = nullptr;
   std::FILE* truth_csv = nullptr;
@@ -37,6 +71,7 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
   geometry::Pose2 odometry_pose;
   pipeline::EngineOptions engine_options;
   engine_options.mapping_overflow = pipeline::OverflowPolicy::Block;
+  engine_options.slam_enabled = ham;  // the nodes hang on the SLAM trajectory
   engine_options.tracking.follow.distance = follow_distance;
   engine_options.tracking.follow.robot_radius = options.robot.radius;
   pipeline::Engine engine(engine_options);
@@ -48,6 +83,9 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
   });
   const std::string world_name = world.name;
   FollowReport report(world, options.robot.radius);
+  // SLAM's map frame is the robot's start pose: the report aligns with that known pose only.
+  topology::SessionEvaluator session_truth(world.robot_start);
+  int commands_said = 0;
   sim::Simulator simulator(std::move(world), options);
   engine.start();
   engine.setFollow(true);
@@ -96,6 +134,15 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
       engine.push(std::move(m));
     }
     if (!out.empty()) engine.flush();
+    if (ham) {
+      for (const auto& c : simulator.takeCuratorCommands()) {
+        sayToEngine(c, engine);
+        ++commands_said;
+      }
+      for (const auto& message : engine.takeGuidanceMessages())
+        std::printf("t=%7.2f s  guidance: %s\n", simulator.time(), message.c_str());
+      if (truth) session_truth.add(*truth);
+    }
     if (truth) {
       const auto frame = engine.latestPeople();
       const auto scan = engine.latestScan();
@@ -106,16 +153,27 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
     if (simulator.tourFinished() && finished_at < 0) finished_at = simulator.time();
     if (finished_at >= 0 && simulator.time() > finished_at + 5.0) break;  // she has arrived
   }
+  if (ham) engine.quitGuidance();  // a tour without QUIT ends the guidance when she is done
+  engine.flush();
+  const auto topology = engine.topology();
   engine.stop();
   if (log) std::fclose(log);
   if (truth_csv) std::fclose(truth_csv);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const QJsonObject json = report.toJson(wall, finished_at >= 0);
+  QJsonObject json = report.toJson(wall, finished_at >= 0);
+  topology::SessionEvaluation evaluation;
+  if (ham) {
+    evaluation = session_truth.evaluate(*topology);
+    const QJsonObject ham_json = hamReportJson(evaluation, topology::RNodeOptions{});
+    for (auto it = ham_json.begin(); it != ham_json.end(); ++it) json[it.key()] = it.value();
+    json["curator_commands"] = commands_said;
+  }
   std::printf("world:            %s, tour %s\n", world_name.c_str(),
               options.tour.empty() ? "(first)" : options.tour.c_str());
   std::printf("simulated time:   %.1f s (%s), wall %.1f s\n", simulator.time(),
               finished_at >= 0 ? "tour finished" : "tour NOT finished", wall);
   std::printf("%s", report.summary().c_str());
+  if (ham) std::printf("curator commands: %d\n%s", commands_said, hamSummary(evaluation).c_str());
   if (!report_path.isEmpty()) {
     QFile f(report_path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
@@ -138,6 +196,9 @@ int runSimulate(const QStringList& args) {
   parser.addOption({"duration", "Simulated seconds (default: 60; with --follow: the whole tour, "
                     "at most 1800).", "s", "60"});
   parser.addOption({"follow", "FOLLOW the curator through her tour (headless, lock-step)."});
+  parser.addOption({"ham", "A guided session: FOLLOW her tour and carry out the commands its "
+                    "script gives (nodes HERE/THERE with labels, QUIT); the report holds every "
+                    "node against the truth. Implies --follow."});
   parser.addOption({"report", "With --follow: write the tour's report (JSON) to this file.", "file"});
   parser.addOption({"record", "With --follow: also write the tour as a CARMEN log (FLASER, ODOM) "
                     "with the people's true positions in FILE.truth.csv.", "file"});
@@ -161,7 +222,14 @@ int runSimulate(const QStringList& args) {
     std::fprintf(stderr, "simulate: %s\n", world.error().message.c_str());
     return 1;
   }
-  if (parser.isSet("follow")) {
+  const bool ham = parser.isSet("ham");
+  if (ham) {
+    if (auto problem = checkTourCommands(*world, options->tour)) {
+      std::fprintf(stderr, "simulate: %s\n", problem->c_str());
+      return 1;
+    }
+  }
+  if (parser.isSet("follow") || ham) {
     auto o = options.value();
     if (!parser.isSet("camera-rate")) o.camera.enabled = false;  // not needed, and costly
     o.curator_waits_beyond = parser.value("curator-waits").toDouble();
@@ -172,7 +240,7 @@ int runSimulate(const QStringList& args) {
     }
     const double limit = parser.isSet("duration") ? duration : 1800.0;
     return runFollowTour(std::move(world.value()), o, limit, parser.value("report"),
-                         parser.value("distance").toDouble(), parser.value("record"));
+                         parser.value("distance").toDouble(), parser.value("record"), ham);
   }
   pipeline::EngineOptions engine_options;
   engine_options.mapping_overflow = pipeline::OverflowPolicy::Block;

@@ -47,17 +47,28 @@ void PersonWalker::detour(const std::vector<Eigen::Vector2d>& via) {
   if (walk_.waypoints.empty() || finished_) return;
   const double speed = std::min(0.6, target().speed);
   auto at = walk_.waypoints.begin() + target_;
-  for (auto it = via.rbegin(); it != via.rend(); ++it) at = walk_.waypoints.insert(at, {*it, speed, 0.0});
+  for (auto it = via.rbegin(); it != via.rend(); ++it) at = walk_.waypoints.insert(at, {*it, speed, 0.0, {}});
 }
 
 void PersonWalker::update(double t, double dt, bool blocked) {
   const Eigen::Vector2d before = position_;
+  now_ = t;
   if (t >= walk_.start_delay) started_ = true;
   present_ = started_ || !leaves_at_end_;  // a visitor appears at its start delay
   if (started_ && !finished_) move(dt, blocked);
   if (finished_ && leaves_at_end_) present_ = false;
   velocity_ = dt > 0.0 ? Eigen::Vector2d((position_ - before) / dt) : Eigen::Vector2d::Zero();
   updateLegs(dt);
+}
+
+std::vector<CuratorCommand> PersonWalker::takeCommands(double now) {
+  std::vector<CuratorCommand> due;
+  std::erase_if(said_, [&](const auto& when_what) {
+    if (when_what.first > now) return false;
+    due.push_back(when_what.second);
+    return true;
+  });
+  return due;
 }
 
 void PersonWalker::move(double dt, bool blocked) {
@@ -81,6 +92,7 @@ void PersonWalker::move(double dt, bool blocked) {
     // Already here (e.g. a waypoint equal to the previous one): take its pause and go on.
     position_ = wp.position;
     pause_left_ = wp.pause;
+    for (const CuratorCommand& c : wp.commands) said_.emplace_back(now_ + c.delay, c);
     const int n = int(walk_.waypoints.size());
     if (target_ + 1 < n) {
       ++target_;

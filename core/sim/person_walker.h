@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "core/sim/world.h"
 
@@ -42,6 +44,9 @@ class PersonWalker {
   const Eigen::Vector2d& leftLeg() const { return legs_[0]; }
   const Eigen::Vector2d& rightLeg() const { return legs_[1]; }
   const PersonBody& body() const { return body_; }
+  /// The commands of the waypoints she has reached whose time (arrival + delay) has come by
+  /// `now`, in order; each is given once.
+  std::vector<CuratorCommand> takeCommands(double now);
 
  private:
   void move(double dt, bool blocked);
@@ -66,6 +71,8 @@ class PersonWalker {
   int swing_ = 0;
   double phase_ = 0.0;
   Eigen::Vector2d swing_from_;
+  double now_ = 0.0;
+  std::vector<std::pair<double, CuratorCommand>> said_;  ///< (when, what), not yet taken
 };
 
 }  // namespace cicerone::sim

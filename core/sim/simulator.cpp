@@ -329,6 +329,10 @@ double Simulator::time() const { return impl_->time; }
 
 bool Simulator::tourFinished() const { return impl_->people.front().walker.finished(); }
 
+std::vector<CuratorCommand> Simulator::takeCuratorCommands() {
+  return impl_->people.front().walker.takeCommands(time());
+}
+
 const World& Simulator::world() const { return impl_->world; }
 
 const SimulatorOptions& Simulator::options() const { return impl_->options; }

@@ -89,6 +89,9 @@ class Simulator {
 
   double time() const;
   bool tourFinished() const;
+  /// What the scripted curator has said to the laptop since the last call (her tour's
+  /// waypoint commands), in order.
+  std::vector<CuratorCommand> takeCuratorCommands();
   const World& world() const;
   const SimulatorOptions& options() const;
   sensors::GroundTruth groundTruth() const;

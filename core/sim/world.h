@@ -51,11 +51,23 @@ struct Circle {
   double height;
 };
 
+/// What a scripted curator says to the laptop at a waypoint of her tour (the guided session's
+/// commands). The simulator only carries them; the runner turns them into engine commands.
+struct CuratorCommand {
+  enum class Kind { Follow, NodeHere, NodeThere, Quit };
+  Kind kind = Kind::NodeHere;
+  std::string label;
+  std::string category = "other";  ///< a topology node category name (checked by the runner)
+  std::string notes;
+  double delay = 1.5;  ///< seconds after her arrival (the robot has come to a stop)
+};
+
 /// A point on a scripted walk.
 struct Waypoint {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   double speed = 1.0;  ///< walking speed towards this waypoint (m/s)
   double pause = 0.0;  ///< seconds to stand here on arrival (e.g. in front of a painting)
+  std::vector<CuratorCommand> commands;  ///< said on arrival (tours only)
 };
 
 /// A scripted walk of the curator (a tour) or of another visitor.

@@ -200,6 +200,23 @@ Obstacle readObstacle(const json& v, const std::string& where) {
   return o;
 }
 
+CuratorCommand readCuratorCommand(const json& v, const std::string& where) {
+  requireObject(v, where);
+  CuratorCommand c;
+  const std::string kind = text(v, "do", "", where, true);
+  if (kind == "follow") c.kind = CuratorCommand::Kind::Follow;
+  else if (kind == "node_here") c.kind = CuratorCommand::Kind::NodeHere;
+  else if (kind == "node_there") c.kind = CuratorCommand::Kind::NodeThere;
+  else if (kind == "quit") c.kind = CuratorCommand::Kind::Quit;
+  else fail(where, "\"do\" must be follow, node_here, node_there or quit, not \"" + kind + "\"");
+  c.label = text(v, "label", "", where);
+  c.category = text(v, "category", c.category, where);
+  c.notes = text(v, "notes", "", where);
+  c.delay = number(v, "delay", c.delay, where);
+  if (c.delay < 0.0) fail(where, "\"delay\" must not be negative");
+  return c;
+}
+
 Walk readWalk(const json& v, const std::string& where) {
   requireObject(v, where);
   Walk w;
@@ -220,6 +237,11 @@ Walk readWalk(const json& v, const std::string& where) {
     if (wp.speed <= 0.0 || wp.speed > 3.0) fail(at, "\"speed\" must be in (0, 3] m/s");
     wp.pause = number(wps[i], "pause", 0.0, at);
     if (wp.pause < 0.0) fail(at, "\"pause\" must not be negative");
+    if (const json* c = member(wps[i], "commands")) {
+      if (!c->is_array()) fail(at, "\"commands\" must be an array");
+      for (size_t k = 0; k < c->size(); ++k)
+        wp.commands.push_back(readCuratorCommand((*c)[k], at + ": " + itemPath("commands", k)));
+    }
     w.waypoints.push_back(wp);
   }
   if (w.waypoints.empty()) fail(where, "needs at least one waypoint");

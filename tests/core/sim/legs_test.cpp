@@ -79,7 +79,7 @@ TEST(Legs, WalkingGaitKeepsOneLegPlanted) {
   World w = handBuiltWorld({straightWall("w", {30, -10}, {30, 10})}, {}, {1.0, 3.0});
   Walk tour;
   tour.name = "line";
-  tour.waypoints = {{{20.0, 3.0}, 1.0, 0.0}};
+  tour.waypoints = {{{20.0, 3.0}, 1.0, 0.0, {}}};
   w.tours.push_back(tour);
   Simulator sim(w, exactOptions());
   runFor(sim, 3.0);  // up to speed
@@ -107,7 +107,7 @@ TEST(Legs, TourEndsAndCuratorStandsWithLegsTogether) {
   World w = handBuiltWorld({straightWall("w", {30, -10}, {30, 10})}, {}, {1.0, 3.0});
   Walk tour;
   tour.name = "short";
-  tour.waypoints = {{{4.0, 3.0}, 1.0, 1.0}, {{4.0, 5.0}, 0.8, 0.0}};
+  tour.waypoints = {{{4.0, 3.0}, 1.0, 1.0, {}}, {{4.0, 5.0}, 0.8, 0.0, {}}};
   w.tours.push_back(tour);
   Simulator sim(w, exactOptions());
   EXPECT_FALSE(sim.tourFinished());

@@ -114,7 +114,7 @@ TEST(Robot, PeopleWaitInsteadOfWalkingThroughItThenWalkAround) {
   World w = handBuiltWorld({straightWall("w", {20, -5}, {20, 5})}, {}, {3.0, 0.0});
   Walk tour;
   tour.name = "towards the robot";
-  tour.waypoints = {{{-3.0, 0.0}, 1.0, 0.0}};
+  tour.waypoints = {{{-3.0, 0.0}, 1.0, 0.0, {}}};
   w.tours.push_back(tour);
   Simulator sim(w, exactOptions());
   runFor(sim, 3.2);  // she reaches the robot after about 2.4 s and waits
