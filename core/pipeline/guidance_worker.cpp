@@ -33,10 +33,6 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
     quit = std::exchange(quit_requested_, false);
   }
   session_.onPose(scan.timestamp, odometry_pose, anchor);
-  const people::TrackedPerson* target = people ? people->find(target_id) : nullptr;
-  if (target)
-    rememberCurator(scan.timestamp, target_id,
-                    odometry_pose * (scan.T_base_laser * target->position_laser));
   std::vector<std::string> refused;
   for (const Command& c : commands) {
     int id = 0;
@@ -45,14 +41,13 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
         id = session_.createNodeThere(scan.timestamp, c.label, c.category, c.notes);
         break;
       case Where::Here: {
-        if (!target) {
+        const people::TrackedPerson* person = people ? people->find(target_id) : nullptr;
+        if (!person) {
           refused.push_back("CREATE-A-NODE-HERE needs the curator in sight: follow her first");
           continue;
         }
         // The tracker works in the laser frame; the node's offset is in the base frame.
-        const Eigen::Vector2d latest = odometry_pose * (scan.T_base_laser * target->position_laser);
-        const Eigen::Vector2d in_base =
-            odometry_pose.inverse() * curatorStanding(scan.timestamp, target_id, latest);
+        const Eigen::Vector2d in_base = scan.T_base_laser * person->position_laser;
         id = session_.createNodeHere(scan.timestamp, in_base, c.label, c.category, c.notes);
         break;
       }
@@ -78,29 +73,6 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
     messages_.insert(messages_.end(), refused.begin(), refused.end());
   }
   publish(slam);
-}
-
-void GuidanceWorker::rememberCurator(sensors::Timestamp t, int target_id,
-                                     const Eigen::Vector2d& in_odometry) {
-  curator_history_.push_back({t, target_id, in_odometry});
-  while (!curator_history_.empty() && curator_history_.front().t < t - 1.0) curator_history_.pop_front();
-}
-
-Eigen::Vector2d GuidanceWorker::curatorStanding(sensors::Timestamp t, int target_id,
-                                                const Eigen::Vector2d& latest) const {
-  constexpr double kStill = 0.15;  // m: farther from the mean, she was walking
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  int n = 0;
-  for (const auto& s : curator_history_)
-    if (s.id == target_id && s.t >= t - 1.0) {
-      sum += s.in_odometry;
-      ++n;
-    }
-  if (n < 5) return latest;
-  const Eigen::Vector2d mean = sum / n;
-  for (const auto& s : curator_history_)
-    if (s.id == target_id && s.t >= t - 1.0 && (s.in_odometry - mean).norm() > kStill) return latest;
-  return mean;
 }
 
 void GuidanceWorker::publish(const slam::SlamMapView* slam) {

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <deque>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -43,11 +42,6 @@ class GuidanceWorker {
 
  private:
   void publish(const slam::SlamMapView* slam);
-  void rememberCurator(sensors::Timestamp t, int target_id, const Eigen::Vector2d& in_odometry);
-  /// Where she stands (odometry frame): the mean of her last second if she stood still in it
-  /// (a standing person's leg pair jitters by a few cm from scan to scan), else her latest.
-  Eigen::Vector2d curatorStanding(sensors::Timestamp t, int target_id,
-                                  const Eigen::Vector2d& latest) const;
 
   mutable std::mutex mutex_;
   std::vector<Command> pending_;
@@ -56,12 +50,6 @@ class GuidanceWorker {
   topology::GuidedSession session_;  // mapping thread only
   std::shared_ptr<const topology::HybridMap> view_ = std::make_shared<topology::HybridMap>();
   std::size_t published_trajectory_size_ = 0;
-  struct CuratorSample {
-    sensors::Timestamp t;
-    int id;
-    Eigen::Vector2d in_odometry;
-  };
-  std::deque<CuratorSample> curator_history_;  // mapping thread only
   bool changed_ = false;
 };
 
