@@ -38,7 +38,8 @@ QJsonObject hamReportJson(const topology::SessionEvaluation& ev, const topology:
     turns.append(QJsonObject{{"time", t.time},
                              {"at", QJsonArray{t.position.x(), t.position.y()}},
                              {"angle_deg", round4(t.angle * 180.0 / M_PI)},
-                             {"node", t.node}});
+                             {"node", t.node},
+                             {"marginal", t.marginal}});
   return {{"nodes", nodes},
           {"summary",
            QJsonObject{{"u_nodes", ev.u_nodes},
@@ -49,7 +50,8 @@ QJsonObject hamReportJson(const topology::SessionEvaluation& ev, const topology:
                        {"r_max_position_error", round4(ev.r_max_error)},
                        {"spacing_violations", ev.spacing_violations},
                        {"turns", int(ev.turns.size())},
-                       {"turns_missed", ev.turns_missed}}},
+                       {"turns_missed", ev.turns_missed},
+                       {"marginal_turns_missed", ev.marginal_turns_missed}}},
           {"rules",
            QJsonObject{{"min_spacing", rules.min_spacing},
                        {"max_spacing", rules.max_spacing},
@@ -73,10 +75,10 @@ std::string hamSummary(const topology::SessionEvaluation& ev) {
                 "R-nodes:          %d, position error mean %.3f m, max %.3f m\n"
                 "spacing:          %d of %zu stretches within 2-3 m (%.2f-%.2f m); %d not allowed by "
                 "the rules\n"
-                "turns > 20 deg:   %zu, %d without a node\n",
+                "turns > 20 deg:   %zu, %d without a node (and %d within 2 deg of 20 deg)\n",
                 ev.u_nodes, ev.u_mean_error, ev.u_max_error, ev.r_nodes, ev.r_mean_error,
                 ev.r_max_error, within, ev.spacings.size(), ev.spacings.empty() ? 0.0 : lo, hi,
-                ev.spacing_violations, ev.turns.size(), ev.turns_missed);
+                ev.spacing_violations, ev.turns.size(), ev.turns_missed, ev.marginal_turns_missed);
   return buf;
 }
 

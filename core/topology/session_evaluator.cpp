@@ -8,8 +8,8 @@
 namespace cicerone::topology {
 
 SessionEvaluator::SessionEvaluator(const geometry::Pose2& T_world_map, RNodeOptions rules,
-                                   double turn_reach)
-    : T_world_map_(T_world_map), rules_(rules), turn_reach_(turn_reach) {}
+                                   double turn_reach, double marginal)
+    : T_world_map_(T_world_map), rules_(rules), turn_reach_(turn_reach), marginal_(marginal) {}
 
 void SessionEvaluator::add(const sensors::GroundTruth& truth) {
   if (!samples_.empty() && truth.timestamp <= samples_.back().t) return;
@@ -175,7 +175,8 @@ SessionEvaluation SessionEvaluator::evaluate(const HybridMap& map) const {
           break;
         }
       }
-      if (!c.node) ++ev.turns_missed;
+      c.marginal = peak_turn < rules_.turn_angle + marginal_;
+      if (!c.node) ++(c.marginal ? ev.marginal_turns_missed : ev.turns_missed);
       ev.turns.push_back(c);
       i = end + 1;
     }

@@ -41,6 +41,9 @@ struct TurnCheck {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   double angle = 0.0;  ///< rad, over the rule's window
   int node = 0;        ///< the node within `turn_reach` of it along the path, 0: none
+  /// Within `marginal` of the rule's angle: the robot judges turns on its odometry, whose
+  /// heading differs from the truth by about that much, so a miss here is not held against it.
+  bool marginal = false;
 };
 
 struct SessionEvaluation {
@@ -51,7 +54,8 @@ struct SessionEvaluation {
   double r_mean_error = 0.0, r_max_error = 0.0;
   int u_nodes = 0, r_nodes = 0;
   int spacing_violations = 0;  ///< outside 2-3 m with no excuse from the rules
-  int turns_missed = 0;
+  int turns_missed = 0;           ///< clear turns (beyond the marginal band) without a node
+  int marginal_turns_missed = 0;
 };
 
 /// Judges a guided session against the simulator's ground truth. Independent of how the nodes
@@ -61,8 +65,10 @@ class SessionEvaluator {
  public:
   /// `T_world_map`: where the map frame lies in the world (the robot's start pose, which SLAM
   /// takes as its origin; known, not fitted to the result).
+  /// `turn_reach`: a node this far along the path from a turning stretch stands at it (the
+  /// rule judges turns over ±1 m of path). `marginal`: rad either side of the rule's angle.
   explicit SessionEvaluator(const geometry::Pose2& T_world_map, RNodeOptions rules = {},
-                            double turn_reach = 0.5);
+                            double turn_reach = 1.0, double marginal = 0.035);
 
   /// One ground-truth sample (in time order).
   void add(const sensors::GroundTruth& truth);
@@ -88,6 +94,7 @@ class SessionEvaluator {
   geometry::Pose2 T_world_map_;
   RNodeOptions rules_;
   double turn_reach_;
+  double marginal_;
   std::vector<Sample> samples_;
 };
 
