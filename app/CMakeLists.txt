@@ -15,7 +15,7 @@ target_link_libraries(cicerone-cli PRIVATE cicerone_drivers cicerone_app_options
 
 if(CICERONE_BUILD_GUI)
   add_library(cicerone_app STATIC main_window.cpp main_window.h session_controller.cpp
-    session_controller.h node_dialog.cpp node_dialog.h)
+    session_controller.h node_dialog.cpp node_dialog.h topology_edit_command.h)
   target_link_libraries(cicerone_app PUBLIC cicerone_widgets cicerone_drivers cicerone_app_options
     PRIVATE cicerone_warnings)
 
@@ -26,6 +26,7 @@ if(CICERONE_BUILD_GUI)
   qt_add_translations(cicerone TS_FILES ${CICERONE_TS_FILES} RESOURCE_PREFIX /i18n
     SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main_window.cpp ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
             ${CMAKE_CURRENT_SOURCE_DIR}/node_dialog.cpp
+            ${PROJECT_SOURCE_DIR}/widgets/node_inspector.cpp
             ${PROJECT_SOURCE_DIR}/widgets/lidar_view.cpp ${PROJECT_SOURCE_DIR}/widgets/camera_view.cpp
             ${PROJECT_SOURCE_DIR}/widgets/map_canvas.cpp ${PROJECT_SOURCE_DIR}/widgets/teleop_pad.cpp
             ${PROJECT_SOURCE_DIR}/widgets/model_view.cpp)

@@ -16,14 +16,18 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
+#include <QUndoStack>
 
 #include "app/node_dialog.h"
+#include "app/topology_edit_command.h"
 #include "app/session_controller.h"
 #include "core/geometry/angle.h"
 #include "core/slam/slam_map_view.h"
 #include "drivers/simulator_source.h"
 #include "widgets/camera_view.h"
 #include "widgets/lidar_view.h"
+#include "widgets/node_inspector.h"
+#include "widgets/topology_item.h"
 #include "widgets/map_canvas.h"
 #include "widgets/model_view.h"
 #include "widgets/status_field.h"
@@ -62,6 +66,25 @@ MainWindow::MainWindow(QWidget* parent)
   connect(session_.get(), &SessionController::guidanceMessage, this,
           [this](const QString& m) { statusBar()->showMessage(m, 8000); });
   connect(map_canvas_, &widgets::MapCanvas::mapClicked, this, &MainWindow::onMapClicked);
+  connect(map_canvas_, &widgets::MapCanvas::nodeDragged, this, [this](int id, double x, double y) {
+    const auto map = session_->topology();
+    const topology::Node* n = map ? map->find(id) : nullptr;
+    if (!n) return;
+    editTopology(topology::MoveNodeEdit{id, geometry::Pose2(x, y, n->pose.theta())});
+    map_canvas_->topologyItem()->setSelectedNode(id);
+    node_inspector_->setNode(id);
+  });
+  connect(session_.get(), &SessionController::topologyChanged, this, &MainWindow::showTopology);
+  connect(node_inspector_, &widgets::NodeInspector::relabelRequested, this,
+          [this](int id, const QString& label, topology::NodeCategory category, const QString& notes) {
+            editTopology(topology::RelabelEdit{id, label.toStdString(), category, notes.toStdString()});
+          });
+  connect(node_inspector_, &widgets::NodeInspector::deleteRequested, this,
+          [this](int id) { editTopology(topology::RemoveNodeEdit{id}); });
+  connect(node_inspector_, &widgets::NodeInspector::mergeRequested, this,
+          [this](int kept, int other) { editTopology(topology::MergeNodesEdit{kept, other}); });
+  connect(node_inspector_, &widgets::NodeInspector::connectRequested, this,
+          [this](int a, int b) { editTopology(topology::AddEdgeEdit{a, b}); });
   connect(map_canvas_, &widgets::MapCanvas::cursorMoved, this, [this](double x, double y) {
     cursor_label_->setStatusText(tr("cursor %1, %2 m").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2));
   });
@@ -87,11 +110,15 @@ void MainWindow::buildDocks() {
   camera_view_ = new widgets::CameraView;
   model_view_ = new widgets::ModelView;
   teleop_pad_ = new widgets::TeleopPad;
+  node_inspector_ = new widgets::NodeInspector;
   auto* lidar = dock(tr("Lidar"), "dock.lidar", lidar_view_, Qt::RightDockWidgetArea);
   auto* camera = dock(tr("Camera"), "dock.camera", camera_view_, Qt::RightDockWidgetArea);
   auto* model = dock(tr("3D model"), "dock.model", model_view_, Qt::LeftDockWidgetArea);
   auto* pad = dock(tr("Drive"), "dock.drive", teleop_pad_, Qt::LeftDockWidgetArea);
+  node_dock_ = dock(tr("Node"), "dock.node", node_inspector_, Qt::RightDockWidgetArea);
   splitDockWidget(lidar, camera, Qt::Vertical);
+  tabifyDockWidget(camera, node_dock_);
+  camera->raise();
   splitDockWidget(model, pad, Qt::Vertical);
   resizeDocks({model, lidar}, {420, 460}, Qt::Horizontal);
   resizeDocks({model, pad}, {560, 170}, Qt::Vertical);
@@ -100,6 +127,7 @@ void MainWindow::buildDocks() {
 }
 
 void MainWindow::buildActions() {
+  undo_stack_ = new QUndoStack(this);
   start_action_ = new QAction(tr("&Start"), this);
   start_action_->setShortcut(Qt::CTRL | Qt::Key_R);
   start_action_->setToolTip(tr("Start or resume the session (Ctrl+R)"));
@@ -224,6 +252,25 @@ void MainWindow::onMapClicked(double x, double y, int node_id) {
     return;
   }
   map_canvas_->topologyItem()->setSelectedNode(node_id);
+  node_inspector_->setMap(session_->topology());
+  node_inspector_->setNode(node_id);
+  if (node_id) {
+    node_dock_->show();
+    node_dock_->raise();
+  }
+}
+
+void MainWindow::editTopology(topology::TopologyEdit edit) {
+  const auto map = session_->topology();
+  if (!map) return;
+  const QString text = QString::fromStdString(topology::describeEdit(edit, *map));
+  undo_stack_->push(new TopologyEditCommand(&topology_edits_, std::move(edit),
+                                            [this] { session_->setTopologyEdits(topology_edits_); }, text));
+}
+
+void MainWindow::showTopology(const std::shared_ptr<const topology::HybridMap>& map) {
+  map_canvas_->topologyItem()->setMap(map);
+  node_inspector_->setMap(map);
 }
 
 void MainWindow::takeOverFromFollow() {
@@ -287,6 +334,15 @@ void MainWindow::buildMenus() {
   file->addAction(tr("Open &log…"), QKeySequence::Open, this, &MainWindow::openLogDialog);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  auto* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undo_stack_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  undo->setObjectName("undoAction");
+  QAction* redo = undo_stack_->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  redo->setObjectName("redoAction");
+  edit->addActions({undo, redo});
 
   auto* session = menuBar()->addMenu(tr("&Session"));
   session->addActions({start_action_, pause_action_, step_action_, stop_action_});
@@ -457,6 +513,10 @@ void MainWindow::openLogDialog() {
 
 void MainWindow::onSourceChanged() {
   map_canvas_->clearMap();
+  // A new session: the corrections were of the old one's map.
+  undo_stack_->clear();
+  topology_edits_.clear();
+  node_inspector_->setMap(nullptr);
   lidar_view_->resetTimeOrigin();
   camera_view_->resetTimeOrigin();
   time_origin_.reset();
@@ -478,6 +538,7 @@ void MainWindow::onSourceChanged() {
 void MainWindow::onSnapshot(const pipeline::SnapshotPtr& snap) {
   if (!snap) return;
   map_canvas_->showSnapshot(*snap);
+  node_inspector_->setMap(snap->topology);
   camera_view_->setFrame(snap->camera);
   if (snap->ground_truth) model_view_->setRobotPose(snap->ground_truth->robot);
   const auto& st = snap->stats;

@@ -5,11 +5,14 @@
 #include <optional>
 
 #include "core/pipeline/guidance_worker.h"
+#include "core/topology/topology_edit.h"
 #include "core/pipeline/snapshot.h"
 #include "core/sim/simulator.h"
 
 class QAction;
 class QComboBox;
+class QDockWidget;
+class QUndoStack;
 class QLabel;
 class QToolButton;
 
@@ -18,6 +21,7 @@ class CameraView;
 class LidarView;
 class MapCanvas;
 class ModelView;
+class NodeInspector;
 class StatusField;
 class TeleopPad;
 }  // namespace cicerone::widgets
@@ -51,6 +55,8 @@ class MainWindow : public QMainWindow {
   widgets::CameraView* cameraView() const { return camera_view_; }
   widgets::MapCanvas* mapCanvas() const { return map_canvas_; }
   widgets::ModelView* modelView() const { return model_view_; }
+  widgets::NodeInspector* nodeInspector() const { return node_inspector_; }
+  QUndoStack* undoStack() const { return undo_stack_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -74,6 +80,9 @@ class MainWindow : public QMainWindow {
   /// Asks for label, category and notes, then requests the node.
   void askAndCreateNode(pipeline::GuidanceWorker::Where where, Eigen::Vector2d map_point = {});
   void onMapClicked(double x, double y, int node_id);
+  /// A correction of the hybrid map, made undoable.
+  void editTopology(topology::TopologyEdit edit);
+  void showTopology(const std::shared_ptr<const topology::HybridMap>& map);
   void openLogDialog();
   void showAbout();
   void setLanguage(const QString& code);
@@ -84,6 +93,10 @@ class MainWindow : public QMainWindow {
   widgets::MapCanvas* map_canvas_ = nullptr;
   widgets::ModelView* model_view_ = nullptr;
   widgets::TeleopPad* teleop_pad_ = nullptr;
+  widgets::NodeInspector* node_inspector_ = nullptr;
+  QDockWidget* node_dock_ = nullptr;
+  QUndoStack* undo_stack_ = nullptr;
+  std::vector<topology::TopologyEdit> topology_edits_;  ///< in force: the undo stack's
 
   QAction* start_action_ = nullptr;
   QAction* pause_action_ = nullptr;

@@ -143,6 +143,16 @@ void SessionController::quitGuidance() {
   if (engine_) engine_->quitGuidance();
 }
 
+void SessionController::setTopologyEdits(std::vector<topology::TopologyEdit> edits) {
+  if (!engine_) return;
+  engine_->setTopologyEdits(std::move(edits));
+  emit topologyChanged(engine_->topology());
+}
+
+std::shared_ptr<const topology::HybridMap> SessionController::topology() const {
+  return engine_ ? engine_->topology() : nullptr;
+}
+
 people::FollowStatus SessionController::followStatus() const {
   return engine_ ? engine_->followStatus() : people::FollowStatus{};
 }

@@ -61,6 +61,10 @@ class SessionController : public QObject {
   void requestNode(const pipeline::GuidanceWorker::Command& command);
   /// QUIT: the guidance ends, the map stays.
   void quitGuidance();
+  /// The curator's corrections of the hybrid map, all of them in order (the undo stack's).
+  void setTopologyEdits(std::vector<topology::TopologyEdit> edits);
+  /// The hybrid map as shown: computed, with her edits.
+  std::shared_ptr<const topology::HybridMap> topology() const;
   bool emergencyStopEngaged() const;
 
   pipeline::SnapshotPtr latestSnapshot() const;
@@ -76,6 +80,8 @@ class SessionController : public QObject {
   void followStatusChanged(cicerone::people::FollowStatus status);
   /// The engine refused a guidance command, and why.
   void guidanceMessage(QString message);
+  /// The hybrid map changed by an edit (snapshots bring the robot's own changes).
+  void topologyChanged(std::shared_ptr<const cicerone::topology::HybridMap> map);
   void sourceChanged();
   void runStateChanged();
 

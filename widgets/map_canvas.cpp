@@ -7,6 +7,7 @@
 #include <QPainterPath>
 #include <QWheelEvent>
 #include <cmath>
+#include <utility>
 
 #include "core/geometry/angle.h"
 #include "widgets/map_canvas_items.h"
@@ -216,14 +217,31 @@ void MapCanvas::resizeEvent(QResizeEvent* event) {
 void MapCanvas::mousePressEvent(QMouseEvent* event) {
   auto_fit_ = false;
   press_pos_ = event->pos();
+  // A press on a node (without Shift, which drops a new one) holds it: a drag moves the node,
+  // not the view.
+  if (event->button() == Qt::LeftButton && !(event->modifiers() & Qt::ShiftModifier)) {
+    // 12 px around the click, in metres at this zoom.
+    dragging_node_ = topology_item_->nodeAt(mapToScene(event->pos()), 12.0 * metresPerPixel());
+    if (dragging_node_) {
+      event->accept();
+      return;
+    }
+  }
   QGraphicsView::mousePressEvent(event);
 }
 
 void MapCanvas::mouseReleaseEvent(QMouseEvent* event) {
-  QGraphicsView::mouseReleaseEvent(event);
-  if (event->button() != Qt::LeftButton || (event->pos() - press_pos_).manhattanLength() > 4) return;
   const QPointF p = mapToScene(event->pos());
-  // 12 px around the click, in metres at this zoom.
+  const bool moved = (event->pos() - press_pos_).manhattanLength() > 4;
+  if (dragging_node_ && event->button() == Qt::LeftButton) {
+    const int node = std::exchange(dragging_node_, 0);
+    topology_item_->setDragPreview(0);
+    if (moved) emit nodeDragged(node, p.x(), p.y());
+    else emit mapClicked(p.x(), p.y(), node);
+    return;
+  }
+  QGraphicsView::mouseReleaseEvent(event);
+  if (event->button() != Qt::LeftButton || moved) return;
   const int node = topology_item_->nodeAt(p, 12.0 * metresPerPixel());
   emit mapClicked(p.x(), p.y(), node);
 }
@@ -240,6 +258,10 @@ void MapCanvas::wheelEvent(QWheelEvent* event) {
 void MapCanvas::mouseMoveEvent(QMouseEvent* event) {
   const QPointF p = mapToScene(event->pos());
   emit cursorMoved(p.x(), p.y());
+  if (dragging_node_) {
+    if ((event->pos() - press_pos_).manhattanLength() > 4) topology_item_->setDragPreview(dragging_node_, p);
+    return;
+  }
   QGraphicsView::mouseMoveEvent(event);
 }
 

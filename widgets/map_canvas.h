@@ -75,6 +75,8 @@ class MapCanvas : public QGraphicsView {
   void cursorMoved(double x, double y);
   /// A click (not a drag) on the map, in map coordinates, and the node under it (0: none).
   void mapClicked(double x, double y, int node_id);
+  /// The curator dragged a node and let it go here (map coordinates).
+  void nodeDragged(int node_id, double x, double y);
 
  private:
   QGraphicsItemGroup* layerGroup(Layer layer) const;
@@ -91,6 +93,7 @@ class MapCanvas : public QGraphicsView {
   RobotItem* robot_item_ = nullptr;
   TopologyItem* topology_item_ = nullptr;
   QPoint press_pos_;
+  int dragging_node_ = 0;  ///< a node held by the mouse (the view does not pan meanwhile)
   std::unique_ptr<SlamMapLayer> slam_layer_;
   std::size_t trajectory_poses_ = 0;
   int updates_shown_ = 0;

@@ -34,6 +34,14 @@ void TopologyItem::setSelectedNode(int id) {
   update();
 }
 
+void TopologyItem::setDragPreview(int id, const QPointF& scene_point) {
+  prepareGeometryChange();
+  dragged_ = id;
+  dragged_to_ = scene_point;
+  if (id) bounds_ |= QRectF(scene_point, QSizeF(0.001, 0.001)).adjusted(-kLabelMargin, -kLabelMargin, kLabelMargin, kLabelMargin);
+  update();
+}
+
 int TopologyItem::nodeAt(const QPointF& p, double radius) const {
   if (!map_) return 0;
   int best = 0;
@@ -62,7 +70,9 @@ void TopologyItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWi
   painter->save();
   painter->resetTransform();
   painter->setRenderHint(QPainter::Antialiasing, true);
-  auto at = [&](const topology::Node& n) { return to_device.map(QPointF(n.pose.x(), n.pose.y())); };
+  auto at = [&](const topology::Node& n) {
+    return to_device.map(n.id == dragged_ ? dragged_to_ : QPointF(n.pose.x(), n.pose.y()));
+  };
 
   for (const auto& e : map_->edges()) {
     const auto* a = map_->find(e.from);

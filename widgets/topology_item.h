@@ -21,6 +21,8 @@ class TopologyItem : public QGraphicsItem {
   int nodeAt(const QPointF& scene_point, double radius) const;
   void setSelectedNode(int id);
   int selectedNode() const { return selected_; }
+  /// While the curator drags a node: drawn at `scene_point` (its edges follow); id 0 ends it.
+  void setDragPreview(int id, const QPointF& scene_point = {});
 
   QRectF boundingRect() const override;
   void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
@@ -30,6 +32,8 @@ class TopologyItem : public QGraphicsItem {
   QRectF bounds_;
   bool robot_nodes_visible_ = false;
   int selected_ = 0;
+  int dragged_ = 0;
+  QPointF dragged_to_;
 };
 
 }  // namespace cicerone::widgets

@@ -82,6 +82,8 @@ class Engine {
   /// QUIT: the guidance ends; the map stays.
   void quitGuidance() { guidance_.quit(); }
   std::shared_ptr<const topology::HybridMap> topology() const { return guidance_.view(); }
+  /// The curator's corrections of the hybrid map, all of them, in order (see TopologyEdit).
+  void setTopologyEdits(std::vector<topology::TopologyEdit> edits) { guidance_.setEdits(std::move(edits)); }
   /// Why commands were refused since the last call.
   std::vector<std::string> takeGuidanceMessages() { return guidance_.takeMessages(); }
 

@@ -22,6 +22,28 @@ std::shared_ptr<const topology::HybridMap> GuidanceWorker::view() const {
   return view_;
 }
 
+std::shared_ptr<const topology::HybridMap> GuidanceWorker::computedView() const {
+  std::lock_guard lock(mutex_);
+  return computed_;
+}
+
+void GuidanceWorker::setEdits(std::vector<topology::TopologyEdit> edits) {
+  std::lock_guard lock(mutex_);
+  edits_ = std::move(edits);
+  applyEditsLocked();
+}
+
+void GuidanceWorker::applyEditsLocked() {
+  if (edits_.empty()) {
+    view_ = computed_;
+    return;
+  }
+  auto edited = std::make_shared<topology::HybridMap>(topology::withEdits(*computed_, edits_));
+  // Poses are the computed ones, moved nodes where she put them; edges follow both.
+  edited->updatePoses([](int) -> std::optional<geometry::Pose2> { return std::nullopt; });
+  view_ = std::move(edited);
+}
+
 void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose2& odometry_pose,
                             const topology::Anchor& anchor, const slam::SlamMapView* slam,
                             const people::PeopleFrame* people, int target_id) {
@@ -90,7 +112,8 @@ void GuidanceWorker::publish(const slam::SlamMapView* slam) {
     return slam->trajectory[size_t(key)];
   });
   std::lock_guard lock(mutex_);
-  view_ = std::move(map);
+  computed_ = std::move(map);
+  applyEditsLocked();
 }
 
 }  // namespace cicerone::pipeline

@@ -9,6 +9,7 @@
 #include "core/sensors/laser_scan.h"
 #include "core/slam/slam_map_view.h"
 #include "core/topology/guided_session.h"
+#include "core/topology/topology_edit.h"
 
 namespace cicerone::pipeline {
 
@@ -36,18 +37,29 @@ class GuidanceWorker {
               const topology::Anchor& anchor, const slam::SlamMapView* slam,
               const people::PeopleFrame* people, int target_id);
 
+  /// The curator's corrections, all of them in order (the undo stack's current list; any
+  /// thread). The view shows them at once, and after every later update of the map.
+  void setEdits(std::vector<topology::TopologyEdit> edits);
+
+  /// The computed map with the curator's edits, poses from the latest optimised trajectory.
   std::shared_ptr<const topology::HybridMap> view() const;
+  /// The map as the robot computed it, without the curator's edits.
+  std::shared_ptr<const topology::HybridMap> computedView() const;
   /// Messages for the curator (a refused command and why), taken once.
   std::vector<std::string> takeMessages();
 
  private:
   void publish(const slam::SlamMapView* slam);
+  /// view_ from computed_ and edits_; the caller holds mutex_.
+  void applyEditsLocked();
 
   mutable std::mutex mutex_;
   std::vector<Command> pending_;
   std::vector<std::string> messages_;
   bool quit_requested_ = false;
   topology::GuidedSession session_;  // mapping thread only
+  std::shared_ptr<const topology::HybridMap> computed_ = std::make_shared<topology::HybridMap>();
+  std::vector<topology::TopologyEdit> edits_;
   std::shared_ptr<const topology::HybridMap> view_ = std::make_shared<topology::HybridMap>();
   std::size_t published_trajectory_size_ = 0;
   bool changed_ = false;
