@@ -14,6 +14,10 @@
 #include "widgets/lidar_view.h"
 #include "widgets/map_canvas.h"
 #include "widgets/model_view.h"
+#include "widgets/node_inspector.h"
+#include <QLineEdit>
+#include <QPushButton>
+#include <QUndoStack>
 #include "widgets/topology_item.h"
 #include "core/topology/hybrid_map.h"
 #include "core/slam/slam_map_view.h"
@@ -30,6 +34,7 @@ class MainWindowTest : public QObject {
   void emergencyStopWorksWhileThe3DViewHasFocus();
   void followFromTheToolbarAndTakeOverByHand();
   void guidedTourLeavesLabelledNodesOnTheMap();
+  void curatorCorrectsNodesAndUndoes();
   void italianTranslationIsSelectable();
 };
 
@@ -243,6 +248,87 @@ void MainWindowTest::guidedTourLeavesLabelledNodesOnTheMap() {
   QVERIFY(d > 0.6 && d < 3.0);
   QVERIFY(waitFor([&] { return w.mapCanvas()->topologyItem()->map() == topology_of().get(); }, 2000));
   w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_nodes.png"));
+}
+
+void MainWindowTest::curatorCorrectsNodesAndUndoes() {
+  app::MainWindow w;
+  w.resize(1280, 800);
+  w.show();
+  w.activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(&w));
+  QVERIFY(w.openSimulator("museum", testOptions()));
+  w.setSpeed(2.0);
+  w.startSession();
+  w.setFollowEngaged(true);
+  QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Following; }, 8000));
+  QTest::qWait(1500);
+  w.createNode(false, "Entrance", topology::NodeCategory::Room);
+  QTest::qWait(2500);
+  w.createNode(false, "Corridor", topology::NodeCategory::Corner);
+  auto shown = [&] { return w.session().topology(); };
+  QVERIFY(waitFor([&] { return shown() && shown()->nodes().size() >= 2; }, 4000));
+  w.session().setPaused(true);
+  QTest::qWait(300);
+  int id = 0;
+  for (const auto& n : shown()->nodes())
+    if (n.label == "Corridor") id = n.id;
+  QVERIFY(id);
+  auto node = [&]() -> const topology::Node* { return shown()->find(id); };
+  const geometry::Pose2 computed = node()->pose;
+
+  // A click on the pin's point selects it and shows it in the inspector.
+  widgets::MapCanvas* canvas = w.mapCanvas();
+  canvas->centerOn(computed.x(), computed.y());
+  QTest::qWait(100);
+  const QPoint at = canvas->mapFromScene(QPointF(computed.x(), computed.y()));
+  QTest::mouseClick(canvas->viewport(), Qt::LeftButton, {}, at);
+  QCOMPARE(w.nodeInspector()->node(), id);
+  QCOMPARE(canvas->topologyItem()->selectedNode(), id);
+
+  // Relabel from the inspector, then undo it.
+  auto* label = w.nodeInspector()->findChild<QLineEdit*>("nodeLabel");
+  QVERIFY(label);
+  QCOMPARE(label->text(), QStringLiteral("Corridor"));
+  label->setText("Corridor, east end");
+  QTest::mouseClick(w.nodeInspector()->findChild<QPushButton*>("nodeApply"), Qt::LeftButton);
+  QCOMPARE(node()->label, std::string("Corridor, east end"));
+  QCOMPARE(w.undoStack()->count(), 1);
+  w.undoStack()->undo();
+  QCOMPARE(node()->label, std::string("Corridor"));
+  QTRY_COMPARE(label->text(), QStringLiteral("Corridor"));
+
+  // Drag the pin 40 px to the right: the node goes where it was let go, and stays there.
+  const QPoint to = at + QPoint(40, 0);
+  const QPointF to_map = canvas->mapToScene(to);
+  QTest::mousePress(canvas->viewport(), Qt::LeftButton, {}, at);
+  QTest::mouseMove(canvas->viewport(), at + QPoint(20, 0));
+  QTest::mouseMove(canvas->viewport(), to);
+  QTest::mouseRelease(canvas->viewport(), Qt::LeftButton, {}, to);
+  QVERIFY(node()->corrected_pose);
+  QVERIFY(std::abs(node()->pose.x() - to_map.x()) < 1e-6);
+  QVERIFY(std::abs(node()->pose.y() - to_map.y()) < 1e-6);
+  QVERIFY(node()->pose.distanceTo(computed) > 0.2);
+  QCOMPARE(w.undoStack()->undoText(), QStringLiteral("Move Corridor"));
+  // The robot maps on: the moved node stays where she put it.
+  w.session().setPaused(false);
+  QTest::qWait(1500);
+  w.session().setPaused(true);
+  QVERIFY(std::abs(node()->pose.x() - to_map.x()) < 1e-6);
+  w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_node_moved.png"));
+
+  // Delete, undo, redo.
+  QTest::mouseClick(w.nodeInspector()->findChild<QPushButton*>("nodeDelete"), Qt::LeftButton);
+  QVERIFY(!node());
+  QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(node());
+  QVERIFY(std::abs(node()->pose.x() - to_map.x()) < 1e-6);  // still moved: only the delete undone
+  w.undoStack()->redo();
+  QVERIFY(!node());
+  // Back to the robot's own map.
+  while (w.undoStack()->canUndo()) w.undoStack()->undo();
+  QVERIFY(node());
+  QVERIFY(!node()->corrected_pose);
+  QCOMPARE(node()->label, std::string("Corridor"));
 }
 
 void MainWindowTest::italianTranslationIsSelectable() {
