@@ -29,6 +29,10 @@ endforeach()
 if(TARGET cicerone_people_tests)
   target_link_libraries(cicerone_people_tests PRIVATE cicerone_sim)
 endif()
+# The map-revision tests drive the simulated corridor loop (tests/core/topology/loop_revision_scenario).
+if(TARGET cicerone_topology_tests)
+  target_link_libraries(cicerone_topology_tests PRIVATE cicerone_sim)
+endif()
 cicerone_gtest(cicerone_driver_tests drivers cicerone_drivers)
 # End-to-end tests across core modules (simulator + SLAM + ...).
 cicerone_gtest(cicerone_e2e_tests core/e2e cicerone_core)

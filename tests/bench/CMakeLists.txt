@@ -19,3 +19,8 @@ if(CICERONE_BUILD_GUI)
     target_link_libraries(${name} PRIVATE cicerone_app cicerone_warnings)
   endforeach()
 endif()
+
+# The map-revision bench drives the same simulated loop as the topology tests.
+if(TARGET bench_ham_revision)
+  target_sources(bench_ham_revision PRIVATE ${PROJECT_SOURCE_DIR}/tests/core/topology/loop_revision_scenario.cpp)
+endif()

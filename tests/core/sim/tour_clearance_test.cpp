@@ -74,6 +74,7 @@ void checkWorld(const std::string& file) {
 
 TEST(TourClearance, MuseumWalksKeepClearOfWallsAndObstacles) { checkWorld("museum.json"); }
 TEST(TourClearance, CorridorWalksKeepClearOfWalls) { checkWorld("corridor.json"); }
+TEST(TourClearance, LoopWalksKeepClearOfWallsAndObstacles) { checkWorld("loop.json"); }
 
 TEST(TourClearance, PeopleNeverEnterWallsWhileWalking) {
   // The walkers themselves (legs included) over the main tour and the visitors' loops.

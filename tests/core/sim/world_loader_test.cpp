@@ -66,6 +66,17 @@ TEST(WorldLoader, ShippedCorridorLoads) {
   ASSERT_FALSE(r->tours.empty());
 }
 
+TEST(WorldLoader, ShippedLoopLoads) {
+  // The corridor loop of the map-revision benchmark: 17 x 10 m outside, 2 m wide.
+  const auto r = loadWorld(worldPath("loop.json"));
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const auto [lo, hi] = r->bounds();
+  EXPECT_NEAR(hi.x() - lo.x(), 17.0, 1e-9);
+  EXPECT_NEAR(hi.y() - lo.y(), 10.0, 1e-9);
+  EXPECT_GE(r->paintings.size(), 10u);
+  ASSERT_NE(r->findTour("loop"), nullptr);
+}
+
 TEST(WorldLoader, MinimalWorldAndDefaults) {
   const auto r = parseWorld(kMinimal, "test.json");
   ASSERT_TRUE(r.ok()) << r.error().message;
