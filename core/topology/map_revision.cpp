@@ -21,7 +21,8 @@ RevisedMap reviseMap(const RevisionData& data, RevisionMethod method,
   std::vector<std::unique_ptr<LikelihoodField>> fields;
   if (method != RevisionMethod::Odometry) {
     for (const RevisionNode& n : data.nodes)
-      fields.push_back(std::make_unique<LikelihoodField>(n.local_map, options.estimation.field));
+      fields.push_back(std::make_unique<LikelihoodField>(n.local_map, n.local_map_origins,
+                                                        options.estimation.field));
   }
   revised.nodes.push_back(data.steps[size_t(data.nodes.front().step)].odometry_pose);
   for (size_t e = 0; e + 1 < data.nodes.size(); ++e) {

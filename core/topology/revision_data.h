@@ -30,6 +30,9 @@ struct RevisionNode {
   NodeType type = NodeType::Robot;
   int step = 0;  ///< index into RevisionData::steps of the dump the node sits on
   std::vector<Eigen::Vector2d> local_map;
+  /// Where the sensor was for each point of local_map (same size), so that the revision knows
+  /// what the map saw; empty when unknown.
+  std::vector<Eigen::Vector2d> local_map_origins;
 };
 
 /// What the map revision works on: the dumps along the path and the nodes on them, in path

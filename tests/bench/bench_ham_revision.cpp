@@ -4,11 +4,13 @@
 // session's rules); the node poses are then revised by odometry alone, by forward-only particle
 // filters and by two-way estimation, and compared with the simulator's ground truth.
 // Run:  build/default/tests/bench/bench_ham_revision [seeds (default 5)] [particles (default 400)]
+//                                                  [observation range in m (0 = all)] [first seed (1)]
 #include <chrono>
 #include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 #include "core/topology/map_revision.h"
 #include "tests/core/topology/loop_revision_scenario.h"
@@ -19,15 +21,18 @@ using namespace cicerone::topology;
 int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
   const int particles = argc > 2 ? std::atoi(argv[2]) : 400;
+  const double range = argc > 3 ? std::atof(argv[3]) : 0.0;  // m; 0: the lidar's own
+  const int first_seed = argc > 4 ? std::atoi(argv[4]) : 1;
   const RevisionMethod methods[] = {RevisionMethod::Odometry, RevisionMethod::ForwardOnly,
                                     RevisionMethod::TwoWay};
   double sum_p[3] = {}, sum_r[3] = {};
   std::printf("%-5s %-6s %-5s %-13s %10s %10s %10s %10s %8s\n", "seed", "nodes", "U", "method",
               "mean pos", "max pos", "mean rot", "max rot", "time");
-  for (int seed = 1; seed <= seeds; ++seed) {
+  for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
     testing::LoopScenario scenario;
     try {
-      scenario = testing::runLoopScenario({.seed = std::uint64_t(seed)});
+      scenario = testing::runLoopScenario(
+          {.seed = std::uint64_t(seed), .observation_range = range});
     } catch (const std::exception& e) {
       std::fprintf(stderr, "seed %d: %s\n", seed, e.what());
       return 1;
@@ -39,6 +44,8 @@ int main(int argc, char** argv) {
       MapRevisionOptions options;
       options.seed = std::uint64_t(seed);
       options.estimation.filter.particles = particles;
+      if (const char* v = std::getenv("BENCH_EXPONENT")) options.estimation.filter.likelihood_exponent = std::atof(v);
+      if (const char* v = std::getenv("BENCH_SIGMA")) options.estimation.field.sigma = std::atof(v);
       const auto t0 = std::chrono::steady_clock::now();
       const RevisedMap revised = reviseMap(scenario.data, methods[m], options);
       const double secs =
@@ -65,7 +72,8 @@ int main(int argc, char** argv) {
                   geometry::radToDeg(e.max_rotation), secs);
     }
   }
-  std::printf("\nmean over %d seeds (path %s):\n", seeds, "17 x 10 m loop, ~46 m");
+  std::printf("\nmean over %d seeds, %d particles, observations %s:\n", seeds, particles,
+              range > 0 ? (std::to_string(range) + " m").c_str() : "full lidar range");
   for (int m = 0; m < 3; ++m)
     std::printf("  %-13s position %.3f m, rotation %.2f °\n", revisionMethodName(methods[m]),
                 sum_p[m] / seeds, geometry::radToDeg(sum_r[m] / seeds));

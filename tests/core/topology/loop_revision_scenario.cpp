@@ -33,6 +33,7 @@ class LoopDriver {
                                                  const sensors::GroundTruth& truth) {
     scan_ = &scan;
     truth_ = &truth;
+    laser_in_base_ = scan.T_base_laser.translation();
     switch (state_) {
       case State::Settle: return settle();
       case State::LookAround: return lookAround();
@@ -61,6 +62,17 @@ class LoopDriver {
  private:
   enum class State { Settle, LookAround, Drive, Done };
 
+  std::vector<Eigen::Vector2d> observed(int stride) const {
+    auto points = scanPointsInBase(*scan_, stride);
+    if (options_.observation_range > 0.0) {
+      const Eigen::Vector2d laser = scan_->T_base_laser.translation();
+      std::erase_if(points, [&](const Eigen::Vector2d& p) {
+        return (p - laser).norm() > options_.observation_range;
+      });
+    }
+    return points;
+  }
+
   sensors::VelocityCommand stop() const { return {scan_->timestamp, 0.0, 0.0}; }
 
   int recordStep(bool forced) {
@@ -75,7 +87,7 @@ class LoopDriver {
     step.odometry_pose = odom;
     step.distance_travelled = distance_;
     step.rotation_travelled = rotation_;
-    step.scan = scanPointsInBase(*scan_, options_.dump_scan_stride);
+    step.scan = observed(options_.dump_scan_stride);
     distance_ = rotation_ = 0.0;
     scenario_.data.steps.push_back(std::move(step));
     scenario_.step_truth.push_back(truth_->robot);
@@ -103,8 +115,12 @@ class LoopDriver {
 
   void addView() {
     const Pose2 T_node_base = node_pose_.between(scan_->odometry_pose);
-    auto& map = scenario_.data.nodes.back().local_map;
-    for (const auto& p : scanPointsInBase(*scan_)) map.push_back(T_node_base * p);
+    RevisionNode& node = scenario_.data.nodes.back();
+    const Eigen::Vector2d laser = (T_node_base * scan_->T_base_laser).translation();
+    for (const auto& p : observed(1)) {
+      node.local_map.push_back(T_node_base * p);
+      node.local_map_origins.push_back(laser);
+    }
   }
 
   /// Turns in place by 45° steps and adds a standing scan at each heading to the node's map.
@@ -171,6 +187,7 @@ class LoopDriver {
           r.type = NodeType::Robot;
           r.step = u_steps_[u - 1] + at;
           r.local_map = scenario_.data.steps[size_t(r.step)].scan;  // its front scan only
+          r.local_map_origins.assign(r.local_map.size(), laser_in_base_);
           nodes.push_back(std::move(r));
         }
       }
@@ -191,6 +208,7 @@ class LoopDriver {
   double distance_ = 0.0, rotation_ = 0.0;
   int settle_scans_ = 0, still_scans_ = 0, view_ = 0;
   Pose2 node_pose_;
+  Eigen::Vector2d laser_in_base_ = Eigen::Vector2d::Zero();
   std::vector<int> u_steps_;  ///< steps of the U-nodes, in path order
   LoopScenario scenario_;
 };

@@ -19,6 +19,9 @@ struct LoopScenarioOptions {
   std::uint64_t seed = 1;    ///< the simulator's (odometry slip, lidar noise)
   double speed = 0.4;        ///< m/s along the corridors
   int dump_scan_stride = 2;  ///< the dumps keep every 2nd beam (1°)
+  /// m; returns farther than this are dropped from dumps and local maps (0: the lidar's 80 m),
+  /// to see the revision with a short-sighted sensor like the paper's stereo camera.
+  double observation_range = 0.0;
 };
 
 struct LoopScenario {
