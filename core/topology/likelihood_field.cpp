@@ -75,8 +75,15 @@ int LikelihoodField::cellIndex(const Eigen::Vector2d& p) const {
 }
 
 double LikelihoodField::distance(const Eigen::Vector2d& p) const {
-  const int c = cellIndex(p);
-  return c < 0 ? options_.max_distance : distance_[size_t(c)];
+  // Bilinear between the four nearest cell centres, so that the field is smooth below a cell.
+  const double gx = (p.x() - origin_.x()) / options_.resolution - 0.5;
+  const double gy = (p.y() - origin_.y()) / options_.resolution - 0.5;
+  const int x0 = int(std::floor(gx)), y0 = int(std::floor(gy));
+  if (x0 < 0 || y0 < 0 || x0 + 1 >= width_ || y0 + 1 >= height_) return options_.max_distance;
+  const double fx = gx - x0, fy = gy - y0;
+  const float* row0 = &distance_[size_t(y0) * size_t(width_) + size_t(x0)];
+  const float* row1 = row0 + width_;
+  return (1 - fy) * ((1 - fx) * row0[0] + fx * row0[1]) + fy * ((1 - fx) * row1[0] + fx * row1[1]);
 }
 
 bool LikelihoodField::seen(const Eigen::Vector2d& p) const {

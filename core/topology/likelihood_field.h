@@ -9,8 +9,8 @@
 namespace cicerone::topology {
 
 struct LikelihoodFieldOptions {
-  double resolution = 0.05;    ///< m per cell
-  double max_distance = 0.5;   ///< m; distances are capped here (and outside the grid)
+  double resolution = 0.025;   ///< m per cell
+  double max_distance = 0.3;   ///< m; distances are capped here (and outside the grid)
   double sigma = 0.05;         ///< m, spread of a return around the nearest map point
   /// Probability floor of a return, relative to a perfect hit: returns off the map (things the
   /// node never saw, people) cost at most this much, so they cannot veto a pose.
