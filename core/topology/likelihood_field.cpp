@@ -107,7 +107,9 @@ double LikelihoodField::logLikelihood(const geometry::Pose2& pose,
   if (points.empty()) return 0.0;
   const size_t at_least = std::max<size_t>(1, points.size() / 4);
   if (counted < at_least) {  // the missing ones as if they had hit nothing
-    sum += double(at_least - counted) * std::log(std::exp(-options_.max_distance * options_.max_distance * inv_two_sigma2) + options_.random_floor);
+    sum += double(at_least - counted) *
+           std::log(std::exp(-options_.max_distance * options_.max_distance * inv_two_sigma2) +
+                    options_.random_floor);
     counted = at_least;
   }
   return sum * double(points.size()) / double(counted);

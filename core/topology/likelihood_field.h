@@ -9,9 +9,9 @@
 namespace cicerone::topology {
 
 struct LikelihoodFieldOptions {
-  double resolution = 0.025;   ///< m per cell
-  double max_distance = 0.3;   ///< m; distances are capped here (and outside the grid)
-  double sigma = 0.05;         ///< m, spread of a return around the nearest map point
+  double resolution = 0.025;  ///< m per cell
+  double max_distance = 0.3;  ///< m; distances are capped here (and outside the grid)
+  double sigma = 0.05;        ///< m, spread of a return around the nearest map point
   /// Probability floor of a return, relative to a perfect hit: returns off the map (things the
   /// node never saw, people) cost at most this much, so they cannot veto a pose.
   double random_floor = 0.02;
@@ -44,7 +44,8 @@ class LikelihoodField {
   /// unseen cells given the mean of the seen ones (at least a quarter of the returns count as
   /// seen, so a pose that puts the scan off the map is not rewarded). `points` are in the
   /// frame of `pose` (the robot's base), the pose in the map's frame.
-  double logLikelihood(const geometry::Pose2& pose, const std::vector<Eigen::Vector2d>& points) const;
+  double logLikelihood(const geometry::Pose2& pose,
+                       const std::vector<Eigen::Vector2d>& points) const;
 
   const LikelihoodFieldOptions& options() const { return options_; }
 

@@ -6,9 +6,12 @@ namespace cicerone::topology {
 
 const char* revisionMethodName(RevisionMethod method) {
   switch (method) {
-    case RevisionMethod::Odometry: return "odometry";
-    case RevisionMethod::ForwardOnly: return "forward-only";
-    case RevisionMethod::TwoWay: return "two-way";
+    case RevisionMethod::Odometry:
+      return "odometry";
+    case RevisionMethod::ForwardOnly:
+      return "forward-only";
+    case RevisionMethod::TwoWay:
+      return "two-way";
   }
   return "?";
 }
@@ -22,7 +25,7 @@ RevisedMap reviseMap(const RevisionData& data, RevisionMethod method,
   if (method != RevisionMethod::Odometry) {
     for (const RevisionNode& n : data.nodes)
       fields.push_back(std::make_unique<LikelihoodField>(n.local_map, n.local_map_origins,
-                                                        options.estimation.field));
+                                                         options.estimation.field));
   }
   revised.nodes.push_back(data.steps[size_t(data.nodes.front().step)].odometry_pose);
   for (size_t e = 0; e + 1 < data.nodes.size(); ++e) {

@@ -15,10 +15,10 @@ namespace cicerone::topology {
 /// and the rotation the wheels measured. Wide enough to cover a biased odometer (a wheel-scale
 /// error of 0.5 % turns the heading by about 2° per metre on a 0.33 m wheel base).
 struct MotionNoise {
-  double along_per_metre = 0.05;       ///< m of error along the motion per m travelled
-  double across_per_metre = 0.03;      ///< m sideways per m travelled
-  double rotation_per_metre = 0.06;    ///< rad per m travelled
-  double rotation_per_radian = 0.06;   ///< rad per rad turned
+  double along_per_metre = 0.05;      ///< m of error along the motion per m travelled
+  double across_per_metre = 0.03;     ///< m sideways per m travelled
+  double rotation_per_metre = 0.06;   ///< rad per m travelled
+  double rotation_per_radian = 0.06;  ///< rad per rad turned
 };
 
 struct ParticleFilterOptions {

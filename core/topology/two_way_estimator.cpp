@@ -14,8 +14,8 @@ PoseWithCovariance estimateAlongPath(const RevisionData& data, int from_step, in
     const RevisionStep& current = data.steps[size_t(t)];
     // The wheels' motion between the two dumps is recorded on the later one.
     const RevisionStep& motion = direction > 0 ? current : previous;
-    filter.predict(previous.odometry_pose.between(current.odometry_pose),
-                   motion.distance_travelled, motion.rotation_travelled);
+    filter.predict(previous.odometry_pose.between(current.odometry_pose), motion.distance_travelled,
+                   motion.rotation_travelled);
     filter.update(map, current.scan);
   }
   return filter.estimate();

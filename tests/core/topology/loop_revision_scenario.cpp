@@ -35,10 +35,14 @@ class LoopDriver {
     truth_ = &truth;
     laser_in_base_ = scan.T_base_laser.translation();
     switch (state_) {
-      case State::Settle: return settle();
-      case State::LookAround: return lookAround();
-      case State::Drive: return drive();
-      case State::Done: return std::nullopt;
+      case State::Settle:
+        return settle();
+      case State::LookAround:
+        return lookAround();
+      case State::Drive:
+        return drive();
+      case State::Done:
+        return std::nullopt;
     }
     return std::nullopt;
   }
@@ -53,7 +57,8 @@ class LoopDriver {
   }
 
   LoopScenario finish() {
-    if (state_ != State::Done) throw std::runtime_error("loop scenario: the robot did not finish the loop");
+    if (state_ != State::Done)
+      throw std::runtime_error("loop scenario: the robot did not finish the loop");
     placeRNodes();
     scenario_.data.same_place = std::make_pair(0, int(scenario_.data.nodes.size()) - 1);
     return std::move(scenario_);
@@ -161,7 +166,8 @@ class LoopDriver {
       return stop();
     }
     const double error = geometry::angleDiff(std::atan2(to.y(), to.x()), pose.theta());
-    if (std::abs(error) > 0.25) return sensors::VelocityCommand{scan_->timestamp, 0.0, clampTurn(1.5 * error)};
+    if (std::abs(error) > 0.25)
+      return sensors::VelocityCommand{scan_->timestamp, 0.0, clampTurn(1.5 * error)};
     double v = std::min(options_.speed, 0.6 * distance + 0.03);
     if (personAhead()) v = 0.0;
     return sensors::VelocityCommand{scan_->timestamp, v, clampTurn(1.5 * error)};
@@ -250,7 +256,8 @@ LoopScenario runLoopScenario(const LoopScenarioOptions& options) {
 
 std::vector<geometry::Pose2> nodeTruth(const LoopScenario& scenario) {
   std::vector<geometry::Pose2> truth;
-  for (const RevisionNode& n : scenario.data.nodes) truth.push_back(scenario.step_truth[size_t(n.step)]);
+  for (const RevisionNode& n : scenario.data.nodes)
+    truth.push_back(scenario.step_truth[size_t(n.step)]);
   return truth;
 }
 

@@ -4,6 +4,9 @@
 // figures are those of bench_ham_revision (docs/ham-revision.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "core/topology/loop_closure.h"
 #include "core/topology/map_revision.h"
 #include "tests/core/topology/loop_revision_scenario.h"
 
@@ -13,6 +16,7 @@ using namespace cicerone::topology;
 TEST(LoopRevision, TwoWayReachesThePapersFiguresAndBeatsForwardOnly) {
   constexpr int kSeeds = 8;
   double position[3] = {}, rotation[3] = {};
+  double closed_position = 0.0, closed_rotation = 0.0, closure_error = 0.0;
   const RevisionMethod methods[] = {RevisionMethod::Odometry, RevisionMethod::ForwardOnly,
                                     RevisionMethod::TwoWay};
   for (int seed = 1; seed <= kSeeds; ++seed) {
@@ -24,9 +28,21 @@ TEST(LoopRevision, TwoWayReachesThePapersFiguresAndBeatsForwardOnly) {
     for (int m = 0; m < 3; ++m) {
       MapRevisionOptions options;
       options.seed = std::uint64_t(seed);
-      const auto e = topology::testing::nodeErrors(reviseMap(scenario.data, methods[m], options).nodes, truth);
+      const RevisedMap revised = reviseMap(scenario.data, methods[m], options);
+      const auto e = topology::testing::nodeErrors(revised.nodes, truth);
       position[m] += e.mean_position / kSeeds;
       rotation[m] += e.mean_rotation / kSeeds;
+      if (methods[m] != RevisionMethod::TwoWay) continue;
+      // The addition to the paper: the last node matched to the first, the loop optimised.
+      const auto closure = matchSamePlace(scenario.data);
+      ASSERT_TRUE(closure);
+      const auto [a, b] = *scenario.data.same_place;
+      closure_error = std::max(
+          closure_error, closure->pose.distanceTo(truth[size_t(a)].between(truth[size_t(b)])));
+      const auto c =
+          topology::testing::nodeErrors(closeLoop(scenario.data, revised, *closure), truth);
+      closed_position += c.mean_position / kSeeds;
+      closed_rotation += c.mean_rotation / kSeeds;
     }
   }
   const int odometry = 0, forward = 1, two_way = 2;
@@ -36,6 +52,9 @@ TEST(LoopRevision, TwoWayReachesThePapersFiguresAndBeatsForwardOnly) {
   EXPECT_LT(geometry::radToDeg(rotation[two_way]), 10.0);
   EXPECT_LT(position[two_way], position[forward]);
   EXPECT_LT(rotation[two_way], rotation[forward]);
+  EXPECT_LT(closure_error, 0.05);
+  EXPECT_LT(closed_position, position[two_way]);
+  EXPECT_LT(closed_rotation, rotation[two_way]);
 }
 
 TEST(LoopRevision, ScenarioIsDeterministic) {

@@ -138,10 +138,10 @@ TEST(LikelihoodFieldTest, OnlyWhatTheMapSawCounts) {
     origins.emplace_back(0.0, 0.0);
   }
   const LikelihoodField field(wall, origins);
-  EXPECT_TRUE(field.seen({1.5, 0.0}));     // in front of the wall, on the beams
-  EXPECT_TRUE(field.seen({3.1, 0.0}));     // just behind a return
-  EXPECT_FALSE(field.seen({3.0, 1.3}));    // the wall's unseen continuation
-  EXPECT_FALSE(field.seen({-1.0, 0.0}));   // behind the sensor
+  EXPECT_TRUE(field.seen({1.5, 0.0}));    // in front of the wall, on the beams
+  EXPECT_TRUE(field.seen({3.1, 0.0}));    // just behind a return
+  EXPECT_FALSE(field.seen({3.0, 1.3}));   // the wall's unseen continuation
+  EXPECT_FALSE(field.seen({-1.0, 0.0}));  // behind the sensor
   // A scan that sees more of the wall than the map did scores as well as one on the seen part
   // alone: the unseen returns take the mean of the seen ones.
   std::vector<Eigen::Vector2d> seen_part, longer;
