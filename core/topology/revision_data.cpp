@@ -1,5 +1,7 @@
 #include "core/topology/revision_data.h"
 
+#include <algorithm>
+
 namespace cicerone::topology {
 
 std::vector<Eigen::Vector2d> scanPointsInBase(const sensors::LaserScan& scan, int stride) {

@@ -1,7 +1,5 @@
 #include "core/topology/two_way_estimator.h"
 
-#include <cstdlib>
-
 namespace cicerone::topology {
 
 PoseWithCovariance estimateAlongPath(const RevisionData& data, int from_step, int to_step,
