@@ -60,3 +60,11 @@ set_tests_properties(cli.people_missing_file PROPERTIES WILL_FAIL TRUE)
 add_test(NAME app.help_without_display COMMAND cicerone --help)
 set_tests_properties(app.help_without_display PROPERTIES ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM="
   PASS_REGULAR_EXPRESSION "--sim, --world <world>")
+
+# A scripted guided session on the museum's main tour (seed 1, deterministic in lock-step): every
+# U-node within 0.10 m of the truth, no spacing outside what the rules allow, a node at every turn.
+add_test(NAME cli.simulate_ham_museum
+  COMMAND cicerone-cli simulate --world museum --ham --report ${CICERONE_ARTIFACTS_DIR}/ham_museum.json)
+set_tests_properties(cli.simulate_ham_museum PROPERTIES
+  PASS_REGULAR_EXPRESSION "tour finished[^\n]*\n.*U-nodes: +7, position error mean 0\\.0[0-9]+ m, max 0\\.0[0-9]+ m\nR-nodes:[^\n]*\nspacing:[^\n]*; 0 not allowed by the rules\nturns > 20 deg: +[0-9]+, 0 without a node"
+  TIMEOUT 180)
