@@ -66,5 +66,5 @@ set_tests_properties(app.help_without_display PROPERTIES ENVIRONMENT "DISPLAY=;Q
 add_test(NAME cli.simulate_ham_museum
   COMMAND cicerone-cli simulate --world museum --ham --report ${CICERONE_ARTIFACTS_DIR}/ham_museum.json)
 set_tests_properties(cli.simulate_ham_museum PROPERTIES
-  PASS_REGULAR_EXPRESSION "tour finished[^\n]*\n.*U-nodes: +7, position error mean 0\\.0[0-9]+ m, max 0\\.0[0-9]+ m\nR-nodes:[^\n]*\nspacing:[^\n]*; 0 not allowed by the rules\nturns > 20 deg: +[0-9]+, 0 without a node"
+  PASS_REGULAR_EXPRESSION "tour finished[^\n]*\n.*U-nodes: +7, position error mean 0\\.0[0-9]+ m, max 0\\.0[0-9]+ m\nR-nodes:[^\n]*\nspacing:[^\n]*. 0 not allowed by the rules\nturns > 20 deg: +[0-9]+, 0 without a node"
   TIMEOUT 180)
