@@ -4,288 +4,308 @@
 <context>
     <name>cicerone::app::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cpp" line="37"/>
+        <location filename="../app/main_window.cpp" line="41"/>
         <source>Cicerone</source>
         <translation>Cicerone</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="54"/>
+        <location filename="../app/main_window.cpp" line="58"/>
         <source>Following person #%1.</source>
         <translation>Segue la persona n. %1.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="66"/>
+        <location filename="../app/main_window.cpp" line="89"/>
         <source>cursor %1, %2 m</source>
         <translation>cursore %1, %2 m</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="90"/>
+        <location filename="../app/main_window.cpp" line="114"/>
         <source>Lidar</source>
         <translation>Lidar</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="91"/>
+        <location filename="../app/main_window.cpp" line="115"/>
         <source>Camera</source>
         <translation>Telecamera</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="92"/>
+        <location filename="../app/main_window.cpp" line="116"/>
         <source>3D model</source>
         <translation>Modello 3D</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="93"/>
+        <location filename="../app/main_window.cpp" line="117"/>
         <source>Drive</source>
         <translation>Guida</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="103"/>
+        <location filename="../app/main_window.cpp" line="118"/>
+        <source>Node</source>
+        <translation>Nodo</translation>
+    </message>
+    <message>
+        <location filename="../app/main_window.cpp" line="131"/>
         <source>&amp;Start</source>
         <translation>&amp;Avvia</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="105"/>
+        <location filename="../app/main_window.cpp" line="133"/>
         <source>Start or resume the session (Ctrl+R)</source>
         <translation>Avvia o riprendi la sessione (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="108"/>
+        <location filename="../app/main_window.cpp" line="136"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pausa</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="115"/>
+        <location filename="../app/main_window.cpp" line="143"/>
         <source>S&amp;tep</source>
         <translation>&amp;Passo</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="117"/>
+        <location filename="../app/main_window.cpp" line="145"/>
         <source>Paused: advance to the next laser scan (Ctrl+T)</source>
         <translation>In pausa: avanza alla prossima scansione laser (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="120"/>
+        <location filename="../app/main_window.cpp" line="148"/>
         <source>St&amp;op</source>
         <translation>&amp;Ferma</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="121"/>
+        <location filename="../app/main_window.cpp" line="149"/>
         <source>End the session and close the source</source>
         <translation>Termina la sessione e chiudi la sorgente</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="127"/>
-        <location filename="../app/main_window.cpp" line="520"/>
+        <location filename="../app/main_window.cpp" line="155"/>
+        <location filename="../app/main_window.cpp" line="581"/>
         <source>EMERGENCY STOP</source>
         <translation>ARRESTO DI EMERGENZA</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="131"/>
+        <location filename="../app/main_window.cpp" line="159"/>
         <source>Stops the robot at once and keeps it stopped until released (Space or Esc engages; click to release)</source>
         <translation>Ferma subito il robot e lo tiene fermo finché non viene rilasciato (Spazio o Esc lo attivano; clic per rilasciare)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="135"/>
+        <location filename="../app/main_window.cpp" line="163"/>
         <source>FOLLOW</source>
         <translation>SEGUI</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="138"/>
+        <location filename="../app/main_window.cpp" line="166"/>
         <source>Follow the curator: the nearest moving person within 1 m in front of the robot, or the person you click in the lidar view (F). Driving by hand ends it.</source>
         <translation>Segue la curatrice: la persona in movimento più vicina entro 1 m davanti al robot, oppure la persona su cui si fa clic nella vista lidar (F). La guida manuale lo interrompe.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="143"/>
+        <location filename="../app/main_window.cpp" line="171"/>
         <source>Node HERE</source>
         <translation>Nodo QUI</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="145"/>
+        <location filename="../app/main_window.cpp" line="173"/>
         <source>CREATE-A-NODE-HERE: register a place where the curator stands (needs FOLLOW) (N)</source>
         <translation>CREA-UN-NODO-QUI: registra un luogo dove si trova la curatrice (serve SEGUI) (N)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="149"/>
+        <location filename="../app/main_window.cpp" line="177"/>
         <source>Node THERE</source>
         <translation>Nodo LÌ</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="151"/>
+        <location filename="../app/main_window.cpp" line="179"/>
         <source>CREATE-A-NODE-THERE: register a place where the robot is (Shift+N). Shift+click on the map: a node there.</source>
         <translation>CREA-UN-NODO-LÌ: registra un luogo dove si trova il robot (Maiusc+N). Maiusc+clic sulla mappa: un nodo lì.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="155"/>
+        <location filename="../app/main_window.cpp" line="183"/>
         <source>QUIT guidance</source>
         <translation>FINE guida</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="156"/>
+        <location filename="../app/main_window.cpp" line="184"/>
         <source>End the guidance: no more nodes; the map stays for review</source>
         <translation>Termina la guida: niente più nodi; la mappa resta per la revisione</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="160"/>
+        <location filename="../app/main_window.cpp" line="188"/>
         <source>Guidance ended. The map and its nodes stay for review.</source>
         <translation>Guida terminata. La mappa e i suoi nodi restano per la revisione.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="163"/>
+        <location filename="../app/main_window.cpp" line="191"/>
         <source>&amp;Fit map</source>
         <translation>&amp;Adatta mappa</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="176"/>
+        <location filename="../app/main_window.cpp" line="204"/>
         <source>Emergency stop engaged: the robot will not move until you release it.</source>
         <translation>Arresto di emergenza attivo: il robot non si muoverà finché non lo rilasci.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="178"/>
+        <location filename="../app/main_window.cpp" line="206"/>
         <source>Emergency stop released.</source>
         <translation>Arresto di emergenza rilasciato.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="186"/>
+        <location filename="../app/main_window.cpp" line="214"/>
         <source>FOLLOW on: walk in front of the robot, within 1 m.</source>
         <translation>SEGUI attivo: camminate davanti al robot, entro 1 m.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="187"/>
+        <location filename="../app/main_window.cpp" line="215"/>
         <source>FOLLOW off.</source>
         <translation>SEGUI disattivato.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="207"/>
+        <location filename="../app/main_window.cpp" line="235"/>
         <source>Node where the curator is</source>
         <translation>Nodo dove si trova la curatrice</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="208"/>
+        <location filename="../app/main_window.cpp" line="236"/>
         <source>Node where the robot is</source>
         <translation>Nodo dove si trova il robot</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="209"/>
+        <location filename="../app/main_window.cpp" line="237"/>
         <source>Node on the map</source>
         <translation>Nodo sulla mappa</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="210"/>
+        <location filename="../app/main_window.cpp" line="238"/>
         <source>Place %1</source>
         <translation>Luogo %1</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="233"/>
+        <location filename="../app/main_window.cpp" line="280"/>
         <source>Driving by hand: FOLLOW is off.</source>
         <translation>Guida manuale: SEGUI è disattivato.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="242"/>
+        <location filename="../app/main_window.cpp" line="289"/>
         <source>follow: off</source>
         <translation>segui: spento</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="246"/>
-        <location filename="../app/main_window.cpp" line="375"/>
+        <location filename="../app/main_window.cpp" line="293"/>
+        <location filename="../app/main_window.cpp" line="431"/>
         <source>follow: searching</source>
         <translation>segui: in cerca</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="250"/>
-        <location filename="../app/main_window.cpp" line="374"/>
+        <location filename="../app/main_window.cpp" line="297"/>
+        <location filename="../app/main_window.cpp" line="430"/>
         <source>following #%1 · %2 m</source>
         <translation>segue n. %1 · %2 m</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="254"/>
-        <location filename="../app/main_window.cpp" line="374"/>
+        <location filename="../app/main_window.cpp" line="301"/>
+        <location filename="../app/main_window.cpp" line="430"/>
         <source>target #%1 lost · waiting</source>
         <translation>n. %1 perso · in attesa</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="258"/>
-        <location filename="../app/main_window.cpp" line="375"/>
+        <location filename="../app/main_window.cpp" line="305"/>
+        <location filename="../app/main_window.cpp" line="431"/>
         <source>obstacle at %1 m · stopped</source>
         <translation>ostacolo a %1 m · fermo</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="262"/>
-        <location filename="../app/main_window.cpp" line="375"/>
+        <location filename="../app/main_window.cpp" line="309"/>
+        <location filename="../app/main_window.cpp" line="431"/>
         <source>emergency stop</source>
         <translation>arresto di emergenza</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="279"/>
+        <location filename="../app/main_window.cpp" line="326"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="280"/>
+        <location filename="../app/main_window.cpp" line="327"/>
         <source>&amp;Simulator</source>
         <translation>&amp;Simulatore</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="287"/>
+        <location filename="../app/main_window.cpp" line="334"/>
         <source>Open &amp;log…</source>
         <translation>Apri &amp;registrazione…</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="289"/>
+        <location filename="../app/main_window.cpp" line="336"/>
         <source>&amp;Quit</source>
         <translation>&amp;Esci</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="291"/>
+        <location filename="../app/main_window.cpp" line="338"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Modifica</translation>
+    </message>
+    <message>
+        <location filename="../app/main_window.cpp" line="339"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annulla</translation>
+    </message>
+    <message>
+        <location filename="../app/main_window.cpp" line="342"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Ripeti</translation>
+    </message>
+    <message>
+        <location filename="../app/main_window.cpp" line="347"/>
         <source>&amp;Session</source>
         <translation>&amp;Sessione</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="298"/>
+        <location filename="../app/main_window.cpp" line="354"/>
         <source>&amp;View</source>
         <translation>&amp;Vista</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="313"/>
+        <location filename="../app/main_window.cpp" line="369"/>
         <source>SLAM map</source>
         <translation>Mappa SLAM</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="314"/>
+        <location filename="../app/main_window.cpp" line="370"/>
         <source>Submap outlines</source>
         <translation>Contorni delle sottomappe</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="315"/>
+        <location filename="../app/main_window.cpp" line="371"/>
         <source>SLAM trajectory</source>
         <translation>Traiettoria SLAM</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="316"/>
+        <location filename="../app/main_window.cpp" line="372"/>
         <source>Loop closures</source>
         <translation>Chiusure di anello</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="317"/>
+        <location filename="../app/main_window.cpp" line="373"/>
         <source>Nodes</source>
         <translation>Nodi</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="318"/>
+        <location filename="../app/main_window.cpp" line="374"/>
         <source>Robot&apos;s nodes (R-nodes)</source>
         <translation>Nodi del robot (nodi R)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="321"/>
+        <location filename="../app/main_window.cpp" line="377"/>
         <source>Ground truth (simulator)</source>
         <translation>Riferimento reale (simulatore)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="323"/>
+        <location filename="../app/main_window.cpp" line="379"/>
         <source>Scan points by odometry</source>
         <translation>Punti delle scansioni da odometria</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="324"/>
+        <location filename="../app/main_window.cpp" line="380"/>
         <source>Odometry trajectory</source>
         <translation>Traiettoria odometrica</translation>
     </message>
@@ -298,117 +318,117 @@
         <translation type="vanished">Traiettoria</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="327"/>
+        <location filename="../app/main_window.cpp" line="383"/>
         <source>&amp;Language</source>
         <translation>&amp;Lingua</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="331"/>
+        <location filename="../app/main_window.cpp" line="387"/>
         <source>&amp;Help</source>
         <translation>&amp;Aiuto</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="332"/>
+        <location filename="../app/main_window.cpp" line="388"/>
         <source>&amp;About Cicerone</source>
         <translation>&amp;Informazioni su Cicerone</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="333"/>
+        <location filename="../app/main_window.cpp" line="389"/>
         <source>About &amp;Qt</source>
         <translation>Informazioni su &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="337"/>
+        <location filename="../app/main_window.cpp" line="393"/>
         <source>Session</source>
         <translation>Sessione</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="341"/>
+        <location filename="../app/main_window.cpp" line="397"/>
         <source> Speed </source>
         <translation> Velocità </translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="345"/>
+        <location filename="../app/main_window.cpp" line="401"/>
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="347"/>
+        <location filename="../app/main_window.cpp" line="403"/>
         <source>Simulation or playback speed relative to real time</source>
         <translation>Velocità della simulazione o della riproduzione rispetto al tempo reale</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="355"/>
+        <location filename="../app/main_window.cpp" line="411"/>
         <source>Safety</source>
         <translation>Sicurezza</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="421"/>
+        <location filename="../app/main_window.cpp" line="477"/>
         <source>Cannot open the simulator: %1</source>
         <translation>Impossibile aprire il simulatore: %1</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="430"/>
+        <location filename="../app/main_window.cpp" line="486"/>
         <source>Cannot open the log: %1</source>
         <translation>Impossibile aprire la registrazione: %1</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="434"/>
+        <location filename="../app/main_window.cpp" line="490"/>
         <source>%1 malformed lines skipped (see the log output)</source>
         <translation>%1 righe malformate saltate (vedi i messaggi)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="454"/>
+        <location filename="../app/main_window.cpp" line="510"/>
         <source>Open a CARMEN log</source>
         <translation>Apri una registrazione CARMEN</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="454"/>
+        <location filename="../app/main_window.cpp" line="510"/>
         <source>CARMEN logs (*.clf *.log *.gz *.bz2);;All files (*)</source>
         <translation>Registrazioni CARMEN (*.clf *.log *.gz *.bz2);;Tutti i file (*)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="485"/>
+        <location filename="../app/main_window.cpp" line="546"/>
         <source>laser %1 Hz · odometry %2 Hz · camera %3 Hz</source>
         <translation>laser %1 Hz · odometria %2 Hz · telecamera %3 Hz</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="490"/>
+        <location filename="../app/main_window.cpp" line="551"/>
         <source>mapping queue %1/%2, dropped %3</source>
         <translation>coda mappatura %1/%2, scartati %3</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="492"/>
+        <location filename="../app/main_window.cpp" line="553"/>
         <source> · SLAM %1 submaps, %2 loop closures, %3 ms/scan</source>
         <translation> · SLAM %1 sottomappe, %2 chiusure di anello, %3 ms/scansione</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="499"/>
+        <location filename="../app/main_window.cpp" line="560"/>
         <source>pose %1, %2 m, %3°  ·  cmd %4 m/s %5°/s  ·  t %6 s</source>
         <translation>posa %1, %2 m, %3°  ·  comando %4 m/s %5°/s  ·  t %6 s</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="520"/>
+        <location filename="../app/main_window.cpp" line="581"/>
         <source>RELEASE STOP</source>
         <translation>RILASCIA ARRESTO</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="555"/>
+        <location filename="../app/main_window.cpp" line="616"/>
         <source>About Cicerone</source>
         <translation>Informazioni su Cicerone</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="556"/>
+        <location filename="../app/main_window.cpp" line="617"/>
         <source>&lt;h3&gt;Cicerone %1&lt;/h3&gt;&lt;p&gt;Supervised robot mapping of cultural-heritage sites: the robot follows the curator, maps the site with its laser, and turns the walls into textured 3D models for exhibitions.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK, Eigen.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Cicerone %1&lt;/h3&gt;&lt;p&gt;Mappatura robotica supervisionata dei siti del patrimonio culturale: il robot segue la curatrice, mappa il sito con il suo laser e trasforma le pareti in modelli 3D texturizzati per le mostre.&lt;/p&gt;&lt;p&gt;Realizzato con Qt %2, VTK, Eigen.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="564"/>
+        <location filename="../app/main_window.cpp" line="625"/>
         <source>Language</source>
         <translation>Lingua</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="565"/>
+        <location filename="../app/main_window.cpp" line="626"/>
         <source>The language will change the next time Cicerone starts.</source>
         <translation>La lingua cambierà al prossimo avvio di Cicerone.</translation>
     </message>
@@ -529,9 +549,117 @@
 <context>
     <name>cicerone::widgets::MapCanvas</name>
     <message>
-        <location filename="../widgets/map_canvas.cpp" line="40"/>
+        <location filename="../widgets/map_canvas.cpp" line="41"/>
         <source>Wheel: zoom about the cursor, drag: pan</source>
         <translation>Rotella: zoom attorno al cursore, trascina: sposta</translation>
+    </message>
+</context>
+<context>
+    <name>cicerone::widgets::NodeInspector</name>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="44"/>
+        <source>exhibit</source>
+        <translation>opera</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="44"/>
+        <source>room</source>
+        <translation>sala</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="45"/>
+        <source>door</source>
+        <translation>porta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="45"/>
+        <source>corner</source>
+        <translation>angolo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="46"/>
+        <source>exit</source>
+        <translation>uscita</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="46"/>
+        <source>other</source>
+        <translation>altro</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="51"/>
+        <source>&amp;Label</source>
+        <translation>&amp;Etichetta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="52"/>
+        <source>&amp;Category</source>
+        <translation>&amp;Categoria</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="53"/>
+        <source>&amp;Notes</source>
+        <translation>&amp;Note</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="55"/>
+        <source>&amp;Apply label</source>
+        <translation>&amp;Applica etichetta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="57"/>
+        <source>&amp;Delete node</source>
+        <translation>&amp;Elimina nodo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="67"/>
+        <source>Another node, to merge into this one or to connect with it</source>
+        <translation>Un altro nodo, da unire a questo o da collegare a esso</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="68"/>
+        <source>&amp;Merge into this</source>
+        <translation>&amp;Unisci a questo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="70"/>
+        <source>The other node is the same place: it disappears and this node takes its edges</source>
+        <translation>L'altro nodo è lo stesso luogo: scompare e questo nodo ne prende i collegamenti</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="71"/>
+        <source>C&amp;onnect</source>
+        <translation>C&amp;ollega</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="124"/>
+        <source>No node selected</source>
+        <translation>Nessun nodo selezionato</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="125"/>
+        <source>Click a node on the map to see it here; drag it to move it.</source>
+        <translation>Fai clic su un nodo della mappa per vederlo qui; trascinalo per spostarlo.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="130"/>
+        <source>U-node %1: %2</source>
+        <translation>Nodo U %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="131"/>
+        <source>R-node %1: %2</source>
+        <translation>Nodo R %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="132"/>
+        <source>x %1 m, y %2 m, heading %3°; made at %4 s%5</source>
+        <translation>x %1 m, y %2 m, direzione %3°; creato a %4 s%5</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="137"/>
+        <source>; placed by you</source>
+        <translation>; posizionato da te</translation>
     </message>
 </context>
 <context>

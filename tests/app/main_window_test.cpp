@@ -340,7 +340,9 @@ void MainWindowTest::italianTranslationIsSelectable() {
     auto* estop = w.findChild<QToolButton*>("emergencyStopButton");
     QVERIFY(estop);
     QCOMPARE(estop->text(), QStringLiteral("ARRESTO DI EMERGENZA"));
-    QCOMPARE(w.menuBar()->actions().at(1)->text(), QStringLiteral("&Sessione"));
+    QStringList menus;
+    for (QAction* a : w.menuBar()->actions()) menus << a->text();
+    QVERIFY2(menus.contains(QStringLiteral("&Sessione")) && menus.contains(QStringLiteral("&Modifica")), qPrintable(menus.join(", ")));
   }
   QApplication::removeTranslator(&italian);
   app::MainWindow english;
