@@ -3,7 +3,8 @@ set(CMAKE_AUTOMOC ON)
 add_compile_definitions(CICERONE_VERSION="${PROJECT_VERSION}")
 
 # Shared by the GUI and the CLI: command-line options of the simulator (QtCore only).
-add_library(cicerone_app_options STATIC simulator_options_cli.cpp simulator_options_cli.h)
+add_library(cicerone_app_options STATIC simulator_options_cli.cpp simulator_options_cli.h
+  curator_script.cpp curator_script.h)
 target_link_libraries(cicerone_app_options PUBLIC cicerone_core Qt6::Core PRIVATE cicerone_warnings)
 
 add_executable(cicerone-cli cli/cli_main.cpp cli/commands.h cli/replay_command.cpp

@@ -8,6 +8,7 @@
 #include <QTranslator>
 
 #include "app/main_window.h"
+#include "app/session_controller.h"
 #include "app/simulator_options_cli.h"
 #include "widgets/camera_view.h"
 #include "widgets/vtk_widget.h"
@@ -33,6 +34,9 @@ const QCommandLineOption kLangOption("lang", "Interface language (en, it).", "co
 const QCommandLineOption kShotOption("screenshot", "Save a screenshot of the window.", "png");
 const QCommandLineOption kQuitOption("quit-after", "Quit after this many seconds.", "s");
 const QCommandLineOption kFollowOption("follow", "Engage FOLLOW as soon as the session starts.");
+const QCommandLineOption kScriptOption("scripted-curator",
+                                       "Simulator: the curator's tour commands (nodes with labels, "
+                                       "QUIT) are carried out as if she pressed the buttons; implies --follow.");
 
 void setUpParser(QCommandLineParser& parser) {
   parser.setApplicationDescription(QStringLiteral(
@@ -41,7 +45,7 @@ void setUpParser(QCommandLineParser& parser) {
   parser.addHelpOption();
   parser.addVersionOption();
   app_cli::addSimulatorOptions(parser);
-  parser.addOptions({kLogOption, kLangOption, kShotOption, kQuitOption, kFollowOption});
+  parser.addOptions({kLogOption, kLangOption, kShotOption, kQuitOption, kFollowOption, kScriptOption});
 }
 
 void setApplicationNames() {
@@ -96,7 +100,10 @@ int main(int argc, char** argv) {
       qCritical("%s", qPrintable(QString::fromStdString(options.error().message)));
       return 2;
     }
-    opened = window.openSimulator(app_cli::worldFrom(parser), options.value());
+    auto o = options.value();
+    // A scripted curator leads the robot as the CLI's guided tours do: she waits for it.
+    if (parser.isSet(kScriptOption)) o.curator_waits_beyond = 2.3;
+    opened = window.openSimulator(app_cli::worldFrom(parser), o);
   }
   auto speed = app_cli::speedFrom(parser, 1.0);
   if (!speed) {
@@ -105,7 +112,8 @@ int main(int argc, char** argv) {
   }
   window.setSpeed(*speed);
   if (opened) window.startSession();
-  if (opened && parser.isSet(kFollowOption)) window.setFollowEngaged(true);
+  if (opened && parser.isSet(kScriptOption)) window.session().setScriptedCurator(true);
+  if (opened && (parser.isSet(kFollowOption) || parser.isSet(kScriptOption))) window.setFollowEngaged(true);
 
   if (parser.isSet(kQuitOption)) {
     const int ms = int(parser.value(kQuitOption).toDouble() * 1000.0);

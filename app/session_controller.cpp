@@ -1,5 +1,6 @@
 #include "app/session_controller.h"
 
+#include "app/curator_script.h"
 #include "core/common/log.h"
 #include "core/pipeline/engine.h"
 #include "drivers/log_playback_source.h"
@@ -22,7 +23,10 @@ QString SessionController::openSimulator(const QString& world_name,
   if (!world) return QString::fromStdString(world.error().message);
   close();
   world_ = world.value();
-  installSource(std::make_unique<drivers::SimulatorSource>(std::move(world.value()), options));
+  auto source = std::make_unique<drivers::SimulatorSource>(std::move(world.value()), options);
+  auto* simulator = source.get();
+  installSource(std::move(source));
+  simulator_ = simulator;
   return {};
 }
 
@@ -36,6 +40,7 @@ QString SessionController::openLog(const QString& path) {
 }
 
 void SessionController::installSource(std::unique_ptr<drivers::DataSource> source) {
+  simulator_ = nullptr;
   pipeline::EngineOptions options;
   // A live session never stalls its source; a log waits for the engine and loses nothing.
   options.mapping_overflow = world_ ? pipeline::OverflowPolicy::DropOldest : pipeline::OverflowPolicy::Block;
@@ -197,6 +202,12 @@ void SessionController::pollFastPath() {
       follow.distance != last_follow_.distance || follow.clearance != last_follow_.clearance) {
     last_follow_ = follow;
     emit followStatusChanged(follow);
+  }
+  if (simulator_ && scripted_curator_) {
+    for (const auto& c : simulator_->takeCuratorCommands()) {
+      app_cli::sayToEngine(c, *engine_);
+      if (!c.label.empty()) emit guidanceMessage(tr("The curator: a node for “%1”.").arg(QString::fromStdString(c.label)));
+    }
   }
   for (const auto& m : engine_->takeGuidanceMessages()) emit guidanceMessage(QString::fromStdString(m));
   // Held controls are repeated: the engine treats a request it stops hearing as "let go".

@@ -14,6 +14,7 @@
 
 namespace cicerone::drivers {
 class DataSource;
+class SimulatorSource;
 }
 namespace cicerone::pipeline {
 class Engine;
@@ -61,6 +62,9 @@ class SessionController : public QObject {
   void requestNode(const pipeline::GuidanceWorker::Command& command);
   /// QUIT: the guidance ends, the map stays.
   void quitGuidance();
+  /// The simulated curator's tour commands (nodes with labels, QUIT) are carried out as if she
+  /// pressed the buttons: a guided session without a person at the laptop (demonstrations).
+  void setScriptedCurator(bool on) { scripted_curator_ = on; }
   /// The curator's corrections of the hybrid map, all of them in order (the undo stack's).
   void setTopologyEdits(std::vector<topology::TopologyEdit> edits);
   /// The hybrid map as shown: computed, with her edits.
@@ -93,6 +97,8 @@ class SessionController : public QObject {
   std::unique_ptr<pipeline::Engine> engine_;
   std::unique_ptr<drivers::DataSource> source_;
   std::optional<sim::World> world_;
+  drivers::SimulatorSource* simulator_ = nullptr;  ///< the source, when it is the simulator
+  bool scripted_curator_ = false;
   bool started_ = false;
   double teleop_forward_ = 0.0, teleop_turn_ = 0.0;
 

@@ -4,18 +4,24 @@
 #include <QFile>
 #include <QFileInfo>
 #include <filesystem>
+#include <utility>
 
 namespace cicerone::drivers {
 namespace {
 
 class SimulatorProducer : public MessageProducer {
  public:
-  SimulatorProducer(sim::World world, sim::SimulatorOptions options, double duration)
-      : sim_(std::move(world), std::move(options)), duration_(duration) {}
+  SimulatorProducer(sim::World world, sim::SimulatorOptions options, double duration,
+                    std::shared_ptr<SimulatorSource::CuratorVoice> voice)
+      : sim_(std::move(world), std::move(options)), duration_(duration), voice_(std::move(voice)) {}
 
   bool produce(std::vector<sensors::Message>& out) override {
     if (duration_ > 0.0 && sim_.time() >= duration_) return false;
     sim_.step(out);
+    if (auto said = sim_.takeCuratorCommands(); !said.empty()) {
+      std::lock_guard lock(voice_->mutex);
+      voice_->said.insert(voice_->said.end(), said.begin(), said.end());
+    }
     return true;
   }
   void applyCommand(const sensors::VelocityCommand& command) override { sim_.setCommand(command); }
@@ -23,15 +29,26 @@ class SimulatorProducer : public MessageProducer {
  private:
   sim::Simulator sim_;
   double duration_;
+  std::shared_ptr<SimulatorSource::CuratorVoice> voice_;
 };
 
 }  // namespace
 
 SimulatorSource::SimulatorSource(sim::World world, sim::SimulatorOptions options, double duration)
+    : SimulatorSource(std::move(world), std::move(options), duration, std::make_shared<CuratorVoice>()) {}
+
+SimulatorSource::SimulatorSource(sim::World world, sim::SimulatorOptions options, double duration,
+                                 std::shared_ptr<CuratorVoice> voice)
     : PacedSource("simulator: " + world.name,
-                  std::make_unique<SimulatorProducer>(world, options, duration)),
+                  std::make_unique<SimulatorProducer>(world, options, duration, voice)),
       world_(std::move(world)),
-      options_(std::move(options)) {}
+      options_(std::move(options)),
+      voice_(std::move(voice)) {}
+
+std::vector<sim::CuratorCommand> SimulatorSource::takeCuratorCommands() {
+  std::lock_guard lock(voice_->mutex);
+  return std::exchange(voice_->said, {});
+}
 
 std::vector<std::string> builtinWorldNames() {
   std::vector<std::string> names;

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "core/common/result.h"
 #include "core/sim/simulator.h"
@@ -20,9 +22,22 @@ class SimulatorSource : public PacedSource {
   const sim::World& world() const { return world_; }
   const sim::SimulatorOptions& options() const { return options_; }
 
+  /// What the scripted curator said since the last call (her tour's commands), from any thread.
+  std::vector<sim::CuratorCommand> takeCuratorCommands();
+
+  /// Where the simulator thread leaves what she says.
+  struct CuratorVoice {
+    std::mutex mutex;
+    std::vector<sim::CuratorCommand> said;
+  };
+
  private:
+  SimulatorSource(sim::World world, sim::SimulatorOptions options, double duration,
+                  std::shared_ptr<CuratorVoice> voice);
+
   const sim::World world_;
   const sim::SimulatorOptions options_;
+  std::shared_ptr<CuratorVoice> voice_;
 };
 
 /// Names of the worlds built into the program ("museum", "corridor").

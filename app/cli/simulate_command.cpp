@@ -9,6 +9,7 @@
 #include "app/cli/ham_report.h"
 
 #include "app/cli/commands.h"
+#include "app/curator_script.h"
 #include "app/simulator_options_cli.h"
 #include "core/pipeline/engine.h"
 #include "core/topology/session_evaluator.h"
@@ -19,38 +20,6 @@ namespace {
 
 /// A whole guided tour with FOLLOW, stepped in lock-step with the engine (every message is
 /// processed before the simulator steps on), so a run is deterministic and as fast as the CPU.
-/// The scripted curator's words, as the laptop would send them to the engine.
-void sayToEngine(const sim::CuratorCommand& c, pipeline::Engine& engine) {
-  using Kind = sim::CuratorCommand::Kind;
-  switch (c.kind) {
-    case Kind::Follow: engine.setFollow(true); return;
-    case Kind::Quit: engine.quitGuidance(); return;
-    case Kind::NodeHere:
-    case Kind::NodeThere: {
-      pipeline::GuidanceWorker::Command command;
-      command.where = c.kind == Kind::NodeHere ? pipeline::GuidanceWorker::Where::Here
-                                               : pipeline::GuidanceWorker::Where::There;
-      command.label = c.label;
-      command.category = topology::nodeCategoryFromName(c.category).value_or(topology::NodeCategory::Other);
-      command.notes = c.notes;
-      engine.requestNode(std::move(command));
-      return;
-    }
-  }
-}
-
-/// A tour's commands name known categories (checked before the run, not half-way).
-std::optional<std::string> checkTourCommands(const sim::World& world, const std::string& tour_name) {
-  const sim::Walk* tour = world.findTour(tour_name);
-  if (!tour) return std::nullopt;
-  for (std::size_t i = 0; i < tour->waypoints.size(); ++i)
-    for (const auto& c : tour->waypoints[i].commands)
-      if (!topology::nodeCategoryFromName(c.category))
-        return "world " + world.name + ", tour " + tour->name + ", waypoint " + std::to_string(i + 1) +
-               ": unknown node category \"" + c.category + "\"";
-  return std::nullopt;
-}
-
 int runFollowTour(sim::World world, sim::SimulatorOptions options, double duration,
                   const QString& report_path, double follow_distance,
                   const QString& record_path, bool ham) {
@@ -136,7 +105,7 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
     if (!out.empty()) engine.flush();
     if (ham) {
       for (const auto& c : simulator.takeCuratorCommands()) {
-        sayToEngine(c, engine);
+        app_cli::sayToEngine(c, engine);
         ++commands_said;
       }
       for (const auto& message : engine.takeGuidanceMessages())
@@ -224,7 +193,7 @@ int runSimulate(const QStringList& args) {
   }
   const bool ham = parser.isSet("ham");
   if (ham) {
-    if (auto problem = checkTourCommands(*world, options->tour)) {
+    if (auto problem = app_cli::checkTourCommands(*world, options->tour)) {
       std::fprintf(stderr, "simulate: %s\n", problem->c_str());
       return 1;
     }
