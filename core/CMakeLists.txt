@@ -29,8 +29,9 @@ cicerone_core_module(people DEPENDS cicerone_sensors)
 cicerone_core_module(slam DEPENDS cicerone_sensors cicerone_io PRIVATE Ceres::ceres)
 cicerone_core_module(topology DEPENDS cicerone_geometry cicerone_sensors)
 cicerone_core_module(pipeline DEPENDS cicerone_sensors cicerone_people cicerone_slam cicerone_topology)
+cicerone_core_module(modeling DEPENDS cicerone_geometry cicerone_slam PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(cicerone_core INTERFACE)
 target_link_libraries(cicerone_core INTERFACE
   cicerone_common cicerone_geometry cicerone_sensors cicerone_io cicerone_sim cicerone_people cicerone_pipeline
-  cicerone_slam cicerone_topology)
+  cicerone_slam cicerone_topology cicerone_modeling)

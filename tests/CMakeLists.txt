@@ -20,7 +20,7 @@ function(cicerone_gtest name subdir)
 endfunction()
 
 # One test program per core module, so a module's tests build without the others.
-foreach(module common geometry io sim people pipeline slam topology)
+foreach(module common geometry io sim people pipeline slam topology modeling)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/${module})
     cicerone_gtest(cicerone_${module}_tests core/${module} cicerone_${module})
   endif()
@@ -28,6 +28,10 @@ endforeach()
 # The people tests score the tracker against the simulator's ground truth.
 if(TARGET cicerone_people_tests)
   target_link_libraries(cicerone_people_tests PRIVATE cicerone_sim)
+endif()
+# The floor-plan tests drive a guided tour through the simulator and the engine.
+if(TARGET cicerone_modeling_tests)
+  target_link_libraries(cicerone_modeling_tests PRIVATE cicerone_sim cicerone_pipeline)
 endif()
 cicerone_gtest(cicerone_driver_tests drivers cicerone_drivers)
 # End-to-end tests across core modules (simulator + SLAM + ...).

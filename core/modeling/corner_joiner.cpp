@@ -1,0 +1,101 @@
+#include "core/modeling/corner_joiner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/geometry/segment.h"
+
+namespace cicerone::modeling {
+namespace {
+
+struct Move {
+  double cost;
+  std::size_t i, j;
+  int end_i, end_j;  ///< end_j < 0: a T, only wall i moves
+  Eigen::Vector2d to;
+};
+
+Eigen::Vector2d& endOf(WallCandidate& w, int e) { return e == 0 ? w.a : w.b; }
+
+}  // namespace
+
+void joinCorners(std::vector<WallCandidate>& walls, const CornerOptions& options) {
+  const std::size_t n = walls.size();
+  std::vector<Move> moves;
+  const double sin_min = std::sin(options.min_angle);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const WallCandidate& wi = walls[i];
+      const WallCandidate& wj = walls[j];
+      const Eigen::Vector2d di = (wi.b - wi.a).normalized(), dj = (wj.b - wj.a).normalized();
+      const double cross = di.x() * dj.y() - di.y() * dj.x();
+      if (std::abs(cross) < sin_min) continue;
+      // wi.a + t di = wj.a + u dj
+      const Eigen::Vector2d r = wj.a - wi.a;
+      const double t = (r.x() * dj.y() - r.y() * dj.x()) / cross;
+      const double u = (r.x() * di.y() - r.y() * di.x()) / cross;
+      const Eigen::Vector2d x = wi.a + t * di;
+      const double li = wi.length(), lj = wj.length();
+      const int ei = t < 0.5 * li ? 0 : 1, ej = u < 0.5 * lj ? 0 : 1;
+      const double move_i = ei == 0 ? std::abs(t) : std::abs(t - li);
+      const double move_j = ej == 0 ? std::abs(u) : std::abs(u - lj);
+      if (move_i > options.max_extension) continue;
+      if (move_j <= options.max_extension) {
+        if (i < j) moves.push_back({move_i + move_j, i, j, ei, ej, x});  // each L once
+      } else if (u > 0.0 && u < lj) {
+        moves.push_back({move_i, i, j, ei, -1, x});
+      }
+    }
+  std::sort(moves.begin(), moves.end(), [](const Move& x, const Move& y) {
+    if (x.cost != y.cost) return x.cost < y.cost;
+    return std::tie(x.i, x.j, x.end_i, x.end_j) < std::tie(y.i, y.j, y.end_i, y.end_j);
+  });
+  std::vector<bool> moved(2 * n, false);
+  for (const Move& m : moves) {
+    const std::size_t ki = 2 * m.i + std::size_t(m.end_i);
+    if (moved[ki]) continue;
+    if (m.end_j >= 0) {
+      const std::size_t kj = 2 * m.j + std::size_t(m.end_j);
+      if (moved[kj]) continue;
+      moved[kj] = true;
+      endOf(walls[m.j], m.end_j) = m.to;
+    }
+    moved[ki] = true;
+    endOf(walls[m.i], m.end_i) = m.to;
+  }
+}
+
+std::size_t dropSmallGroups(std::vector<WallCandidate>& walls, double min_extent, double tolerance) {
+  const std::size_t n = walls.size();
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const geometry::Segment2 sj{walls[j].a, walls[j].b};
+      if (sj.distanceTo(walls[i].a) <= tolerance || sj.distanceTo(walls[i].b) <= tolerance)
+        parent[root(i)] = root(j);
+    }
+  std::vector<Eigen::Vector2d> lo(n, Eigen::Vector2d::Constant(1e300)), hi(n, Eigen::Vector2d::Constant(-1e300));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t g = root(i);
+    lo[g] = lo[g].cwiseMin(walls[i].a).cwiseMin(walls[i].b);
+    hi[g] = hi[g].cwiseMax(walls[i].a).cwiseMax(walls[i].b);
+  }
+  std::vector<WallCandidate> kept;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t g = root(i);
+    if ((hi[g] - lo[g]).norm() >= min_extent) kept.push_back(walls[i]);
+  }
+  const std::size_t dropped = n - kept.size();
+  walls = std::move(kept);
+  return dropped;
+}
+
+}  // namespace cicerone::modeling

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <vector>
+
+#include "core/modeling/extraction_options.h"
+#include "core/modeling/wall_builder.h"
+
+namespace cicerone::modeling {
+
+/// Joins walls at corners: where the lines of two walls (at least min_angle apart) cross within
+/// max_extension of an end of each, both ends move to the crossing (an L, extended or trimmed);
+/// where the crossing is within max_extension of one wall's end and on the other wall, that end
+/// moves onto it (a T). The smallest moves are made first, each end moves at most once. Walls
+/// keep their lines: an end only slides along its own wall.
+void joinCorners(std::vector<WallCandidate>& walls, const CornerOptions& options);
+
+/// Drops groups of walls joined at their ends (within `tolerance`) whose bounding box has a
+/// diagonal shorter than `min_extent`: furniture, not the building. Returns how many walls went.
+std::size_t dropSmallGroups(std::vector<WallCandidate>& walls, double min_extent, double tolerance);
+
+}  // namespace cicerone::modeling

@@ -1,0 +1,139 @@
+#include "core/modeling/plan_evaluator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace cicerone::modeling {
+namespace {
+
+Eigen::Vector2d unit(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  return d.norm() > 1e-12 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::UnitX();
+}
+
+/// Whether p, on a wall running along `direction`, lies on one of `segments`: nearly parallel,
+/// within match_distance across it, and between its ends (a wall does not recover what lies
+/// beyond its end, however near).
+bool explained(const Eigen::Vector2d& p, const Eigen::Vector2d& direction,
+               const std::vector<geometry::Segment2>& segments, const EvaluationOptions& options) {
+  const double cos_max = std::cos(options.match_angle);
+  for (const auto& s : segments) {
+    const Eigen::Vector2d u = unit(s.a, s.b);
+    const double along = u.dot(p - s.a);
+    if (along < 0 || along > s.length()) continue;
+    if (std::abs(u.x() * (p.y() - s.a.y()) - u.y() * (p.x() - s.a.x())) > options.match_distance) continue;
+    if (std::abs(u.dot(direction)) >= cos_max) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double at = std::clamp(q, 0.0, 1.0) * double(values.size() - 1);
+  const auto i = std::size_t(std::floor(at));
+  const std::size_t j = std::min(values.size() - 1, i + 1);
+  return values[i] + (values[j] - values[i]) * (at - double(i));
+}
+
+FloorPlan transformPlan(const FloorPlan& plan, const geometry::Pose2& T) {
+  FloorPlan out = plan;
+  for (auto& w : out.walls) {
+    w.a = T * w.a;
+    w.b = T * w.b;
+  }
+  for (auto& c : out.corners) c.position = T * c.position;
+  for (auto& o : out.openings) {
+    o.a = T * o.a;
+    o.b = T * o.b;
+  }
+  return out;
+}
+
+PlanEvaluation evaluatePlan(const FloorPlan& plan, const std::vector<geometry::Segment2>& truth,
+                            const EvaluationOptions& options) {
+  PlanEvaluation e;
+
+  // Vertices: every end of a true segment, once.
+  std::vector<Eigen::Vector2d> vertices;
+  for (const auto& s : truth)
+    for (const auto& p : {s.a, s.b})
+      if (std::none_of(vertices.begin(), vertices.end(), [&](const Eigen::Vector2d& v) { return (v - p).norm() < 0.01; }))
+        vertices.push_back(p);
+  e.true_vertices = int(vertices.size());
+  for (const auto& v : vertices) {
+    double best = options.vertex_radius;
+    bool found = false;
+    for (const auto& w : plan.walls)
+      for (const auto& p : {w.a, w.b})
+        if ((p - v).norm() <= best) {
+          best = (p - v).norm();
+          found = true;
+        }
+    if (found) e.vertex_errors.push_back(best);
+    else ++e.missed_vertices;
+  }
+  e.median_vertex_error = quantile(e.vertex_errors, 0.5);
+  e.p95_vertex_error = quantile(e.vertex_errors, 0.95);
+
+  std::vector<geometry::Segment2> plan_segments;
+  for (const auto& w : plan.walls) plan_segments.push_back({w.a, w.b});
+
+  // Recovery of each true wall longer than the minimum.
+  double total = 0.0, recovered = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const double length = truth[i].length();
+    if (length <= options.min_wall_length) continue;
+    const Eigen::Vector2d u = unit(truth[i].a, truth[i].b);
+    const int steps = std::max(1, int(std::round(length / options.step)));
+    int hit = 0;
+    for (int k = 0; k < steps; ++k) {
+      const Eigen::Vector2d p = truth[i].a + u * (length * (k + 0.5) / steps);
+      if (explained(p, u, plan_segments, options)) ++hit;
+    }
+    const double fraction = double(hit) / steps;
+    e.recovery.push_back({int(i), length, fraction});
+    e.worst_recovery = std::min(e.worst_recovery, fraction);
+    total += length;
+    recovered += fraction * length;
+  }
+  e.total_recovery = total > 0 ? recovered / total : 1.0;
+
+  // Spurious stretches of plan walls.
+  for (const auto& w : plan.walls) {
+    const double length = w.length();
+    const Eigen::Vector2d u = w.direction();
+    const int steps = std::max(1, int(std::round(length / options.step)));
+    double run = 0.0, longest = 0.0;
+    for (int k = 0; k < steps; ++k) {
+      const Eigen::Vector2d p = w.a + u * (length * (k + 0.5) / steps);
+      if (explained(p, u, truth, options)) {
+        run = 0.0;
+        continue;
+      }
+      run += length / steps;
+      e.spurious_length += length / steps;
+      longest = std::max(longest, run);
+    }
+    if (longest > options.min_wall_length) e.spurious_walls.push_back(w.id);
+  }
+  return e;
+}
+
+std::string PlanEvaluation::toString() const {
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "corners and ends: %zu of %d true vertices matched (%d missed), error median %.3f m, "
+                "p95 %.3f m\n"
+                "walls recovered: worst %.1f %%, all %.1f %% of the length of %zu true walls > 0.5 m\n"
+                "spurious walls (> 0.5 m unexplained): %zu; unexplained length %.2f m\n",
+                vertex_errors.size(), true_vertices, missed_vertices, median_vertex_error,
+                p95_vertex_error, 100 * worst_recovery, 100 * total_recovery, recovery.size(),
+                spurious_walls.size(), spurious_length);
+  return text;
+}
+
+}  // namespace cicerone::modeling
