@@ -32,6 +32,7 @@ endif()
 # The floor-plan tests drive a guided tour through the simulator and the engine.
 if(TARGET cicerone_modeling_tests)
   target_link_libraries(cicerone_modeling_tests PRIVATE cicerone_sim cicerone_pipeline)
+  add_test(NAME modeling.all COMMAND cicerone_modeling_tests --gtest_brief=1)  # ctest -R modeling
 endif()
 cicerone_gtest(cicerone_driver_tests drivers cicerone_drivers)
 # End-to-end tests across core modules (simulator + SLAM + ...).

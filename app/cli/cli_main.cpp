@@ -1,7 +1,10 @@
 // cicerone-cli: the same core and drivers as the GUI, without a screen.
 #include <QCoreApplication>
+#include <QGuiApplication>
 #include <QStringList>
 #include <cstdio>
+#include <memory>
+#include <string_view>
 
 #include "app/cli/commands.h"
 
@@ -18,16 +21,21 @@ void printUsage() {
       "            run the simulator headless (with --follow: a whole guided tour)\n"
       "  slam      --log FILE [--out TRAJ] [--map PREFIX] [--threads N]  2D laser SLAM\n"
       "  people    --log FILE --out TRACKS.csv [--truth CSV]  detect and track people in a log\n"
+      "  floorplan (--log FILE | --sim WORLD [--tour NAME]) --out PLAN.json [--svg F] [--png F]  vector floor plan\n"
       "  help      this text; 'cicerone-cli <command> --help' for a command's options\n");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  QCoreApplication app(argc, argv);
+  // floorplan draws PNGs with text, which needs a QGuiApplication; offscreen: no display needed.
+  const bool gui = argc > 1 && std::string_view(argv[1]) == "floorplan";
+  if (gui && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  const std::unique_ptr<QCoreApplication> app = gui ? std::make_unique<QGuiApplication>(argc, argv)
+                                                    : std::make_unique<QCoreApplication>(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("cicerone-cli"));
   QCoreApplication::setApplicationVersion(QStringLiteral(CICERONE_VERSION));
-  QStringList args = app.arguments();
+  QStringList args = app->arguments();
   if (args.size() < 2 || args[1] == "help" || args[1] == "--help" || args[1] == "-h") {
     printUsage();
     return args.size() < 2 ? 2 : 0;
@@ -41,6 +49,7 @@ int main(int argc, char** argv) {
   if (command == "simulate") return cli::runSimulate(args);
   if (command == "slam") return cli::runSlam(args);
   if (command == "people") return cli::runPeople(args);
+  if (command == "floorplan") return cli::runFloorPlan(args);
   std::fprintf(stderr, "cicerone-cli: unknown command '%s'\n\n", qPrintable(command));
   printUsage();
   return 2;

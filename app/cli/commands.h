@@ -9,5 +9,6 @@ int runReplay(const QStringList& args);
 int runSimulate(const QStringList& args);
 int runSlam(const QStringList& args);
 int runPeople(const QStringList& args);
+int runFloorPlan(const QStringList& args);
 
 }  // namespace cicerone::cli

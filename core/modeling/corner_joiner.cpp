@@ -67,7 +67,9 @@ void joinCorners(std::vector<WallCandidate>& walls, const CornerOptions& options
   }
 }
 
-std::size_t dropSmallGroups(std::vector<WallCandidate>& walls, double min_extent, double tolerance) {
+std::size_t dropSmallGroups(std::vector<WallCandidate>& walls, double min_extent,
+                            const TopologyOptions& topology) {
+  const double tolerance = topology.corner_tolerance;
   const std::size_t n = walls.size();
   std::vector<std::size_t> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -88,10 +90,26 @@ std::size_t dropSmallGroups(std::vector<WallCandidate>& walls, double min_extent
     lo[g] = lo[g].cwiseMin(walls[i].a).cwiseMin(walls[i].b);
     hi[g] = hi[g].cwiseMax(walls[i].a).cwiseMax(walls[i].b);
   }
+  auto large = [&](std::size_t i) { return (hi[root(i)] - lo[root(i)]).norm() >= min_extent; };
+  // Whether wall i lies on the line of wall j, near enough along it to be the same wall.
+  auto continues = [&](std::size_t i, std::size_t j) {
+    const WallCandidate& wi = walls[i];
+    const WallCandidate& wj = walls[j];
+    const Eigen::Vector2d u = (wj.b - wj.a).normalized();
+    if (std::abs(u.dot((wi.b - wi.a).normalized())) < std::cos(topology.collinear_angle)) return false;
+    const Eigen::Vector2d normal(-u.y(), u.x());
+    if (std::abs(normal.dot(wi.a - wj.a)) > topology.collinear_offset ||
+        std::abs(normal.dot(wi.b - wj.a)) > topology.collinear_offset)
+      return false;
+    const double s0 = u.dot(wi.a - wj.a), s1 = u.dot(wi.b - wj.a);
+    const double gap = std::max({std::min(s0, s1) - wj.length(), -std::max(s0, s1), 0.0});
+    return gap <= topology.max_opening_width;
+  };
   std::vector<WallCandidate> kept;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t g = root(i);
-    if ((hi[g] - lo[g]).norm() >= min_extent) kept.push_back(walls[i]);
+    bool keep = large(i);
+    for (std::size_t j = 0; j < n && !keep; ++j) keep = j != i && large(j) && continues(i, j);
+    if (keep) kept.push_back(walls[i]);
   }
   const std::size_t dropped = n - kept.size();
   walls = std::move(kept);

@@ -14,8 +14,12 @@ namespace cicerone::modeling {
 /// keep their lines: an end only slides along its own wall.
 void joinCorners(std::vector<WallCandidate>& walls, const CornerOptions& options);
 
-/// Drops groups of walls joined at their ends (within `tolerance`) whose bounding box has a
-/// diagonal shorter than `min_extent`: furniture, not the building. Returns how many walls went.
-std::size_t dropSmallGroups(std::vector<WallCandidate>& walls, double min_extent, double tolerance);
+/// Drops groups of walls joined at their ends (within topology.corner_tolerance) whose bounding
+/// box has a diagonal shorter than `min_extent`: furniture, not the building. A wall of such a
+/// group is kept if it continues a wall of a larger group (collinear as openings are, within
+/// topology.max_opening_width along it): a piece of a wall seen only in part, not a table.
+/// Returns how many walls went.
+std::size_t dropSmallGroups(std::vector<WallCandidate>& walls, double min_extent,
+                            const TopologyOptions& topology);
 
 }  // namespace cicerone::modeling

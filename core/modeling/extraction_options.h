@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include "core/modeling/floor_plan.h"
 #include "core/modeling/map_scan.h"
 
@@ -78,5 +80,14 @@ struct ExtractionOptions {
   CornerOptions corners;
   TopologyOptions topology;
 };
+
+}  // namespace cicerone::modeling
+
+namespace cicerone::modeling {
+
+/// Every option as "key = value" lines (keys like walls.close_gap), for reports and reruns.
+std::string toString(const ExtractionOptions& options);
+/// Sets one option by key from text; false for an unknown key or a bad value.
+bool setOption(ExtractionOptions& options, const std::string& key, const std::string& value);
 
 }  // namespace cicerone::modeling

@@ -63,7 +63,7 @@ FloorPlan extractFloorPlan(const std::vector<MapScan>& scans, const slam::Probab
   std::vector<WallCandidate> candidates = buildWalls(lines, segments, store, grid, options.walls);
   joinCorners(candidates, options.corners);
   r.candidates = candidates.size();
-  r.furniture = dropSmallGroups(candidates, options.walls.min_group_extent, options.topology.corner_tolerance);
+  r.furniture = dropSmallGroups(candidates, options.walls.min_group_extent, options.topology);
 
   // Ids in a fixed order (by the lower-left end), so that the same input always numbers alike.
   for (auto& c : candidates)

@@ -54,7 +54,7 @@ FloorPlan transformPlan(const FloorPlan& plan, const geometry::Pose2& T) {
 }
 
 PlanEvaluation evaluatePlan(const FloorPlan& plan, const std::vector<geometry::Segment2>& truth,
-                            const EvaluationOptions& options) {
+                            const EvaluationOptions& options, const ObservedTest& observed) {
   PlanEvaluation e;
 
   // Vertices: every end of a true segment, once.
@@ -83,24 +83,39 @@ PlanEvaluation evaluatePlan(const FloorPlan& plan, const std::vector<geometry::S
   for (const auto& w : plan.walls) plan_segments.push_back({w.a, w.b});
 
   // Recovery of each true wall longer than the minimum.
-  double total = 0.0, recovered = 0.0;
+  double total = 0.0, recovered = 0.0, total_seen = 0.0, recovered_seen = 0.0;
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const double length = truth[i].length();
     if (length <= options.min_wall_length) continue;
     const Eigen::Vector2d u = unit(truth[i].a, truth[i].b);
     const int steps = std::max(1, int(std::round(length / options.step)));
-    int hit = 0;
+    int hit = 0, seen = 0, seen_hit = 0;
     for (int k = 0; k < steps; ++k) {
       const Eigen::Vector2d p = truth[i].a + u * (length * (k + 0.5) / steps);
-      if (explained(p, u, plan_segments, options)) ++hit;
+      const bool ok = explained(p, u, plan_segments, options);
+      hit += ok;
+      if (observed && observed(p)) {
+        ++seen;
+        seen_hit += ok;
+      }
     }
-    const double fraction = double(hit) / steps;
-    e.recovery.push_back({int(i), length, fraction});
-    e.worst_recovery = std::min(e.worst_recovery, fraction);
+    PlanEvaluation::Recovery r{int(i), length, double(hit) / steps};
+    if (observed) {
+      r.observed_length = length * seen / steps;
+      r.observed_fraction = seen > 0 ? double(seen_hit) / seen : 1.0;
+      if (r.observed_length > options.min_wall_length) {
+        e.worst_observed_recovery = std::min(e.worst_observed_recovery, r.observed_fraction);
+        total_seen += r.observed_length;
+        recovered_seen += r.observed_fraction * r.observed_length;
+      }
+    }
+    e.recovery.push_back(r);
+    e.worst_recovery = std::min(e.worst_recovery, r.fraction);
     total += length;
-    recovered += fraction * length;
+    recovered += r.fraction * length;
   }
   e.total_recovery = total > 0 ? recovered / total : 1.0;
+  e.total_observed_recovery = total_seen > 0 ? recovered_seen / total_seen : 1.0;
 
   // Spurious stretches of plan walls.
   for (const auto& w : plan.walls) {
@@ -124,15 +139,17 @@ PlanEvaluation evaluatePlan(const FloorPlan& plan, const std::vector<geometry::S
 }
 
 std::string PlanEvaluation::toString() const {
-  char text[512];
+  char text[768];
   std::snprintf(text, sizeof text,
                 "corners and ends: %zu of %d true vertices matched (%d missed), error median %.3f m, "
                 "p95 %.3f m\n"
                 "walls recovered: worst %.1f %%, all %.1f %% of the length of %zu true walls > 0.5 m\n"
+                "  of the observed parts: worst %.1f %%, all %.1f %%\n"
                 "spurious walls (> 0.5 m unexplained): %zu; unexplained length %.2f m\n",
                 vertex_errors.size(), true_vertices, missed_vertices, median_vertex_error,
                 p95_vertex_error, 100 * worst_recovery, 100 * total_recovery, recovery.size(),
-                spurious_walls.size(), spurious_length);
+                100 * worst_observed_recovery, 100 * total_observed_recovery, spurious_walls.size(),
+                spurious_length);
   return text;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,10 +33,16 @@ struct PlanEvaluation {
     int segment = 0;  ///< index in the truth
     double length = 0.0;
     double fraction = 0.0;
+    double observed_length = 0.0;    ///< the part the sensor saw (with an `observed` test)
+    double observed_fraction = 1.0;  ///< recovered share of that part
   };
   std::vector<Recovery> recovery;
   double worst_recovery = 1.0;
   double total_recovery = 1.0;  ///< recovered length / total length
+  /// The same over the parts of the true walls that were observed, for walls with more than
+  /// min_wall_length observed (only with an `observed` test).
+  double worst_observed_recovery = 1.0;
+  double total_observed_recovery = 1.0;
   /// Plan walls with a stretch longer than min_wall_length that no true wall explains.
   std::vector<int> spurious_walls;
   double spurious_length = 0.0;  ///< m, all unexplained plan wall length
@@ -43,9 +50,13 @@ struct PlanEvaluation {
   std::string toString() const;
 };
 
+/// Whether the sensor saw the true wall at a point (e.g. the map has an occupied cell there): a
+/// wall that was never in view cannot be recovered, and the observed figures leave it out.
+using ObservedTest = std::function<bool(const Eigen::Vector2d&)>;
+
 /// Scores `plan` against `truth`; both in the same frame (see transformPlan).
 PlanEvaluation evaluatePlan(const FloorPlan& plan, const std::vector<geometry::Segment2>& truth,
-                            const EvaluationOptions& options = {});
+                            const EvaluationOptions& options = {}, const ObservedTest& observed = {});
 
 /// The plan with every point mapped through T (e.g. T_world_map, the robot's start pose in the
 /// simulator's world: the SLAM map frame starts there).

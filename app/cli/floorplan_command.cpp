@@ -1,0 +1,159 @@
+#include <QCommandLineParser>
+#include <QTemporaryDir>
+
+#include <chrono>
+#include <cstdio>
+
+#include "app/cli/commands.h"
+#include "app/cli/plan_image.h"
+#include "core/io/carmen_reader.h"
+#include "core/modeling/floor_plan_extractor.h"
+#include "core/modeling/map_scan.h"
+#include "core/modeling/plan_evaluator.h"
+#include "core/modeling/plan_json.h"
+#include "core/modeling/plan_svg.h"
+#include "core/slam/offline_slam.h"
+#include "drivers/simulator_source.h"
+
+namespace cicerone::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "floorplan: %s\n", message.c_str());
+  return 1;
+}
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// The simulator's true walls as segments, in the world frame.
+std::vector<geometry::Segment2> trueWalls(const sim::World& world) {
+  std::vector<geometry::Segment2> out;
+  for (const auto& w : world.walls)
+    for (std::size_t i = 0; i + 1 < w.polyline.size(); ++i) out.push_back({w.polyline[i], w.polyline[i + 1]});
+  return out;
+}
+
+}  // namespace
+
+int runFloorPlan(const QStringList& args) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      "Extracts a vector floor plan (walls, corners, openings) from a SLAM run: over a CARMEN log "
+      "(offline SLAM first), or over a guided tour in the simulator (the robot FOLLOWs the "
+      "curator, then offline SLAM over the recorded tour; the plan is then scored against the "
+      "world's true walls).");
+  parser.addHelpOption();
+  parser.addOption({"log", "A CARMEN log (.clf, .gz, .bz2).", "file"});
+  parser.addOption({"sim", "A simulator world (built-in name or file).", "world"});
+  parser.addOption({"tour", "With --sim: the curator's tour (default: the world's first).", "name"});
+  parser.addOption({"out", "The plan as JSON (walls id, x1, y1, x2, y2, height, support; corners).", "plan.json"});
+  parser.addOption({"svg", "The plan as an SVG drawing with a scale bar.", "plan.svg"});
+  parser.addOption({"png", "The same drawing as a PNG.", "plan.png"});
+  parser.addOption({"truth", "With --log: score the plan against this simulator world's walls (a "
+                    "tour recorded with 'simulate --follow --record').", "world"});
+  parser.addOption({"no-grid", "Do not use the occupancy grid (people filter, door test)."});
+  parser.addOption({"close-gap", "Gaps in a wall narrower than this are closed (m, default 0.7).", "m"});
+  parser.addOption({"set", "Sets one extraction option, as key=value (keys as printed); repeatable.",
+                    "key=value"});
+  parser.process(args);
+  if (parser.isSet("log") == parser.isSet("sim")) {
+    std::fprintf(stderr, "floorplan: give either --log FILE or --sim WORLD\n");
+    return 2;
+  }
+  if (!parser.isSet("out")) {
+    std::fprintf(stderr, "floorplan: --out plan.json is required\n");
+    return 2;
+  }
+  modeling::ExtractionOptions options;
+  if (parser.isSet("close-gap")) {
+    bool ok = false;
+    options.walls.close_gap = parser.value("close-gap").toDouble(&ok);
+    if (!ok || options.walls.close_gap < 0) return fail("--close-gap: expected a length in metres");
+  }
+  for (const QString& kv : parser.values("set")) {
+    const int eq = kv.indexOf('=');
+    if (eq <= 0 || !modeling::setOption(options, kv.left(eq).trimmed().toStdString(),
+                                        kv.mid(eq + 1).trimmed().toStdString()))
+      return fail("--set: unknown option or bad value in '" + kv.toStdString() + "'");
+  }
+  std::printf("extraction settings:\n%s", modeling::toString(options).c_str());
+
+  // The scans: a log as it is, or a guided tour in the simulator recorded as a log.
+  std::optional<sim::World> world;
+  if (parser.isSet("truth")) {
+    auto loaded = drivers::loadWorldByName(parser.value("truth").toStdString());
+    if (!loaded) return fail(loaded.error().message);
+    world = std::move(loaded.value());
+  }
+  QTemporaryDir scratch;
+  QString log_path = parser.value("log");
+  std::string source = log_path.toStdString();
+  if (parser.isSet("sim")) {
+    auto loaded = drivers::loadWorldByName(parser.value("sim").toStdString());
+    if (!loaded) return fail(loaded.error().message);
+    world = std::move(loaded.value());
+    if (!scratch.isValid()) return fail("cannot create a temporary directory");
+    log_path = scratch.filePath("tour.clf");
+    QStringList simulate{"simulate", "--world", parser.value("sim"), "--follow", "--record", log_path};
+    if (parser.isSet("tour")) simulate << "--tour" << parser.value("tour");
+    std::printf("guided tour:\n");
+    if (const int code = runSimulate(simulate); code != 0) return code;
+    source = world->name + (parser.isSet("tour") ? ", tour " + parser.value("tour").toStdString() : "");
+  }
+
+  auto t = Clock::now();
+  auto log = io::readCarmenLog(log_path.toStdString());
+  if (!log) return fail(log.error().message);
+  slam::SlamOptions slam_options;
+  const auto slam = slam::runOfflineSlam(log->messages, slam_options);
+  const double slam_seconds = since(t);
+  std::printf("slam:             %zu scans, %zu loop closures, %.2f s (reading included)\n",
+              slam.report.scans, slam.report.graph.loop_closures, slam_seconds);
+
+  t = Clock::now();
+  const auto scans = modeling::scansInMapFrame(log->messages, slam.trajectory, options.selection);
+  modeling::ExtractionReport report;
+  const modeling::FloorPlan plan =
+      modeling::extractFloorPlan(scans, parser.isSet("no-grid") ? nullptr : &slam.map, options, &report);
+  const double extraction_seconds = since(t);
+  std::printf("extraction:       %s", report.toString().c_str());
+  std::printf("extraction time:  %.3f s (placing the scans included)\n", extraction_seconds);
+  std::printf("plan:             %zu walls, %zu corners, %zu openings\n", plan.walls.size(),
+              plan.corners.size(), plan.openings.size());
+
+  if (world) {
+    // The SLAM map frame starts at the robot's start pose in the world. A true wall counts as
+    // observed where the map is sure of an occupied cell within one cell of it.
+    const geometry::Pose2 T_map_world = world->robot_start.inverse();
+    const slam::ProbabilityGrid& grid = slam.map;
+    const float sure = options.dynamic.min_probability;
+    auto observed = [&](const Eigen::Vector2d& p_world) {
+      const Eigen::Array2i c = grid.cellIndex(T_map_world * p_world);
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          if (grid.probabilityOr(c + Eigen::Array2i(dx, dy), 0.0f) >= sure) return true;
+      return false;
+    };
+    const auto evaluation = modeling::evaluatePlan(modeling::transformPlan(plan, world->robot_start),
+                                                   trueWalls(*world), {}, observed);
+    std::printf("against the truth:\n%s", evaluation.toString().c_str());
+    for (const auto& r : evaluation.recovery)
+      if (r.fraction < 0.95)
+        std::printf("  true wall segment %d (%.2f m): %.1f %% recovered; %.2f m observed, %.1f %% of it\n",
+                    r.segment, r.length, 100 * r.fraction, r.observed_length, 100 * r.observed_fraction);
+  }
+
+  if (auto s = modeling::writeFloorPlanJson(plan, parser.value("out").toStdString()); !s)
+    return fail(s.error().message);
+  const std::string title = "Cicerone floor plan: " + source;
+  if (parser.isSet("svg"))
+    if (auto s = modeling::writeFloorPlanSvg(plan, parser.value("svg").toStdString(), {.title = title}); !s)
+      return fail(s.error().message);
+  if (parser.isSet("png") && !writeFloorPlanPng(plan, parser.value("png"), QString::fromStdString(title)))
+    return fail("cannot write " + parser.value("png").toStdString());
+  return 0;
+}
+
+}  // namespace cicerone::cli
