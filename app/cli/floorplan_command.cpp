@@ -8,6 +8,7 @@
 #include "app/cli/plan_image.h"
 #include "core/io/carmen_reader.h"
 #include "core/modeling/floor_plan_extractor.h"
+#include "core/modeling/id_reconciliation.h"
 #include "core/modeling/map_scan.h"
 #include "core/modeling/plan_evaluator.h"
 #include "core/modeling/plan_json.h"
@@ -53,6 +54,8 @@ int runFloorPlan(const QStringList& args) {
   parser.addOption({"png", "The same drawing as a PNG.", "plan.png"});
   parser.addOption({"truth", "With --log: score the plan against this simulator world's walls (a "
                     "tour recorded with 'simulate --follow --record').", "world"});
+  parser.addOption({"previous", "A plan.json of an earlier run: walls that are still there keep "
+                    "their ids (so edits made on that plan still apply).", "plan.json"});
   parser.addOption({"no-grid", "Do not use the occupancy grid (people filter, door test)."});
   parser.addOption({"close-gap", "Gaps in a wall narrower than this are closed (m, default 0.7).", "m"});
   parser.addOption({"set", "Sets one extraction option, as key=value (keys as printed); repeatable.",
@@ -115,9 +118,16 @@ int runFloorPlan(const QStringList& args) {
   t = Clock::now();
   const auto scans = modeling::scansInMapFrame(log->messages, slam.trajectory, options.selection);
   modeling::ExtractionReport report;
-  const modeling::FloorPlan plan =
+  modeling::FloorPlan plan =
       modeling::extractFloorPlan(scans, parser.isSet("no-grid") ? nullptr : &slam.map, options, &report);
   const double extraction_seconds = since(t);
+  if (parser.isSet("previous")) {
+    auto previous = modeling::readFloorPlanJson(parser.value("previous").toStdString());
+    if (!previous) return fail(previous.error().message);
+    const int kept = modeling::reconcileIds(*previous, plan, {}, options.topology);
+    std::printf("ids:              %d of %zu walls kept their id from %s\n", kept, plan.walls.size(),
+                qPrintable(parser.value("previous")));
+  }
   std::printf("extraction:       %s", report.toString().c_str());
   std::printf("extraction time:  %.3f s (placing the scans included)\n", extraction_seconds);
   std::printf("plan:             %zu walls, %zu corners, %zu openings\n", plan.walls.size(),

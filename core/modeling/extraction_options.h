@@ -22,7 +22,8 @@ struct DynamicFilterOptions {
 struct OutlierOptions {
   bool enabled = true;
   int neighbours = 8;
-  double sigma = 2.0;
+  /// 2 lost sparse stretches of walls seen at grazing angles (museum: 0.2 % of wall length).
+  double sigma = 3.0;
   double voxel = 0.02;  ///< m
 };
 

@@ -61,7 +61,9 @@ struct FloorPlan {
 /// How walls are joined when corners and openings are derived.
 struct TopologyOptions {
   double corner_tolerance = 0.02;  ///< ends this close (or this close to a wall) meet there
-  double max_opening_width = 3.0;  ///< wider gaps between collinear walls are no opening
+  /// m: wider gaps between collinear walls are no opening (3 m joined rooms across Intel's
+  /// corridors; double doors are under 2 m).
+  double max_opening_width = 2.0;
   double collinear_angle = 0.087;  ///< rad (5 degrees)
   double collinear_offset = 0.08;  ///< m, distance of one wall's end from the other's line
 };

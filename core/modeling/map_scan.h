@@ -22,9 +22,10 @@ struct ScanSelectionOptions {
   double min_travel = 0.15;  ///< m
   double min_turn = 0.15;    ///< rad
   double min_range = 0.1;    ///< m
-  /// Returns farther than this are left out: at 1 degree between beams they are 17 cm apart at
-  /// 10 m, too sparse to place a wall end well.
-  double max_range = 10.0;
+  /// Returns farther than this are left out: at 1 degree between beams they are 35 cm apart at
+  /// 20 m, too sparse to find a wall in. (10 m lost 4 % of the museum's wall length, walls that
+  /// the tour saw only down the corridor or through doors; 20 m changes Intel by 2 walls of 440.)
+  double max_range = 20.0;
 };
 
 /// The scans of the first laser in `messages` (the laser offline SLAM used), each transformed

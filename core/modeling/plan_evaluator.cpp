@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+
+#include <Eigen/Geometry>
 
 namespace cicerone::modeling {
 namespace {
@@ -64,20 +67,53 @@ PlanEvaluation evaluatePlan(const FloorPlan& plan, const std::vector<geometry::S
       if (std::none_of(vertices.begin(), vertices.end(), [&](const Eigen::Vector2d& v) { return (v - p).norm() < 0.01; }))
         vertices.push_back(p);
   e.true_vertices = int(vertices.size());
-  for (const auto& v : vertices) {
-    double best = options.vertex_radius;
-    bool found = false;
-    for (const auto& w : plan.walls)
-      for (const auto& p : {w.a, w.b})
-        if ((p - v).norm() <= best) {
-          best = (p - v).norm();
-          found = true;
-        }
-    if (found) e.vertex_errors.push_back(best);
-    else ++e.missed_vertices;
-  }
+  // For each true vertex, the nearest plan wall end within the radius.
+  auto match = [&](const FloorPlan& p, std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>* pairs) {
+    std::vector<double> errors;
+    for (const auto& v : vertices) {
+      double best = options.vertex_radius;
+      std::optional<Eigen::Vector2d> nearest;
+      for (const auto& w : p.walls)
+        for (const auto& q : {w.a, w.b})
+          if ((q - v).norm() <= best) {
+            best = (q - v).norm();
+            nearest = q;
+          }
+      if (!nearest) continue;
+      errors.push_back(best);
+      if (pairs) pairs->emplace_back(*nearest, v);
+    }
+    return errors;
+  };
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> pairs;
+  e.vertex_errors = match(plan, &pairs);
+  e.missed_vertices = e.true_vertices - int(e.vertex_errors.size());
   e.median_vertex_error = quantile(e.vertex_errors, 0.5);
   e.p95_vertex_error = quantile(e.vertex_errors, 0.95);
+  if (pairs.size() >= 2) {
+    // 2D Kabsch: the rotation and translation that fit the plan ends onto the true vertices.
+    Eigen::Vector2d mp = Eigen::Vector2d::Zero(), mv = Eigen::Vector2d::Zero();
+    for (const auto& [q, v] : pairs) {
+      mp += q;
+      mv += v;
+    }
+    mp /= double(pairs.size());
+    mv /= double(pairs.size());
+    double sxx = 0, sxy = 0, syx = 0, syy = 0;
+    for (const auto& [q, v] : pairs) {
+      const Eigen::Vector2d a = q - mp, b = v - mv;
+      sxx += a.x() * b.x();
+      sxy += a.x() * b.y();
+      syx += a.y() * b.x();
+      syy += a.y() * b.y();
+    }
+    const double theta = std::atan2(sxy - syx, sxx + syy);
+    const Eigen::Vector2d t = mv - Eigen::Rotation2Dd(theta) * mp;
+    e.best_alignment = geometry::Pose2(t.x(), t.y(), theta);
+    const auto aligned = match(transformPlan(plan, e.best_alignment), nullptr);
+    e.aligned_median_vertex_error = quantile(aligned, 0.5);
+    e.aligned_p95_vertex_error = quantile(aligned, 0.95);
+  }
 
   std::vector<geometry::Segment2> plan_segments;
   for (const auto& w : plan.walls) plan_segments.push_back({w.a, w.b});
@@ -143,11 +179,14 @@ std::string PlanEvaluation::toString() const {
   std::snprintf(text, sizeof text,
                 "corners and ends: %zu of %d true vertices matched (%d missed), error median %.3f m, "
                 "p95 %.3f m\n"
+                "  after the best rigid fit (%.3f m, %.3f m, %.2f deg): median %.3f m, p95 %.3f m\n"
                 "walls recovered: worst %.1f %%, all %.1f %% of the length of %zu true walls > 0.5 m\n"
                 "  of the observed parts: worst %.1f %%, all %.1f %%\n"
                 "spurious walls (> 0.5 m unexplained): %zu; unexplained length %.2f m\n",
                 vertex_errors.size(), true_vertices, missed_vertices, median_vertex_error,
-                p95_vertex_error, 100 * worst_recovery, 100 * total_recovery, recovery.size(),
+                p95_vertex_error, best_alignment.x(), best_alignment.y(),
+                best_alignment.theta() * 180.0 / 3.141592653589793, aligned_median_vertex_error,
+                aligned_p95_vertex_error, 100 * worst_recovery, 100 * total_recovery, recovery.size(),
                 100 * worst_observed_recovery, 100 * total_observed_recovery, spurious_walls.size(),
                 spurious_length);
   return text;

@@ -27,6 +27,12 @@ struct PlanEvaluation {
   int missed_vertices = 0;
   double median_vertex_error = 0.0;
   double p95_vertex_error = 0.0;
+  /// The same after the rigid motion that best fits the matched ends onto the truth (least
+  /// squares): what is left is the plan's own error and the map's bending, not where SLAM put
+  /// the map frame as a whole.
+  geometry::Pose2 best_alignment;
+  double aligned_median_vertex_error = 0.0;
+  double aligned_p95_vertex_error = 0.0;
   /// Per true wall segment longer than min_wall_length: the fraction of its length within
   /// match_distance and match_angle of a plan wall.
   struct Recovery {

@@ -70,16 +70,17 @@ std::vector<geometry::Segment2> trueWalls(const sim::World& world) {
 
 }  // namespace
 
-// Measured with the defaults (docs/floorplan.md): 18 walls, corners and ends median 0.045 m,
-// p95 0.07 m (29-30 of 32 true vertices), no spurious wall, 94-95 % of the observed length of
-// the true walls recovered, extraction about 0.1 s.
+// Measured with the defaults (docs/floorplan.md): 19 walls; corners and ends median 0.041 m,
+// p95 0.073 m (31 of 32 true vertices; after the best rigid fit of the whole plan 0.012 and
+// 0.035 m: most of the error is where SLAM put the map frame); no spurious wall; 93.5 % of
+// the true walls' length recovered, 97.8 % of the observed length; extraction 0.07 s.
 //
 // NOT met, and asserted only at what is achieved: "at least 95 % of every true wall". The tour
 // never enters room C (south-east) or the corridor's east end; their walls were seen only
 // through doors at grazing angles, a few dozen returns over metres. Four true walls run there
-// and are recovered in part: the east outer wall (72-79 %), the south outer wall (88 %: its
-// part in room C), the corridor's south wall east of room C's door (0-25 %) and the brick
-// facing in room C (33-36 %). Every other true wall is recovered to at least 95 % (asserted).
+// and are recovered in part: the east outer wall (88 %), the south outer wall (88 %: its part
+// in room C), the corridor's south wall east of room C's door (50 %) and the brick facing in
+// room C (35 %). Every other true wall is recovered to at least 95 % (asserted).
 TEST(MuseumFloorPlan, GuidedTourGivesThePlanOfTheMuseum) {
   auto world = sim::loadWorld(CICERONE_SOURCE_DIR "/resources/worlds/museum.json");
   ASSERT_TRUE(world) << world.error().message;
@@ -109,9 +110,9 @@ TEST(MuseumFloorPlan, GuidedTourGivesThePlanOfTheMuseum) {
 
   EXPECT_LE(e.median_vertex_error, 0.05);
   EXPECT_LE(e.p95_vertex_error, 0.15);
-  EXPECT_GE(int(e.vertex_errors.size()), 29) << "true corners and wall ends found";
+  EXPECT_GE(int(e.vertex_errors.size()), 30) << "true corners and wall ends found";
   EXPECT_TRUE(e.spurious_walls.empty()) << e.spurious_walls.size() << " spurious walls";
-  EXPECT_GE(e.total_observed_recovery, 0.93);
+  EXPECT_GE(e.total_observed_recovery, 0.96);
   // Segments of museum.json's walls, in file order: 2 and 3 the outer east and south walls,
   // 4 the corridor's south wall east of room C's door, 17 the brick facing.
   const std::set<int> seen_only_through_doors{2, 3, 4, 17};

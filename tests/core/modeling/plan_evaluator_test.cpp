@@ -26,6 +26,11 @@ TEST(PlanEvaluator, APlanShiftedByThreeCentimetres) {
   EXPECT_EQ(e.missed_vertices, 0);
   EXPECT_NEAR(e.median_vertex_error, 0.03, 1e-9);
   EXPECT_NEAR(e.p95_vertex_error, 0.03, 1e-9);
+  // The best rigid fit undoes the shift exactly.
+  EXPECT_NEAR(e.best_alignment.x(), -0.03, 1e-9);
+  EXPECT_NEAR(e.best_alignment.y(), 0.0, 1e-9);
+  EXPECT_NEAR(e.best_alignment.theta(), 0.0, 1e-9);
+  EXPECT_NEAR(e.aligned_median_vertex_error, 0.0, 1e-9);
   ASSERT_EQ(e.recovery.size(), 4u);
   // The south and north walls slide along themselves: 3 cm of their 4 m are not covered.
   EXPECT_NEAR(e.recovery[0].fraction, 3.97 / 4.0, 0.003);
@@ -51,6 +56,18 @@ TEST(PlanEvaluator, MissingPartsSpuriousWallsAndWrongAngles) {
   // (4, 0) is 1 m from the nearest plan end on the south wall, but wall 2 ends there.
   EXPECT_EQ(e.missed_vertices, 0);
   EXPECT_NEAR(e.median_vertex_error, 0.0, 1e-9);
+}
+
+TEST(PlanEvaluator, TheBestRigidFitUndoesATurnedMapFrame) {
+  FloorPlan truth_plan;
+  truth_plan.walls = {fixtures::wall(1, 0, 0, 4, 0), fixtures::wall(2, 4, 0, 4, 4),
+                      fixtures::wall(3, 4, 4, 0, 4), fixtures::wall(4, 0, 4, 0, 0)};
+  // SLAM put the map frame 1 degree and (2, -1) cm off.
+  const geometry::Pose2 off(0.02, -0.01, 0.01745);
+  const PlanEvaluation e = evaluatePlan(transformPlan(truth_plan, off), square());
+  EXPECT_GT(e.median_vertex_error, 0.02);
+  EXPECT_NEAR(e.aligned_median_vertex_error, 0.0, 1e-9);
+  EXPECT_NEAR(e.best_alignment.theta(), -0.01745, 1e-9);
 }
 
 TEST(PlanEvaluator, TransformPlanMovesIntoTheWorldFrame) {
