@@ -26,13 +26,16 @@ int fail(const std::string& message) {
   return 1;
 }
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 /// The simulator's true walls as segments, in the world frame.
 std::vector<geometry::Segment2> trueWalls(const sim::World& world) {
   std::vector<geometry::Segment2> out;
   for (const auto& w : world.walls)
-    for (std::size_t i = 0; i + 1 < w.polyline.size(); ++i) out.push_back({w.polyline[i], w.polyline[i + 1]});
+    for (std::size_t i = 0; i + 1 < w.polyline.size(); ++i)
+      out.push_back({w.polyline[i], w.polyline[i + 1]});
   return out;
 }
 
@@ -48,17 +51,25 @@ int runFloorPlan(const QStringList& args) {
   parser.addHelpOption();
   parser.addOption({"log", "A CARMEN log (.clf, .gz, .bz2).", "file"});
   parser.addOption({"sim", "A simulator world (built-in name or file).", "world"});
-  parser.addOption({"tour", "With --sim: the curator's tour (default: the world's first).", "name"});
-  parser.addOption({"out", "The plan as JSON (walls id, x1, y1, x2, y2, height, support; corners).", "plan.json"});
+  parser.addOption(
+      {"tour", "With --sim: the curator's tour (default: the world's first).", "name"});
+  parser.addOption({"out", "The plan as JSON (walls id, x1, y1, x2, y2, height, support; corners).",
+                    "plan.json"});
   parser.addOption({"svg", "The plan as an SVG drawing with a scale bar.", "plan.svg"});
   parser.addOption({"png", "The same drawing as a PNG.", "plan.png"});
-  parser.addOption({"truth", "With --log: score the plan against this simulator world's walls (a "
-                    "tour recorded with 'simulate --follow --record').", "world"});
-  parser.addOption({"previous", "A plan.json of an earlier run: walls that are still there keep "
-                    "their ids (so edits made on that plan still apply).", "plan.json"});
+  parser.addOption({"truth",
+                    "With --log: score the plan against this simulator world's walls (a "
+                    "tour recorded with 'simulate --follow --record').",
+                    "world"});
+  parser.addOption({"previous",
+                    "A plan.json of an earlier run: walls that are still there keep "
+                    "their ids (so edits made on that plan still apply).",
+                    "plan.json"});
   parser.addOption({"no-grid", "Do not use the occupancy grid (people filter, door test)."});
-  parser.addOption({"close-gap", "Gaps in a wall narrower than this are closed (m, default 0.7).", "m"});
-  parser.addOption({"set", "Sets one extraction option, as key=value (keys as printed); repeatable.",
+  parser.addOption(
+      {"close-gap", "Gaps in a wall narrower than this are closed (m, default 0.7).", "m"});
+  parser.addOption({"set",
+                    "Sets one extraction option, as key=value (keys as printed); repeatable.",
                     "key=value"});
   parser.process(args);
   if (parser.isSet("log") == parser.isSet("sim")) {
@@ -99,11 +110,13 @@ int runFloorPlan(const QStringList& args) {
     world = std::move(loaded.value());
     if (!scratch.isValid()) return fail("cannot create a temporary directory");
     log_path = scratch.filePath("tour.clf");
-    QStringList simulate{"simulate", "--world", parser.value("sim"), "--follow", "--record", log_path};
+    QStringList simulate{"simulate", "--world",  parser.value("sim"),
+                         "--follow", "--record", log_path};
     if (parser.isSet("tour")) simulate << "--tour" << parser.value("tour");
     std::printf("guided tour:\n");
     if (const int code = runSimulate(simulate); code != 0) return code;
-    source = world->name + (parser.isSet("tour") ? ", tour " + parser.value("tour").toStdString() : "");
+    source =
+        world->name + (parser.isSet("tour") ? ", tour " + parser.value("tour").toStdString() : "");
   }
 
   auto t = Clock::now();
@@ -118,15 +131,15 @@ int runFloorPlan(const QStringList& args) {
   t = Clock::now();
   const auto scans = modeling::scansInMapFrame(log->messages, slam.trajectory, options.selection);
   modeling::ExtractionReport report;
-  modeling::FloorPlan plan =
-      modeling::extractFloorPlan(scans, parser.isSet("no-grid") ? nullptr : &slam.map, options, &report);
+  modeling::FloorPlan plan = modeling::extractFloorPlan(
+      scans, parser.isSet("no-grid") ? nullptr : &slam.map, options, &report);
   const double extraction_seconds = since(t);
   if (parser.isSet("previous")) {
     auto previous = modeling::readFloorPlanJson(parser.value("previous").toStdString());
     if (!previous) return fail(previous.error().message);
     const int kept = modeling::reconcileIds(*previous, plan, {}, options.topology);
-    std::printf("ids:              %d of %zu walls kept their id from %s\n", kept, plan.walls.size(),
-                qPrintable(parser.value("previous")));
+    std::printf("ids:              %d of %zu walls kept their id from %s\n", kept,
+                plan.walls.size(), qPrintable(parser.value("previous")));
   }
   std::printf("extraction:       %s", report.toString().c_str());
   std::printf("extraction time:  %.3f s (placing the scans included)\n", extraction_seconds);
@@ -146,22 +159,26 @@ int runFloorPlan(const QStringList& args) {
           if (grid.probabilityOr(c + Eigen::Array2i(dx, dy), 0.0f) >= sure) return true;
       return false;
     };
-    const auto evaluation = modeling::evaluatePlan(modeling::transformPlan(plan, world->robot_start),
-                                                   trueWalls(*world), {}, observed);
+    const auto evaluation = modeling::evaluatePlan(
+        modeling::transformPlan(plan, world->robot_start), trueWalls(*world), {}, observed);
     std::printf("against the truth:\n%s", evaluation.toString().c_str());
     for (const auto& r : evaluation.recovery)
       if (r.fraction < 0.95)
-        std::printf("  true wall segment %d (%.2f m): %.1f %% recovered; %.2f m observed, %.1f %% of it\n",
-                    r.segment, r.length, 100 * r.fraction, r.observed_length, 100 * r.observed_fraction);
+        std::printf(
+            "  true wall segment %d (%.2f m): %.1f %% recovered; %.2f m observed, %.1f %% of it\n",
+            r.segment, r.length, 100 * r.fraction, r.observed_length, 100 * r.observed_fraction);
   }
 
   if (auto s = modeling::writeFloorPlanJson(plan, parser.value("out").toStdString()); !s)
     return fail(s.error().message);
   const std::string title = "Cicerone floor plan: " + source;
   if (parser.isSet("svg"))
-    if (auto s = modeling::writeFloorPlanSvg(plan, parser.value("svg").toStdString(), {.title = title}); !s)
+    if (auto s =
+            modeling::writeFloorPlanSvg(plan, parser.value("svg").toStdString(), {.title = title});
+        !s)
       return fail(s.error().message);
-  if (parser.isSet("png") && !writeFloorPlanPng(plan, parser.value("png"), QString::fromStdString(title)))
+  if (parser.isSet("png") &&
+      !writeFloorPlanPng(plan, parser.value("png"), QString::fromStdString(title)))
     return fail("cannot write " + parser.value("png").toStdString());
   return 0;
 }

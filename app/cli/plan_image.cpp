@@ -27,7 +27,9 @@ bool writeFloorPlanPng(const modeling::FloorPlan& plan, const QString& path, con
   image.fill(Qt::white);
   QPainter p(&image);
   p.setRenderHint(QPainter::Antialiasing);
-  auto at = [&](const Eigen::Vector2d& v) { return QPointF((v.x() - lo.x()) * k, (hi.y() - v.y()) * k); };
+  auto at = [&](const Eigen::Vector2d& v) {
+    return QPointF((v.x() - lo.x()) * k, (hi.y() - v.y()) * k);
+  };
 
   p.setPen(QPen(QColor(0x9a, 0xa0, 0xa6), 1.5, Qt::DashLine));
   for (const auto& o : plan.openings) p.drawLine(at(o.a), at(o.b));

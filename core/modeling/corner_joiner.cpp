@@ -84,7 +84,8 @@ std::size_t dropSmallGroups(std::vector<WallCandidate>& walls, double min_extent
       if (sj.distanceTo(walls[i].a) <= tolerance || sj.distanceTo(walls[i].b) <= tolerance)
         parent[root(i)] = root(j);
     }
-  std::vector<Eigen::Vector2d> lo(n, Eigen::Vector2d::Constant(1e300)), hi(n, Eigen::Vector2d::Constant(-1e300));
+  std::vector<Eigen::Vector2d> lo(n, Eigen::Vector2d::Constant(1e300)),
+      hi(n, Eigen::Vector2d::Constant(-1e300));
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t g = root(i);
     lo[g] = lo[g].cwiseMin(walls[i].a).cwiseMin(walls[i].b);
@@ -96,7 +97,8 @@ std::size_t dropSmallGroups(std::vector<WallCandidate>& walls, double min_extent
     const WallCandidate& wi = walls[i];
     const WallCandidate& wj = walls[j];
     const Eigen::Vector2d u = (wj.b - wj.a).normalized();
-    if (std::abs(u.dot((wi.b - wi.a).normalized())) < std::cos(topology.collinear_angle)) return false;
+    if (std::abs(u.dot((wi.b - wi.a).normalized())) < std::cos(topology.collinear_angle))
+      return false;
     const Eigen::Vector2d normal(-u.y(), u.x());
     if (std::abs(normal.dot(wi.a - wj.a)) > topology.collinear_offset ||
         std::abs(normal.dot(wi.b - wj.a)) > topology.collinear_offset)

@@ -61,9 +61,12 @@ std::string toString(const ExtractionOptions& options) {
     std::visit(
         [&](auto* p) {
           using T = std::remove_pointer_t<decltype(p)>;
-          if constexpr (std::is_same_v<T, bool>) std::snprintf(line, sizeof line, "%s = %s\n", key.c_str(), *p ? "true" : "false");
-          else if constexpr (std::is_same_v<T, int>) std::snprintf(line, sizeof line, "%s = %d\n", key.c_str(), *p);
-          else std::snprintf(line, sizeof line, "%s = %g\n", key.c_str(), double(*p));
+          if constexpr (std::is_same_v<T, bool>)
+            std::snprintf(line, sizeof line, "%s = %s\n", key.c_str(), *p ? "true" : "false");
+          else if constexpr (std::is_same_v<T, int>)
+            std::snprintf(line, sizeof line, "%s = %d\n", key.c_str(), *p);
+          else
+            std::snprintf(line, sizeof line, "%s = %g\n", key.c_str(), double(*p));
         },
         field);
     out += line;

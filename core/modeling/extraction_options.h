@@ -31,8 +31,8 @@ struct OutlierOptions {
 struct ScanSegmentOptions {
   /// Neighbouring returns farther apart than an adaptive threshold start a new run (Borges and
   /// Aldon's breakpoint rule): the gap a surface at `break_angle` to the beam leaves, plus noise.
-  double break_angle = 0.175;  ///< rad (10 degrees)
-  double break_noise = 0.03;   ///< m
+  double break_angle = 0.175;    ///< rad (10 degrees)
+  double break_noise = 0.03;     ///< m
   double split_distance = 0.04;  ///< m: a run is split where a return is this far from its chord
   double max_rms = 0.02;         ///< m: looser pieces are not walls (people, plants, clutter)
   int min_points = 6;
@@ -41,9 +41,9 @@ struct ScanSegmentOptions {
 
 /// Joining the pieces of all scans into lines, and lines into walls.
 struct MergeOptions {
-  double max_angle = 0.052;   ///< rad (3 degrees) between the two directions
-  double max_offset = 0.06;   ///< m, distance of a piece's ends from the line
-  double max_gap = 0.3;       ///< m along the line between a piece and the line it joins
+  double max_angle = 0.052;  ///< rad (3 degrees) between the two directions
+  double max_offset = 0.06;  ///< m, distance of a piece's ends from the line
+  double max_gap = 0.3;      ///< m along the line between a piece and the line it joins
 };
 
 struct WallOptions {

@@ -38,8 +38,8 @@ struct Corner {
 
 /// A gap between two collinear walls that is wide enough to be a door or passage.
 struct Opening {
-  int wall_a = 0;  ///< the wall on one side
-  int wall_b = 0;  ///< the wall on the other side
+  int wall_a = 0;                               ///< the wall on one side
+  int wall_b = 0;                               ///< the wall on the other side
   Eigen::Vector2d a = Eigen::Vector2d::Zero();  ///< the end of wall_a at the gap
   Eigen::Vector2d b = Eigen::Vector2d::Zero();  ///< the end of wall_b at the gap
   double width() const { return (b - a).norm(); }

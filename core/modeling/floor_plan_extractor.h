@@ -19,8 +19,8 @@ struct ExtractionReport {
   std::size_t outliers = 0;     ///< rejected by the statistical filter
   std::size_t scan_segments = 0;
   std::size_t lines = 0;
-  std::size_t candidates = 0;   ///< walls before furniture groups were dropped
-  std::size_t furniture = 0;    ///< walls dropped as small groups
+  std::size_t candidates = 0;  ///< walls before furniture groups were dropped
+  std::size_t furniture = 0;   ///< walls dropped as small groups
   std::size_t walls = 0;
   double seconds = 0.0;
   double filter_seconds = 0.0, segment_seconds = 0.0, merge_seconds = 0.0, wall_seconds = 0.0;
@@ -33,6 +33,7 @@ struct ExtractionReport {
 /// Wall ids are 1..n in a deterministic order (give them the previous run's ids with
 /// reconcileIds). Deterministic for a given input.
 FloorPlan extractFloorPlan(const std::vector<MapScan>& scans, const slam::ProbabilityGrid* grid,
-                           const ExtractionOptions& options = {}, ExtractionReport* report = nullptr);
+                           const ExtractionOptions& options = {},
+                           ExtractionReport* report = nullptr);
 
 }  // namespace cicerone::modeling

@@ -6,9 +6,9 @@ namespace cicerone::modeling {
 
 /// When two walls of consecutive runs are taken for the same wall.
 struct ReconcileOptions {
-  double max_angle = 0.175;     ///< rad (10 degrees) between their directions
-  double max_offset = 0.25;     ///< m, distance of the new wall's ends from the old wall's line
-  double min_overlap = 0.3;     ///< overlap along the line / length of the shorter wall
+  double max_angle = 0.175;  ///< rad (10 degrees) between their directions
+  double max_offset = 0.25;  ///< m, distance of the new wall's ends from the old wall's line
+  double min_overlap = 0.3;  ///< overlap along the line / length of the shorter wall
 };
 
 /// Gives the walls of a new extraction the ids of the walls they replace, so that the curator's

@@ -23,7 +23,7 @@ struct ScanSelectionOptions {
   double min_turn = 0.15;    ///< rad
   double min_range = 0.1;    ///< m
   /// Returns farther than this are left out: at 1 degree between beams they are 35 cm apart at
-  /// 20 m, too sparse to find a wall in. (10 m lost 4 % of the museum's wall length, walls that
+  /// 20 m, too sparse to find a wall in. (10 m lost 3 % of the museum's wall length, walls that
   /// the tour saw only down the corridor or through doors; 20 m changes Intel by 2 walls of 440.)
   double max_range = 20.0;
 };

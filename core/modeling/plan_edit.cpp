@@ -30,7 +30,8 @@ class EditApplier {
     if (e.with_connected)
       for (auto& other : plan_.walls)
         for (WallEnd end : {WallEnd::A, WallEnd::B})
-          if (&other != w && (other.end(end) - old).norm() < kSameCorner) other.end(end) = e.position;
+          if (&other != w && (other.end(end) - old).norm() < kSameCorner)
+            other.end(end) = e.position;
     w->end(e.end) = e.position;
     return {};
   }
@@ -149,8 +150,8 @@ std::string describe(const PlanEdit& edit) {
       [](const auto& e) -> std::string {
         using T = std::decay_t<decltype(e)>;
         if constexpr (std::is_same_v<T, edit::MoveEndpoint>)
-          return fmt("move end %c of wall %d to (%.2f, %.2f)", e.end == WallEnd::A ? 'a' : 'b', e.wall,
-                     e.position.x(), e.position.y());
+          return fmt("move end %c of wall %d to (%.2f, %.2f)", e.end == WallEnd::A ? 'a' : 'b',
+                     e.wall, e.position.x(), e.position.y());
         else if constexpr (std::is_same_v<T, edit::SplitWall>)
           return fmt("split wall %d at (%.2f, %.2f) into %d and %d", e.wall, e.at.x(), e.at.y(),
                      e.first_id, e.second_id);
@@ -159,8 +160,8 @@ std::string describe(const PlanEdit& edit) {
         else if constexpr (std::is_same_v<T, edit::DeleteWall>)
           return fmt("delete wall %d", e.wall);
         else if constexpr (std::is_same_v<T, edit::AddWall>)
-          return fmt("add wall %d from (%.2f, %.2f) to (%.2f, %.2f)", e.id, e.a.x(), e.a.y(), e.b.x(),
-                     e.b.y());
+          return fmt("add wall %d from (%.2f, %.2f) to (%.2f, %.2f)", e.id, e.a.x(), e.a.y(),
+                     e.b.x(), e.b.y());
         else
           return fmt("set height of wall %d to %.2f m", e.wall, e.height);
       },

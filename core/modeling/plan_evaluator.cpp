@@ -25,7 +25,8 @@ bool explained(const Eigen::Vector2d& p, const Eigen::Vector2d& direction,
     const Eigen::Vector2d u = unit(s.a, s.b);
     const double along = u.dot(p - s.a);
     if (along < 0 || along > s.length()) continue;
-    if (std::abs(u.x() * (p.y() - s.a.y()) - u.y() * (p.x() - s.a.x())) > options.match_distance) continue;
+    if (std::abs(u.x() * (p.y() - s.a.y()) - u.y() * (p.x() - s.a.x())) > options.match_distance)
+      continue;
     if (std::abs(u.dot(direction)) >= cos_max) return true;
   }
   return false;
@@ -64,11 +65,13 @@ PlanEvaluation evaluatePlan(const FloorPlan& plan, const std::vector<geometry::S
   std::vector<Eigen::Vector2d> vertices;
   for (const auto& s : truth)
     for (const auto& p : {s.a, s.b})
-      if (std::none_of(vertices.begin(), vertices.end(), [&](const Eigen::Vector2d& v) { return (v - p).norm() < 0.01; }))
+      if (std::none_of(vertices.begin(), vertices.end(),
+                       [&](const Eigen::Vector2d& v) { return (v - p).norm() < 0.01; }))
         vertices.push_back(p);
   e.true_vertices = int(vertices.size());
   // For each true vertex, the nearest plan wall end within the radius.
-  auto match = [&](const FloorPlan& p, std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>* pairs) {
+  auto match = [&](const FloorPlan& p,
+                   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>* pairs) {
     std::vector<double> errors;
     for (const auto& v : vertices) {
       double best = options.vertex_radius;
@@ -176,19 +179,19 @@ PlanEvaluation evaluatePlan(const FloorPlan& plan, const std::vector<geometry::S
 
 std::string PlanEvaluation::toString() const {
   char text[768];
-  std::snprintf(text, sizeof text,
-                "corners and ends: %zu of %d true vertices matched (%d missed), error median %.3f m, "
-                "p95 %.3f m\n"
-                "  after the best rigid fit (%.3f m, %.3f m, %.2f deg): median %.3f m, p95 %.3f m\n"
-                "walls recovered: worst %.1f %%, all %.1f %% of the length of %zu true walls > 0.5 m\n"
-                "  of the observed parts: worst %.1f %%, all %.1f %%\n"
-                "spurious walls (> 0.5 m unexplained): %zu; unexplained length %.2f m\n",
-                vertex_errors.size(), true_vertices, missed_vertices, median_vertex_error,
-                p95_vertex_error, best_alignment.x(), best_alignment.y(),
-                best_alignment.theta() * 180.0 / 3.141592653589793, aligned_median_vertex_error,
-                aligned_p95_vertex_error, 100 * worst_recovery, 100 * total_recovery, recovery.size(),
-                100 * worst_observed_recovery, 100 * total_observed_recovery, spurious_walls.size(),
-                spurious_length);
+  std::snprintf(
+      text, sizeof text,
+      "corners and ends: %zu of %d true vertices matched (%d missed), error median %.3f m, "
+      "p95 %.3f m\n"
+      "  after the best rigid fit (%.3f m, %.3f m, %.2f deg): median %.3f m, p95 %.3f m\n"
+      "walls recovered: worst %.1f %%, all %.1f %% of the length of %zu true walls > 0.5 m\n"
+      "  of the observed parts: worst %.1f %%, all %.1f %%\n"
+      "spurious walls (> 0.5 m unexplained): %zu; unexplained length %.2f m\n",
+      vertex_errors.size(), true_vertices, missed_vertices, median_vertex_error, p95_vertex_error,
+      best_alignment.x(), best_alignment.y(), best_alignment.theta() * 180.0 / 3.141592653589793,
+      aligned_median_vertex_error, aligned_p95_vertex_error, 100 * worst_recovery,
+      100 * total_recovery, recovery.size(), 100 * worst_observed_recovery,
+      100 * total_observed_recovery, spurious_walls.size(), spurious_length);
   return text;
 }
 

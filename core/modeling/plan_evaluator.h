@@ -62,7 +62,8 @@ using ObservedTest = std::function<bool(const Eigen::Vector2d&)>;
 
 /// Scores `plan` against `truth`; both in the same frame (see transformPlan).
 PlanEvaluation evaluatePlan(const FloorPlan& plan, const std::vector<geometry::Segment2>& truth,
-                            const EvaluationOptions& options = {}, const ObservedTest& observed = {});
+                            const EvaluationOptions& options = {},
+                            const ObservedTest& observed = {});
 
 /// The plan with every point mapped through T (e.g. T_world_map, the robot's start pose in the
 /// simulator's world: the SLAM map frame starts there).

@@ -19,7 +19,8 @@ double rounded(double v) { return std::round(v * 1e4) / 1e4; }
 
 Result<double> number(const json& item, const char* key, const std::string& where) {
   const auto it = item.find(key);
-  if (it == item.end() || !it->is_number()) return Error{where + ": \"" + key + "\" must be a number"};
+  if (it == item.end() || !it->is_number())
+    return Error{where + ": \"" + key + "\" must be a number"};
   const double v = it->get<double>();
   if (!std::isfinite(v)) return Error{where + ": \"" + key + "\" must be finite"};
   return v;
@@ -39,7 +40,10 @@ std::string floorPlanToJson(const FloorPlan& plan) {
                      {"support", w.support},
                      {"confidence", std::round(w.confidence * 1000) / 1000}});
   for (const auto& c : plan.corners)
-    corners.push_back({{"id", c.id}, {"x", rounded(c.position.x())}, {"y", rounded(c.position.y())}, {"walls", c.walls}});
+    corners.push_back({{"id", c.id},
+                       {"x", rounded(c.position.x())},
+                       {"y", rounded(c.position.y())},
+                       {"walls", c.walls}});
   for (const auto& o : plan.openings)
     openings.push_back({{"wall_a", o.wall_a},
                         {"wall_b", o.wall_b},
@@ -48,8 +52,9 @@ std::string floorPlanToJson(const FloorPlan& plan) {
                         {"x2", rounded(o.b.x())},
                         {"y2", rounded(o.b.y())},
                         {"width", rounded(o.width())}});
-  const json doc = {{"format", kFormat}, {"version", 1},        {"frame", "map"},   {"units", "m"},
-                    {"walls", walls},     {"corners", corners}, {"openings", openings}};
+  const json doc = {{"format", kFormat},   {"version", 1},   {"frame", "map"},
+                    {"units", "m"},        {"walls", walls}, {"corners", corners},
+                    {"openings", openings}};
   return doc.dump(1) + "\n";
 }
 
@@ -61,7 +66,8 @@ Result<FloorPlan> floorPlanFromJson(const std::string& text, const std::string& 
   if (format == doc.end() || !format->is_string() || format->get<std::string>() != kFormat)
     return Error{origin + ": \"format\" must be \"" + std::string(kFormat) + "\""};
   const auto walls = doc.find("walls");
-  if (walls == doc.end() || !walls->is_array()) return Error{origin + ": \"walls\" must be an array"};
+  if (walls == doc.end() || !walls->is_array())
+    return Error{origin + ": \"walls\" must be an array"};
   FloorPlan plan;
   std::set<int> ids;
   for (std::size_t i = 0; i < walls->size(); ++i) {
@@ -69,12 +75,14 @@ Result<FloorPlan> floorPlanFromJson(const std::string& text, const std::string& 
     const std::string where = origin + ": walls[" + std::to_string(i) + "]";
     if (!item.is_object()) return Error{where + ": expected an object"};
     const auto id = item.find("id");
-    if (id == item.end() || !id->is_number_integer()) return Error{where + ": \"id\" must be an integer"};
+    if (id == item.end() || !id->is_number_integer())
+      return Error{where + ": \"id\" must be an integer"};
     Wall w;
     const auto v = id->get<std::int64_t>();
     if (v < 1 || v > 2'000'000'000) return Error{where + ": \"id\" must be in 1 .. 2000000000"};
     w.id = int(v);
-    if (!ids.insert(w.id).second) return Error{where + ": id " + std::to_string(w.id) + " is used twice"};
+    if (!ids.insert(w.id).second)
+      return Error{where + ": id " + std::to_string(w.id) + " is used twice"};
     double* targets[] = {&w.a.x(), &w.a.y(), &w.b.x(), &w.b.y()};
     const char* keys[] = {"x1", "y1", "x2", "y2"};
     for (int k = 0; k < 4; ++k) {

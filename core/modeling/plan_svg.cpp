@@ -12,11 +12,20 @@ std::string escapeXml(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -58,13 +67,13 @@ std::string floorPlanToSvg(const FloorPlan& plan, const SvgOptions& options) {
   svg << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
   svg << "<g stroke=\"#9aa0a6\" stroke-width=\"1.5\" stroke-dasharray=\"4 3\">\n";
   for (const auto& o : plan.openings)
-    svg << "<line x1=\"" << X(o.a.x()) << "\" y1=\"" << Y(o.a.y()) << "\" x2=\"" << X(o.b.x()) << "\" y2=\""
-        << Y(o.b.y()) << "\"/>\n";
+    svg << "<line x1=\"" << X(o.a.x()) << "\" y1=\"" << Y(o.a.y()) << "\" x2=\"" << X(o.b.x())
+        << "\" y2=\"" << Y(o.b.y()) << "\"/>\n";
   svg << "</g>\n<g stroke=\"#202124\" stroke-width=\"" << std::max(2.0, 0.1 * k)
       << "\" stroke-linecap=\"square\">\n";
   for (const auto& w : plan.walls)
-    svg << "<line id=\"wall-" << w.id << "\" x1=\"" << X(w.a.x()) << "\" y1=\"" << Y(w.a.y()) << "\" x2=\""
-        << X(w.b.x()) << "\" y2=\"" << Y(w.b.y()) << "\"/>\n";
+    svg << "<line id=\"wall-" << w.id << "\" x1=\"" << X(w.a.x()) << "\" y1=\"" << Y(w.a.y())
+        << "\" x2=\"" << X(w.b.x()) << "\" y2=\"" << Y(w.b.y()) << "\"/>\n";
   svg << "</g>\n<g fill=\"#d93025\">\n";
   for (const auto& c : plan.corners)
     svg << "<circle cx=\"" << X(c.position.x()) << "\" cy=\"" << Y(c.position.y()) << "\" r=\""
@@ -74,10 +83,11 @@ std::string floorPlanToSvg(const FloorPlan& plan, const SvgOptions& options) {
   // Scale bar in the bottom-left corner, with ticks at its ends.
   const double bar = scaleBarLength(hi.x() - lo.x());
   const double bx = lo.x() + 0.3, by = lo.y() + 0.4;
-  svg << "<g stroke=\"#202124\" stroke-width=\"2\">\n<line x1=\"" << X(bx) << "\" y1=\"" << Y(by) << "\" x2=\""
-      << X(bx + bar) << "\" y2=\"" << Y(by) << "\"/>\n";
+  svg << "<g stroke=\"#202124\" stroke-width=\"2\">\n<line x1=\"" << X(bx) << "\" y1=\"" << Y(by)
+      << "\" x2=\"" << X(bx + bar) << "\" y2=\"" << Y(by) << "\"/>\n";
   for (double x : {bx, bx + bar})
-    svg << "<line x1=\"" << X(x) << "\" y1=\"" << Y(by) - 5 << "\" x2=\"" << X(x) << "\" y2=\"" << Y(by) + 5 << "\"/>\n";
+    svg << "<line x1=\"" << X(x) << "\" y1=\"" << Y(by) - 5 << "\" x2=\"" << X(x) << "\" y2=\""
+        << Y(by) + 5 << "\"/>\n";
   svg << "</g>\n<text x=\"" << X(bx + bar) + 8 << "\" y=\"" << Y(by) + 5
       << "\" font-family=\"sans-serif\" font-size=\"14\" fill=\"#202124\">" << bar << " m</text>\n";
   if (!options.title.empty())
@@ -87,7 +97,8 @@ std::string floorPlanToSvg(const FloorPlan& plan, const SvgOptions& options) {
   return svg.str();
 }
 
-Status writeFloorPlanSvg(const FloorPlan& plan, const std::string& path, const SvgOptions& options) {
+Status writeFloorPlanSvg(const FloorPlan& plan, const std::string& path,
+                         const SvgOptions& options) {
   std::ofstream out(path);
   if (!out) return Error{"cannot write " + path};
   out << floorPlanToSvg(plan, options);

@@ -12,7 +12,8 @@ std::int64_t cellKey(std::int64_t x, std::int64_t y) { return (x << 32) ^ (y & 0
 /// Points bucketed in square cells, for exact k-nearest-neighbour distances in the plane.
 class BucketIndex {
  public:
-  BucketIndex(const std::vector<Eigen::Vector2d>& points, double cell) : points_(points), cell_(cell) {
+  BucketIndex(const std::vector<Eigen::Vector2d>& points, double cell)
+      : points_(points), cell_(cell) {
     for (std::size_t i = 0; i < points.size(); ++i) buckets_[key(points[i])].push_back(i);
   }
 
@@ -42,13 +43,16 @@ class BucketIndex {
     const double far = (max_rings + 1) * cell_;
     std::sort(found.begin(), found.end());
     double sum = 0.0;
-    for (int n = 0; n < k; ++n) sum += n < int(found.size()) ? std::sqrt(found[std::size_t(n)]) : far;
+    for (int n = 0; n < k; ++n)
+      sum += n < int(found.size()) ? std::sqrt(found[std::size_t(n)]) : far;
     return sum / k;
   }
 
  private:
   std::int64_t cellIndex(double v) const { return std::int64_t(std::floor(v / cell_)); }
-  std::int64_t key(const Eigen::Vector2d& p) const { return cellKey(cellIndex(p.x()), cellIndex(p.y())); }
+  std::int64_t key(const Eigen::Vector2d& p) const {
+    return cellKey(cellIndex(p.x()), cellIndex(p.y()));
+  }
 
   const std::vector<Eigen::Vector2d>& points_;
   double cell_;

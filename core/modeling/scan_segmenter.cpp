@@ -7,7 +7,8 @@ namespace {
 
 using Indices = std::vector<std::uint32_t>;
 
-double distanceToChord(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+double distanceToChord(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                       const Eigen::Vector2d& b) {
   const Eigen::Vector2d d = b - a;
   const double n = d.norm();
   if (n < 1e-9) return (p - a).norm();
@@ -26,7 +27,8 @@ void split(const PointStore& store, const Indices& run, std::size_t first, std::
     double worst = 0.0;
     std::size_t at = i;
     for (std::size_t k = i + 1; k < j; ++k) {
-      const double d = distanceToChord(store.points[run[k]], store.points[run[i]], store.points[run[j]]);
+      const double d =
+          distanceToChord(store.points[run[k]], store.points[run[i]], store.points[run[j]]);
       if (d > worst) {
         worst = d;
         at = k;
@@ -52,7 +54,8 @@ LineFit fitOf(const PointStore& store, const Indices& run, std::size_t i, std::s
 double maxResidual(const PointStore& store, const Indices& run, std::size_t i, std::size_t j,
                    const LineFit& fit) {
   double worst = 0.0;
-  for (std::size_t k = i; k <= j; ++k) worst = std::max(worst, std::abs(fit.distance(store.points[run[k]])));
+  for (std::size_t k = i; k <= j; ++k)
+    worst = std::max(worst, std::abs(fit.distance(store.points[run[k]])));
   return worst;
 }
 

@@ -15,19 +15,22 @@ std::int64_t cellKey(std::int64_t x, std::int64_t y) { return (x << 32) ^ (y & 0
 /// Whether the piece a..b (with its direction) belongs to the line of `fit` whose extent is
 /// ea..eb; returns the mean offset if it does, a negative number if not.
 double fitsLine(const LineFit& fit, const Eigen::Vector2d& ea, const Eigen::Vector2d& eb,
-                const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& direction,
-                double max_angle, double max_offset, double max_gap) {
+                const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                const Eigen::Vector2d& direction, double max_angle, double max_offset,
+                double max_gap) {
   if (std::abs(fit.direction().dot(direction)) < std::cos(max_angle)) return -1.0;
   const double oa = std::abs(fit.distance(a)), ob = std::abs(fit.distance(b));
   if (oa > max_offset || ob > max_offset) return -1.0;
   const double c0 = fit.along(ea), c1 = fit.along(eb);
   const double s0 = fit.along(a), s1 = fit.along(b);
-  const double gap = std::max({std::min(s0, s1) - std::max(c0, c1), std::min(c0, c1) - std::max(s0, s1), 0.0});
+  const double gap =
+      std::max({std::min(s0, s1) - std::max(c0, c1), std::min(c0, c1) - std::max(s0, s1), 0.0});
   return gap <= max_gap ? 0.5 * (oa + ob) : -1.0;
 }
 
 /// The extent of the union of two extents, on the line of `fit`.
-void extend(const LineFit& fit, const Eigen::Vector2d ends[4], Eigen::Vector2d& a, Eigen::Vector2d& b) {
+void extend(const LineFit& fit, const Eigen::Vector2d ends[4], Eigen::Vector2d& a,
+            Eigen::Vector2d& b) {
   double lo = 1e300, hi = -1e300;
   for (int k = 0; k < 4; ++k) {
     const double s = fit.along(ends[k]);

@@ -12,7 +12,7 @@ namespace cicerone::modeling {
 
 /// Scan pieces that lie on one line: one wall candidate (perhaps with gaps along it).
 struct LineCluster {
-  LineFit fit;  ///< over all points of all its pieces
+  LineFit fit;                                  ///< over all points of all its pieces
   Eigen::Vector2d a = Eigen::Vector2d::Zero();  ///< extent of the pieces along the line
   Eigen::Vector2d b = Eigen::Vector2d::Zero();
   std::vector<std::uint32_t> segments;  ///< indices of its ScanSegments

@@ -37,7 +37,8 @@ SnapResult snapEndpoint(const FloorPlan& plan, int wall_id, WallEnd end, const E
                         const SnapOptions& options) {
   const Wall* wall = plan.findWall(wall_id);
   if (!wall) return {p, SnapKind::None};
-  if (auto c = snapToCorner(plan, p, options.corner_radius, wall_id); c.kind != SnapKind::None) return c;
+  if (auto c = snapToCorner(plan, p, options.corner_radius, wall_id); c.kind != SnapKind::None)
+    return c;
 
   const Eigen::Vector2d fixed = wall->end(end == WallEnd::A ? WallEnd::B : WallEnd::A);
   const Eigen::Vector2d v = p - fixed;

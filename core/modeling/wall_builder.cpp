@@ -7,7 +7,8 @@ namespace cicerone::modeling {
 namespace {
 
 /// The fraction of the line from p to q that the grid has seen as free: the beams went through.
-double seenFree(const slam::ProbabilityGrid& grid, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+double seenFree(const slam::ProbabilityGrid& grid, const Eigen::Vector2d& p,
+                const Eigen::Vector2d& q) {
   const int steps = std::max(1, int(std::ceil((q - p).norm() / grid.resolution())));
   int free = 0;
   for (int k = 0; k <= steps; ++k) {

@@ -36,7 +36,7 @@ TEST(FloorPlan, AnOpeningIsTheGapBetweenCollinearWalls) {
 
 TEST(FloorPlan, CollinearWallsTooFarApartOrOffsetAreNoOpening) {
   FloorPlan plan;
-  plan.walls = {fixtures::wall(1, 0, 0, 2, 0), fixtures::wall(2, 4.5, 0, 8, 0),    // 2.5 m apart
+  plan.walls = {fixtures::wall(1, 0, 0, 2, 0), fixtures::wall(2, 4.5, 0, 8, 0),     // 2.5 m apart
                 fixtures::wall(3, 0, 3, 2, 3), fixtures::wall(4, 3, 3.3, 5, 3.3)};  // 0.3 m offset
   deriveTopology(plan);
   EXPECT_TRUE(plan.openings.empty());

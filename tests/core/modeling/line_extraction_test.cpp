@@ -21,7 +21,8 @@ std::vector<MapScan> walkThrough(const SyntheticScene& scene, double w, double h
   std::vector<MapScan> scans;
   for (int k = 0; k < 16; ++k) {
     const double a = 2 * M_PI * k / 16;
-    const Eigen::Vector2d origin(w / 2 + (w / 2 - 1.3) * std::cos(a), h / 2 + (h / 2 - 1.2) * std::sin(a));
+    const Eigen::Vector2d origin(w / 2 + (w / 2 - 1.3) * std::cos(a),
+                                 h / 2 + (h / 2 - 1.2) * std::sin(a));
     std::vector<SyntheticScene::Circle> legs = standing;
     for (int person = 0; person < 3; ++person) {
       const Eigen::Vector2d c(0.8 + 0.3 * k + 1.5 * person, 0.7 + 1.3 * person + 0.05 * k);
@@ -36,7 +37,8 @@ std::vector<MapScan> walkThrough(const SyntheticScene& scene, double w, double h
 
 double distanceToNearestEnd(const FloorPlan& plan, const Eigen::Vector2d& p) {
   double best = 1e9;
-  for (const auto& wall : plan.walls) best = std::min({best, (wall.a - p).norm(), (wall.b - p).norm()});
+  for (const auto& wall : plan.walls)
+    best = std::min({best, (wall.a - p).norm(), (wall.b - p).norm()});
   return best;
 }
 
@@ -54,7 +56,8 @@ TEST(LineExtraction, SquareRoomWithADoorGivesFiveWallsAndExactCorners) {
   ExtractionReport report;
   const FloorPlan plan = extractFloorPlan(walkThrough(scene, w, h, 1), nullptr, {}, &report);
   ASSERT_EQ(plan.walls.size(), 5u) << report.toString();
-  for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0), Eigen::Vector2d(w, h), Eigen::Vector2d(0, h)}) {
+  for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0),
+                                   Eigen::Vector2d(w, h), Eigen::Vector2d(0, h)}) {
     const Corner* corner = cornerNear(plan, c, 0.05);
     ASSERT_NE(corner, nullptr) << "no corner at " << c.transpose();
     EXPECT_LT((corner->position - c).norm(), 0.005) << "corner at " << corner->position.transpose();
@@ -112,7 +115,8 @@ TEST(LineExtraction, PeopleAndFurnitureDoNotBecomeWalls) {
   // Someone standing still through the whole walk, besides the people walking.
   const std::vector<SyntheticScene::Circle> standing{{{2.5, 2.0}, 0.07}, {{2.75, 2.05}, 0.07}};
   ExtractionReport report;
-  const FloorPlan plan = extractFloorPlan(walkThrough(scene, w, h, 4, standing), nullptr, {}, &report);
+  const FloorPlan plan =
+      extractFloorPlan(walkThrough(scene, w, h, 4, standing), nullptr, {}, &report);
   EXPECT_EQ(plan.walls.size(), 5u) << report.toString();
   for (const auto& wall : plan.walls) {
     // Every wall lies on the room's outline.
@@ -120,7 +124,8 @@ TEST(LineExtraction, PeopleAndFurnitureDoNotBecomeWalls) {
                             (std::abs(wall.a.x() - w) < 0.02 && std::abs(wall.b.x() - w) < 0.02) ||
                             (std::abs(wall.a.y()) < 0.02 && std::abs(wall.b.y()) < 0.02) ||
                             (std::abs(wall.a.y() - h) < 0.02 && std::abs(wall.b.y() - h) < 0.02);
-    EXPECT_TRUE(on_outline) << "wall " << wall.id << ": " << wall.a.transpose() << " -> " << wall.b.transpose();
+    EXPECT_TRUE(on_outline) << "wall " << wall.id << ": " << wall.a.transpose() << " -> "
+                            << wall.b.transpose();
   }
   EXPECT_GE(report.furniture, 3u) << "the table's sides";
 }

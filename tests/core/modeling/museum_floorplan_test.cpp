@@ -64,7 +64,8 @@ std::vector<sensors::Message> recordGuidedTour(const sim::World& world, const st
 std::vector<geometry::Segment2> trueWalls(const sim::World& world) {
   std::vector<geometry::Segment2> out;
   for (const auto& w : world.walls)
-    for (std::size_t i = 0; i + 1 < w.polyline.size(); ++i) out.push_back({w.polyline[i], w.polyline[i + 1]});
+    for (std::size_t i = 0; i + 1 < w.polyline.size(); ++i)
+      out.push_back({w.polyline[i], w.polyline[i + 1]});
   return out;
 }
 
@@ -93,7 +94,8 @@ TEST(MuseumFloorPlan, GuidedTourGivesThePlanOfTheMuseum) {
   const auto scans = modeling::scansInMapFrame(messages, slam.trajectory);
   modeling::ExtractionReport report;
   const modeling::FloorPlan plan = modeling::extractFloorPlan(scans, &slam.map, {}, &report);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%s", report.toString().c_str());
 
   // The SLAM map frame starts at the robot's start pose in the world.
@@ -105,7 +107,8 @@ TEST(MuseumFloorPlan, GuidedTourGivesThePlanOfTheMuseum) {
         if (slam.map.probabilityOr(c + Eigen::Array2i(dx, dy), 0.0f) >= 0.65f) return true;
     return false;
   };
-  const auto e = modeling::evaluatePlan(modeling::transformPlan(plan, world->robot_start), trueWalls(*world), {}, observed);
+  const auto e = modeling::evaluatePlan(modeling::transformPlan(plan, world->robot_start),
+                                        trueWalls(*world), {}, observed);
   std::printf("%s", e.toString().c_str());
 
   EXPECT_LE(e.median_vertex_error, 0.05);
@@ -118,9 +121,10 @@ TEST(MuseumFloorPlan, GuidedTourGivesThePlanOfTheMuseum) {
   const std::set<int> seen_only_through_doors{2, 3, 4, 17};
   for (const auto& r : e.recovery) {
     if (r.fraction >= 0.95) continue;
-    std::printf("true wall segment %d (%.2f m): %.1f %% recovered\n", r.segment, r.length, 100 * r.fraction);
-    EXPECT_TRUE(seen_only_through_doors.count(r.segment)) << "true wall segment " << r.segment << " only "
-                                                          << 100 * r.fraction << " % recovered";
+    std::printf("true wall segment %d (%.2f m): %.1f %% recovered\n", r.segment, r.length,
+                100 * r.fraction);
+    EXPECT_TRUE(seen_only_through_doors.count(r.segment))
+        << "true wall segment " << r.segment << " only " << 100 * r.fraction << " % recovered";
   }
   EXPECT_LT(seconds, 2.0);
 }

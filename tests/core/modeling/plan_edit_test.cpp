@@ -12,7 +12,8 @@ TEST(PlanEdit, MovingACornerDragsTheOtherWallAlong) {
   EXPECT_EQ(plan.findWall(3)->b, Eigen::Vector2d(6.5, 4.5));
   EXPECT_EQ(plan.findWall(4)->a, Eigen::Vector2d(6.5, 4.5));
   // Only that end: without with_connected the other wall stays and the corner comes apart.
-  const FloorPlan alone = applyEdits(computed, {edit::MoveEndpoint{3, WallEnd::B, {6.5, 4.5}, false}});
+  const FloorPlan alone =
+      applyEdits(computed, {edit::MoveEndpoint{3, WallEnd::B, {6.5, 4.5}, false}});
   EXPECT_EQ(alone.findWall(4)->a, Eigen::Vector2d(6, 4));
   EXPECT_EQ(alone.corners.size(), computed.corners.size() - 1);
   // The computed plan itself is never changed.
@@ -57,10 +58,11 @@ TEST(PlanEdit, SplitMergeDeleteAddAndHeight) {
 TEST(PlanEdit, EditsThatNoLongerApplyAreSkippedAndReported) {
   const FloorPlan computed = fixtures::roomPlan();
   std::vector<SkippedEdit> skipped;
-  const FloorPlan plan = applyEdits(computed,
-                                    {edit::DeleteWall{42}, edit::SetHeight{1, -1.0},
-                                     edit::AddWall{2, {0, 0}, {1, 1}, 3.0}, edit::SetHeight{1, 3.5}},
-                                    &skipped);
+  const FloorPlan plan =
+      applyEdits(computed,
+                 {edit::DeleteWall{42}, edit::SetHeight{1, -1.0},
+                  edit::AddWall{2, {0, 0}, {1, 1}, 3.0}, edit::SetHeight{1, 3.5}},
+                 &skipped);
   ASSERT_EQ(skipped.size(), 3u);
   EXPECT_EQ(skipped[0].index, 0u);
   EXPECT_EQ(skipped[2].reason, "id 2 is taken");
@@ -82,9 +84,12 @@ TEST(PlanEdit, TheCuratorsEditsSurviveAReRunOfTheExtraction) {
   // Corners come out shared (the extraction joins ends exactly), just elsewhere.
   FloorPlan second_run;
   const double c00[] = {0.01, 0.0}, c60[] = {6.0, 0.01}, c64[] = {6.01, 4.01}, c04[] = {0.0, 3.99};
-  second_run.walls = {fixtures::wall(1, c64[0], c64[1], c04[0], c04[1]), fixtures::wall(2, c00[0], c00[1], 1.98, 0.0),
-                      fixtures::wall(3, c60[0], c60[1], 3.02, 0.005),    fixtures::wall(4, 3.0, 2.03, 3.01, 4.0),
-                      fixtures::wall(5, c64[0], c64[1], c60[0], c60[1]), fixtures::wall(6, c04[0], c04[1], c00[0], c00[1]),
+  second_run.walls = {fixtures::wall(1, c64[0], c64[1], c04[0], c04[1]),
+                      fixtures::wall(2, c00[0], c00[1], 1.98, 0.0),
+                      fixtures::wall(3, c60[0], c60[1], 3.02, 0.005),
+                      fixtures::wall(4, 3.0, 2.03, 3.01, 4.0),
+                      fixtures::wall(5, c64[0], c64[1], c60[0], c60[1]),
+                      fixtures::wall(6, c04[0], c04[1], c00[0], c00[1]),
                       fixtures::wall(7, 1.0, 2.0, 2.0, 2.0)};
   const int kept = reconcileIds(first_run, second_run);
   EXPECT_EQ(kept, 6);
@@ -105,10 +110,12 @@ TEST(PlanEdit, TheCuratorsEditsSurviveAReRunOfTheExtraction) {
     EXPECT_LT((now->b - then.b).norm(), 0.03) << "wall " << then.id;
     EXPECT_EQ(now->height, then.height);
   }
-  EXPECT_EQ(seen_now.findWall(3)->b, Eigen::Vector2d(6.2, 4.0)) << "the dragged end is where she put it";
+  EXPECT_EQ(seen_now.findWall(3)->b, Eigen::Vector2d(6.2, 4.0))
+      << "the dragged end is where she put it";
 }
 
 TEST(PlanEdit, DescribeNamesTheWall) {
   EXPECT_EQ(describe(edit::DeleteWall{7}), "delete wall 7");
-  EXPECT_EQ(describe(edit::SplitWall{3, {1, 2}, 10, 11}), "split wall 3 at (1.00, 2.00) into 10 and 11");
+  EXPECT_EQ(describe(edit::SplitWall{3, {1, 2}, 10, 11}),
+            "split wall 3 at (1.00, 2.00) into 10 and 11");
 }

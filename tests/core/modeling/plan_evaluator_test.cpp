@@ -42,7 +42,7 @@ TEST(PlanEvaluator, APlanShiftedByThreeCentimetres) {
 
 TEST(PlanEvaluator, MissingPartsSpuriousWallsAndWrongAngles) {
   FloorPlan plan;
-  plan.walls = {fixtures::wall(1, 0, 0, 3, 0),        // 1 m of the south wall missing
+  plan.walls = {fixtures::wall(1, 0, 0, 3, 0),  // 1 m of the south wall missing
                 fixtures::wall(2, 4, 0, 4, 4), fixtures::wall(3, 4, 4, 0, 4),
                 fixtures::wall(4, 0, 4, 0, 0),
                 fixtures::wall(5, 1, 1, 2, 2),        // 1.41 m in the middle of the room: spurious

@@ -39,14 +39,18 @@ TEST(PlanJson, BadFilesAreReportedWithThePlace) {
   check("[]", "expected an object");
   check(R"({"format": 3, "walls": []})", "\"format\"");
   check(R"({"format": "cicerone-floorplan"})", "\"walls\" must be an array");
-  check(R"({"format": "cicerone-floorplan", "walls": [{"id": 1, "x1": 0, "y1": 0, "x2": "a", "y2": 0}]})",
-        "walls[0]: \"x2\" must be a number");
+  check(
+      R"({"format": "cicerone-floorplan", "walls": [{"id": 1, "x1": 0, "y1": 0, "x2": "a", "y2": 0}]})",
+      "walls[0]: \"x2\" must be a number");
   check(R"({"format": "cicerone-floorplan", "walls": [{"id": 1, "x1": 0, "y1": 0, "x2": 1, "y2": 0},
-        {"id": 1, "x1": 0, "y1": 0, "x2": 1, "y2": 0}]})", "walls[1]: id 1 is used twice");
-  check(R"({"format": "cicerone-floorplan", "walls": [{"id": 1, "x1": 0, "y1": 0, "x2": 1, "y2": 0, "height": -2}]})",
-        "\"height\" must be positive");
-  check(R"({"format": "cicerone-floorplan", "walls": [{"id": 1.5, "x1": 0, "y1": 0, "x2": 1, "y2": 0}]})",
-        "\"id\" must be an integer");
+        {"id": 1, "x1": 0, "y1": 0, "x2": 1, "y2": 0}]})",
+        "walls[1]: id 1 is used twice");
+  check(
+      R"({"format": "cicerone-floorplan", "walls": [{"id": 1, "x1": 0, "y1": 0, "x2": 1, "y2": 0, "height": -2}]})",
+      "\"height\" must be positive");
+  check(
+      R"({"format": "cicerone-floorplan", "walls": [{"id": 1.5, "x1": 0, "y1": 0, "x2": 1, "y2": 0}]})",
+      "\"id\" must be an integer");
 }
 
 // Fuzz-style: thousands of mutated documents (bytes flipped, dropped, duplicated, truncated)
@@ -62,10 +66,18 @@ TEST(PlanJson, MutatedFilesNeverCrash) {
     for (int m = 0; m < mutations && !text.empty(); ++m) {
       const std::size_t at = rng() % text.size();
       switch (rng() % 4) {
-        case 0: text[at] = alphabet[rng() % alphabet.size()]; break;
-        case 1: text.erase(at, 1 + rng() % 8); break;
-        case 2: text.insert(at, text.substr(at, 1 + rng() % 16)); break;
-        default: text.resize(at); break;
+        case 0:
+          text[at] = alphabet[rng() % alphabet.size()];
+          break;
+        case 1:
+          text.erase(at, 1 + rng() % 8);
+          break;
+        case 2:
+          text.insert(at, text.substr(at, 1 + rng() % 16));
+          break;
+        default:
+          text.resize(at);
+          break;
       }
     }
     Result<FloorPlan> r = Error{""};
@@ -77,7 +89,8 @@ TEST(PlanJson, MutatedFilesNeverCrash) {
 
 TEST(PlanSvg, DrawsEveryWallAndAScaleBar) {
   const std::string svg = floorPlanToSvg(fixtures::roomPlan(), {.title = "room & door"});
-  for (int id = 1; id <= 6; ++id) EXPECT_NE(svg.find("id=\"wall-" + std::to_string(id) + "\""), std::string::npos);
+  for (int id = 1; id <= 6; ++id)
+    EXPECT_NE(svg.find("id=\"wall-" + std::to_string(id) + "\""), std::string::npos);
   EXPECT_NE(svg.find("1.00 m</text>"), std::string::npos) << "8 m wide with margins: a 1 m bar";
   EXPECT_NE(svg.find("room &amp; door"), std::string::npos);
   EXPECT_EQ(scaleBarLength(8.0), 1.0);

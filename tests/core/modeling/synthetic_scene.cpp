@@ -18,7 +18,8 @@ MapScan SyntheticScene::scan(const Eigen::Vector2d& origin, const std::vector<Ci
     for (const auto& w : walls)
       if (auto t = geometry::intersectRaySegment(origin, dir, w)) best = std::min(best, *t);
     for (const auto& c : legs)
-      if (auto t = geometry::intersectRayCircle(origin, dir, c.centre, c.radius)) best = std::min(best, *t);
+      if (auto t = geometry::intersectRayCircle(origin, dir, c.centre, c.radius))
+        best = std::min(best, *t);
     if (!(best < max_range)) continue;
     s.points.push_back(origin + dir * (best + gauss(rng)));
   }
@@ -27,7 +28,11 @@ MapScan SyntheticScene::scan(const Eigen::Vector2d& origin, const std::vector<Ci
 
 SyntheticScene roomWithGap(double w, double h, double gap_from, double gap_to) {
   SyntheticScene scene;
-  scene.walls = {{{0, 0}, {gap_from, 0}}, {{gap_to, 0}, {w, 0}}, {{w, 0}, {w, h}}, {{w, h}, {0, h}}, {{0, h}, {0, 0}}};
+  scene.walls = {{{0, 0}, {gap_from, 0}},
+                 {{gap_to, 0}, {w, 0}},
+                 {{w, 0}, {w, h}},
+                 {{w, h}, {0, h}},
+                 {{0, h}, {0, 0}}};
   return scene;
 }
 
