@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "core/modeling/floor_plan_extractor.h"
+#include "core/modeling/id_reconciliation.h"
+#include "core/modeling/plan_edit.h"
 #include "synthetic_scene.h"
 
 using namespace cicerone;
@@ -140,4 +142,60 @@ TEST(LineExtraction, TheSameInputGivesTheSamePlan) {
     EXPECT_EQ(p1.walls[i].a, p2.walls[i].a);
     EXPECT_EQ(p1.walls[i].b, p2.walls[i].b);
   }
+}
+
+// The curator's edits on a real re-run: new scans (other noise, other people) of the same room,
+// in which a partition has appeared, so the new extraction numbers its walls differently.
+TEST(LineExtraction, TheCuratorsEditsSurviveARealReExtraction) {
+  const double w = 6.0, h = 5.0;
+  const SyntheticScene before = fixtures::roomWithGap(w, h, 2.0, 3.0);
+  SyntheticScene after = before;
+  after.walls.push_back({{1.0, 5.0}, {1.0, 3.8}});  // a partition hanging from the north wall
+  const FloorPlan first = extractFloorPlan(walkThrough(before, w, h, 10), nullptr);
+  ASSERT_EQ(first.walls.size(), 5u);
+  auto find = [](const FloorPlan& plan, auto&& pred) -> const Wall* {
+    for (const auto& wall : plan.walls)
+      if (pred(wall)) return &wall;
+    return nullptr;
+  };
+  auto east = [&](const Wall& x) {
+    return std::abs(x.a.x() - w) < 0.02 && std::abs(x.b.x() - w) < 0.02;
+  };
+  auto north = [&](const Wall& x) {
+    return std::abs(x.a.y() - h) < 0.02 && std::abs(x.b.y() - h) < 0.02;
+  };
+  auto west = [&](const Wall& x) { return std::abs(x.a.x()) < 0.02 && std::abs(x.b.x()) < 0.02; };
+  auto south_left = [&](const Wall& x) {
+    return std::abs(x.a.y()) < 0.02 && std::abs(x.b.y()) < 0.02 && std::max(x.a.x(), x.b.x()) < 2.1;
+  };
+  const Wall* north_wall = find(first, north);
+  ASSERT_NE(north_wall, nullptr);
+  const WallEnd north_west_end = north_wall->a.x() < north_wall->b.x() ? WallEnd::A : WallEnd::B;
+  const std::vector<PlanEdit> edits{edit::SetHeight{find(first, east)->id, 4.5},
+                                    edit::DeleteWall{find(first, south_left)->id},
+                                    edit::MoveEndpoint{north_wall->id, north_west_end, {-0.3, 5.0}},
+                                    edit::AddWall{kFirstEditId, {4.0, 1.0}, {4.0, 2.0}, 2.0}};
+
+  FloorPlan second = extractFloorPlan(walkThrough(after, w, h, 11), nullptr);
+  ASSERT_EQ(second.walls.size(), 6u);
+  const FloorPlan unreconciled = applyEdits(second, edits);
+  EXPECT_NE(find(unreconciled, east)->height, 4.5) << "without reconciled ids the edit misses";
+  EXPECT_EQ(reconcileIds(first, second), 5);
+  std::vector<SkippedEdit> skipped;
+  const FloorPlan seen = applyEdits(second, edits, &skipped);
+  EXPECT_TRUE(skipped.empty());
+  EXPECT_EQ(find(seen, east)->height, 4.5);
+  EXPECT_EQ(find(seen, south_left), nullptr) << "the deleted wall stays deleted";
+  EXPECT_EQ(seen.walls.size(), 6u) << "6 found, one deleted, one drawn";
+  const Wall* west_wall = find(seen, [](const Wall& x) {
+    return x.a == Eigen::Vector2d(-0.3, 5.0) || x.b == Eigen::Vector2d(-0.3, 5.0);
+  });
+  ASSERT_NE(west_wall, nullptr);
+  EXPECT_FALSE(west(*west_wall)) << "the west wall's end went along with the dragged corner";
+  ASSERT_NE(seen.findWall(kFirstEditId), nullptr);
+  const Wall* partition = find(seen, [](const Wall& x) {
+    return std::abs(x.a.x() - 1.0) < 0.02 && std::abs(x.b.x() - 1.0) < 0.02;
+  });
+  ASSERT_NE(partition, nullptr);
+  EXPECT_EQ(partition->id, first.nextComputedId()) << "the new wall gets a new id";
 }
