@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
+
 #include "core/modeling/id_reconciliation.h"
 #include "core/modeling/plan_edit.h"
 #include "plan_fixtures.h"
@@ -118,4 +121,29 @@ TEST(PlanEdit, DescribeNamesTheWall) {
   EXPECT_EQ(describe(edit::DeleteWall{7}), "delete wall 7");
   EXPECT_EQ(describe(edit::SplitWall{3, {1, 2}, 10, 11}),
             "split wall 3 at (1.00, 2.00) into 10 and 11");
+}
+
+// The 3D view will follow edits live (issue #6: under 100 ms after an edit for a 200-wall plan),
+// and it re-applies the whole list each time: that must stay a small part of the budget.
+TEST(PlanEdit, ReApplyingFiftyEditsToA200WallPlanIsFast) {
+  FloorPlan computed;
+  for (int i = 0; i < 200; ++i) {  // a grid of rooms: 100 horizontal and 100 vertical walls
+    const double k = i % 100;
+    computed.walls.push_back(i < 100 ? fixtures::wall(i + 1, 0, k * 0.5, 10, k * 0.5)
+                                     : fixtures::wall(i + 1, k * 0.5, 0, k * 0.5, 10));
+  }
+  deriveTopology(computed);
+  std::vector<PlanEdit> edits;
+  for (int i = 0; i < 50; ++i) {
+    edits.push_back(edit::SetHeight{i + 1, 3.5});
+    if (i % 5 == 0)
+      edits.push_back(edit::MoveEndpoint{120 + i, WallEnd::B, {10.0 + 0.1 * i, 10.2}});
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const FloorPlan plan = applyEdits(computed, edits);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(plan.walls.size(), 200u);
+  EXPECT_LT(ms, 30.0);
+  std::printf("200 walls, %zu edits: %.2f ms\n", edits.size(), ms);
 }
