@@ -20,7 +20,7 @@ function(cicerone_gtest name subdir)
 endfunction()
 
 # One test program per core module, so a module's tests build without the others.
-foreach(module common geometry io sim people pipeline slam topology)
+foreach(module common geometry io sim people pipeline slam topology modeling)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/${module})
     cicerone_gtest(cicerone_${module}_tests core/${module} cicerone_${module})
   endif()
@@ -32,6 +32,10 @@ endif()
 # The map-revision tests drive the simulated corridor loop (tests/core/topology/loop_revision_scenario).
 if(TARGET cicerone_topology_tests)
   target_link_libraries(cicerone_topology_tests PRIVATE cicerone_sim)
+endif()
+# The floor-plan tests drive a guided tour through the simulator and the engine.
+if(TARGET cicerone_modeling_tests)
+  target_link_libraries(cicerone_modeling_tests PRIVATE cicerone_sim cicerone_pipeline)
 endif()
 cicerone_gtest(cicerone_driver_tests drivers cicerone_drivers)
 # End-to-end tests across core modules (simulator + SLAM + ...).
