@@ -2,6 +2,9 @@
 
 #include <QComboBox>
 #include <QFormLayout>
+#include <QGridLayout>
+#include <QImage>
+#include <QPixmap>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -74,6 +77,22 @@ NodeInspector::NodeInspector(QWidget* parent) : QWidget(parent) {
   other_row->addWidget(merge_);
   other_row->addWidget(connect_);
   layout->addLayout(other_row);
+  views_caption_ = new QLabel(this);
+  views_caption_->setObjectName("nodeViewsCaption");
+  views_caption_->setWordWrap(true);
+  layout->addWidget(views_caption_);
+  views_grid_ = new QGridLayout;
+  views_grid_->setSpacing(3);
+  for (int k = 0; k < 8; ++k) {
+    auto* l = new QLabel(this);
+    l->setObjectName(QStringLiteral("nodeView%1").arg(k));
+    l->setFixedSize(96, 72);
+    l->setAlignment(Qt::AlignCenter);
+    l->setStyleSheet("background: #202428; color: #9aa; font-size: 8pt;");
+    views_grid_->addWidget(l, k / 4, k % 4);
+    view_labels_.push_back(l);
+  }
+  layout->addLayout(views_grid_);
   layout->addStretch(1);
 
   connect(apply_, &QPushButton::clicked, this, [this] {
@@ -121,6 +140,9 @@ void NodeInspector::refresh() {
   for (QWidget* w : std::initializer_list<QWidget*>{label_, category_, notes_, apply_, delete_, other_, merge_, connect_})
     w->setEnabled(n != nullptr);
   if (!n) {
+    for (QLabel* l : view_labels_) l->setVisible(false);
+    views_caption_->clear();
+    views_shown_ = nullptr;
     title_->setText(tr("No node selected"));
     pose_->setText(tr("Click a node on the map to see it here; drag it to move it."));
     fields_for_ = 0;
@@ -143,6 +165,38 @@ void NodeInspector::refresh() {
     fields_for_ = n->id;
   }
   fillOthers();
+  showViews(*n);
+}
+
+void NodeInspector::showViews(const topology::Node& n) {
+  if (views_shown_ == n.views.get() && views_shown_) return;  // thumbnails are costly to remake
+  views_shown_ = n.views.get();
+  const int images = n.views ? n.views->images() : 0;
+  if (!n.views) {
+    views_caption_->setText(n.type == topology::NodeType::User
+                                ? tr("The robot looks around here: 8 views, every 45°.")
+                                : tr("An R-node has only the robot's front view."));
+  } else {
+    views_caption_->setText(tr("Look-around: %1 of 8 views, %2 with an image%3")
+                                .arg(n.views->views.size())
+                                .arg(images)
+                                .arg(n.views->complete ? QString() : tr(" (cut short)")));
+  }
+  for (std::size_t k = 0; k < view_labels_.size(); ++k) {
+    QLabel* l = view_labels_[k];
+    const topology::NodeView* v = n.views && k < n.views->views.size() ? &n.views->views[k] : nullptr;
+    if (v && v->image && v->image->image) {
+      const sensors::RgbImage& rgb = *v->image->image;
+      const QImage img(rgb.pixels.data(), rgb.width, rgb.height, 3 * rgb.width, QImage::Format_RGB888);
+      l->setPixmap(QPixmap::fromImage(img.scaled(l->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation)));
+      l->setToolTip(tr("%1° from where the robot stood").arg(qRound(v->heading * 180.0 / M_PI)));
+    } else {
+      l->setPixmap({});
+      l->setText(v ? tr("%1°: no image").arg(qRound(v->heading * 180.0 / M_PI)) : QString());
+      l->setToolTip({});
+    }
+    l->setVisible(n.type == topology::NodeType::User || v);
+  }
 }
 
 }  // namespace cicerone::widgets

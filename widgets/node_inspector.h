@@ -2,10 +2,12 @@
 
 #include <QWidget>
 #include <memory>
+#include <vector>
 
 #include "core/topology/node.h"
 
 class QComboBox;
+class QGridLayout;
 class QLabel;
 class QLineEdit;
 class QPlainTextEdit;
@@ -41,6 +43,7 @@ class NodeInspector : public QWidget {
  private:
   void refresh();
   void fillOthers();
+  void showViews(const topology::Node& node);
   int otherNode() const;
 
   std::shared_ptr<const topology::HybridMap> map_;
@@ -55,6 +58,10 @@ class NodeInspector : public QWidget {
   QPushButton* merge_;
   QPushButton* connect_;
   QPushButton* delete_;
+  QLabel* views_caption_;
+  QGridLayout* views_grid_;
+  std::vector<QLabel*> view_labels_;
+  const void* views_shown_ = nullptr;  ///< the NodeViews the thumbnails were made from
   /// The node the fields were loaded for: while she types in them, a new snapshot leaves them.
   int fields_for_ = 0;
 };

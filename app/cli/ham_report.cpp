@@ -23,7 +23,10 @@ QJsonObject hamReportJson(const topology::SessionEvaluation& ev, const topology:
                   {"truth", pose(n.truth)},
                   {"position_error", round4(n.position_error)},
                   {"heading_error", round4(n.heading_error)}};
-    if (n.type == topology::NodeType::User) o["made"] = n.at_curator ? "here" : "there";
+    if (n.type == topology::NodeType::User) {
+      o["made"] = n.at_curator ? "here" : "there";
+      o["look_around"] = QJsonObject{{"views", n.views}, {"images", n.images}};
+    }
     if (n.turn) o["at_turn"] = true;
     nodes.append(o);
   }
@@ -62,8 +65,13 @@ QJsonObject hamReportJson(const topology::SessionEvaluation& ev, const topology:
 }
 
 std::string hamSummary(const topology::SessionEvaluation& ev) {
-  int within = 0;
+  int within = 0, looked = 0, images = 0;
   double lo = 1e9, hi = 0.0;
+  for (const auto& n : ev.nodes)
+    if (n.type == topology::NodeType::User) {
+      looked += n.views == 8;
+      images += n.images;
+    }
   for (const auto& s : ev.spacings) {
     within += s.within;
     lo = std::min(lo, s.length);
@@ -75,10 +83,12 @@ std::string hamSummary(const topology::SessionEvaluation& ev) {
                 "R-nodes:          %d, position error mean %.3f m, max %.3f m\n"
                 "spacing:          %d of %zu stretches within 2-3 m (%.2f-%.2f m); %d not allowed by "
                 "the rules\n"
-                "turns > 20 deg:   %zu, %d without a node (and %d within 2 deg of 20 deg)\n",
+                "turns > 20 deg:   %zu, %d without a node (and %d within 2 deg of 20 deg)\n"
+                "look-around:      %d of %d U-nodes with all 8 views, %d images\n",
                 ev.u_nodes, ev.u_mean_error, ev.u_max_error, ev.r_nodes, ev.r_mean_error,
                 ev.r_max_error, within, ev.spacings.size(), ev.spacings.empty() ? 0.0 : lo, hi,
-                ev.spacing_violations, ev.turns.size(), ev.turns_missed, ev.marginal_turns_missed);
+                ev.spacing_violations, ev.turns.size(), ev.turns_missed, ev.marginal_turns_missed, looked,
+                ev.u_nodes, images);
   return buf;
 }
 

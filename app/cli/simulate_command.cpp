@@ -200,7 +200,12 @@ int runSimulate(const QStringList& args) {
   }
   if (parser.isSet("follow") || ham) {
     auto o = options.value();
-    if (!parser.isSet("camera-rate")) o.camera.enabled = false;  // not needed, and costly
+    // FOLLOW needs no camera, and it is costly; a guided session needs it for the look-around's
+    // views at each U-node (2 Hz is enough: the robot stands still for each picture).
+    if (!parser.isSet("camera-rate")) {
+      o.camera.enabled = ham;
+      o.camera.rate_hz = 2.0;
+    }
     o.curator_waits_beyond = parser.value("curator-waits").toDouble();
     if (!o.tour.empty() && !world->findTour(o.tour)) {
       std::fprintf(stderr, "simulate: no tour named '%s' in %s\n", o.tour.c_str(),

@@ -93,6 +93,8 @@ void Engine::push(sensors::Message message) {
   const double t = sensors::timestampOf(*item);
   bool for_workers = false;
   bool for_tracking = false;  // the sonar ring: obstacle avoidance only
+  std::shared_ptr<const sensors::LaserScan> new_scan;
+  std::shared_ptr<const sensors::CameraFrame> new_image;
   {
     std::lock_guard lock(latest_mutex_);
     source_time_ = t;
@@ -102,6 +104,7 @@ void Engine::push(sensors::Message message) {
           if constexpr (std::is_same_v<T, sensors::LaserScan>) {
             // Aliasing constructor: the scan lives inside the shared message, no copy.
             latest_scan_ = std::shared_ptr<const sensors::LaserScan>(item, &v);
+            new_scan = latest_scan_;
             scan_rate_.tick(t);
             for_workers = true;
           } else if constexpr (std::is_same_v<T, sensors::Odometry>) {
@@ -110,6 +113,7 @@ void Engine::push(sensors::Message message) {
             for_workers = true;
           } else if constexpr (std::is_same_v<T, sensors::CameraFrame>) {
             latest_camera_ = std::shared_ptr<const sensors::CameraFrame>(item, &v);
+            new_image = latest_camera_;
             camera_rate_.tick(t);
           } else if constexpr (std::is_same_v<T, sensors::GroundTruth>) {
             latest_ground_truth_ = v;
@@ -125,6 +129,14 @@ void Engine::push(sensors::Message message) {
           }
         },
         *item);
+  }
+  if (new_scan || new_image) {
+    // The look-around keeps the newest scan and image for its next stop.
+    std::lock_guard lock(control_mutex_);
+    if (look_around_.active()) {
+      if (new_scan) look_around_.onScan(new_scan);
+      if (new_image) look_around_.onImage(new_image);
+    }
   }
   if (for_workers) {
     tracking_queue_.push(item);
@@ -164,6 +176,8 @@ void Engine::mappingLoop() {
         guidance_.onScan(*s, s->has_odometry_pose ? s->odometry_pose : odometry_pose,
                          topology::Anchor{anchor.node, anchor.relative}, view.get(), people.get(),
                          tracking_.followStatus().target_id);
+        if (options_.look_around)
+          for (int id : guidance_.takeNewUserNodes()) startLookAround(id, s->timestamp);
       }
     mapping_queue_.done();
   }
@@ -198,8 +212,17 @@ void Engine::control(double t) {
   const bool fresh = Clock::now() - teleop_time_ <
                      std::chrono::duration<double>(options_.teleop_timeout_seconds);
   sensors::VelocityCommand cmd;
+  sensors::VelocityCommand look;
   if (emergency_stop_) {
+    look_around_.abort();  // the views taken so far stay with the node
+    lookAroundCommand(t, look);
     cmd = governor_.stopNow(t);
+  } else if (fresh && (teleop_linear_ != 0.0 || teleop_angular_ != 0.0) && look_around_.active()) {
+    look_around_.abort();  // she drives by hand: that wins
+    lookAroundCommand(t, look);
+    cmd = governor_.update({t, teleop_linear_, teleop_angular_}, t);
+  } else if (lookAroundCommand(t, look)) {
+    cmd = governor_.update(look, t);
   } else if (const auto follow = tracking_.followRequest()) {
     // FOLLOW drives; the governor still applies the limits and never lets it reverse.
     sensors::VelocityCommand want = *follow;
@@ -218,6 +241,50 @@ void Engine::control(double t) {
     if (command_listener_) command_listener_(cmd);
   }
   tracking_.commandSent(cmd);
+}
+
+geometry::Pose2 Engine::currentOdometryPose() const {
+  std::lock_guard lock(latest_mutex_);
+  if (latest_odometry_) return latest_odometry_->pose;
+  if (latest_scan_ && latest_scan_->has_odometry_pose) return latest_scan_->odometry_pose;  // CARMEN
+  return {};
+}
+
+void Engine::startLookAround(int node_id, double t) {
+  // Where she stood, so that FOLLOW finds her again after the turn (the tracker may lose her
+  // while she is behind the robot).
+  std::optional<Eigen::Vector2d> curator;
+  if (const auto frame = tracking_.latestFrame())
+    if (const auto* p = frame->find(tracking_.followStatus().target_id)) curator = p->position;
+  const geometry::Pose2 pose = currentOdometryPose();
+  std::lock_guard lock(control_mutex_);
+  if (look_around_.active()) look_around_.abort();
+  look_around_.start(node_id, t, pose);
+  curator_before_look_around_ = curator;
+  guidance_.setLookingAround(true);
+}
+
+bool Engine::lookAroundCommand(double t, sensors::VelocityCommand& want) {
+  if (look_around_.active()) {
+    want = look_around_.update(t, currentOdometryPose());
+  }
+  if (auto done = look_around_.takeFinished()) {
+    guidance_.attachViews(done->first, std::move(done->second));
+    guidance_.setLookingAround(false);
+    // FOLLOW goes on with her: the person nearest to where she stood, if she is still near it.
+    if (curator_before_look_around_ && tracking_.followStatus().state != people::FollowState::Off)
+      if (const auto frame = tracking_.latestFrame()) {
+        const people::TrackedPerson* best = nullptr;
+        for (const auto& p : frame->people)
+          if (p.seen && (p.position - *curator_before_look_around_).norm() < 1.2 &&
+              (!best || (p.position - *curator_before_look_around_).norm() <
+                            (best->position - *curator_before_look_around_).norm()))
+            best = &p;
+        if (best) tracking_.selectTarget(best->id);
+      }
+    curator_before_look_around_.reset();
+  }
+  return look_around_.active();
 }
 
 void Engine::setTeleop(double linear, double angular) {

@@ -15,6 +15,7 @@
 #include "core/pipeline/snapshot.h"
 #include "core/pipeline/guidance_worker.h"
 #include "core/pipeline/tracking_worker.h"
+#include "core/topology/look_around.h"
 
 namespace cicerone::slam {
 class LiveSlam;
@@ -37,6 +38,9 @@ struct EngineOptions {
   bool slam_enabled = false;
   slam::SlamOptions slam;
   TrackingWorkerOptions tracking;  ///< leg detection, people tracking, FOLLOW
+  /// At each new U-node (HERE or THERE) the robot turns in place and takes 8 views.
+  bool look_around = true;
+  topology::LookAroundOptions look_around_options;
 };
 
 /// The core engine: receives every message from a data source, runs the workers (tracking and
@@ -99,6 +103,12 @@ class Engine {
   void publisherLoop();
   void publish();
   void control(double t);
+  /// The look-around (control thread, under control_mutex_): its command, and what to do
+  /// when it is over. False when it is not under way.
+  bool lookAroundCommand(double t, sensors::VelocityCommand& want);
+  void startLookAround(int node_id, double t);
+  /// The newest odometry pose: wheel odometry, else the one a log recorded with its scan.
+  geometry::Pose2 currentOdometryPose() const;
   bool accept(const sensors::Message& m);
 
   const EngineOptions options_;
@@ -133,6 +143,8 @@ class Engine {
   std::chrono::steady_clock::time_point teleop_time_;
   std::atomic<bool> emergency_stop_{false};
   sensors::VelocityCommand last_command_;
+  topology::LookAround look_around_;
+  std::optional<Eigen::Vector2d> curator_before_look_around_;  ///< tracker frame
   bool command_sent_once_ = false;
   CommandListener command_listener_;
 

@@ -7,6 +7,18 @@ void GuidanceWorker::request(Command command) {
   pending_.push_back(std::move(command));
 }
 
+std::vector<int> GuidanceWorker::takeNewUserNodes() { return std::exchange(new_user_nodes_, {}); }
+
+void GuidanceWorker::setLookingAround(bool looking) {
+  std::lock_guard lock(mutex_);
+  looking_around_ = looking;
+}
+
+void GuidanceWorker::attachViews(int node_id, topology::NodeViews views) {
+  std::lock_guard lock(mutex_);
+  pending_views_.emplace_back(node_id, std::make_shared<const topology::NodeViews>(std::move(views)));
+}
+
 void GuidanceWorker::quit() {
   std::lock_guard lock(mutex_);
   quit_requested_ = true;
@@ -49,11 +61,17 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
                             const people::PeopleFrame* people, int target_id) {
   std::vector<Command> commands;
   bool quit = false;
+  std::optional<bool> looking;
+  std::vector<std::pair<int, std::shared_ptr<const topology::NodeViews>>> views;
   {
     std::lock_guard lock(mutex_);
     commands = std::exchange(pending_, {});
     quit = std::exchange(quit_requested_, false);
+    looking = std::exchange(looking_around_, std::nullopt);
+    views = std::exchange(pending_views_, {});
   }
+  if (looking) session_.setLookingAround(*looking);
+  for (auto& [id, v] : views) changed_ |= session_.map().setViews(id, std::move(v));
   session_.onPose(scan.timestamp, odometry_pose, anchor);
   std::vector<std::string> refused;
   for (const Command& c : commands) {
@@ -84,6 +102,7 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
       }
     }
     if (id == 0) refused.push_back("the guidance has ended (QUIT): no more nodes");
+    else if (c.where != Where::AtMapPoint) new_user_nodes_.push_back(id);  // the robot is there
     changed_ = true;
   }
   if (quit) {

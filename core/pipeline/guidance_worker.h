@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,13 @@ class GuidanceWorker {
   /// thread). The view shows them at once, and after every later update of the map.
   void setEdits(std::vector<topology::TopologyEdit> edits);
 
+  /// U-nodes made since the last call (the engine looks around at each), mapping thread.
+  std::vector<int> takeNewUserNodes();
+  /// The look-around at a node is under way (no dumps meanwhile) or over; any thread.
+  void setLookingAround(bool looking);
+  /// The look-around's views for a node; shown from the next scan on. Any thread.
+  void attachViews(int node_id, topology::NodeViews views);
+
   /// The computed map with the curator's edits, poses from the latest optimised trajectory.
   std::shared_ptr<const topology::HybridMap> view() const;
   /// The map as the robot computed it, without the curator's edits.
@@ -57,6 +65,9 @@ class GuidanceWorker {
   std::vector<Command> pending_;
   std::vector<std::string> messages_;
   bool quit_requested_ = false;
+  std::optional<bool> looking_around_;  ///< a change for the session, not yet applied
+  std::vector<std::pair<int, std::shared_ptr<const topology::NodeViews>>> pending_views_;
+  std::vector<int> new_user_nodes_;  // mapping thread only
   topology::GuidedSession session_;  // mapping thread only
   std::shared_ptr<const topology::HybridMap> computed_ = std::make_shared<topology::HybridMap>();
   std::vector<topology::TopologyEdit> edits_;

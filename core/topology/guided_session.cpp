@@ -8,7 +8,7 @@ void GuidedSession::onPose(sensors::Timestamp t, const geometry::Pose2& odometry
   last_pose_ = odometry_pose;
   last_anchor_ = anchor;
   last_time_ = t;
-  recorder_.offer(t, odometry_pose, anchor);
+  if (!looking_around_) recorder_.offer(t, odometry_pose, anchor);
 }
 
 int GuidedSession::createNodeHere(sensors::Timestamp t, const Eigen::Vector2d& curator_in_base,

@@ -30,6 +30,9 @@ class GuidedSession {
                       const std::string& notes = {});
   /// Ends the guidance: no more dumps or nodes (the map stays for review).
   void quit() { active_ = false; }
+  /// While the robot looks around at a node it is not on its way: no dumps (a turn in place
+  /// there is not a turn of the path).
+  void setLookingAround(bool looking) { looking_around_ = looking; }
   bool active() const { return active_; }
 
   HybridMap& map() { return map_; }
@@ -44,6 +47,7 @@ class GuidedSession {
   RNodeOptions r_options_;
   HybridMap map_;
   bool active_ = true;
+  bool looking_around_ = false;
   std::optional<geometry::Pose2> last_pose_;
   Anchor last_anchor_;
   sensors::Timestamp last_time_ = 0.0;

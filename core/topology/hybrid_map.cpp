@@ -98,6 +98,13 @@ bool HybridMap::addEdge(int from, int to) {
   return true;
 }
 
+bool HybridMap::setViews(int id, std::shared_ptr<const NodeViews> views) {
+  Node* n = findMutable(id);
+  if (!n) return false;
+  n->views = std::move(views);
+  return true;
+}
+
 const Node* HybridMap::find(int id) const {
   for (const Node& n : nodes_)
     if (n.id == id) return &n;

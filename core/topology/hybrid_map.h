@@ -33,6 +33,8 @@ class HybridMap {
   /// Merges `removed` into `kept`: kept takes its edges (one place seen twice).
   bool mergeNodes(int kept, int removed);
   bool addEdge(int from, int to);
+  /// The robot's look-around at a node (its local map).
+  bool setViews(int id, std::shared_ptr<const NodeViews> views);
 
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<Edge>& edges() const { return edges_; }

@@ -1,10 +1,12 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "core/geometry/pose2.h"
 #include "core/sensors/timestamp.h"
+#include "core/topology/node_views.h"
 
 namespace cicerone::topology {
 
@@ -45,6 +47,8 @@ struct Node {
 
   /// Map-frame pose from the anchor, as of the last update; see HybridMap::updatePoses.
   geometry::Pose2 pose;
+  /// A U-node's local map: the look-around's 8 views (shared, immutable; null until taken).
+  std::shared_ptr<const NodeViews> views;
 };
 
 /// An edge between two nodes, with the relative pose from `from` to `to` as last computed.

@@ -88,6 +88,10 @@ SessionEvaluation SessionEvaluator::evaluate(const HybridMap& map) const {
     r.type = n->type;
     r.label = n->label;
     r.created = n->created;
+    if (n->views) {
+      r.views = int(n->views->views.size());
+      r.images = n->views->images();
+    }
     r.estimate = T_world_map_ * n->pose;
     r.at_curator = n->offset.translation().norm() > 1e-9;
     r.truth = *robot;

@@ -23,6 +23,7 @@ struct NodeResult {
   double position_error = 0.0;
   double heading_error = 0.0;  ///< rad, absolute
   bool turn = false;           ///< the true path turns by more than the rule's angle here
+  int views = 0, images = 0;   ///< the look-around's stops and images at this node
 };
 
 /// A stretch of path between two consecutive nodes (robot's true path length between them).

@@ -51,6 +51,8 @@ pipeline::GuidanceWorker::Command there(const std::string& label) {
 TEST(EngineGuidance, NodesLandWhereTheRobotWasOnTheMap) {
   pipeline::EngineOptions options;
   options.slam_enabled = true;
+  // The scans here drive on whatever the engine commands: no look-around (LookAroundE2e has one).
+  options.look_around = false;
   pipeline::Engine engine(options);
   engine.start();
   Drive drive{engine};
