@@ -102,7 +102,10 @@ int main(int argc, char** argv) {
     }
     auto o = options.value();
     // A scripted curator leads the robot as the CLI's guided tours do: she waits for it.
-    if (parser.isSet(kScriptOption)) o.curator_waits_beyond = 2.3;
+    if (parser.isSet(kScriptOption)) {
+      o.curator_waits_beyond = 2.3;
+      o.curator_waits_for_look_around = 15.0;  // the robot looks around at each of her nodes
+    }
     opened = window.openSimulator(app_cli::worldFrom(parser), o);
   }
   auto speed = app_cli::speedFrom(parser, 1.0);

@@ -18,6 +18,9 @@
 namespace cicerone::cli {
 namespace {
 
+/// s a scripted curator stands after asking for a node: the look-around takes about 12 s.
+constexpr double kCuratorWaitsForLookAround = 15.0;
+
 /// A whole guided tour with FOLLOW, stepped in lock-step with the engine (every message is
 /// processed before the simulator steps on), so a run is deterministic and as fast as the CPU.
 int runFollowTour(sim::World world, sim::SimulatorOptions options, double duration,
@@ -207,6 +210,7 @@ int runSimulate(const QStringList& args) {
       o.camera.rate_hz = 2.0;
     }
     o.curator_waits_beyond = parser.value("curator-waits").toDouble();
+    if (ham) o.curator_waits_for_look_around = kCuratorWaitsForLookAround;
     if (!o.tour.empty() && !world->findTour(o.tour)) {
       std::fprintf(stderr, "simulate: no tour named '%s' in %s\n", o.tour.c_str(),
                    world->name.c_str());

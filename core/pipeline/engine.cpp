@@ -7,6 +7,13 @@
 
 namespace cicerone::pipeline {
 
+namespace {
+// After a look-around: for this long (s), a lost FOLLOW takes the person nearest to where the
+// curator stood, within this radius (m).
+constexpr double kReacquireSeconds = 8.0;
+constexpr double kReacquireRadius = 1.5;
+}  // namespace
+
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
@@ -271,18 +278,26 @@ bool Engine::lookAroundCommand(double t, sensors::VelocityCommand& want) {
   if (auto done = look_around_.takeFinished()) {
     guidance_.attachViews(done->first, std::move(done->second));
     guidance_.setLookingAround(false);
-    // FOLLOW goes on with her: the person nearest to where she stood, if she is still near it.
-    if (curator_before_look_around_ && tracking_.followStatus().state != people::FollowState::Off)
-      if (const auto frame = tracking_.latestFrame()) {
-        const people::TrackedPerson* best = nullptr;
-        for (const auto& p : frame->people)
-          if (p.seen && (p.position - *curator_before_look_around_).norm() < 1.2 &&
-              (!best || (p.position - *curator_before_look_around_).norm() <
-                            (best->position - *curator_before_look_around_).norm()))
-            best = &p;
-        if (best) tracking_.selectTarget(best->id);
+    reacquire_until_ = t + kReacquireSeconds;
+  }
+  // FOLLOW goes on with her: while she is lost after the turn, the person nearest to where
+  // she stood, if one is near it (she may have stepped on while the robot looked around).
+  if (curator_before_look_around_ && !look_around_.active()) {
+    const auto status = tracking_.followStatus();
+    const bool lost = status.state == people::FollowState::Waiting ||
+                      status.state == people::FollowState::Searching;
+    if (t > reacquire_until_ || status.state == people::FollowState::Off) {
+      curator_before_look_around_.reset();
+    } else if (const auto frame = tracking_.latestFrame(); frame && lost) {
+      const people::TrackedPerson* best = nullptr;
+      auto far = [&](const people::TrackedPerson& p) { return (p.position - *curator_before_look_around_).norm(); };
+      for (const auto& p : frame->people)
+        if (p.seen && far(p) < kReacquireRadius && (!best || far(p) < far(*best))) best = &p;
+      if (best) {
+        tracking_.selectTarget(best->id);
+        curator_before_look_around_.reset();
       }
-    curator_before_look_around_.reset();
+    }
   }
   return look_around_.active();
 }

@@ -145,6 +145,7 @@ class Engine {
   sensors::VelocityCommand last_command_;
   topology::LookAround look_around_;
   std::optional<Eigen::Vector2d> curator_before_look_around_;  ///< tracker frame
+  double reacquire_until_ = 0.0;
   bool command_sent_once_ = false;
   CommandListener command_listener_;
 

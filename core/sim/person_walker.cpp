@@ -92,7 +92,11 @@ void PersonWalker::move(double dt, bool blocked) {
     // Already here (e.g. a waypoint equal to the previous one): take its pause and go on.
     position_ = wp.position;
     pause_left_ = wp.pause;
-    for (const CuratorCommand& c : wp.commands) said_.emplace_back(now_ + c.delay, c);
+    for (const CuratorCommand& c : wp.commands) {
+      said_.emplace_back(now_ + c.delay, c);
+      const bool node = c.kind == CuratorCommand::Kind::NodeHere || c.kind == CuratorCommand::Kind::NodeThere;
+      if (node) pause_left_ = std::max(pause_left_, c.delay + wait_after_node_);
+    }
     const int n = int(walk_.waypoints.size());
     if (target_ + 1 < n) {
       ++target_;

@@ -28,6 +28,9 @@ class PersonWalker {
   /// `start` is where the person stands first (the curator's start, or the walk's first point).
   PersonWalker(Walk walk, Eigen::Vector2d start, PersonBody body, bool leaves_at_end);
 
+  /// After a node command, she stands this long (the robot looks around); see SimulatorOptions.
+  void setWaitAfterNodeCommands(double seconds) { wait_after_node_ = seconds; }
+
   /// Advances by dt seconds to simulation time t. `blocked`: something stands in the way (the
   /// robot), so the person waits where they are instead of walking on.
   void update(double t, double dt, bool blocked = false);
@@ -72,6 +75,7 @@ class PersonWalker {
   double phase_ = 0.0;
   Eigen::Vector2d swing_from_;
   double now_ = 0.0;
+  double wait_after_node_ = 0.0;
   std::vector<std::pair<double, CuratorCommand>> said_;  ///< (when, what), not yet taken
 };
 

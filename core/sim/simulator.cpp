@@ -108,6 +108,7 @@ struct Simulator::Impl {
     people.push_back({0, true,
                       PersonWalker(tour ? *tour : Walk{}, world.curator_start,
                                    drawBody(options.seed, 0, true), false)});
+    people.back().walker.setWaitAfterNodeCommands(options.curator_waits_for_look_around);
     if (options.visitors) {
       for (const Walk& v : world.visitors) {
         if (v.waypoints.empty()) continue;  // nowhere to appear (the loader never gives this)

@@ -71,6 +71,9 @@ struct SimulatorOptions {
   /// A curator leading the robot waits while it is farther than this behind her (m); 0 = she
   /// walks her tour regardless (the robot's 0.5 m/s cannot keep up with her 0.8 m/s).
   double curator_waits_beyond = 0.0;
+  /// A scripted curator who asks for a node stands this long after saying so (s), while the
+  /// robot looks around there (0: she keeps to her script's pauses).
+  double curator_waits_for_look_around = 0.0;
 };
 
 /// The virtual museum: robot, sensors and people, stepped at a fixed rate. Deterministic for a

@@ -10,7 +10,7 @@ namespace cicerone::topology {
 
 struct LookAroundOptions {
   int stops = 8;                  ///< views, evenly spread over a full turn (every 45°)
-  double turn_rate = 0.5;         ///< rad/s between stops
+  double turn_rate = 0.8;         ///< rad/s between stops (the base allows 60°/s)
   double slow_within = 0.25;      ///< rad before a stop: slow down to land on it
   double stop_tolerance = 0.02;   ///< rad: close enough to the stop's heading
   double settle = 0.3;            ///< s standing before the picture (no motion blur)
