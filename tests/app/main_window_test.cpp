@@ -262,11 +262,23 @@ void MainWindowTest::curatorCorrectsNodesAndUndoes() {
   w.setFollowEngaged(true);
   QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Following; }, 8000));
   QTest::qWait(1500);
+  auto shown = [&] { return w.session().topology(); };
+  auto views_of = [&](const std::string& label) -> std::shared_ptr<const topology::NodeViews> {
+    if (shown())
+      for (const auto& n : shown()->nodes())
+        if (n.label == label) return n.views;
+    return nullptr;
+  };
+  // The robot looks around at each node (8 views, shown in the inspector), then follows on.
   w.createNode(false, "Entrance", topology::NodeCategory::Room);
+  QVERIFY(waitFor([&] { return views_of("Entrance") != nullptr; }, 30000));
   QTest::qWait(2500);
   w.createNode(false, "Corridor", topology::NodeCategory::Corner);
-  auto shown = [&] { return w.session().topology(); };
   QVERIFY(waitFor([&] { return shown() && shown()->nodes().size() >= 2; }, 4000));
+  auto corridor_views = [&] { return views_of("Corridor"); };
+  QVERIFY(waitFor([&] { return corridor_views() != nullptr; }, 30000));
+  QVERIFY(corridor_views()->complete);
+  QCOMPARE(corridor_views()->images(), 8);
   w.session().setPaused(true);
   QTest::qWait(300);
   int id = 0;
@@ -284,6 +296,9 @@ void MainWindowTest::curatorCorrectsNodesAndUndoes() {
   QTest::mouseClick(canvas->viewport(), Qt::LeftButton, {}, at);
   QCOMPARE(w.nodeInspector()->node(), id);
   QCOMPARE(canvas->topologyItem()->selectedNode(), id);
+  auto* first_view = w.nodeInspector()->findChild<QLabel*>("nodeView0");
+  QVERIFY(first_view && !first_view->pixmap().isNull());
+  w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_node_views.png"));
 
   // Relabel from the inspector, then undo it.
   auto* label = w.nodeInspector()->findChild<QLineEdit*>("nodeLabel");
