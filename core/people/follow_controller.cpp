@@ -1,5 +1,7 @@
 #include "core/people/follow_controller.h"
 
+#include "core/geometry/angle.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -41,6 +43,7 @@ sensors::VelocityCommand FollowController::stop(double t, FollowState state) {
   if (status_.state == FollowState::Following && loss_time_ < 0.0)
     loss_time_ = state == FollowState::Waiting ? last_seen_ : t;
   status_.state = state;
+  status_.detouring = false;
   status_.turning_to_last_seen = false;
   status_.creeping_along_trail = false;
   return {t, 0.0, 0.0};
@@ -146,15 +149,24 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
 
   updateTrail(target->position, T_base_odom);
   // Aim at the farthest point of her trail the robot can drive to in a straight line (her
-  // herself when nothing is in between): it cuts her wiggles, never a door frame.
-  for (int i = int(trail_.size()) - 1; i > 0; --i) {
-    if (wayIsFree(T_base_odom * trail_[size_t(i)], her)) {
-      trail_.erase(trail_.begin(), trail_.begin() + i);
-      break;
+  // herself when nothing is in between): it cuts her wiggles, never a door frame. The points
+  // before it stay until they are reached: one scan that sees past a jamb (a wall seen edge-on
+  // from the doorway, a dropout) must not make the robot forget the way round it.
+  const size_t aim_index = farthestReachable(T_base_odom, her);
+  const Eigen::Vector2d aim =
+      trail_.empty() ? her : Eigen::Vector2d(T_base_odom * trail_[aim_index]);
+  const bool aim_free = wayIsFree(aim, her);
+  double heading_error = std::atan2(aim.y(), aim.x());
+  // No straight way to the aim (a jamb between): head for the free gap nearest to it.
+  status_.detouring = false;
+  if (!aim_free) {
+    const double length =
+        std::clamp(aim.norm(), options_.detour_min_length, options_.detour_length);
+    if (const auto gap = freeHeading(heading_error, length, her)) {
+      status_.detouring = std::abs(*gap - heading_error) > 1e-9;
+      heading_error = *gap;
     }
   }
-  const Eigen::Vector2d aim = trail_.empty() ? her : Eigen::Vector2d(T_base_odom * trail_.front());
-  const double heading_error = std::atan2(aim.y(), aim.x());
   const double face_error = status_.bearing;
 
   double v = options_.distance_gain * (status_.distance - options_.distance);
@@ -162,8 +174,17 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
   v *= std::max(0.0, std::cos(heading_error));  // turn first, then go
   v = std::min(v, std::max(0.0, options_.slow_gain * (free_ahead - options_.slow_margin)));
   if (crawling) v = std::min(v, options_.crawl_speed);
-  // Driving: steer along her trail; standing at distance: face her.
-  const double err = v > 0.05 ? heading_error : face_error;
+  // Driving, or held back from her by something ahead (turn on the spot towards the way
+  // round it): steer along her trail; standing at distance: face her.
+  const bool held_back = status_.distance - options_.distance > options_.held_back;
+  double err = v > 0.05 || held_back ? heading_error : face_error;
+  // Keep her in the laser's view: when she walks off to the side (a sharp turn of her path
+  // while the robot is still on the last stretch), slow down and turn towards her; a person
+  // who leaves the 180° view is lost, and finding her again costs far more.
+  if (std::abs(face_error) > options_.keep_in_view) {
+    v *= std::max(0.0, std::cos(face_error));
+    err = face_error;
+  }
   const double w =
       std::clamp(options_.bearing_gain * err, -options_.max_angular, options_.max_angular);
   status_.state = FollowState::Following;
@@ -173,6 +194,13 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
   last_velocity_ = target->velocity;
   has_last_ = true;
   return {t, v, w};
+}
+
+size_t FollowController::farthestReachable(const geometry::Pose2& T_base_odom,
+                                           const Eigen::Vector2d& her) const {
+  for (size_t i = trail_.size(); i-- > 1;)
+    if (wayIsFree(T_base_odom * trail_[i], her)) return i;
+  return 0;
 }
 
 bool FollowController::wayIsFree(const Eigen::Vector2d& to, const Eigen::Vector2d& her) const {
@@ -189,6 +217,43 @@ bool FollowController::wayIsFree(const Eigen::Vector2d& to, const Eigen::Vector2
     if (std::abs(u.x() * p.y() - u.y() * p.x()) < half_width) return false;
   }
   return true;
+}
+
+std::optional<double> FollowController::freeHeading(double bearing, double length,
+                                                    const Eigen::Vector2d& her) {
+  // The headings the laser sees (±90°), nearest to `bearing` first; on a tie the side of the
+  // last detour (no dithering between two gaps). A heading is free when the footprint (plus
+  // detour_margin) swept straight along it for `length` touches no return: what lies beside or
+  // behind the robot now is not in the way of a forward move.
+  const double half = options_.robot_radius + options_.detour_margin;
+  const double step = options_.detour_step;
+  const double limit = M_PI / 2;
+  auto free = [&](double phi) {
+    const Eigen::Vector2d u(std::cos(phi), std::sin(phi));
+    const Eigen::Vector2d end = length * u;
+    for (const Eigen::Vector2d& p : obstacles_) {
+      if ((p - her).norm() < 0.35) continue;  // her own legs
+      const double along = p.dot(u);
+      if (along <= 0.02) continue;
+      if ((along < length && std::abs(u.x() * p.y() - u.y() * p.x()) < half) ||
+          (p - end).norm() < half)
+        return false;
+    }
+    return true;
+  };
+  const double first = last_detour_side_ >= 0.0 ? 1.0 : -1.0;
+  for (int k = 0; k * step <= 2.0 * limit; ++k) {
+    for (double side : {first, -first}) {
+      const double phi = bearing + side * k * step;
+      if (std::abs(phi) > limit) continue;
+      if (free(phi)) {
+        if (k > 0) last_detour_side_ = side;
+        return phi;
+      }
+      if (k == 0) break;
+    }
+  }
+  return std::nullopt;
 }
 
 void FollowController::updateTrail(const Eigen::Vector2d& her, const geometry::Pose2& T_base_odom) {
@@ -219,40 +284,72 @@ sensors::VelocityCommand FollowController::wait(double t, const TrackedPerson* c
   sensors::VelocityCommand cmd = stop(t, FollowState::Waiting);
   status_.turning_to_last_seen = false;
   status_.creeping_along_trail = false;
-  if (wait_since_ < 0.0) wait_since_ = t;
-  if (!options_.turn_while_waiting || !has_last_ || t - wait_since_ < options_.wait_settle ||
-      status_.clearance < options_.safety_radius)
+  if (wait_since_ < 0.0) {
+    wait_since_ = t;
+    looked_ = false;
+  }
+  if (!options_.turn_while_waiting || !has_last_ || t - wait_since_ < options_.wait_settle)
     return cmd;
+  // The safety radius as when following: something in it ahead of the axle stops any creeping
+  // (turning on the spot sweeps nothing new); a jamb beside the robot only slows it.
+  bool blocked_ahead = false;
+  for (const Eigen::Vector2d& p : obstacles_)
+    blocked_ahead |= p.norm() < options_.safety_radius && p.x() > options_.beside;
+  const bool crawling = status_.clearance < options_.safety_radius;
+  auto turnTowards = [&](double bearing) {
+    return std::clamp(options_.wait_turn_gain * bearing, -options_.wait_turn_rate,
+                      options_.wait_turn_rate);
+  };
   // Where she is now, as far as anyone can tell: the tracker's prediction while it still
   // coasts her, else her last sighting carried on along her last velocity for a moment.
   const Eigen::Vector2d predicted =
       coasting ? coasting->position
                : Eigen::Vector2d(last_position_ +
                                  last_velocity_ * std::min(t - last_seen_, options_.wait_predict));
-  // Predict her through the door: creep along her trail (where she walked, seen free) towards
-  // where she was last seen, so that the robot looks round the frame she turned behind.
+  const Eigen::Vector2d b = T_base_odom * predicted;
+  const double bearing = std::atan2(b.y(), b.x());
+  // (1) She walked off out of the laser's view: look there first, turning on the spot (once
+  // per wait, so that the creep below does not fight it).
+  if (!looked_ && std::abs(bearing) > options_.keep_in_view) {
+    cmd.angular = turnTowards(bearing);
+    status_.turning_to_last_seen = true;
+    return cmd;
+  }
+  looked_ = true;
+  // (2) Predict her through the door: creep along her trail (where she walked, seen free)
+  // towards where she was last seen, so that the robot looks round the frame she turned
+  // behind. It aims at the farthest trail point it can reach in a straight line, or, with a
+  // jamb in between, at the free gap nearest to that way (seen free by the laser ahead).
   if (options_.creep_while_waiting && !trail_.empty()) {
     pruneTrail(T_base_odom);
     const Eigen::Vector2d last = T_base_odom * trail_.back();
     if (last.norm() > options_.creep_stop_short) {
-      const Eigen::Vector2d aim = T_base_odom * trail_.front();
-      const double err = std::atan2(aim.y(), aim.x());
       const Eigen::Vector2d nobody(1e9, 1e9);
-      cmd.angular =
-          std::clamp(options_.wait_turn_gain * err, -options_.wait_turn_rate, options_.wait_turn_rate);
-      if (std::abs(err) < options_.creep_heading && wayIsFree(aim, nobody) &&
+      const Eigen::Vector2d aim = T_base_odom * trail_[farthestReachable(T_base_odom, nobody)];
+      double err = std::atan2(aim.y(), aim.x());
+      bool free = wayIsFree(aim, nobody);
+      if (!free && std::abs(err) < M_PI / 2) {
+        const double length =
+            std::clamp(aim.norm(), options_.detour_min_length, options_.detour_length);
+        if (const auto gap = freeHeading(err, length, nobody)) {
+          err = *gap;
+          free = true;
+        }
+      }
+      cmd.angular = turnTowards(err);
+      if (std::abs(err) < options_.creep_heading && free && !blocked_ahead &&
           free_ahead_ > options_.slow_margin + 0.1)
-        cmd.linear = options_.creep_speed * std::cos(err);
+        cmd.linear = std::min(options_.creep_speed * std::cos(err),
+                              crawling ? options_.crawl_speed : options_.creep_speed);
       status_.turning_to_last_seen = true;
       status_.creeping_along_trail = cmd.linear > 0.0;
-      return cmd;
+      if (cmd.linear > 0.0 || std::abs(err) >= options_.wait_aligned) return cmd;
+      // Facing a way it cannot take: fall through and look towards her instead.
     }
   }
-  const Eigen::Vector2d b = T_base_odom * predicted;
-  const double bearing = std::atan2(b.y(), b.x());
+  // (3) No trail left (or none to take): turn on the spot towards where she went.
   if (std::abs(bearing) < options_.wait_aligned) return cmd;
-  cmd.angular = std::clamp(options_.wait_turn_gain * bearing, -options_.wait_turn_rate,
-                           options_.wait_turn_rate);
+  cmd.angular = turnTowards(bearing);
   status_.turning_to_last_seen = true;
   return cmd;
 }

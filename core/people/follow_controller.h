@@ -1,6 +1,7 @@
 #pragma once
 
 #include <deque>
+#include <optional>
 #include <vector>
 
 #include "core/geometry/pose2.h"
@@ -30,20 +31,32 @@ struct FollowOptions {
   double crawl_speed = 0.1;     ///< m/s past something beside it inside the safety radius
   /// Stopped by something ahead in the safety radius: turn on the spot away from it (slowly).
   bool turn_away_when_blocked = true;
-  double slow_margin = 0.35;    ///< m of free way ahead, beyond the footprint, at which v = 0
-  double slow_gain = 1.0;       ///< (m/s) per m of free way beyond slow_margin
-  double lookahead = 0.6;       ///< m: the robot steers to her trail this far ahead
-  double trail_spacing = 0.1;   ///< m between remembered points of her path
-  double way_margin = 0.2;      ///< m beside the footprint that a straight way must leave free
+  double slow_margin = 0.35;   ///< m of free way ahead, beyond the footprint, at which v = 0
+  double slow_gain = 1.0;      ///< (m/s) per m of free way beyond slow_margin
+  double lookahead = 0.6;      ///< m: the robot steers to her trail this far ahead
+  double trail_spacing = 0.1;  ///< m between remembered points of her path
+  double way_margin = 0.2;     ///< m beside the footprint that a straight way must leave free
+  // No straight way to the aim (a door jamb between the robot and her): the robot heads for the
+  // free direction nearest to it, among those the laser sees (a gap-following detour).
+  double detour_margin = 0.08;     ///< m beside the footprint that a detour heading leaves free
+  double detour_length = 1.0;      ///< m a detour heading must be free for (at most)...
+  double detour_min_length = 0.5;  ///< ...and at least (nearer aims: their distance)
+  double detour_step = 0.05;       ///< rad between the headings tried
+  /// m beyond the set distance at which the robot, stopped by what is ahead, turns on the spot
+  /// towards the way round it instead of facing her (she waits for it, it must come closer).
+  double held_back = 0.25;
+  /// rad of her bearing beyond which the robot turns towards her (and slows) to keep her in the
+  /// laser's view; when waiting, it first looks where she went if that is farther off than this.
+  double keep_in_view = 1.0;
   // Waiting: after the stop, turn in place (never translate) towards where she was last seen,
   // or where she was heading, so that a curator who stepped out of the 180° view round a door
   // frame comes back into it. A turn on the spot is not driving into the unseen.
   bool turn_while_waiting = true;
-  double wait_settle = 0.5;      ///< s stopped before the turn starts (the stop comes first)
-  double wait_turn_rate = 0.4;   ///< rad/s, slow: someone may be standing beside the robot
-  double wait_turn_gain = 1.0;   ///< (rad/s) per rad of her predicted bearing
-  double wait_aligned = 0.2;     ///< rad: she is predicted this close to straight ahead: stop turning
-  double wait_predict = 1.0;     ///< s her last velocity is carried forward (she walked on)
+  double wait_settle = 0.5;     ///< s stopped before the turn starts (the stop comes first)
+  double wait_turn_rate = 0.4;  ///< rad/s, slow: someone may be standing beside the robot
+  double wait_turn_gain = 1.0;  ///< (rad/s) per rad of her predicted bearing
+  double wait_aligned = 0.2;  ///< rad: she is predicted this close to straight ahead: stop turning
+  double wait_predict = 1.0;  ///< s her last velocity is carried forward (she walked on)
   // ...and before turning, creep forward along her trail (space she walked through, seen free)
   // towards where she was last seen: the robot looks round the door frame she turned behind.
   bool creep_while_waiting = true;
@@ -84,6 +97,11 @@ class FollowController {
   /// Nothing in a corridor as wide as the robot (plus way_margin) from the robot to `to`,
   /// apart from her legs (both in the base frame).
   bool wayIsFree(const Eigen::Vector2d& to, const Eigen::Vector2d& her) const;
+  /// The free heading (base frame, within the laser's ±90°) nearest to `bearing`: the footprint
+  /// plus detour_margin swept `length` along it touches no return except her legs.
+  std::optional<double> freeHeading(double bearing, double length, const Eigen::Vector2d& her);
+  /// The index of the farthest trail point with a free straight way (wayIsFree); 0 if none.
+  size_t farthestReachable(const geometry::Pose2& T_base_odom, const Eigen::Vector2d& her) const;
   void pruneTrail(const geometry::Pose2& T_base_odom);
   void updateTrail(const Eigen::Vector2d& her_odom, const geometry::Pose2& T_base_odom);
 
@@ -99,8 +117,10 @@ class FollowController {
   Eigen::Vector2d last_velocity_ = Eigen::Vector2d::Zero();
   bool has_last_ = false;
   std::vector<Eigen::Vector2d> obstacles_;  ///< this scan's returns, base frame
-  double free_ahead_ = 0.0;                  ///< m of free way straight ahead, this scan
-  double wait_since_ = -1.0;  ///< when the current wait began; < 0: not waiting
+  double free_ahead_ = 0.0;                 ///< m of free way straight ahead, this scan
+  double wait_since_ = -1.0;                ///< when the current wait began; < 0: not waiting
+  bool looked_ = false;            ///< this wait has turned towards where she went (or had no need)
+  double last_detour_side_ = 1.0;  ///< +1 left, −1 right: the side of the last detour
 };
 
 }  // namespace cicerone::people

@@ -40,6 +40,9 @@ struct FollowStatus {
   int losses = 0;               ///< times the target was lost
   double last_stop_time = 0.0;  ///< s from the last loss until the commanded speed was zero
   double max_stop_time = 0.0;   ///< s, the worst of those
+  /// Following, but heading for the free gap round something (a door jamb) that stands between
+  /// the robot and her trail, not straight at it.
+  bool detouring = false;
   /// Waiting, and turning in place towards where she was last seen (speed 0).
   bool turning_to_last_seen = false;
   /// Waiting, and creeping along her trail towards where she was last seen (≤ 0.15 m/s).

@@ -177,3 +177,98 @@ TEST(FollowController, CrawlsPastAJambBesideItButStopsForOneAhead) {
   EXPECT_EQ(ahead.linear, 0.0);
   EXPECT_EQ(f.status().state, FollowState::ObstacleStop);
 }
+
+namespace {
+
+struct Segment {
+  Eigen::Vector2d a, b;
+};
+
+double distanceToSegment(const Eigen::Vector2d& p, const Segment& s) {
+  const Eigen::Vector2d d = s.b - s.a;
+  const double u = std::clamp((p - s.a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  return (s.a + u * d - p).norm();
+}
+
+/// A 361-beam, 180° scan from `pose` (laser at the base centre) of walls and two legs.
+sensors::LaserScan castScan(const geometry::Pose2& pose, const std::vector<Segment>& walls,
+                            const Eigen::Vector2d& her, double t) {
+  sensors::LaserScan s = syntheticScan({}, 1e9, t);  // the beam layout; ranges below
+  const std::vector<Disc> legs = {{her + Eigen::Vector2d(0.0, 0.1), 0.06},
+                                  {her - Eigen::Vector2d(0.0, 0.1), 0.06}};
+  for (size_t i = 0; i < s.ranges.size(); ++i) {
+    const double a = pose.theta() + s.angle_min + double(i) * s.angle_increment;
+    const Eigen::Vector2d o = pose.translation(), d(std::cos(a), std::sin(a));
+    double r = 30.0;
+    for (const Segment& w : walls) {
+      // o + r d = w.a + u (w.b - w.a)
+      const Eigen::Vector2d e = w.b - w.a;
+      const double den = d.x() * e.y() - d.y() * e.x();
+      if (std::abs(den) < 1e-12) continue;
+      const Eigen::Vector2d q = w.a - o;
+      const double rr = (q.x() * e.y() - q.y() * e.x()) / den;
+      const double u = (q.x() * d.y() - q.y() * d.x()) / den;
+      if (rr > 0.0 && u >= 0.0 && u <= 1.0) r = std::min(r, rr);
+    }
+    for (const Disc& c : legs) {
+      const double b = d.dot(c.center - o);
+      const double disc = b * b - (c.center - o).squaredNorm() + c.radius * c.radius;
+      if (disc >= 0 && b - std::sqrt(disc) > 0) r = std::min(r, b - std::sqrt(disc));
+    }
+    s.ranges[i] = float(r);
+  }
+  return s;
+}
+
+}  // namespace
+
+// The museum's deadlock (main tour, seeds 2–5): she walked through a door and turned behind
+// its jamb, and waits for the robot 2.3 m away; the straight line to her crosses the jamb.
+// One scan from the doorway saw past the jamb (a wall seen edge-on), which used to make the
+// robot forget her way round it; then it faced her with the jamb ahead and stood for ever.
+TEST(FollowController, GetsRoundADoorJambToACuratorWaitingBehindIt) {
+  // A wall at x = 1.5 with a 1.2 m door (y from −0.6 to 0.6); the robot starts at the origin.
+  const std::vector<Segment> walls = {
+      {{1.5, 0.6}, {1.5, 6.0}}, {{1.5, -6.0}, {1.5, -0.6}}, {{6.0, -6.0}, {6.0, 6.0}}};
+  const std::vector<Eigen::Vector2d> path = {{0.9, 0.0}, {2.1, 0.0}, {2.2, 2.0}};
+  FollowController f;
+  f.selectTarget(1);
+  geometry::Pose2 robot;
+  Eigen::Vector2d her = path[0];
+  size_t leg = 1;
+  double min_clearance = 1e9;
+  bool glitched = false, through = false;
+  for (int k = 0; k < 600 && !through; ++k) {
+    const double t = 0.1 * k;
+    // She walks at 0.8 m/s, waiting while the robot is more than 2.3 m behind (the simulator).
+    const bool lagging = (robot.translation() - her).norm() > 2.3;
+    if (!lagging && leg < path.size()) {
+      const Eigen::Vector2d to = path[leg] - her;
+      if (to.norm() <= 0.08)
+        her = path[leg++];
+      else
+        her += 0.08 * to.normalized();
+    }
+    // One scan that sees neither wall nor jamb while the robot approaches the door.
+    const bool glitch = !glitched && leg == path.size() && robot.x() > 0.6;
+    glitched |= glitch;
+    const auto scan = glitch ? castScan(robot, {}, her, t) : castScan(robot, walls, her, t);
+    const auto cmd = f.update(frameWith(t, her), scan, robot);
+    ASSERT_GE(cmd.linear, 0.0);  // never backwards
+    ASSERT_LE(cmd.linear, f.options().max_linear + 1e-9);
+    ASSERT_LE(std::abs(cmd.angular), f.options().max_angular + 1e-9);
+    // The base follows the command for 0.1 s.
+    const double th = robot.theta() + 0.5 * 0.1 * cmd.angular;
+    robot = geometry::Pose2(robot.x() + 0.1 * cmd.linear * std::cos(th),
+                            robot.y() + 0.1 * cmd.linear * std::sin(th),
+                            robot.theta() + 0.1 * cmd.angular);
+    for (const Segment& w : walls)
+      min_clearance = std::min(
+          min_clearance, distanceToSegment(robot.translation(), w) - f.options().robot_radius);
+    through = robot.x() > 1.8 && (robot.translation() - her).norm() < 2.0;
+  }
+  EXPECT_TRUE(glitched);
+  EXPECT_TRUE(through) << "stuck at " << robot.x() << ", " << robot.y() << " heading "
+                       << robot.theta() << ", she is at " << her.x() << ", " << her.y();
+  EXPECT_GT(min_clearance, 0.05);  // never touched the jamb
+}
