@@ -184,7 +184,12 @@ void Engine::mappingLoop() {
                          topology::Anchor{anchor.node, anchor.relative}, view.get(), people.get(),
                          tracking_.followStatus().target_id);
         if (options_.look_around)
-          for (int id : guidance_.takeNewUserNodes()) startLookAround(id, s->timestamp);
+          if (auto ids = guidance_.takeNewUserNodes(); !ids.empty()) {
+            // Started by the control thread at its next message, so that a lock-step run
+            // (simulator, tests) starts it at the same step whatever the threads' timing.
+            std::lock_guard lock(control_mutex_);
+            pending_look_around_ = ids.back();
+          }
       }
     mapping_queue_.done();
   }
@@ -264,14 +269,17 @@ void Engine::startLookAround(int node_id, double t) {
   if (const auto frame = tracking_.latestFrame())
     if (const auto* p = frame->find(tracking_.followStatus().target_id)) curator = p->position;
   const geometry::Pose2 pose = currentOdometryPose();
-  std::lock_guard lock(control_mutex_);
-  if (look_around_.active()) look_around_.abort();
+  if (look_around_.active()) {
+    look_around_.abort();  // a newer node: the older one keeps the views it has
+    if (auto done = look_around_.takeFinished()) guidance_.attachViews(done->first, std::move(done->second));
+  }
   look_around_.start(node_id, t, pose);
   curator_before_look_around_ = curator;
   guidance_.setLookingAround(true);
 }
 
 bool Engine::lookAroundCommand(double t, sensors::VelocityCommand& want) {
+  if (pending_look_around_) startLookAround(*std::exchange(pending_look_around_, std::nullopt), t);
   if (look_around_.active()) {
     want = look_around_.update(t, currentOdometryPose());
   }

@@ -103,8 +103,8 @@ class Engine {
   void publisherLoop();
   void publish();
   void control(double t);
-  /// The look-around (control thread, under control_mutex_): its command, and what to do
-  /// when it is over. False when it is not under way.
+  /// The look-around (control thread, under control_mutex_): starts a pending one, gives its
+  /// command, and does what is due when it is over. False when it is not under way.
   bool lookAroundCommand(double t, sensors::VelocityCommand& want);
   void startLookAround(int node_id, double t);
   /// The newest odometry pose: wheel odometry, else the one a log recorded with its scan.
@@ -146,6 +146,7 @@ class Engine {
   topology::LookAround look_around_;
   std::optional<Eigen::Vector2d> curator_before_look_around_;  ///< tracker frame
   double reacquire_until_ = 0.0;
+  std::optional<int> pending_look_around_;  ///< a new U-node's id, from the mapping thread
   bool command_sent_once_ = false;
   CommandListener command_listener_;
 
