@@ -18,6 +18,7 @@
 #include <QToolButton>
 #include <QUndoStack>
 
+#include "app/floor_plan_controller.h"
 #include "app/node_dialog.h"
 #include "app/topology_edit_command.h"
 #include "app/session_controller.h"
@@ -25,6 +26,7 @@
 #include "core/slam/slam_map_view.h"
 #include "drivers/simulator_source.h"
 #include "widgets/camera_view.h"
+#include "widgets/floor_plan_item.h"
 #include "widgets/lidar_view.h"
 #include "widgets/node_inspector.h"
 #include "widgets/topology_item.h"
@@ -33,6 +35,7 @@
 #include "widgets/status_field.h"
 #include "widgets/teleop_pad.h"
 #include "widgets/topology_item.h"
+#include "widgets/wall_inspector.h"
 
 namespace cicerone::app {
 
@@ -116,8 +119,11 @@ void MainWindow::buildDocks() {
   auto* model = dock(tr("3D model"), "dock.model", model_view_, Qt::LeftDockWidgetArea);
   auto* pad = dock(tr("Drive"), "dock.drive", teleop_pad_, Qt::LeftDockWidgetArea);
   node_dock_ = dock(tr("Node"), "dock.node", node_inspector_, Qt::RightDockWidgetArea);
+  wall_inspector_ = new widgets::WallInspector;
+  wall_dock_ = dock(tr("Wall"), "dock.wall", wall_inspector_, Qt::RightDockWidgetArea);
   splitDockWidget(lidar, camera, Qt::Vertical);
   tabifyDockWidget(camera, node_dock_);
+  tabifyDockWidget(node_dock_, wall_dock_);
   camera->raise();
   splitDockWidget(model, pad, Qt::Vertical);
   resizeDocks({model, lidar}, {420, 460}, Qt::Horizontal);
@@ -344,12 +350,20 @@ void MainWindow::buildMenus() {
   redo->setObjectName("redoAction");
   edit->addActions({undo, redo});
 
+  floor_plan_ = new FloorPlanController(
+      {map_canvas_, model_view_, wall_inspector_, undo_stack_, statusBar()}, this);
+  connect(wall_inspector_, &widgets::WallInspector::heightEdited, wall_dock_, &QWidget::raise);
+  connect(map_canvas_->floorPlanItem(), &widgets::FloorPlanItem::wallSelected, wall_dock_, &QWidget::raise);
+  connect(model_view_, &widgets::ModelView::wallPicked, wall_dock_, &QWidget::raise);
+
   auto* session = menuBar()->addMenu(tr("&Session"));
   session->addActions({start_action_, pause_action_, step_action_, stop_action_});
   session->addSeparator();
   session->addAction(follow_action_);
   session->addActions({node_here_action_, node_there_action_, quit_guidance_action_});
   session->addAction(estop_action_);
+
+  floor_plan_->addActions(menuBar()->addMenu(tr("&Map")));
 
   view_menu_ = menuBar()->addMenu(tr("&View"));
   for (auto* d : findChildren<QDockWidget*>()) view_menu_->addAction(d->toggleViewAction());
@@ -517,6 +531,7 @@ void MainWindow::onSourceChanged() {
   undo_stack_->clear();
   topology_edits_.clear();
   node_inspector_->setMap(nullptr);
+  floor_plan_->reset(session_->world());
   lidar_view_->resetTimeOrigin();
   camera_view_->resetTimeOrigin();
   time_origin_.reset();
@@ -538,6 +553,7 @@ void MainWindow::onSourceChanged() {
 void MainWindow::onSnapshot(const pipeline::SnapshotPtr& snap) {
   if (!snap) return;
   map_canvas_->showSnapshot(*snap);
+  floor_plan_->setSnapshot(snap);
   node_inspector_->setMap(snap->topology);
   camera_view_->setFrame(snap->camera);
   if (snap->ground_truth) model_view_->setRobotPose(snap->ground_truth->robot);

@@ -24,10 +24,12 @@ class ModelView;
 class NodeInspector;
 class StatusField;
 class TeleopPad;
+class WallInspector;
 }  // namespace cicerone::widgets
 
 namespace cicerone::app {
 
+class FloorPlanController;
 class SessionController;
 
 /// The main window: the map in the middle, lidar, camera, 3D model and drive pad as docks,
@@ -57,6 +59,8 @@ class MainWindow : public QMainWindow {
   widgets::ModelView* modelView() const { return model_view_; }
   widgets::NodeInspector* nodeInspector() const { return node_inspector_; }
   QUndoStack* undoStack() const { return undo_stack_; }
+  FloorPlanController* floorPlan() const { return floor_plan_; }
+  widgets::WallInspector* wallInspector() const { return wall_inspector_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -95,6 +99,9 @@ class MainWindow : public QMainWindow {
   widgets::TeleopPad* teleop_pad_ = nullptr;
   widgets::NodeInspector* node_inspector_ = nullptr;
   QDockWidget* node_dock_ = nullptr;
+  widgets::WallInspector* wall_inspector_ = nullptr;
+  QDockWidget* wall_dock_ = nullptr;
+  FloorPlanController* floor_plan_ = nullptr;  ///< the floor plan job, its edits and views
   QUndoStack* undo_stack_ = nullptr;
   std::vector<topology::TopologyEdit> topology_edits_;  ///< in force: the undo stack's
 

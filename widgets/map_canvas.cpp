@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/geometry/angle.h"
+#include "widgets/floor_plan_item.h"
 #include "widgets/map_canvas_items.h"
 #include "widgets/topology_item.h"
 #include "widgets/slam_map_layer.h"
@@ -65,6 +66,9 @@ MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), scene_(new QGraph
   slam_layer_ = std::make_unique<SlamMapLayer>(SlamMapLayer::Groups{
       layerGroup(Layer::Occupancy), layerGroup(Layer::OccupancyWalls), layerGroup(Layer::SubmapOutlines),
       layerGroup(Layer::SlamTrajectory), layerGroup(Layer::LoopClosures)});
+
+  floor_plan_item_ = new FloorPlanItem;
+  layerGroup(Layer::FloorPlan)->addToGroup(floor_plan_item_);
 
   topology_item_ = new TopologyItem;
   layerGroup(Layer::Nodes)->addToGroup(topology_item_);

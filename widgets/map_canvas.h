@@ -16,6 +16,7 @@ namespace cicerone::widgets {
 class PointChunkItem;
 class RobotItem;
 class SlamMapLayer;
+class FloorPlanItem;
 class TopologyItem;
 
 /// The map: a scene in metres (y up) with one layer per kind of content, zoom about the
@@ -34,6 +35,7 @@ class MapCanvas : public QGraphicsView {
     Trajectory,      ///< odometry trajectory
     SlamTrajectory,  ///< optimised trajectory
     LoopClosures,
+    FloorPlan,       ///< the vector floor plan, editable
     Nodes,           ///< the guided session's U-nodes and edges
     Robot,
     kCount
@@ -55,6 +57,7 @@ class MapCanvas : public QGraphicsView {
   /// R-nodes are the robot's own; the curator sees them only when she asks.
   void setRobotNodesVisible(bool visible);
   TopologyItem* topologyItem() const { return topology_item_; }
+  FloorPlanItem* floorPlanItem() const { return floor_plan_item_; }
 
   int updatesShown() const { return updates_shown_; }
   std::size_t pointsShown() const;
@@ -92,6 +95,7 @@ class MapCanvas : public QGraphicsView {
   QGraphicsPathItem* ground_truth_item_ = nullptr;
   RobotItem* robot_item_ = nullptr;
   TopologyItem* topology_item_ = nullptr;
+  FloorPlanItem* floor_plan_item_ = nullptr;
   QPoint press_pos_;
   int dragging_node_ = 0;  ///< a node held by the mouse (the view does not pan meanwhile)
   std::unique_ptr<SlamMapLayer> slam_layer_;

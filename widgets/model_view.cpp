@@ -1,6 +1,9 @@
 #include "widgets/model_view.h"
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkRenderWindow.h>
 #include <vtkAssembly.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -24,7 +27,10 @@
 #include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <QAction>
+#include <QToolBar>
 #include <QVBoxLayout>
+#include <functional>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -33,6 +39,8 @@
 #include "core/geometry/pose2.h"
 #include "core/sim/texture.h"
 #include "core/sim/world.h"
+#include "core/topology/hybrid_map.h"
+#include "widgets/plan_model_layer.h"
 #include "widgets/vtk_widget.h"
 
 namespace cicerone::widgets {
@@ -164,6 +172,37 @@ vtkSmartPointer<vtkActor> obstacleActor(const sim::Obstacle& o) {
 struct ModelView::Impl {
   VtkWidget* view = nullptr;
   vtkNew<SiteInteractorStyle> style;
+  std::unique_ptr<PlanModelLayer> plan;
+  // Picking: a left press and release within a few pixels is a click, not an orbit.
+  vtkNew<vtkCallbackCommand> click_observer;
+  int press_at[2] = {0, 0};
+  std::function<void(int)> picked;
+  bool plan_fitted = false;  ///< the camera was fitted to a plan once (no ground truth)
+  bool have_world = false;
+  QAction* wireframe_action = nullptr;
+  QAction* ground_truth_action = nullptr;
+
+  static void onClick(vtkObject* caller, unsigned long event, void* client, void*) {
+    auto* self = static_cast<Impl*>(client);
+    auto* interactor = static_cast<vtkRenderWindowInteractor*>(caller);
+    const int* p = interactor->GetEventPosition();
+    if (event == vtkCommand::LeftButtonPressEvent) {
+      self->press_at[0] = p[0];
+      self->press_at[1] = p[1];
+      return;
+    }
+    if (std::abs(p[0] - self->press_at[0]) + std::abs(p[1] - self->press_at[1]) > 4) return;
+    if (const int id = self->plan->wallAt(p[0], p[1]); id && self->picked) self->picked(id);
+  }
+
+  /// Site bounds for the camera: the ground truth's, grown by the plan's.
+  void growBoundsByPlan() {
+    double b[6];
+    if (!plan->bounds(b)) return;
+    if (!have_world) std::copy(b, b + 6, bounds);
+    for (int i : {0, 2, 4}) bounds[i] = std::min(bounds[i], b[i]);
+    for (int i : {1, 3, 5}) bounds[i] = std::max(bounds[i], b[i]);
+  }
   std::vector<vtkSmartPointer<vtkProp3D>> ground_truth;
   vtkSmartPointer<vtkAssembly> robot;
   bool ground_truth_visible = true;
@@ -219,6 +258,38 @@ ModelView::ModelView(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   impl_->robot = impl_->makeRobot();
   impl_->robot->VisibilityOff();
   renderer->AddActor(impl_->robot);
+  impl_->plan = std::make_unique<PlanModelLayer>(renderer);
+  impl_->picked = [this](int id) { emit wallPicked(id); };
+  impl_->click_observer->SetCallback(&Impl::onClick);
+  impl_->click_observer->SetClientData(impl_.get());
+  impl_->view->interactor()->AddObserver(vtkCommand::LeftButtonPressEvent, impl_->click_observer);
+  impl_->view->interactor()->AddObserver(vtkCommand::LeftButtonReleaseEvent, impl_->click_observer);
+
+  auto* bar = new QToolBar(this);
+  bar->setObjectName("modelToolBar");
+  bar->setIconSize(QSize(16, 16));
+  bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  impl_->wireframe_action = bar->addAction(tr("Wireframe"));
+  impl_->wireframe_action->setObjectName("modelWireframe");
+  impl_->wireframe_action->setCheckable(true);
+  impl_->wireframe_action->setChecked(true);
+  impl_->wireframe_action->setToolTip(tr("The floor plan's walls as outlines (off: solid)"));
+  connect(impl_->wireframe_action, &QAction::toggled, this, &ModelView::setPlanWireframe);
+  QAction* floor = bar->addAction(tr("Floor and ceiling"));
+  floor->setObjectName("modelFloorCeiling");
+  floor->setCheckable(true);
+  connect(floor, &QAction::toggled, this, &ModelView::setFloorAndCeilingVisible);
+  impl_->ground_truth_action = bar->addAction(tr("Ground truth"));
+  impl_->ground_truth_action->setObjectName("modelGroundTruth");
+  impl_->ground_truth_action->setCheckable(true);
+  impl_->ground_truth_action->setChecked(true);
+  impl_->ground_truth_action->setToolTip(
+      tr("The simulator's true walls, to compare the floor plan with (simulator only)"));
+  connect(impl_->ground_truth_action, &QAction::toggled, this, &ModelView::setGroundTruthVisible);
+  bar->addSeparator();
+  bar->addAction(tr("Top"), this, &ModelView::viewFromTop)->setObjectName("modelTop");
+  bar->addAction(tr("Perspective"), this, &ModelView::viewInPerspective)->setObjectName("modelPerspective");
+  layout->insertWidget(0, bar);
   resetCamera();
 }
 
@@ -279,6 +350,8 @@ void ModelView::setGroundTruthWorld(const sim::World& world) {
   }
   impl_->bounds[4] = 0.0;
   impl_->bounds[5] = std::max(max_height, 0.5);
+  impl_->have_world = !world.walls.empty();
+  impl_->growBoundsByPlan();
 
   for (const auto& prop : impl_->ground_truth) {
     prop->SetVisibility(impl_->ground_truth_visible);
@@ -290,6 +363,7 @@ void ModelView::setGroundTruthWorld(const sim::World& world) {
 void ModelView::setGroundTruthVisible(bool visible) {
   if (impl_->ground_truth_visible == visible) return;
   impl_->ground_truth_visible = visible;
+  if (impl_->ground_truth_action->isChecked() != visible) impl_->ground_truth_action->setChecked(visible);
   for (const auto& prop : impl_->ground_truth) prop->SetVisibility(visible);
   impl_->sceneChanged();
 }
@@ -316,6 +390,7 @@ void ModelView::setRobotVisible(bool visible) {
 }
 
 void ModelView::resetCamera() {
+  impl_->view->renderer()->GetActiveCamera()->ParallelProjectionOff();
   const double* b = impl_->bounds;
   const double cx = (b[0] + b[1]) / 2.0, cy = (b[2] + b[3]) / 2.0;
   const double radius = std::max({b[1] - b[0], b[3] - b[2], 1.0}) / 2.0;
@@ -328,6 +403,91 @@ void ModelView::resetCamera() {
   impl_->view->renderer()->ResetCamera(impl_->bounds);
   camera->Dolly(1.2);  // ResetCamera fits a bounding sphere: too far for a flat site
   impl_->sceneChanged();
+}
+
+void ModelView::viewInPerspective() { resetCamera(); }
+
+void ModelView::viewFromTop() {
+  const double* b = impl_->bounds;
+  const double cx = (b[0] + b[1]) / 2.0, cy = (b[2] + b[3]) / 2.0;
+  const double radius = std::max({b[1] - b[0], b[3] - b[2], 1.0}) / 2.0;
+  vtkCamera* camera = impl_->view->renderer()->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetFocalPoint(cx, cy, 0.0);
+  camera->SetPosition(cx, cy, 10.0 * radius + b[5]);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  int w = 0, h = 0;
+  if (const int* size = impl_->view->renderWindow()->GetSize()) {
+    w = size[0];
+    h = size[1];
+  }
+  const double aspect = (w > 0 && h > 0) ? double(w) / h : 1.0;
+  // Parallel scale is half the height shown: the site with a 10 % margin, whatever the aspect.
+  camera->SetParallelScale(1.1 * std::max((b[3] - b[2]) / 2.0, (b[1] - b[0]) / 2.0 / aspect));
+  impl_->sceneChanged();
+}
+
+void ModelView::setFloorPlan(const modeling::FloorPlan& plan) {
+  impl_->plan->setPlan(plan);
+  // Without a ground truth the plan is the site: frame it the first time it appears.
+  if (!impl_->plan_fitted && planQuads() > 0) {
+    impl_->plan_fitted = true;
+    impl_->growBoundsByPlan();
+    if (!impl_->have_world) resetCamera();
+  }
+  impl_->sceneChanged();
+}
+
+void ModelView::setSelectedWall(int id) {
+  impl_->plan->setSelectedWall(id);
+  impl_->sceneChanged();
+}
+
+void ModelView::setPlanWireframe(bool wireframe) {
+  impl_->plan->setWireframe(wireframe);
+  if (impl_->wireframe_action->isChecked() != wireframe) impl_->wireframe_action->setChecked(wireframe);
+  impl_->sceneChanged();
+}
+
+bool ModelView::isPlanWireframe() const { return impl_->plan->isWireframe(); }
+
+void ModelView::setFloorAndCeilingVisible(bool visible) {
+  impl_->plan->setFloorAndCeilingVisible(visible);
+  impl_->sceneChanged();
+}
+
+void ModelView::setPath(const std::vector<geometry::Pose2>& trajectory,
+                        std::shared_ptr<const topology::HybridMap> nodes) {
+  impl_->plan->setPath(trajectory, nodes.get());
+  impl_->sceneChanged();
+}
+
+void ModelView::setMapToWorld(const geometry::Pose2& T_world_map) {
+  impl_->plan->setMapToWorld(T_world_map);
+  impl_->plan_fitted = false;
+  impl_->sceneChanged();
+}
+
+std::size_t ModelView::planQuads() const { return impl_->plan->quadCount(); }
+
+int ModelView::wallAt(const QPoint& p) {
+  VtkWidget* v = impl_->view;
+  const QPoint in_view = v->mapFrom(this, p);
+  const double dpr = v->devicePixelRatioF();
+  return impl_->plan->wallAt(in_view.x() * dpr, (v->height() - in_view.y()) * dpr - 1.0);
+}
+
+std::optional<QPoint> ModelView::wallOnScreen(int id) const {
+  const auto c = impl_->plan->wallCentre(id);
+  if (!c) return std::nullopt;
+  vtkRenderer* r = impl_->view->renderer();
+  r->SetWorldPoint(c->x(), c->y(), c->z(), 1.0);
+  r->WorldToDisplay();
+  const double* d = r->GetDisplayPoint();
+  VtkWidget* v = impl_->view;
+  const double dpr = v->devicePixelRatioF();
+  const QPoint in_view(int(std::lround(d[0] / dpr)), int(std::lround(v->height() - (d[1] + 1.0) / dpr)));
+  return v->mapTo(const_cast<ModelView*>(this), in_view);
 }
 
 void ModelView::setTexturePixelsPerMetre(double pixels_per_metre) {

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <QPoint>
 #include <QWidget>
 #include <memory>
+#include <optional>
+#include <vector>
 
 // Forward declarations keep moc fast: this header must not include VTK (or Eigen-heavy core).
 namespace cicerone::sim {
@@ -10,14 +13,24 @@ struct World;
 namespace cicerone::geometry {
 class Pose2;
 }
+namespace cicerone::modeling {
+struct FloorPlan;
+}
+namespace cicerone::topology {
+class HybridMap;
+}
 
 namespace cicerone::widgets {
 
 class VtkWidget;
 
-/// The 3D view of the site: the simulator's ground truth (textured walls, floor, obstacles) as a
-/// layer that can be hidden, and the robot's current pose. Renders only when something changes
-/// or the user interacts (left drag: orbit, middle: pan, right drag or wheel: zoom).
+/// The 3D view of the site: the floor plan's walls extruded to their heights (wireframe or
+/// solid, optional floor and ceiling), the optimised trajectory and the session's nodes, the
+/// simulator's ground truth (textured walls, floor, obstacles) as a layer that can be hidden or
+/// overlaid for comparison, and the robot's current pose. A click on a wall picks it
+/// (wallPicked). A small toolbar switches the styles and the standard views. Renders only when
+/// something changes or the user interacts (left drag: orbit, middle: pan, right drag or wheel:
+/// zoom).
 class ModelView : public QWidget {
   Q_OBJECT
 
@@ -36,12 +49,37 @@ class ModelView : public QWidget {
 
   /// Looks at the whole site from above and to the south.
   void resetCamera();
+  /// Standard views: straight down (parallel projection, north up), and resetCamera's perspective.
+  void viewFromTop();
+  void viewInPerspective();
+
+  /// The floor plan (map frame), shown through setMapToWorld; its 3D is rebuilt at every call.
+  void setFloorPlan(const modeling::FloorPlan& plan);
+  void setSelectedWall(int id);
+  void setPlanWireframe(bool wireframe);
+  bool isPlanWireframe() const;
+  void setFloorAndCeilingVisible(bool visible);
+  /// The optimised trajectory and the nodes (map frame).
+  void setPath(const std::vector<geometry::Pose2>& trajectory,
+               std::shared_ptr<const topology::HybridMap> nodes);
+  /// Where the map frame lies in the world frame of the ground truth (identity without one).
+  void setMapToWorld(const geometry::Pose2& T_world_map);
+  /// Number of wall quads shown.
+  std::size_t planQuads() const;
+  /// The wall under a point of this widget; 0 if none.
+  int wallAt(const QPoint& widget_point);
+  /// Where the middle of a wall appears in this widget (for tests and tooltips).
+  std::optional<QPoint> wallOnScreen(int id) const;
 
   /// Wall texture resolution used by the next setGroundTruthWorld() (default 64 px/m).
   void setTexturePixelsPerMetre(double pixels_per_metre);
 
   int framesRendered() const;
   VtkWidget* vtkWidget() const;
+
+ signals:
+  /// The curator clicked a wall in 3D (not a drag).
+  void wallPicked(int id);
 
  private:
   struct Impl;

@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
 #include <QToolButton>
 #include <QTranslator>
@@ -23,6 +24,10 @@
 #include "core/slam/slam_map_view.h"
 #include "widgets/vtk_widget.h"
 #include "widgets/vtk_window.h"
+#include <QDoubleSpinBox>
+#include "app/floor_plan_controller.h"
+#include "widgets/floor_plan_item.h"
+#include "widgets/wall_inspector.h"
 
 using namespace cicerone;
 
@@ -35,6 +40,7 @@ class MainWindowTest : public QObject {
   void followFromTheToolbarAndTakeOverByHand();
   void guidedTourLeavesLabelledNodesOnTheMap();
   void curatorCorrectsNodesAndUndoes();
+  void floorPlanFromTheMenuEditedIn2DFollowedIn3D();
   void italianTranslationIsSelectable();
 };
 
@@ -329,6 +335,131 @@ void MainWindowTest::curatorCorrectsNodesAndUndoes() {
   QVERIFY(node());
   QVERIFY(!node()->corrected_pose);
   QCOMPARE(node()->label, std::string("Corridor"));
+}
+
+void MainWindowTest::floorPlanFromTheMenuEditedIn2DFollowedIn3D() {
+  app::MainWindow w;
+  w.resize(1600, 1000);
+  w.show();
+  w.activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(&w));
+  QVERIFY(w.openSimulator("museum", testOptions()));
+  w.setSpeed(4.0);
+  w.startSession();
+  w.setFollowEngaged(true);
+  QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Following; }, 8000));
+  // The robot follows the curator out of the entrance hall for a while.
+  QTest::qWait(9000);
+  w.session().setPaused(true);
+  QTest::qWait(300);
+
+  // Map → Extract floor plan: in the background, the window stays responsive.
+  app::FloorPlanController* plan = w.floorPlan();
+  QAction* extract = w.findChild<QAction*>("extractFloorPlanAction");
+  QVERIFY(extract);
+  QMenu* map_menu = nullptr;
+  for (QAction* a : w.menuBar()->actions())
+    if (a->menu() && a->menu()->actions().contains(extract)) map_menu = a->menu();
+  QVERIFY(map_menu);
+  QSignalSpy done(plan, &app::FloorPlanController::extractionFinished);
+  QElapsedTimer t;
+  t.start();
+  extract->trigger();
+  QVERIFY(plan->isExtracting());
+  QVERIFY(!extract->isEnabled());
+  QVERIFY(done.wait(30000));
+  qInfo("floor plan from the live map: %zu walls, %zu corners, %zu openings, %lld ms",
+        plan->plan().walls.size(), plan->plan().corners.size(), plan->plan().openings.size(),
+        t.elapsed());
+  QVERIFY(plan->plan().walls.size() >= 4);
+  QVERIFY(extract->isEnabled());
+  widgets::ModelView* model = w.modelView();
+  QCOMPARE(model->planQuads(), plan->plan().walls.size());
+
+  // The longest wall, clicked on the canvas: selected there, in 3D and in the inspector.
+  const modeling::Wall* longest = &plan->plan().walls.front();
+  for (const auto& wall : plan->plan().walls)
+    if (wall.length() > longest->length()) longest = &wall;
+  const int id = longest->id;
+  const Eigen::Vector2d a = longest->a, b = longest->b;
+  widgets::MapCanvas* canvas = w.mapCanvas();
+  const Eigen::Vector2d mid = 0.5 * (a + b);
+  canvas->centerOn(mid.x(), mid.y());
+  QTest::qWait(100);
+  QTest::mouseClick(canvas->viewport(), Qt::LeftButton, {}, canvas->mapFromScene(QPointF(mid.x(), mid.y())));
+  QCOMPARE(plan->selectedWall(), id);
+  QCOMPARE(canvas->floorPlanItem()->selectedWall(), id);
+  QCOMPARE(w.wallInspector()->wall(), id);
+
+  // Drag its end A 25 px along the wall, away from it: one edit on the undo stack, the 3D
+  // view rebuilt and rendered again.
+  canvas->centerOn(a.x(), a.y());
+  QTest::qWait(100);
+  const QPoint from = canvas->mapFromScene(QPointF(a.x(), a.y()));
+  const Eigen::Vector2d out = (a - b).normalized();
+  const QPoint to = from + QPoint(int(std::lround(25 * out.x())), int(std::lround(-25 * out.y())));
+  const int undo_before = w.undoStack()->count();
+  const int frames_before = model->framesRendered();
+  QTest::mousePress(canvas->viewport(), Qt::LeftButton, {}, from);
+  QTest::mouseMove(canvas->viewport(), (from + to) / 2);
+  QTest::mouseMove(canvas->viewport(), to);
+  QTest::mouseRelease(canvas->viewport(), Qt::LeftButton, {}, to);
+  QCOMPARE(w.undoStack()->count(), undo_before + 1);
+  QVERIFY(w.undoStack()->undoText().contains(QString::number(id)));
+  const modeling::Wall* moved = plan->plan().findWall(id);
+  QVERIFY(moved);
+  qInfo("wall %d: %.2f m long, dragged to %.2f m; the refresh took %.1f ms", id, (b - a).norm(),
+        moved->length(), plan->lastRefreshMilliseconds());
+  QVERIFY(moved->length() > (b - a).norm() + 0.2);
+  QVERIFY(waitFor([&] { return model->framesRendered() > frames_before; }, 2000));
+  QCOMPARE(model->planQuads(), plan->plan().walls.size());
+
+  // Her height, typed in the inspector.
+  auto* height = w.wallInspector()->findChild<QDoubleSpinBox*>("wallHeight");
+  QVERIFY(height);
+  height->setValue(4.2);
+  QCOMPARE(plan->plan().findWall(id)->height, 4.2);
+  QCOMPARE(w.undoStack()->count(), undo_before + 2);
+
+  // A wall clicked in 3D is selected on the canvas and in the inspector.
+  model->resetCamera();
+  model->vtkWidget()->grabFramebuffer();
+  int picked = 0;
+  QPoint at;
+  for (const auto& wall : plan->plan().walls) {
+    const auto p = model->wallOnScreen(wall.id);
+    if (wall.id != id && p && model->rect().contains(*p) && model->wallAt(*p) == wall.id) {
+      picked = wall.id;
+      at = *p;
+      break;
+    }
+  }
+  QVERIFY(picked);
+  QTest::mouseClick(model->vtkWidget()->vtkWindow(), Qt::LeftButton, {}, model->vtkWidget()->mapFrom(model, at));
+  QTRY_COMPARE(plan->selectedWall(), picked);
+  QCOMPARE(canvas->floorPlanItem()->selectedWall(), picked);
+  QCOMPARE(w.wallInspector()->wall(), picked);
+  QDir().mkpath(CICERONE_ARTIFACTS_DIR);
+  w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_floor_plan.png"));
+
+  // Undo both: the computed plan again, in 2D and 3D.
+  w.undoStack()->undo();
+  w.undoStack()->undo();
+  QVERIFY(plan->edits().empty());
+  const modeling::Wall* back = plan->plan().findWall(id);
+  QVERIFY(back);
+  QVERIFY((back->a - a).norm() < 1e-9);
+  QCOMPARE(back->height, plan->computedPlan().findWall(id)->height);
+  QCOMPARE(canvas->floorPlanItem()->plan().findWall(id)->a, a);
+
+  // Redo, then a re-run of the extraction keeps the moved end.
+  w.undoStack()->redo();
+  const Eigen::Vector2d moved_a = plan->plan().findWall(id)->a;
+  QSignalSpy again(plan, &app::FloorPlanController::extractionFinished);
+  extract->trigger();
+  QVERIFY(again.wait(30000));
+  QVERIFY(plan->plan().findWall(id));
+  QVERIFY((plan->plan().findWall(id)->a - moved_a).norm() < 1e-9);
 }
 
 void MainWindowTest::italianTranslationIsSelectable() {

@@ -31,6 +31,8 @@ cicerone_widget_test(widget_model_view ModelViewTest)
 cicerone_widget_test(widget_status_field StatusFieldTest)
 cicerone_widget_test(widget_people_overlay PeopleOverlayTest)
 cicerone_widget_test(widget_topology_item TopologyItemTest)
+cicerone_widget_test(widget_floor_plan_item FloorPlanItemTest)
+cicerone_widget_test(widget_plan_model_view PlanModelViewTest)
 
 # ---- no_qt5_in_binaries ---------------------------------------------------------------------
 # Fails if `ldd` of any listed binary names a Qt5 library (Debian builds VTK's Qt module,

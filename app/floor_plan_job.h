@@ -1,0 +1,51 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <memory>
+#include <thread>
+
+#include "core/modeling/extraction_options.h"
+#include "core/modeling/floor_plan.h"
+#include "core/modeling/floor_plan_extractor.h"
+#include "core/modeling/live_map_scans.h"
+#include "core/pipeline/snapshot.h"
+
+namespace cicerone::app {
+
+/// The floor-plan extraction of a live session, in a thread of its own: the SLAM map of a
+/// snapshot into a grid, virtual scans cast from the optimised trajectory, then
+/// core/modeling's extraction. Progress and the result come back as signals on the GUI thread.
+/// Cancel stops the casting at once; the extraction itself (0.1–0.8 s) runs to its end and its
+/// result is then dropped.
+class FloorPlanJob : public QObject {
+  Q_OBJECT
+ public:
+  explicit FloorPlanJob(QObject* parent = nullptr);
+  ~FloorPlanJob() override;
+
+  /// Starts on `snapshot` (it must hold a SLAM map); false if a run is going on or there is no map.
+  bool start(pipeline::SnapshotPtr snapshot, modeling::ExtractionOptions options = {},
+             modeling::LiveScanOptions cast = {});
+  void cancel();
+  bool isRunning() const { return running_; }
+
+ signals:
+  /// 0 … 100, with what is being done.
+  void progress(int percent, const QString& stage);
+  void finished(const cicerone::modeling::FloorPlan& plan,
+                const cicerone::modeling::ExtractionReport& report);
+  void cancelled();
+
+ private:
+  void run(pipeline::SnapshotPtr snapshot, modeling::ExtractionOptions options,
+           modeling::LiveScanOptions cast);
+  void report(int percent, const QString& stage);
+
+  std::thread thread_;
+  std::atomic<bool> cancel_{false};
+  bool running_ = false;  ///< GUI thread only
+};
+
+}  // namespace cicerone::app
