@@ -7,6 +7,7 @@
 #include <QTimer>
 #include <QTranslator>
 
+#include "app/floor_plan_controller.h"
 #include "app/main_window.h"
 #include "app/session_controller.h"
 #include "app/simulator_options_cli.h"
@@ -33,6 +34,10 @@ const QCommandLineOption kLogOption("log", "Replay a CARMEN log (.clf, .gz, .bz2
 const QCommandLineOption kLangOption("lang", "Interface language (en, it).", "code");
 const QCommandLineOption kShotOption("screenshot", "Save a screenshot of the window.", "png");
 const QCommandLineOption kQuitOption("quit-after", "Quit after this many seconds.", "s");
+const QCommandLineOption kPlanOption("floor-plan-after",
+                                     "Extract the floor plan after this many seconds, as Map → "
+                                     "Extract floor plan does (for scripts and screenshots).",
+                                     "s");
 const QCommandLineOption kFollowOption("follow", "Engage FOLLOW as soon as the session starts.");
 const QCommandLineOption kScriptOption("scripted-curator",
                                        "Simulator: the curator's tour commands (nodes with labels, "
@@ -45,7 +50,8 @@ void setUpParser(QCommandLineParser& parser) {
   parser.addHelpOption();
   parser.addVersionOption();
   app_cli::addSimulatorOptions(parser);
-  parser.addOptions({kLogOption, kLangOption, kShotOption, kQuitOption, kFollowOption, kScriptOption});
+  parser.addOptions({kLogOption, kLangOption, kShotOption, kQuitOption, kFollowOption, kScriptOption,
+                     kPlanOption});
 }
 
 void setApplicationNames() {
@@ -115,6 +121,10 @@ int main(int argc, char** argv) {
   if (opened && parser.isSet(kScriptOption)) window.session().setScriptedCurator(true);
   if (opened && (parser.isSet(kFollowOption) || parser.isSet(kScriptOption))) window.setFollowEngaged(true);
 
+  if (parser.isSet(kPlanOption)) {
+    const int ms = int(parser.value(kPlanOption).toDouble() * 1000.0);
+    QTimer::singleShot(ms, &window, [&window] { window.floorPlan()->extract(); });
+  }
   if (parser.isSet(kQuitOption)) {
     const int ms = int(parser.value(kQuitOption).toDouble() * 1000.0);
     const QString shot = parser.value(kShotOption);

@@ -262,6 +262,8 @@ ModelView::ModelView(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   impl_->picked = [this](int id) { emit wallPicked(id); };
   impl_->click_observer->SetCallback(&Impl::onClick);
   impl_->click_observer->SetClientData(impl_.get());
+  // Passive: called even while the style holds the mouse focus (between press and release).
+  impl_->click_observer->PassiveObserverOn();
   impl_->view->interactor()->AddObserver(vtkCommand::LeftButtonPressEvent, impl_->click_observer);
   impl_->view->interactor()->AddObserver(vtkCommand::LeftButtonReleaseEvent, impl_->click_observer);
 

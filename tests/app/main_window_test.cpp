@@ -435,7 +435,14 @@ void MainWindowTest::floorPlanFromTheMenuEditedIn2DFollowedIn3D() {
     }
   }
   QVERIFY(picked);
-  QTest::mouseClick(model->vtkWidget()->vtkWindow(), Qt::LeftButton, {}, model->vtkWidget()->mapFrom(model, at));
+  // Straight to the VTK window (QTest's window clicks do not reach a native child under Xvfb).
+  QWindow* vtk = model->vtkWidget()->vtkWindow();
+  const QPointF in_vtk = model->vtkWidget()->mapFrom(model, at);
+  for (auto [type, buttons] : {std::pair{QEvent::MouseButtonPress, Qt::LeftButton},
+                               std::pair{QEvent::MouseButtonRelease, Qt::NoButton}}) {
+    QMouseEvent e(type, in_vtk, vtk->mapToGlobal(in_vtk), Qt::LeftButton, buttons, Qt::NoModifier);
+    QCoreApplication::sendEvent(vtk, &e);
+  }
   QTRY_COMPARE(plan->selectedWall(), picked);
   QCOMPARE(canvas->floorPlanItem()->selectedWall(), picked);
   QCOMPARE(w.wallInspector()->wall(), picked);

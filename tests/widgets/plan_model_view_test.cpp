@@ -1,5 +1,6 @@
 // The floor plan in the 3D view: N walls give N quads, a click on a wall picks it, the styles
 // and the standard views render.
+#include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTest>
 #include <QToolBar>
@@ -16,6 +17,14 @@
 using namespace cicerone;
 
 namespace {
+
+// Straight to the VTK window, as VtkWidgetTest does (QTest's window clicks do not reach a
+// native child window under Xvfb).
+void sendMouse(QWindow* w, QEvent::Type type, QPoint pos, Qt::MouseButton button,
+               Qt::MouseButtons buttons) {
+  QMouseEvent event(type, QPointF(pos), w->mapToGlobal(QPointF(pos)), button, buttons, Qt::NoModifier);
+  QCoreApplication::sendEvent(w, &event);
+}
 
 /// `n` walls around a rectangle of n/4 rooms in a row, each 4 m wide: varied heights.
 modeling::FloorPlan rooms(int n) {
@@ -85,12 +94,14 @@ class PlanModelViewTest : public QObject {
     QSignalSpy picked(&view, &widgets::ModelView::wallPicked);
     widgets::VtkWindow* window = view.vtkWidget()->vtkWindow();
     const QPoint in_window = view.vtkWidget()->mapFrom(&view, *view.wallOnScreen(14));
-    QTest::mouseClick(window, Qt::LeftButton, {}, in_window);
+    sendMouse(window, QEvent::MouseButtonPress, in_window, Qt::LeftButton, Qt::LeftButton);
+    sendMouse(window, QEvent::MouseButtonRelease, in_window, Qt::LeftButton, Qt::NoButton);
     QTRY_COMPARE(picked.count(), 1);
     QCOMPARE(picked.at(0).at(0).toInt(), 14);
-    QTest::mousePress(window, Qt::LeftButton, {}, in_window);
-    QTest::mouseMove(window, in_window + QPoint(40, 10));
-    QTest::mouseRelease(window, Qt::LeftButton, {}, in_window + QPoint(40, 10));
+    const QPoint away = in_window + QPoint(40, 10);
+    sendMouse(window, QEvent::MouseButtonPress, in_window, Qt::LeftButton, Qt::LeftButton);
+    sendMouse(window, QEvent::MouseMove, away, Qt::NoButton, Qt::LeftButton);
+    sendMouse(window, QEvent::MouseButtonRelease, away, Qt::LeftButton, Qt::NoButton);
     QTest::qWait(50);
     QCOMPARE(picked.count(), 1);
   }
@@ -114,7 +125,7 @@ class PlanModelViewTest : public QObject {
     const int before = view.framesRendered();
     const QImage top = view.vtkWidget()->grabFramebuffer();
     QVERIFY(view.framesRendered() > before);
-    // From the top every wall is seen: the id-14 wall is on screen and pickable.
+    // From the top every wall is seen: the id-14 wall is on screen.
     const auto at = view.wallOnScreen(14);
     QVERIFY(at && view.rect().contains(*at));
     view.viewInPerspective();
