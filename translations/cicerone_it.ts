@@ -2,310 +2,447 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="it_IT" sourcelanguage="en">
 <context>
+    <name>cicerone::app::FloorPlanController</name>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="28"/>
+        <source>E&amp;xtract floor plan</source>
+        <translation>E&amp;strai la pianta</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="31"/>
+        <source>Walls, corners and doors from the SLAM map, in the background; your corrections are kept</source>
+        <translation>Muri, angoli e porte dalla mappa SLAM, in background; le tue correzioni restano</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="34"/>
+        <source>&amp;Cancel extraction</source>
+        <translation>&amp;Annulla l&apos;estrazione</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="37"/>
+        <source>&amp;Draw wall</source>
+        <translation>&amp;Disegna un muro</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="40"/>
+        <source>Press, drag and release on the map to draw a missing wall</source>
+        <translation>Premi, trascina e rilascia sulla mappa per disegnare un muro mancante</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="45"/>
+        <source>D&amp;elete selected wall</source>
+        <translation>E&amp;limina il muro selezionato</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="50"/>
+        <source>Show floor &amp;plan</source>
+        <translation>Mostra la &amp;pianta</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="63"/>
+        <source>Cancel</source>
+        <translation>Annulla</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="73"/>
+        <source>Floor plan extraction cancelled.</source>
+        <translation>Estrazione della pianta annullata.</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="125"/>
+        <source>No SLAM map yet: start a session and let the robot map first.</source>
+        <translation>Ancora nessuna mappa SLAM: avvia una sessione e lascia prima mappare il robot.</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="131"/>
+        <source>Extracting the floor plan</source>
+        <translation>Estrazione della pianta</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="154"/>
+        <source>Floor plan: %1 walls, %2 corners, %3 openings in %4 s.</source>
+        <translation>Pianta: %1 muri, %2 angoli, %3 aperture in %4 s.</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="160"/>
+        <source>%1 walls kept their ids; %2 of your %3 corrections apply.</source>
+        <translation>%1 muri hanno mantenuto il loro id; %2 delle tue %3 correzioni si applicano.</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="225"/>
+        <source>Move a corner of wall %1</source>
+        <translation>Sposta un angolo del muro %1</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="226"/>
+        <source>Move an end of wall %1</source>
+        <translation>Sposta un&apos;estremità del muro %1</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="228"/>
+        <source>Split wall %1</source>
+        <translation>Dividi il muro %1</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="230"/>
+        <source>Merge walls %1 and %2</source>
+        <translation>Unisci i muri %1 e %2</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="232"/>
+        <source>Delete wall %1</source>
+        <translation>Elimina il muro %1</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="234"/>
+        <source>Draw wall %1</source>
+        <translation>Disegna il muro %1</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_controller.cpp" line="236"/>
+        <source>Set the height of wall %1 to %2 m</source>
+        <translation>Imposta l&apos;altezza del muro %1 a %2 m</translation>
+    </message>
+</context>
+<context>
+    <name>cicerone::app::FloorPlanJob</name>
+    <message>
+        <location filename="../app/floor_plan_job.cpp" line="47"/>
+        <source>Reading the SLAM map</source>
+        <translation>Lettura della mappa SLAM</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_job.cpp" line="50"/>
+        <location filename="../app/floor_plan_job.cpp" line="55"/>
+        <source>Scanning the map from the trajectory</source>
+        <translation>Scansione della mappa dalla traiettoria</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_job.cpp" line="59"/>
+        <source>Fitting walls</source>
+        <translation>Ricerca dei muri</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_job.cpp" line="64"/>
+        <source>Done</source>
+        <translation>Fatto</translation>
+    </message>
+</context>
+<context>
     <name>cicerone::app::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cpp" line="41"/>
+        <location filename="../app/main_window.cpp" line="44"/>
         <source>Cicerone</source>
         <translation>Cicerone</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="58"/>
+        <location filename="../app/main_window.cpp" line="61"/>
         <source>Following person #%1.</source>
         <translation>Segue la persona n. %1.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="89"/>
+        <location filename="../app/main_window.cpp" line="92"/>
         <source>cursor %1, %2 m</source>
         <translation>cursore %1, %2 m</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="114"/>
+        <location filename="../app/main_window.cpp" line="117"/>
         <source>Lidar</source>
         <translation>Lidar</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="115"/>
+        <location filename="../app/main_window.cpp" line="118"/>
         <source>Camera</source>
         <translation>Telecamera</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="116"/>
+        <location filename="../app/main_window.cpp" line="119"/>
         <source>3D model</source>
         <translation>Modello 3D</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="117"/>
+        <location filename="../app/main_window.cpp" line="120"/>
         <source>Drive</source>
         <translation>Guida</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="118"/>
+        <location filename="../app/main_window.cpp" line="121"/>
         <source>Node</source>
         <translation>Nodo</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="131"/>
+        <location filename="../app/main_window.cpp" line="123"/>
+        <source>Wall</source>
+        <translation>Muro</translation>
+    </message>
+    <message>
+        <location filename="../app/main_window.cpp" line="137"/>
         <source>&amp;Start</source>
         <translation>&amp;Avvia</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="133"/>
+        <location filename="../app/main_window.cpp" line="139"/>
         <source>Start or resume the session (Ctrl+R)</source>
         <translation>Avvia o riprendi la sessione (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="136"/>
+        <location filename="../app/main_window.cpp" line="142"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pausa</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="143"/>
+        <location filename="../app/main_window.cpp" line="149"/>
         <source>S&amp;tep</source>
         <translation>&amp;Passo</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="145"/>
+        <location filename="../app/main_window.cpp" line="151"/>
         <source>Paused: advance to the next laser scan (Ctrl+T)</source>
         <translation>In pausa: avanza alla prossima scansione laser (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="148"/>
+        <location filename="../app/main_window.cpp" line="154"/>
         <source>St&amp;op</source>
         <translation>&amp;Ferma</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="149"/>
+        <location filename="../app/main_window.cpp" line="155"/>
         <source>End the session and close the source</source>
         <translation>Termina la sessione e chiudi la sorgente</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="155"/>
-        <location filename="../app/main_window.cpp" line="581"/>
+        <location filename="../app/main_window.cpp" line="161"/>
+        <location filename="../app/main_window.cpp" line="597"/>
         <source>EMERGENCY STOP</source>
         <translation>ARRESTO DI EMERGENZA</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="159"/>
+        <location filename="../app/main_window.cpp" line="165"/>
         <source>Stops the robot at once and keeps it stopped until released (Space or Esc engages; click to release)</source>
         <translation>Ferma subito il robot e lo tiene fermo finché non viene rilasciato (Spazio o Esc lo attivano; clic per rilasciare)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="163"/>
+        <location filename="../app/main_window.cpp" line="169"/>
         <source>FOLLOW</source>
         <translation>SEGUI</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="166"/>
+        <location filename="../app/main_window.cpp" line="172"/>
         <source>Follow the curator: the nearest moving person within 1 m in front of the robot, or the person you click in the lidar view (F). Driving by hand ends it.</source>
         <translation>Segue la curatrice: la persona in movimento più vicina entro 1 m davanti al robot, oppure la persona su cui si fa clic nella vista lidar (F). La guida manuale lo interrompe.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="171"/>
+        <location filename="../app/main_window.cpp" line="177"/>
         <source>Node HERE</source>
         <translation>Nodo QUI</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="173"/>
+        <location filename="../app/main_window.cpp" line="179"/>
         <source>CREATE-A-NODE-HERE: register a place where the curator stands (needs FOLLOW) (N)</source>
         <translation>CREA-UN-NODO-QUI: registra un luogo dove si trova la curatrice (serve SEGUI) (N)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="177"/>
+        <location filename="../app/main_window.cpp" line="183"/>
         <source>Node THERE</source>
         <translation>Nodo LÌ</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="179"/>
+        <location filename="../app/main_window.cpp" line="185"/>
         <source>CREATE-A-NODE-THERE: register a place where the robot is (Shift+N). Shift+click on the map: a node there.</source>
         <translation>CREA-UN-NODO-LÌ: registra un luogo dove si trova il robot (Maiusc+N). Maiusc+clic sulla mappa: un nodo lì.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="183"/>
+        <location filename="../app/main_window.cpp" line="189"/>
         <source>QUIT guidance</source>
         <translation>FINE guida</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="184"/>
+        <location filename="../app/main_window.cpp" line="190"/>
         <source>End the guidance: no more nodes; the map stays for review</source>
         <translation>Termina la guida: niente più nodi; la mappa resta per la revisione</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="188"/>
+        <location filename="../app/main_window.cpp" line="194"/>
         <source>Guidance ended. The map and its nodes stay for review.</source>
         <translation>Guida terminata. La mappa e i suoi nodi restano per la revisione.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="191"/>
+        <location filename="../app/main_window.cpp" line="197"/>
         <source>&amp;Fit map</source>
         <translation>&amp;Adatta mappa</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="204"/>
+        <location filename="../app/main_window.cpp" line="210"/>
         <source>Emergency stop engaged: the robot will not move until you release it.</source>
         <translation>Arresto di emergenza attivo: il robot non si muoverà finché non lo rilasci.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="206"/>
+        <location filename="../app/main_window.cpp" line="212"/>
         <source>Emergency stop released.</source>
         <translation>Arresto di emergenza rilasciato.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="214"/>
+        <location filename="../app/main_window.cpp" line="220"/>
         <source>FOLLOW on: walk in front of the robot, within 1 m.</source>
         <translation>SEGUI attivo: camminate davanti al robot, entro 1 m.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="215"/>
+        <location filename="../app/main_window.cpp" line="221"/>
         <source>FOLLOW off.</source>
         <translation>SEGUI disattivato.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="235"/>
+        <location filename="../app/main_window.cpp" line="241"/>
         <source>Node where the curator is</source>
         <translation>Nodo dove si trova la curatrice</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="236"/>
+        <location filename="../app/main_window.cpp" line="242"/>
         <source>Node where the robot is</source>
         <translation>Nodo dove si trova il robot</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="237"/>
+        <location filename="../app/main_window.cpp" line="243"/>
         <source>Node on the map</source>
         <translation>Nodo sulla mappa</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="238"/>
+        <location filename="../app/main_window.cpp" line="244"/>
         <source>Place %1</source>
         <translation>Luogo %1</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="280"/>
+        <location filename="../app/main_window.cpp" line="286"/>
         <source>Driving by hand: FOLLOW is off.</source>
         <translation>Guida manuale: SEGUI è disattivato.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="289"/>
+        <location filename="../app/main_window.cpp" line="295"/>
         <source>follow: off</source>
         <translation>segui: spento</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="293"/>
-        <location filename="../app/main_window.cpp" line="431"/>
+        <location filename="../app/main_window.cpp" line="299"/>
+        <location filename="../app/main_window.cpp" line="445"/>
         <source>follow: searching</source>
         <translation>segui: in cerca</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="297"/>
-        <location filename="../app/main_window.cpp" line="430"/>
+        <location filename="../app/main_window.cpp" line="303"/>
+        <location filename="../app/main_window.cpp" line="444"/>
         <source>following #%1 · %2 m</source>
         <translation>segue n. %1 · %2 m</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="301"/>
-        <location filename="../app/main_window.cpp" line="430"/>
+        <location filename="../app/main_window.cpp" line="307"/>
+        <location filename="../app/main_window.cpp" line="444"/>
         <source>target #%1 lost · waiting</source>
         <translation>n. %1 perso · in attesa</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="305"/>
-        <location filename="../app/main_window.cpp" line="431"/>
+        <location filename="../app/main_window.cpp" line="311"/>
+        <location filename="../app/main_window.cpp" line="445"/>
         <source>obstacle at %1 m · stopped</source>
         <translation>ostacolo a %1 m · fermo</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="309"/>
-        <location filename="../app/main_window.cpp" line="431"/>
+        <location filename="../app/main_window.cpp" line="315"/>
+        <location filename="../app/main_window.cpp" line="445"/>
         <source>emergency stop</source>
         <translation>arresto di emergenza</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="326"/>
+        <location filename="../app/main_window.cpp" line="332"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="327"/>
+        <location filename="../app/main_window.cpp" line="333"/>
         <source>&amp;Simulator</source>
         <translation>&amp;Simulatore</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="334"/>
+        <location filename="../app/main_window.cpp" line="340"/>
         <source>Open &amp;log…</source>
         <translation>Apri &amp;registrazione…</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="336"/>
+        <location filename="../app/main_window.cpp" line="342"/>
         <source>&amp;Quit</source>
         <translation>&amp;Esci</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="338"/>
+        <location filename="../app/main_window.cpp" line="344"/>
         <source>&amp;Edit</source>
         <translation>&amp;Modifica</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="339"/>
+        <location filename="../app/main_window.cpp" line="345"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annulla</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="342"/>
+        <location filename="../app/main_window.cpp" line="348"/>
         <source>&amp;Redo</source>
         <translation>&amp;Ripeti</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="347"/>
+        <location filename="../app/main_window.cpp" line="359"/>
         <source>&amp;Session</source>
         <translation>&amp;Sessione</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="354"/>
+        <location filename="../app/main_window.cpp" line="366"/>
+        <source>&amp;Map</source>
+        <translation>M&amp;appa</translation>
+    </message>
+    <message>
+        <location filename="../app/main_window.cpp" line="368"/>
         <source>&amp;View</source>
         <translation>&amp;Vista</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="369"/>
+        <location filename="../app/main_window.cpp" line="383"/>
         <source>SLAM map</source>
         <translation>Mappa SLAM</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="370"/>
+        <location filename="../app/main_window.cpp" line="384"/>
         <source>Submap outlines</source>
         <translation>Contorni delle sottomappe</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="371"/>
+        <location filename="../app/main_window.cpp" line="385"/>
         <source>SLAM trajectory</source>
         <translation>Traiettoria SLAM</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="372"/>
+        <location filename="../app/main_window.cpp" line="386"/>
         <source>Loop closures</source>
         <translation>Chiusure di anello</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="373"/>
+        <location filename="../app/main_window.cpp" line="387"/>
         <source>Nodes</source>
         <translation>Nodi</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="374"/>
+        <location filename="../app/main_window.cpp" line="388"/>
         <source>Robot&apos;s nodes (R-nodes)</source>
         <translation>Nodi del robot (nodi R)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="377"/>
+        <location filename="../app/main_window.cpp" line="391"/>
         <source>Ground truth (simulator)</source>
         <translation>Riferimento reale (simulatore)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="379"/>
+        <location filename="../app/main_window.cpp" line="393"/>
         <source>Scan points by odometry</source>
         <translation>Punti delle scansioni da odometria</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="380"/>
+        <location filename="../app/main_window.cpp" line="394"/>
         <source>Odometry trajectory</source>
         <translation>Traiettoria odometrica</translation>
     </message>
@@ -318,117 +455,117 @@
         <translation type="vanished">Traiettoria</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="383"/>
+        <location filename="../app/main_window.cpp" line="397"/>
         <source>&amp;Language</source>
         <translation>&amp;Lingua</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="387"/>
+        <location filename="../app/main_window.cpp" line="401"/>
         <source>&amp;Help</source>
         <translation>&amp;Aiuto</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="388"/>
+        <location filename="../app/main_window.cpp" line="402"/>
         <source>&amp;About Cicerone</source>
         <translation>&amp;Informazioni su Cicerone</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="389"/>
+        <location filename="../app/main_window.cpp" line="403"/>
         <source>About &amp;Qt</source>
         <translation>Informazioni su &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="393"/>
+        <location filename="../app/main_window.cpp" line="407"/>
         <source>Session</source>
         <translation>Sessione</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="397"/>
+        <location filename="../app/main_window.cpp" line="411"/>
         <source> Speed </source>
         <translation> Velocità </translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="401"/>
+        <location filename="../app/main_window.cpp" line="415"/>
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="403"/>
+        <location filename="../app/main_window.cpp" line="417"/>
         <source>Simulation or playback speed relative to real time</source>
         <translation>Velocità della simulazione o della riproduzione rispetto al tempo reale</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="411"/>
+        <location filename="../app/main_window.cpp" line="425"/>
         <source>Safety</source>
         <translation>Sicurezza</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="477"/>
+        <location filename="../app/main_window.cpp" line="491"/>
         <source>Cannot open the simulator: %1</source>
         <translation>Impossibile aprire il simulatore: %1</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="486"/>
+        <location filename="../app/main_window.cpp" line="500"/>
         <source>Cannot open the log: %1</source>
         <translation>Impossibile aprire la registrazione: %1</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="490"/>
+        <location filename="../app/main_window.cpp" line="504"/>
         <source>%1 malformed lines skipped (see the log output)</source>
         <translation>%1 righe malformate saltate (vedi i messaggi)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="510"/>
+        <location filename="../app/main_window.cpp" line="524"/>
         <source>Open a CARMEN log</source>
         <translation>Apri una registrazione CARMEN</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="510"/>
+        <location filename="../app/main_window.cpp" line="524"/>
         <source>CARMEN logs (*.clf *.log *.gz *.bz2);;All files (*)</source>
         <translation>Registrazioni CARMEN (*.clf *.log *.gz *.bz2);;Tutti i file (*)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="546"/>
+        <location filename="../app/main_window.cpp" line="562"/>
         <source>laser %1 Hz · odometry %2 Hz · camera %3 Hz</source>
         <translation>laser %1 Hz · odometria %2 Hz · telecamera %3 Hz</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="551"/>
+        <location filename="../app/main_window.cpp" line="567"/>
         <source>mapping queue %1/%2, dropped %3</source>
         <translation>coda mappatura %1/%2, scartati %3</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="553"/>
+        <location filename="../app/main_window.cpp" line="569"/>
         <source> · SLAM %1 submaps, %2 loop closures, %3 ms/scan</source>
         <translation> · SLAM %1 sottomappe, %2 chiusure di anello, %3 ms/scansione</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="560"/>
+        <location filename="../app/main_window.cpp" line="576"/>
         <source>pose %1, %2 m, %3°  ·  cmd %4 m/s %5°/s  ·  t %6 s</source>
         <translation>posa %1, %2 m, %3°  ·  comando %4 m/s %5°/s  ·  t %6 s</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="581"/>
+        <location filename="../app/main_window.cpp" line="597"/>
         <source>RELEASE STOP</source>
         <translation>RILASCIA ARRESTO</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="616"/>
+        <location filename="../app/main_window.cpp" line="632"/>
         <source>About Cicerone</source>
         <translation>Informazioni su Cicerone</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="617"/>
+        <location filename="../app/main_window.cpp" line="633"/>
         <source>&lt;h3&gt;Cicerone %1&lt;/h3&gt;&lt;p&gt;Supervised robot mapping of cultural-heritage sites: the robot follows the curator, maps the site with its laser, and turns the walls into textured 3D models for exhibitions.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK, Eigen.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Cicerone %1&lt;/h3&gt;&lt;p&gt;Mappatura robotica supervisionata dei siti del patrimonio culturale: il robot segue la curatrice, mappa il sito con il suo laser e trasforma le pareti in modelli 3D texturizzati per le mostre.&lt;/p&gt;&lt;p&gt;Realizzato con Qt %2, VTK, Eigen.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="625"/>
+        <location filename="../app/main_window.cpp" line="641"/>
         <source>Language</source>
         <translation>Lingua</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="626"/>
+        <location filename="../app/main_window.cpp" line="642"/>
         <source>The language will change the next time Cicerone starts.</source>
         <translation>La lingua cambierà al prossimo avvio di Cicerone.</translation>
     </message>
@@ -500,6 +637,24 @@
     </message>
 </context>
 <context>
+    <name>cicerone::widgets::FloorPlanItem</name>
+    <message>
+        <location filename="../widgets/floor_plan_item.cpp" line="226"/>
+        <source>Split wall %1 here</source>
+        <translation>Dividi qui il muro %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/floor_plan_item.cpp" line="229"/>
+        <source>Merge with the selected wall %1</source>
+        <translation>Unisci al muro selezionato %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/floor_plan_item.cpp" line="230"/>
+        <source>Delete wall %1</source>
+        <translation>Elimina il muro %1</translation>
+    </message>
+</context>
+<context>
     <name>cicerone::widgets::LidarView</name>
     <message>
         <source>Laser scan in the robot frame. Wheel: zoom, drag: pan, double-click: reset.</source>
@@ -549,9 +704,47 @@
 <context>
     <name>cicerone::widgets::MapCanvas</name>
     <message>
-        <location filename="../widgets/map_canvas.cpp" line="41"/>
+        <location filename="../widgets/map_canvas.cpp" line="42"/>
         <source>Wheel: zoom about the cursor, drag: pan</source>
         <translation>Rotella: zoom attorno al cursore, trascina: sposta</translation>
+    </message>
+</context>
+<context>
+    <name>cicerone::widgets::ModelView</name>
+    <message>
+        <location filename="../widgets/model_view.cpp" line="274"/>
+        <source>Wireframe</source>
+        <translation>Fil di ferro</translation>
+    </message>
+    <message>
+        <location filename="../widgets/model_view.cpp" line="278"/>
+        <source>The floor plan&apos;s walls as outlines (off: solid)</source>
+        <translation>I muri della pianta come contorni (disattivato: pieni)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/model_view.cpp" line="280"/>
+        <source>Floor and ceiling</source>
+        <translation>Pavimento e soffitto</translation>
+    </message>
+    <message>
+        <location filename="../widgets/model_view.cpp" line="284"/>
+        <source>Ground truth</source>
+        <translation>Riferimento reale</translation>
+    </message>
+    <message>
+        <location filename="../widgets/model_view.cpp" line="289"/>
+        <source>The simulator&apos;s true walls, to compare the floor plan with (simulator only)</source>
+        <translation>I muri veri del simulatore, per confrontarli con la pianta (solo simulatore)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/model_view.cpp" line="292"/>
+        <source>Top</source>
+        <translation>Dall&apos;alto</translation>
+    </message>
+    <message>
+        <location filename="../widgets/model_view.cpp" line="293"/>
+        <source>Perspective</source>
+        <translation>Prospettiva</translation>
     </message>
 </context>
 <context>
@@ -624,7 +817,7 @@
     <message>
         <location filename="../widgets/node_inspector.cpp" line="70"/>
         <source>The other node is the same place: it disappears and this node takes its edges</source>
-        <translation>L'altro nodo è lo stesso luogo: scompare e questo nodo ne prende i collegamenti</translation>
+        <translation>L&apos;altro nodo è lo stesso luogo: scompare e questo nodo ne prende i collegamenti</translation>
     </message>
     <message>
         <location filename="../widgets/node_inspector.cpp" line="71"/>
@@ -688,6 +881,77 @@
         <location filename="../widgets/teleop_pad.cpp" line="16"/>
         <source>Hold to drive</source>
         <translation>Tieni premuto per guidare</translation>
+    </message>
+</context>
+<context>
+    <name>cicerone::widgets::WallInspector</name>
+    <message>
+        <location filename="../widgets/wall_inspector.cpp" line="22"/>
+        <source>Delete wall</source>
+        <translation>Elimina il muro</translation>
+    </message>
+    <message>
+        <location filename="../widgets/wall_inspector.cpp" line="30"/>
+        <source>Length</source>
+        <translation>Lunghezza</translation>
+    </message>
+    <message>
+        <location filename="../widgets/wall_inspector.cpp" line="35"/>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <location filename="../widgets/wall_inspector.cpp" line="37"/>
+        <source>Height</source>
+        <translation>Altezza</translation>
+    </message>
+    <message>
+        <location filename="../widgets/wall_inspector.cpp" line="38"/>
+        <source>Support</source>
+        <translation>Supporto</translation>
+    </message>
+    <message>
+        <location filename="../widgets/wall_inspector.cpp" line="39"/>
+        <source>Confidence</source>
+        <translation>Affidabilità</translation>
+    </message>
+    <message>
+        <location filename="../widgets/wall_inspector.cpp" line="58"/>
+        <source>No wall selected. Click a wall on the map or in the 3D view.</source>
+        <translation>Nessun muro selezionato. Fai clic su un muro nella mappa o nella vista 3D.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/wall_inspector.cpp" line="65"/>
+        <source>Wall %1</source>
+        <translation>Muro %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/wall_inspector.cpp" line="66"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/wall_inspector.cpp" line="71"/>
+        <source>%n scan point(s)</source>
+        <translation>
+            <numerusform>%n punto di scansione</numerusform>
+            <numerusform>%n punti di scansione</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../widgets/wall_inspector.cpp" line="72"/>
+        <source>drawn by hand</source>
+        <translation>disegnato a mano</translation>
+    </message>
+    <message>
+        <location filename="../widgets/wall_inspector.cpp" line="73"/>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location filename="../widgets/wall_inspector.cpp" line="74"/>
+        <source>–</source>
+        <translation>–</translation>
     </message>
 </context>
 </TS>
