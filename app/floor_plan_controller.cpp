@@ -28,8 +28,9 @@ FloorPlanController::FloorPlanController(Views views, QObject* parent)
   extract_action_ = new QAction(tr("E&xtract floor plan"), this);
   extract_action_->setObjectName("extractFloorPlanAction");
   extract_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
-  extract_action_->setToolTip(tr("Walls, corners and doors from the SLAM map, in the background; "
-                                 "your corrections are kept"));
+  extract_action_->setToolTip(
+      tr("Walls, corners and doors from the SLAM map, in the background; "
+         "your corrections are kept"));
   connect(extract_action_, &QAction::triggered, this, [this] { extract(); });
   cancel_action_ = new QAction(tr("&Cancel extraction"), this);
   cancel_action_->setEnabled(false);
@@ -77,8 +78,9 @@ FloorPlanController::FloorPlanController(Views views, QObject* parent)
   connect(item, &widgets::FloorPlanItem::wallSelected, this, &FloorPlanController::selectWall);
   connect(item, &widgets::FloorPlanItem::editRequested, this, &FloorPlanController::edit);
   connect(v_.model, &widgets::ModelView::wallPicked, this, &FloorPlanController::selectWall);
-  connect(v_.inspector, &widgets::WallInspector::heightEdited, this,
-          [this](int wall, double h) { edit(edit::SetHeight{wall, h}); });
+  connect(v_.inspector, &widgets::WallInspector::heightEdited, this, [this](int wall, double h) {
+    edit(edit::SetHeight{wall, h});
+  });
   connect(v_.inspector, &widgets::WallInspector::deleteRequested, this,
           [this](int wall) { edit(edit::DeleteWall{wall}); });
 }
@@ -122,7 +124,8 @@ void FloorPlanController::reset(const sim::World* world) {
 bool FloorPlanController::extract() {
   if (job_->isRunning()) return false;
   if (!latest_ || !latest_->slam || latest_->slam->trajectory.empty()) {
-    v_.status->showMessage(tr("No SLAM map yet: start a session and let the robot map first."), 6000);
+    v_.status->showMessage(tr("No SLAM map yet: start a session and let the robot map first."),
+                           6000);
     return false;
   }
   if (!job_->start(latest_)) return false;
@@ -188,11 +191,15 @@ void FloorPlanController::edit(modeling::PlanEdit e) {
     if (!w || std::abs(w->height - h->height) < 1e-9) return;
   }
   const QString text = describeEdit(e);
-  v_.undo->push(new PlanEditCommand(&edits_, e, [this] { refresh(); }, text));
+  v_.undo->push(new PlanEditCommand(
+      &edits_, e, [this] { refresh(); }, text));
   // The wall she made or worked on stays selected; a deleted or merged-away one cannot.
-  if (const auto* a = std::get_if<edit::AddWall>(&e)) selectWall(a->id);
-  else if (const auto* s = std::get_if<edit::SplitWall>(&e)) selectWall(s->first_id);
-  else if (!plan_.findWall(selected_)) selectWall(0);
+  if (const auto* a = std::get_if<edit::AddWall>(&e))
+    selectWall(a->id);
+  else if (const auto* s = std::get_if<edit::SplitWall>(&e))
+    selectWall(s->first_id);
+  else if (!plan_.findWall(selected_))
+    selectWall(0);
 }
 
 void FloorPlanController::selectWall(int id) {

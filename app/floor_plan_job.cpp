@@ -27,8 +27,8 @@ bool FloorPlanJob::start(pipeline::SnapshotPtr snapshot, modeling::ExtractionOpt
 void FloorPlanJob::cancel() { cancel_ = true; }
 
 void FloorPlanJob::report(int percent, const QString& stage) {
-  QMetaObject::invokeMethod(this, [this, percent, stage] { emit progress(percent, stage); },
-                            Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      this, [this, percent, stage] { emit progress(percent, stage); }, Qt::QueuedConnection);
 }
 
 void FloorPlanJob::run(pipeline::SnapshotPtr snapshot, modeling::ExtractionOptions options,
@@ -52,7 +52,8 @@ void FloorPlanJob::run(pipeline::SnapshotPtr snapshot, modeling::ExtractionOptio
   const auto scans = modeling::castScans(
       grid, snapshot->slam->trajectory, cast, [&](std::size_t done, std::size_t total) {
         if (done % 16 == 0 || done == total)
-          report(10 + int(60 * done / std::max<std::size_t>(total, 1)), tr("Scanning the map from the trajectory"));
+          report(10 + int(60 * done / std::max<std::size_t>(total, 1)),
+                 tr("Scanning the map from the trajectory"));
         return !cancel_;
       });
   if (cancel_) return end([this] { emit cancelled(); });

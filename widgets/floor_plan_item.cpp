@@ -45,9 +45,7 @@ QPen cosmeticPen(const QColor& colour, double width, Qt::PenStyle style = Qt::So
 
 }  // namespace
 
-FloorPlanItem::FloorPlanItem() {
-  setAcceptedMouseButtons(Qt::LeftButton | Qt::RightButton);
-}
+FloorPlanItem::FloorPlanItem() { setAcceptedMouseButtons(Qt::LeftButton | Qt::RightButton); }
 
 void FloorPlanItem::setPlan(const modeling::FloorPlan& plan) {
   prepareGeometryChange();
@@ -79,7 +77,8 @@ void FloorPlanItem::setTool(Tool tool) {
 
 void FloorPlanItem::updateBounds() {
   QRectF r;
-  for (const auto& w : plan_.walls) r |= QRectF(toQt(w.a), toQt(w.b)).normalized().adjusted(-0.01, -0.01, 0.01, 0.01);
+  for (const auto& w : plan_.walls)
+    r |= QRectF(toQt(w.a), toQt(w.b)).normalized().adjusted(-0.01, -0.01, 0.01, 0.01);
   // A margin for the handles (pixels) at any usable zoom, and room to draw beyond the plan.
   bounds_ = r.isNull() ? QRectF() : r.adjusted(-2.0, -2.0, 2.0, 2.0);
 }
@@ -111,7 +110,8 @@ int FloorPlanItem::wallAt(const QPointF& p, double radius) const {
   return best;
 }
 
-std::optional<FloorPlanItem::Handle> FloorPlanItem::handleAt(const QPointF& p, double radius) const {
+std::optional<FloorPlanItem::Handle> FloorPlanItem::handleAt(const QPointF& p,
+                                                             double radius) const {
   std::optional<Handle> best;
   double best_d = radius;
   for (const auto& w : plan_.walls)
@@ -193,10 +193,13 @@ void FloorPlanItem::mousePressEvent(QGraphicsSceneMouseEvent* event) {
 
 void FloorPlanItem::mouseMoveEvent(QGraphicsSceneMouseEvent* event) {
   const Eigen::Vector2d p = toEigen(event->scenePos());
-  const double pixels = (event->screenPos() - event->buttonDownScreenPos(Qt::LeftButton)).manhattanLength();
+  const double pixels =
+      (event->screenPos() - event->buttonDownScreenPos(Qt::LeftButton)).manhattanLength();
   if (pixels > 3) gesture_moved_ = true;
-  if (dragging_) gesture_to_ = snappedEnd(*dragging_, p);
-  else if (drawing_) gesture_to_ = snappedDrawEnd(p);
+  if (dragging_)
+    gesture_to_ = snappedEnd(*dragging_, p);
+  else if (drawing_)
+    gesture_to_ = snappedDrawEnd(p);
   update();
 }
 
@@ -229,9 +232,12 @@ void FloorPlanItem::contextMenuEvent(QGraphicsSceneContextMenuEvent* event) {
     merge = menu.addAction(tr("Merge with the selected wall %1").arg(selected_));
   QAction* remove = menu.addAction(tr("Delete wall %1").arg(wall));
   QAction* chosen = menu.exec(event->screenPos());
-  if (chosen == split) emit editRequested(modeling::edit::SplitWall{wall, at, 0, 0});
-  else if (chosen && chosen == merge) emit editRequested(modeling::edit::MergeWalls{selected_, wall});
-  else if (chosen == remove) emit editRequested(modeling::edit::DeleteWall{wall});
+  if (chosen == split)
+    emit editRequested(modeling::edit::SplitWall{wall, at, 0, 0});
+  else if (chosen && chosen == merge)
+    emit editRequested(modeling::edit::MergeWalls{selected_, wall});
+  else if (chosen == remove)
+    emit editRequested(modeling::edit::DeleteWall{wall});
   event->accept();
 }
 
@@ -240,8 +246,9 @@ void FloorPlanItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QW
   const FloorPlan* shown = &plan_;
   FloorPlan preview;
   if (dragging_ && gesture_moved_) {
-    preview = modeling::applyEdits(
-        plan_, {modeling::edit::MoveEndpoint{dragging_->wall, dragging_->end, gesture_to_, drag_connected_}});
+    preview =
+        modeling::applyEdits(plan_, {modeling::edit::MoveEndpoint{dragging_->wall, dragging_->end,
+                                                                  gesture_to_, drag_connected_}});
     shown = &preview;
   }
   painter->setRenderHint(QPainter::Antialiasing, true);
@@ -260,24 +267,30 @@ void FloorPlanItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QW
     painter->drawLine(toQt(gesture_from_), toQt(gesture_to_));
   }
 
-  // Handles in screen pixels: corners as squares, free ends as rings.
+  // Handles in screen pixels: corners as squares, free ends as rings. Zoomed out they would
+  // cover the plan: then only the selected wall's ends.
   const QTransform to_device = painter->worldTransform();
+  const double pixels_per_metre = std::hypot(to_device.m11(), to_device.m12());
+  const bool all_handles = pixels_per_metre >= kAllHandlesPixelsPerMetre;
   painter->save();
   painter->resetTransform();
   painter->setPen(cosmeticPen(QColor(20, 30, 60), 1.5));
   painter->setBrush(QColor(255, 255, 255));
   for (const auto& c : shown->corners) {
+    if (!all_handles) break;
     const QPointF d = to_device.map(toQt(c.position));
     painter->drawRect(QRectF(d.x() - 4, d.y() - 4, 8, 8));
   }
-  for (const auto& w : shown->walls)
+  for (const auto& w : shown->walls) {
+    if (!all_handles && w.id != selected_) continue;
     for (const Eigen::Vector2d& e : {w.a, w.b}) {
-      const bool at_corner = std::any_of(shown->corners.begin(), shown->corners.end(), [&](const auto& c) {
-        return (c.position - e).norm() < 0.03;
-      });
-      if (at_corner) continue;
+      const bool at_corner =
+          std::any_of(shown->corners.begin(), shown->corners.end(),
+                      [&](const auto& c) { return (c.position - e).norm() < 0.03; });
+      if (at_corner && all_handles) continue;
       painter->drawEllipse(to_device.map(toQt(e)), 4.0, 4.0);
     }
+  }
   if (dragging_ && gesture_moved_) {
     painter->setBrush(QColor(255, 150, 0));
     const QPointF d = to_device.map(toQt(gesture_to_));

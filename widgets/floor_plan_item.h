@@ -40,6 +40,8 @@ class FloorPlanItem : public QGraphicsObject {
   int wallAt(const QPointF& p, double radius) const;
   /// Screen tolerance of handles and walls, in pixels.
   static constexpr double kPickPixels = 8.0;
+  /// Zoomed in at least this far, every corner and end shows a handle (else the selected wall's).
+  static constexpr double kAllHandlesPixelsPerMetre = 25.0;
 
   QRectF boundingRect() const override;
   void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;

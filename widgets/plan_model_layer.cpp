@@ -57,7 +57,7 @@ struct PlanModelLayer::Impl {
   Part walls, selected, floor, ceiling, trajectory, pins, user_nodes, robot_nodes;
   vtkNew<vtkTransform> T_world_map;
   vtkNew<vtkCellPicker> picker;
-  std::vector<int> cell_wall;  ///< wall id of each cell of `walls`
+  std::vector<int> cell_wall;                            ///< wall id of each cell of `walls`
   std::vector<std::pair<int, Eigen::Vector3d>> centres;  ///< map frame
   double map_bounds[6] = {0, 0, 0, 0, 0, 0};
   int selected_id = 0;
@@ -65,9 +65,17 @@ struct PlanModelLayer::Impl {
   bool floor_and_ceiling = false;
 
   explicit Impl(vtkRenderer* r)
-      : renderer(r), walls(r), selected(r), floor(r), ceiling(r), trajectory(r), pins(r),
-        user_nodes(r), robot_nodes(r) {
-    for (Part* p : {&walls, &selected, &floor, &ceiling, &trajectory, &pins, &user_nodes, &robot_nodes}) {
+      : renderer(r),
+        walls(r),
+        selected(r),
+        floor(r),
+        ceiling(r),
+        trajectory(r),
+        pins(r),
+        user_nodes(r),
+        robot_nodes(r) {
+    for (Part* p :
+         {&walls, &selected, &floor, &ceiling, &trajectory, &pins, &user_nodes, &robot_nodes}) {
       p->actor->SetUserTransform(T_world_map);
       if (p != &walls) p->actor->PickableOff();
     }
@@ -133,7 +141,8 @@ struct PlanModelLayer::Impl {
     vtkNew<vtkPoints> points;
     vtkNew<vtkCellArray> polys;
     if (plan_or_null)
-      if (const auto* w = plan_or_null->findWall(selected_id)) addQuad(points, polys, w->a, w->b, 0.0, w->height);
+      if (const auto* w = plan_or_null->findWall(selected_id))
+        addQuad(points, polys, w->a, w->b, 0.0, w->height);
     selected.data->SetPoints(points);
     selected.data->SetPolys(polys);
     selected.data->Modified();

@@ -40,7 +40,8 @@ class PlanModelLayer {
   void setPath(const std::vector<geometry::Pose2>& trajectory, const topology::HybridMap* nodes);
   void setMapToWorld(const geometry::Pose2& T_world_map);
 
-  /// The wall under a display point (VTK display coordinates: pixels, origin bottom left); 0 if none.
+  /// The wall under a display point (VTK display coordinates: pixels, origin bottom left); 0 if
+  /// none.
   int wallAt(double display_x, double display_y);
   /// The middle of a wall's quad, world frame.
   std::optional<Eigen::Vector3d> wallCentre(int id) const;

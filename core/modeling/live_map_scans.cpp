@@ -27,14 +27,17 @@ struct Raster {
     if (x < 0 || y < 0 || x >= width || y >= height || v == kUnknown) return;
     std::uint8_t& cell = pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)];
     // The composite's rule: a wall if any source is sure of it, else the clearest value.
-    if (cell == kUnknown || v == 0) cell = v;
-    else if (cell != 0) cell = std::max(cell, v);
+    if (cell == kUnknown || v == 0)
+      cell = v;
+    else if (cell != 0)
+      cell = std::max(cell, v);
   }
 };
 
 /// Map position of a submap pixel's centre.
 Eigen::Vector2d pixelCentre(const slam::SubmapImage& image, int x, int y) {
-  return image.T_map_grid * Eigen::Vector2d((x + 0.5) * image.resolution, (y + 0.5) * image.resolution);
+  return image.T_map_grid *
+         Eigen::Vector2d((x + 0.5) * image.resolution, (y + 0.5) * image.resolution);
 }
 
 /// P(occupied) of a pixel, inverting renderSubmapImage (0: sure wall, 254: sure free).
@@ -48,8 +51,8 @@ float probabilityOfPixel(std::uint8_t v) {
 
 slam::ProbabilityGrid gridFromSlamView(const slam::SlamMapView& view) {
   const double resolution = view.composite && view.composite->pixels ? view.composite->resolution
-                            : !view.submaps.empty()                    ? view.submaps.front().resolution
-                                                                       : 0.05;
+                            : !view.submaps.empty() ? view.submaps.front().resolution
+                                                    : 0.05;
   // The bounds of everything that has pixels.
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::max());
   Eigen::Vector2d hi = -lo;
@@ -59,7 +62,7 @@ slam::ProbabilityGrid gridFromSlamView(const slam::SlamMapView& view) {
   };
   const slam::CompositeImage* composite =
       view.composite && view.composite->pixels && view.composite->width > 0 ? view.composite.get()
-                                                                           : nullptr;
+                                                                            : nullptr;
   if (composite) {
     include(composite->origin);
     include(composite->origin +
@@ -71,7 +74,7 @@ slam::ProbabilityGrid gridFromSlamView(const slam::SlamMapView& view) {
     live.push_back(&s);
     const double w = s.width * s.resolution, h = s.height * s.resolution;
     for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0),
-                                    Eigen::Vector2d(0, h), Eigen::Vector2d(w, h)})
+                                     Eigen::Vector2d(0, h), Eigen::Vector2d(w, h)})
       include(s.T_map_grid * c);
   }
   if (lo.x() > hi.x()) return slam::ProbabilityGrid(resolution, Eigen::Vector2d::Zero(), 2);
@@ -93,25 +96,27 @@ slam::ProbabilityGrid gridFromSlamView(const slam::SlamMapView& view) {
     const auto& px = *s->pixels;
     for (int y = 0; y < s->height; ++y)
       for (int x = 0; x < s->width; ++x)
-        raster.paste(pixelCentre(*s, x, y), px[std::size_t(y) * std::size_t(s->width) + std::size_t(x)]);
+        raster.paste(pixelCentre(*s, x, y),
+                     px[std::size_t(y) * std::size_t(s->width) + std::size_t(x)]);
   }
 
   // Into a probability grid with the raster's cells: each known cell gets its value once.
   // A square grid whose cells are the raster's (same origin and resolution).
   const int side = std::max(raster.width, raster.height);
-  slam::ProbabilityGrid grid(resolution, raster.origin + Eigen::Vector2d::Constant(0.5 * side * resolution),
-                             side);
+  slam::ProbabilityGrid grid(
+      resolution, raster.origin + Eigen::Vector2d::Constant(0.5 * side * resolution), side);
   grid.beginUpdate();
   for (int y = 0; y < raster.height; ++y) {
     for (int x = 0; x < raster.width; ++x) {
-      const std::uint8_t v = raster.pixels[std::size_t(y) * std::size_t(raster.width) + std::size_t(x)];
+      const std::uint8_t v =
+          raster.pixels[std::size_t(y) * std::size_t(raster.width) + std::size_t(x)];
       if (v == kUnknown) continue;
       const float p = probabilityOfPixel(v);
       const Eigen::Array2i c =
           grid.cellIndex(raster.origin + resolution * Eigen::Vector2d(x + 0.5, y + 0.5));
       if (!grid.contains(c)) continue;
-      grid.applyLogOdds(c, int(std::lround(std::log(p / (1.0f - p)) *
-                                           slam::ProbabilityGrid::kLogOddsScale)));
+      grid.applyLogOdds(
+          c, int(std::lround(std::log(p / (1.0f - p)) * slam::ProbabilityGrid::kLogOddsScale)));
     }
   }
   grid.finishUpdates();

@@ -76,11 +76,13 @@ int main(int argc, char** argv) {
     if (!w) continue;
     modeling::PlanEdit e;
     if (k % 2 == 0)
-      e = modeling::edit::MoveEndpoint{wall, modeling::WallEnd::A, w->a + Eigen::Vector2d(0.05, 0.03), true};
+      e = modeling::edit::MoveEndpoint{wall, modeling::WallEnd::A,
+                                       w->a + Eigen::Vector2d(0.05, 0.03), true};
     else
       e = modeling::edit::SetHeight{wall, w->height + 0.1};
     QEventLoop wait;
-    QObject::connect(model->vtkWidget(), &widgets::VtkWidget::frameRendered, &wait, &QEventLoop::quit);
+    QObject::connect(model->vtkWidget(), &widgets::VtkWidget::frameRendered, &wait,
+                     &QEventLoop::quit);
     QTimer::singleShot(2000, &wait, &QEventLoop::quit);
     const int frames = model->framesRendered();
     QElapsedTimer t;
@@ -97,11 +99,14 @@ int main(int argc, char** argv) {
   }
   std::printf("edits: %zu (corner drags and height changes), %zu edits in the list at the end\n",
               total_ms.size(), plan->edits().size());
-  std::printf("apply edits + rebuild 2D item + rebuild 3D:  median %.2f ms, p95 %.2f ms, max %.2f ms\n",
-              percentile(refresh_ms, 0.5), percentile(refresh_ms, 0.95), percentile(refresh_ms, 1.0));
-  std::printf("VTK render of the frame:                      median %.2f ms, p95 %.2f ms, max %.2f ms\n",
-              percentile(frame_ms, 0.5), percentile(frame_ms, 0.95), percentile(frame_ms, 1.0));
-  std::printf("edit to the new frame rendered (total):       median %.2f ms, p95 %.2f ms, max %.2f ms\n",
-              percentile(total_ms, 0.5), percentile(total_ms, 0.95), percentile(total_ms, 1.0));
+  std::printf(
+      "apply edits + rebuild 2D item + rebuild 3D:  median %.2f ms, p95 %.2f ms, max %.2f ms\n",
+      percentile(refresh_ms, 0.5), percentile(refresh_ms, 0.95), percentile(refresh_ms, 1.0));
+  std::printf(
+      "VTK render of the frame:                      median %.2f ms, p95 %.2f ms, max %.2f ms\n",
+      percentile(frame_ms, 0.5), percentile(frame_ms, 0.95), percentile(frame_ms, 1.0));
+  std::printf(
+      "edit to the new frame rendered (total):       median %.2f ms, p95 %.2f ms, max %.2f ms\n",
+      percentile(total_ms, 0.5), percentile(total_ms, 0.95), percentile(total_ms, 1.0));
   return percentile(total_ms, 0.95) < 100.0 ? 0 : 1;
 }

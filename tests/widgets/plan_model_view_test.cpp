@@ -22,7 +22,8 @@ namespace {
 // native child window under Xvfb).
 void sendMouse(QWindow* w, QEvent::Type type, QPoint pos, Qt::MouseButton button,
                Qt::MouseButtons buttons) {
-  QMouseEvent event(type, QPointF(pos), w->mapToGlobal(QPointF(pos)), button, buttons, Qt::NoModifier);
+  QMouseEvent event(type, QPointF(pos), w->mapToGlobal(QPointF(pos)), button, buttons,
+                    Qt::NoModifier);
   QCoreApplication::sendEvent(w, &event);
 }
 

@@ -25,11 +25,14 @@ slam::SubmapImage roomImage(double angle) {
   image.width = image.height = 240;  // 12 m: the room in any turn
   image.T_map_grid = geometry::Pose2(-1.0, -1.0, 0.0) * geometry::Pose2(0.0, 0.0, angle) *
                      geometry::Pose2(-1.5, -3.0, 0.0);
-  auto pixels = std::make_shared<std::vector<std::uint8_t>>(240 * 240, slam::SubmapImage::kUnknownPixel);
+  auto pixels =
+      std::make_shared<std::vector<std::uint8_t>>(240 * 240, slam::SubmapImage::kUnknownPixel);
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
-      const Eigen::Vector2d p = image.T_map_grid * Eigen::Vector2d((x + 0.5) * kRes, (y + 0.5) * kRes);
-      const double d = std::min({std::abs(p.x()), std::abs(p.x() - 8.0), std::abs(p.y()), std::abs(p.y() - 6.0)});
+      const Eigen::Vector2d p =
+          image.T_map_grid * Eigen::Vector2d((x + 0.5) * kRes, (y + 0.5) * kRes);
+      const double d = std::min(
+          {std::abs(p.x()), std::abs(p.x() - 8.0), std::abs(p.y()), std::abs(p.y() - 6.0)});
       const bool inside = p.x() > -0.05 && p.x() < 8.05 && p.y() > -0.05 && p.y() < 6.05;
       if (!inside) continue;
       const bool door = std::abs(p.y()) < 0.06 && p.x() > 3.0 && p.x() < 4.2;
@@ -45,7 +48,8 @@ std::vector<geometry::Pose2> path() {
   return poses;
 }
 
-const modeling::Wall* wallNear(const FloorPlan& plan, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+const modeling::Wall* wallNear(const FloorPlan& plan, const Eigen::Vector2d& a,
+                               const Eigen::Vector2d& b) {
   for (const auto& w : plan.walls)
     if (((w.a - a).norm() < 0.08 && (w.b - b).norm() < 0.08) ||
         ((w.a - b).norm() < 0.08 && (w.b - a).norm() < 0.08))
@@ -91,7 +95,8 @@ TEST(LiveMapScans, TheCompositeAndTheLiveSubmapsAreOneMap) {
   view.submaps.push_back(finished);
   view.trajectory = path();
   const slam::ProbabilityGrid grid = modeling::gridFromSlamView(view);
-  const FloorPlan plan = modeling::extractFloorPlan(modeling::castScans(grid, view.trajectory), &grid);
+  const FloorPlan plan =
+      modeling::extractFloorPlan(modeling::castScans(grid, view.trajectory), &grid);
   EXPECT_EQ(plan.walls.size(), 5u);
 }
 

@@ -9,18 +9,24 @@
 #include <set>
 
 #include "core/modeling/floor_plan_extractor.h"
+#include "core/modeling/live_map_scans.h"
 #include "core/modeling/map_scan.h"
 #include "core/modeling/plan_evaluator.h"
 #include "core/pipeline/engine.h"
 #include "core/sim/simulator.h"
 #include "core/slam/offline_slam.h"
+#include "core/slam/slam_map_view.h"
+#include <thread>
 
 using namespace cicerone;
 
 namespace {
 
 /// The laser scans of a whole guided tour, the robot following the curator.
-std::vector<sensors::Message> recordGuidedTour(const sim::World& world, const std::string& tour) {
+/// With `live`, the engine also runs live SLAM and `*live` is its map at the end, as the window
+/// sees it in a snapshot.
+std::vector<sensors::Message> recordGuidedTour(const sim::World& world, const std::string& tour,
+                                               std::shared_ptr<const slam::SlamMapView>* live = nullptr) {
   sim::SimulatorOptions options;
   options.camera.enabled = false;
   options.tour = tour;
@@ -28,6 +34,7 @@ std::vector<sensors::Message> recordGuidedTour(const sim::World& world, const st
   pipeline::EngineOptions engine_options;
   engine_options.mapping_overflow = pipeline::OverflowPolicy::Block;
   engine_options.tracking.follow.robot_radius = options.robot.radius;
+  engine_options.slam_enabled = live != nullptr;
   pipeline::Engine engine(engine_options);
   std::mutex mutex;
   std::optional<sensors::VelocityCommand> command;
@@ -55,6 +62,11 @@ std::vector<sensors::Message> recordGuidedTour(const sim::World& world, const st
     if (!out.empty()) engine.flush();
     if (simulator.tourFinished() && finished_at < 0) finished_at = simulator.time();
     if (finished_at >= 0 && simulator.time() > finished_at + 5.0) break;
+  }
+  if (live) {
+    // The last snapshot with everything mapped in it.
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    if (const auto snapshot = engine.latestSnapshot()) *live = snapshot->slam;
   }
   engine.stop();
   EXPECT_GE(finished_at, 0.0) << "the tour did not finish";
@@ -127,4 +139,40 @@ TEST(MuseumFloorPlan, GuidedTourGivesThePlanOfTheMuseum) {
         << "true wall segment " << r.segment << " only " << 100 * r.fraction << " % recovered";
   }
   EXPECT_LT(seconds, 2.0);
+}
+
+// The window's path (app/floor_plan_job): no recorded scans, only the live SLAM map of the last
+// snapshot; virtual scans are cast from its trajectory into its grid. A measurement, asserted
+// loosely: live SLAM runs in threads, so its map differs a little from run to run.
+TEST(MuseumFloorPlan, TheLiveMapOfTheTourGivesThePlanToo) {
+  auto world = sim::loadWorld(CICERONE_SOURCE_DIR "/resources/worlds/museum.json");
+  ASSERT_TRUE(world) << world.error().message;
+  std::shared_ptr<const slam::SlamMapView> live;
+  recordGuidedTour(*world, "main", &live);
+  ASSERT_TRUE(live);
+  ASSERT_GT(live->trajectory.size(), 100u);
+  const auto t = std::chrono::steady_clock::now();
+  const slam::ProbabilityGrid grid = modeling::gridFromSlamView(*live);
+  const auto scans = modeling::castScans(grid, live->trajectory);
+  modeling::ExtractionReport report;
+  const modeling::FloorPlan plan = modeling::extractFloorPlan(scans, &grid, {}, &report);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  std::printf("live map: %zu trajectory nodes, %zu scans cast; %s; %.2f s in all\n",
+              live->trajectory.size(), scans.size(), report.toString().c_str(), seconds);
+  const geometry::Pose2 T_map_world = world->robot_start.inverse();
+  auto observed = [&](const Eigen::Vector2d& p) {
+    const Eigen::Array2i c = grid.cellIndex(T_map_world * p);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (grid.probabilityOr(c + Eigen::Array2i(dx, dy), 0.0f) >= 0.65f) return true;
+    return false;
+  };
+  const auto e = modeling::evaluatePlan(modeling::transformPlan(plan, world->robot_start),
+                                        trueWalls(*world), {}, observed);
+  std::printf("%s", e.toString().c_str());
+  EXPECT_LE(e.median_vertex_error, 0.08);
+  EXPECT_LE(e.p95_vertex_error, 0.25);
+  EXPECT_GE(e.total_observed_recovery, 0.85);
+  EXPECT_LE(e.spurious_walls.size(), 2u);
+  EXPECT_LT(seconds, 5.0);
 }
