@@ -60,6 +60,7 @@ void FloorPlanJob::run(pipeline::SnapshotPtr snapshot, modeling::ExtractionOptio
   report(70, tr("Fitting walls"));
   modeling::ExtractionReport result_report;
   auto plan = modeling::extractFloorPlan(scans, &grid, options, &result_report);
+  modeling::removeWallsOnLongerWalls(plan);
   if (cancel_) return end([this] { emit cancelled(); });
   end([this, plan = std::move(plan), result_report] {
     emit progress(100, tr("Done"));

@@ -13,6 +13,9 @@ namespace cicerone::modeling {
 namespace {
 
 constexpr std::uint8_t kUnknown = slam::SubmapImage::kUnknownPixel;
+/// Half-cell steps a beam follows through an occupied band (0.2 m at 5 cm cells): no wall of the
+/// map is a thicker band unless it is a solid obstacle, whose middle is no surface.
+constexpr int kMaxBandSteps = 8;
 
 /// One 8-bit map in the SubmapImage convention, axis-aligned in the map frame.
 struct Raster {
@@ -92,15 +95,37 @@ slam::ProbabilityGrid gridFromSlamView(const slam::SlamMapView& view) {
         raster.paste(composite->origin + composite->resolution * Eigen::Vector2d(x + 0.5, y + 0.5),
                      px[std::size_t(y) * std::size_t(composite->width) + std::size_t(x)]);
   }
+  // The live submaps are turned: each raster cell takes the submap pixel under its centre
+  // (inverse mapping leaves no holes in a wall, which beams would slip through).
   for (const auto* s : live) {
     const auto& px = *s->pixels;
-    for (int y = 0; y < s->height; ++y)
-      for (int x = 0; x < s->width; ++x)
-        raster.paste(pixelCentre(*s, x, y),
-                     px[std::size_t(y) * std::size_t(s->width) + std::size_t(x)]);
+    const geometry::Pose2 T_grid_map = s->T_map_grid.inverse();
+    Eigen::Vector2d box_lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::max());
+    Eigen::Vector2d box_hi = -box_lo;
+    const double w = s->width * s->resolution, h = s->height * s->resolution;
+    for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0),
+                                     Eigen::Vector2d(0, h), Eigen::Vector2d(w, h)}) {
+      box_lo = box_lo.cwiseMin(s->T_map_grid * c);
+      box_hi = box_hi.cwiseMax(s->T_map_grid * c);
+    }
+    const int x0 = std::max(0, int(std::floor((box_lo.x() - raster.origin.x()) / resolution)));
+    const int y0 = std::max(0, int(std::floor((box_lo.y() - raster.origin.y()) / resolution)));
+    const int x1 =
+        std::min(raster.width - 1, int(std::ceil((box_hi.x() - raster.origin.x()) / resolution)));
+    const int y1 =
+        std::min(raster.height - 1, int(std::ceil((box_hi.y() - raster.origin.y()) / resolution)));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const Eigen::Vector2d centre =
+            raster.origin + resolution * Eigen::Vector2d(x + 0.5, y + 0.5);
+        const Eigen::Vector2d q = T_grid_map * centre;
+        const int ix = int(std::floor(q.x() / s->resolution)),
+                  iy = int(std::floor(q.y() / s->resolution));
+        if (ix < 0 || iy < 0 || ix >= s->width || iy >= s->height) continue;
+        raster.paste(centre, px[std::size_t(iy) * std::size_t(s->width) + std::size_t(ix)]);
+      }
   }
 
-  // Into a probability grid with the raster's cells: each known cell gets its value once.
   // A square grid whose cells are the raster's (same origin and resolution).
   const int side = std::max(raster.width, raster.height);
   slam::ProbabilityGrid grid(
@@ -156,8 +181,16 @@ std::vector<MapScan> castScans(const slam::ProbabilityGrid& grid,
           const Eigen::Array2i c = grid.cellIndex(p);
           if (!grid.contains(c)) break;
           if (grid.probabilityOr(c, 0.0f) >= options.occupied) {
-            // The wall's surface lies somewhere in the cell: the middle along the beam.
-            scan.points.push_back(p + (0.5 * res) * dir);
+            // A thin wall is a band of occupied cells around its true line, seen from either
+            // side: the point is the middle of the band along the beam, so that both sides
+            // give the same line. A thick wall's inside is never seen (unknown), so its band
+            // is only its face.
+            int last = i;
+            while (last < steps && last - i < kMaxBandSteps &&
+                   grid.probabilityOr(grid.cellIndex(origin + ((last + 1) * step) * dir), 0.0f) >=
+                       options.occupied)
+              ++last;
+            scan.points.push_back(origin + (0.5 * (i + last) * step) * dir);
             break;
           }
         }
@@ -167,6 +200,36 @@ std::vector<MapScan> castScans(const slam::ProbabilityGrid& grid,
     if (progress && !progress(k + 1, poses.size())) return {};
   }
   return scans;
+}
+
+std::size_t removeWallsOnLongerWalls(FloorPlan& plan, double max_offset) {
+  auto distance = [](const Wall& w, const Eigen::Vector2d& p) {
+    const Eigen::Vector2d d = w.b - w.a;
+    const double len2 = d.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((p - w.a).dot(d) / len2, 0.0, 1.0) : 0.0;
+    return (w.a + t * d - p).norm();
+  };
+  std::vector<bool> drop(plan.walls.size(), false);
+  for (std::size_t i = 0; i < plan.walls.size(); ++i) {
+    const Wall& w = plan.walls[i];
+    for (std::size_t j = 0; j < plan.walls.size() && !drop[i]; ++j) {
+      const Wall& longer = plan.walls[j];
+      if (j == i || drop[j] || longer.length() <= w.length()) continue;
+      if (distance(longer, w.a) <= max_offset && distance(longer, w.b) <= max_offset)
+        drop[i] = true;
+    }
+  }
+  std::size_t k = 0, dropped = 0;
+  for (std::size_t i = 0; i < plan.walls.size(); ++i) {
+    if (drop[i]) {
+      ++dropped;
+      continue;
+    }
+    plan.walls[k++] = plan.walls[i];
+  }
+  plan.walls.resize(k);
+  deriveTopology(plan);
+  return dropped;
 }
 
 }  // namespace cicerone::modeling

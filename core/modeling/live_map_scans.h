@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/geometry/pose2.h"
+#include "core/modeling/floor_plan.h"
 #include "core/modeling/map_scan.h"
 #include "core/slam/probability_grid.h"
 
@@ -34,11 +35,17 @@ slam::ProbabilityGrid gridFromSlamView(const slam::SlamMapView& view);
 using CastProgress = std::function<bool(std::size_t done, std::size_t total)>;
 
 /// One virtual 360-degree scan per pose of `trajectory` (after the selection by motion): each beam
-/// stops at the first occupied cell, its point is the middle of that cell along the beam. Beams
-/// that hit nothing within max_range give no point. Empty if cancelled.
+/// stops at the first occupied cell; its point is the middle of the band of occupied cells it
+/// crosses there (at most 0.2 m), where a thin wall's true line lies whichever side it is seen
+/// from. Beams that hit nothing within max_range give no point. Empty if cancelled.
 std::vector<MapScan> castScans(const slam::ProbabilityGrid& grid,
                                const std::vector<geometry::Pose2>& trajectory,
                                const LiveScanOptions& options = {},
                                const CastProgress& progress = {});
+
+/// Drops every wall whose two ends lie within `max_offset` of one longer wall: on a map cast from a
+/// grid, short pieces of a wall oblique to the grid's axes come out a few degrees off, on the wall
+/// itself. Corners and openings are derived again. Returns how many walls went.
+std::size_t removeWallsOnLongerWalls(FloorPlan& plan, double max_offset = 0.04);
 
 }  // namespace cicerone::modeling

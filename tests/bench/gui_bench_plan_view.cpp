@@ -74,12 +74,10 @@ int main(int argc, char** argv) {
     const int wall = 1 + (k * 37) % 200;
     const auto* w = plan->plan().findWall(wall);
     if (!w) continue;
-    modeling::PlanEdit e;
-    if (k % 2 == 0)
-      e = modeling::edit::MoveEndpoint{wall, modeling::WallEnd::A,
-                                       w->a + Eigen::Vector2d(0.05, 0.03), true};
-    else
-      e = modeling::edit::SetHeight{wall, w->height + 0.1};
+    const modeling::PlanEdit e =
+        k % 2 == 0 ? modeling::PlanEdit(modeling::edit::MoveEndpoint{
+                         wall, modeling::WallEnd::A, w->a + Eigen::Vector2d(0.05, 0.03), true})
+                   : modeling::PlanEdit(modeling::edit::SetHeight{wall, w->height + 0.1});
     QEventLoop wait;
     QObject::connect(model->vtkWidget(), &widgets::VtkWidget::frameRendered, &wait,
                      &QEventLoop::quit);

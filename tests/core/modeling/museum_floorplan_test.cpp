@@ -155,10 +155,13 @@ TEST(MuseumFloorPlan, TheLiveMapOfTheTourGivesThePlanToo) {
   const slam::ProbabilityGrid grid = modeling::gridFromSlamView(*live);
   const auto scans = modeling::castScans(grid, live->trajectory);
   modeling::ExtractionReport report;
-  const modeling::FloorPlan plan = modeling::extractFloorPlan(scans, &grid, {}, &report);
+  modeling::FloorPlan plan = modeling::extractFloorPlan(scans, &grid, {}, &report);
+  const std::size_t on_longer = modeling::removeWallsOnLongerWalls(plan);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-  std::printf("live map: %zu trajectory nodes, %zu scans cast; %s; %.2f s in all\n",
-              live->trajectory.size(), scans.size(), report.toString().c_str(), seconds);
+  std::printf("live map: %zu trajectory nodes, %zu scans cast; %s; %zu walls on longer walls "
+              "dropped, %zu left; %.2f s in all\n",
+              live->trajectory.size(), scans.size(), report.toString().c_str(), on_longer,
+              plan.walls.size(), seconds);
   const geometry::Pose2 T_map_world = world->robot_start.inverse();
   auto observed = [&](const Eigen::Vector2d& p) {
     const Eigen::Array2i c = grid.cellIndex(T_map_world * p);
