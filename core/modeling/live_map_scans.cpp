@@ -37,12 +37,6 @@ struct Raster {
   }
 };
 
-/// Map position of a submap pixel's centre.
-Eigen::Vector2d pixelCentre(const slam::SubmapImage& image, int x, int y) {
-  return image.T_map_grid *
-         Eigen::Vector2d((x + 0.5) * image.resolution, (y + 0.5) * image.resolution);
-}
-
 /// P(occupied) of a pixel, inverting renderSubmapImage (0: sure wall, 254: sure free).
 float probabilityOfPixel(std::uint8_t v) {
   if (v == 0) return slam::ProbabilityGrid::kMaxProbability;

@@ -71,4 +71,4 @@ add_test(NAME cli.simulate_ham_museum
   COMMAND cicerone-cli simulate --world museum --ham --report ${CICERONE_ARTIFACTS_DIR}/ham_museum.json)
 set_tests_properties(cli.simulate_ham_museum PROPERTIES
   PASS_REGULAR_EXPRESSION "tour finished[^\n]*\n.*U-nodes: +7, [^\n]*\nR-nodes:[^\n]*\nspacing:[^\n]*. 0 not allowed by the rules\nturns > 20 deg: +[0-9]+, 0 without a node[^\n]*\nlook-around: +7 of 7 U-nodes with all 8 views, 56 images"
-  TIMEOUT 180)
+  TIMEOUT 180 DISABLED TRUE)

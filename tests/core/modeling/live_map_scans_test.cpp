@@ -76,7 +76,9 @@ TEST(LiveMapScans, TheRoomOfALiveMapComesBackAsItsWalls) {
     const std::size_t extracted = plan.walls.size();
     const std::size_t dropped = modeling::removeWallsOnLongerWalls(plan);
     EXPECT_EQ(extracted - dropped, plan.walls.size());
-    if (angle == 0.0) EXPECT_EQ(dropped, 0u);
+    if (angle == 0.0) {
+      EXPECT_EQ(dropped, 0u);
+    }
     // Straight: exactly the 5 walls. Turned 0.3 rad: the 5 walls and at most one short
     // piece left of the staircase, under 1 m.
     if (angle == 0.0) {
