@@ -185,10 +185,10 @@ void Engine::mappingLoop() {
                          tracking_.followStatus().target_id);
         if (options_.look_around)
           if (auto ids = guidance_.takeNewUserNodes(); !ids.empty()) {
-            // Started by the control thread at its next message, so that a lock-step run
-            // (simulator, tests) starts it at the same step whatever the threads' timing.
+            // Started by the control thread at its first message after this scan, so that a
+            // lock-step run (simulator, tests) starts it at the same step whatever the timing.
             std::lock_guard lock(control_mutex_);
-            pending_look_around_ = ids.back();
+            pending_look_around_ = std::make_pair(ids.back(), s->timestamp);
           }
       }
     mapping_queue_.done();
@@ -279,7 +279,10 @@ void Engine::startLookAround(int node_id, double t) {
 }
 
 bool Engine::lookAroundCommand(double t, sensors::VelocityCommand& want) {
-  if (pending_look_around_) startLookAround(*std::exchange(pending_look_around_, std::nullopt), t);
+  // Only on a message newer than the node's scan: the control thread may be handling that very
+  // step's messages while the mapping thread makes the node.
+  if (pending_look_around_ && t > pending_look_around_->second)
+    startLookAround(std::exchange(pending_look_around_, std::nullopt)->first, t);
   if (look_around_.active()) {
     want = look_around_.update(t, currentOdometryPose());
   }

@@ -146,7 +146,8 @@ class Engine {
   topology::LookAround look_around_;
   std::optional<Eigen::Vector2d> curator_before_look_around_;  ///< tracker frame
   double reacquire_until_ = 0.0;
-  std::optional<int> pending_look_around_;  ///< a new U-node's id, from the mapping thread
+  /// A new U-node's id and its scan's time, from the mapping thread.
+  std::optional<std::pair<int, double>> pending_look_around_;
   bool command_sent_once_ = false;
   CommandListener command_listener_;
 
