@@ -17,7 +17,7 @@ target_link_libraries(cicerone-cli PRIVATE cicerone_drivers cicerone_app_options
 
 if(CICERONE_BUILD_GUI)
   add_library(cicerone_app STATIC main_window.cpp main_window.h session_controller.cpp
-    session_controller.h node_dialog.cpp node_dialog.h topology_edit_command.h
+    session_controller.h node_dialog.cpp node_dialog.h topology_edit_command.h edit_list_command.h
     floor_plan_job.cpp floor_plan_job.h floor_plan_controller.cpp floor_plan_controller.h
     plan_edit_command.h)
   target_link_libraries(cicerone_app PUBLIC cicerone_widgets cicerone_drivers cicerone_app_options
@@ -34,7 +34,7 @@ if(CICERONE_BUILD_GUI)
             ${CMAKE_CURRENT_SOURCE_DIR}/floor_plan_controller.cpp
             ${PROJECT_SOURCE_DIR}/widgets/floor_plan_item.cpp
             ${PROJECT_SOURCE_DIR}/widgets/wall_inspector.cpp
-            ${PROJECT_SOURCE_DIR}/widgets/node_inspector.cpp
+            ${PROJECT_SOURCE_DIR}/widgets/node_inspector.cpp ${PROJECT_SOURCE_DIR}/widgets/node_category_box.cpp
             ${PROJECT_SOURCE_DIR}/widgets/lidar_view.cpp ${PROJECT_SOURCE_DIR}/widgets/camera_view.cpp
             ${PROJECT_SOURCE_DIR}/widgets/map_canvas.cpp ${PROJECT_SOURCE_DIR}/widgets/teleop_pad.cpp
             ${PROJECT_SOURCE_DIR}/widgets/model_view.cpp)

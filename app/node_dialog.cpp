@@ -1,5 +1,7 @@
 #include "app/node_dialog.h"
 
+#include "widgets/node_category_box.h"
+
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFormLayout>
@@ -14,12 +16,7 @@ NodeDialog::NodeDialog(const QString& title, const QString& default_label, QWidg
   auto* form = new QFormLayout(this);
   label_ = new QLineEdit(default_label, this);
   label_->selectAll();
-  category_ = new QComboBox(this);
-  const std::pair<topology::NodeCategory, QString> categories[] = {
-      {topology::NodeCategory::Exhibit, tr("exhibit")}, {topology::NodeCategory::Room, tr("room")},
-      {topology::NodeCategory::Door, tr("door")},       {topology::NodeCategory::Corner, tr("corner")},
-      {topology::NodeCategory::Exit, tr("exit")},       {topology::NodeCategory::Other, tr("other")}};
-  for (const auto& [c, name] : categories) category_->addItem(name, int(c));
+  category_ = new widgets::NodeCategoryBox(this);
   notes_ = new QPlainTextEdit(this);
   notes_->setPlaceholderText(tr("What is here, for the exhibition"));
   notes_->setFixedHeight(70);
@@ -34,7 +31,7 @@ NodeDialog::NodeDialog(const QString& title, const QString& default_label, QWidg
 
 QString NodeDialog::label() const { return label_->text().trimmed(); }
 topology::NodeCategory NodeDialog::category() const {
-  return topology::NodeCategory(category_->currentData().toInt());
+  return category_->category();
 }
 QString NodeDialog::notes() const { return notes_->toPlainText(); }
 

@@ -8,6 +8,10 @@ class QComboBox;
 class QLineEdit;
 class QPlainTextEdit;
 
+namespace cicerone::widgets {
+class NodeCategoryBox;
+}
+
 namespace cicerone::app {
 
 /// Asks the curator for a new node's label, category and notes.
@@ -22,7 +26,7 @@ class NodeDialog : public QDialog {
 
  private:
   QLineEdit* label_;
-  QComboBox* category_;
+  widgets::NodeCategoryBox* category_;
   QPlainTextEdit* notes_;
 };
 

@@ -1,32 +1,18 @@
 #pragma once
 
-#include <QUndoCommand>
-#include <functional>
 #include <variant>
-#include <vector>
 
+#include "app/edit_list_command.h"
 #include "core/modeling/plan_edit.h"
 
 namespace cicerone::app {
 
-/// One correction of the floor plan on the undo stack. As with TopologyEditCommand, the stack is
-/// linear, so the edits in force are those of the commands below its index: redo appends this
-/// command's edit, undo removes it, and `changed` shows the plan again. Successive height changes
-/// of one wall (typing in the inspector) merge into one command.
-class PlanEditCommand : public QUndoCommand {
+/// One correction of the floor plan on the undo stack (see EditListCommand). Successive height
+/// changes of one wall (typing in the inspector) merge into one command.
+class PlanEditCommand : public EditListCommand<modeling::PlanEdit> {
  public:
-  PlanEditCommand(std::vector<modeling::PlanEdit>* edits, modeling::PlanEdit edit,
-                  std::function<void()> changed, const QString& text)
-      : QUndoCommand(text), edits_(edits), edit_(std::move(edit)), changed_(std::move(changed)) {}
+  using EditListCommand::EditListCommand;
 
-  void redo() override {
-    edits_->push_back(edit_);
-    changed_();
-  }
-  void undo() override {
-    edits_->pop_back();
-    changed_();
-  }
   int id() const override { return kId; }
   bool mergeWith(const QUndoCommand* other) override {
     const auto* next = static_cast<const PlanEditCommand*>(other);
@@ -43,9 +29,6 @@ class PlanEditCommand : public QUndoCommand {
 
  private:
   static constexpr int kId = 0x506c616e;  // "Plan"
-  std::vector<modeling::PlanEdit>* edits_;
-  modeling::PlanEdit edit_;
-  std::function<void()> changed_;
 };
 
 }  // namespace cicerone::app

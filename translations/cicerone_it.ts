@@ -9,97 +9,97 @@
         <translation>E&amp;strai la pianta</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="31"/>
+        <location filename="../app/floor_plan_controller.cpp" line="32"/>
         <source>Walls, corners and doors from the SLAM map, in the background; your corrections are kept</source>
         <translation>Muri, angoli e porte dalla mappa SLAM, in background; le tue correzioni restano</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="34"/>
+        <location filename="../app/floor_plan_controller.cpp" line="35"/>
         <source>&amp;Cancel extraction</source>
         <translation>&amp;Annulla l&apos;estrazione</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="37"/>
+        <location filename="../app/floor_plan_controller.cpp" line="38"/>
         <source>&amp;Draw wall</source>
         <translation>&amp;Disegna un muro</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="40"/>
+        <location filename="../app/floor_plan_controller.cpp" line="41"/>
         <source>Press, drag and release on the map to draw a missing wall</source>
         <translation>Premi, trascina e rilascia sulla mappa per disegnare un muro mancante</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="45"/>
+        <location filename="../app/floor_plan_controller.cpp" line="46"/>
         <source>D&amp;elete selected wall</source>
         <translation>E&amp;limina il muro selezionato</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="50"/>
+        <location filename="../app/floor_plan_controller.cpp" line="51"/>
         <source>Show floor &amp;plan</source>
         <translation>Mostra la &amp;pianta</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="63"/>
+        <location filename="../app/floor_plan_controller.cpp" line="64"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="73"/>
+        <location filename="../app/floor_plan_controller.cpp" line="74"/>
         <source>Floor plan extraction cancelled.</source>
         <translation>Estrazione della pianta annullata.</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="125"/>
+        <location filename="../app/floor_plan_controller.cpp" line="127"/>
         <source>No SLAM map yet: start a session and let the robot map first.</source>
         <translation>Ancora nessuna mappa SLAM: avvia una sessione e lascia prima mappare il robot.</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="131"/>
+        <location filename="../app/floor_plan_controller.cpp" line="134"/>
         <source>Extracting the floor plan</source>
         <translation>Estrazione della pianta</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="154"/>
+        <location filename="../app/floor_plan_controller.cpp" line="157"/>
         <source>Floor plan: %1 walls, %2 corners, %3 openings in %4 s.</source>
         <translation>Pianta: %1 muri, %2 angoli, %3 aperture in %4 s.</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="160"/>
+        <location filename="../app/floor_plan_controller.cpp" line="163"/>
         <source>%1 walls kept their ids; %2 of your %3 corrections apply.</source>
         <translation>%1 muri hanno mantenuto il loro id; %2 delle tue %3 correzioni si applicano.</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="225"/>
+        <location filename="../app/floor_plan_controller.cpp" line="232"/>
         <source>Move a corner of wall %1</source>
         <translation>Sposta un angolo del muro %1</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="226"/>
+        <location filename="../app/floor_plan_controller.cpp" line="233"/>
         <source>Move an end of wall %1</source>
         <translation>Sposta un&apos;estremità del muro %1</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="228"/>
+        <location filename="../app/floor_plan_controller.cpp" line="235"/>
         <source>Split wall %1</source>
         <translation>Dividi il muro %1</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="230"/>
+        <location filename="../app/floor_plan_controller.cpp" line="237"/>
         <source>Merge walls %1 and %2</source>
         <translation>Unisci i muri %1 e %2</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="232"/>
+        <location filename="../app/floor_plan_controller.cpp" line="239"/>
         <source>Delete wall %1</source>
         <translation>Elimina il muro %1</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="234"/>
+        <location filename="../app/floor_plan_controller.cpp" line="241"/>
         <source>Draw wall %1</source>
         <translation>Disegna il muro %1</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_controller.cpp" line="236"/>
+        <location filename="../app/floor_plan_controller.cpp" line="243"/>
         <source>Set the height of wall %1 to %2 m</source>
         <translation>Imposta l&apos;altezza del muro %1 a %2 m</translation>
     </message>
@@ -113,17 +113,17 @@
     </message>
     <message>
         <location filename="../app/floor_plan_job.cpp" line="50"/>
-        <location filename="../app/floor_plan_job.cpp" line="55"/>
+        <location filename="../app/floor_plan_job.cpp" line="56"/>
         <source>Scanning the map from the trajectory</source>
         <translation>Scansione della mappa dalla traiettoria</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_job.cpp" line="59"/>
+        <location filename="../app/floor_plan_job.cpp" line="60"/>
         <source>Fitting walls</source>
         <translation>Ricerca dei muri</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_job.cpp" line="64"/>
+        <location filename="../app/floor_plan_job.cpp" line="66"/>
         <source>Done</source>
         <translation>Fatto</translation>
     </message>
@@ -573,52 +573,46 @@
 <context>
     <name>cicerone::app::NodeDialog</name>
     <message>
-        <location filename="../app/node_dialog.cpp" line="19"/>
         <source>exhibit</source>
-        <translation>opera</translation>
+        <translation type="vanished">opera</translation>
     </message>
     <message>
-        <location filename="../app/node_dialog.cpp" line="19"/>
         <source>room</source>
-        <translation>sala</translation>
+        <translation type="vanished">sala</translation>
     </message>
     <message>
-        <location filename="../app/node_dialog.cpp" line="20"/>
         <source>door</source>
-        <translation>porta</translation>
+        <translation type="vanished">porta</translation>
     </message>
     <message>
-        <location filename="../app/node_dialog.cpp" line="20"/>
         <source>corner</source>
-        <translation>angolo</translation>
+        <translation type="vanished">angolo</translation>
     </message>
     <message>
-        <location filename="../app/node_dialog.cpp" line="21"/>
         <source>exit</source>
-        <translation>uscita</translation>
+        <translation type="vanished">uscita</translation>
+    </message>
+    <message>
+        <source>other</source>
+        <translation type="vanished">altro</translation>
     </message>
     <message>
         <location filename="../app/node_dialog.cpp" line="21"/>
-        <source>other</source>
-        <translation>altro</translation>
-    </message>
-    <message>
-        <location filename="../app/node_dialog.cpp" line="24"/>
         <source>What is here, for the exhibition</source>
         <translation>Che cosa c&apos;è qui, per la mostra</translation>
     </message>
     <message>
-        <location filename="../app/node_dialog.cpp" line="26"/>
+        <location filename="../app/node_dialog.cpp" line="23"/>
         <source>&amp;Label</source>
         <translation>&amp;Etichetta</translation>
     </message>
     <message>
-        <location filename="../app/node_dialog.cpp" line="27"/>
+        <location filename="../app/node_dialog.cpp" line="24"/>
         <source>&amp;Category</source>
         <translation>&amp;Categoria</translation>
     </message>
     <message>
-        <location filename="../app/node_dialog.cpp" line="28"/>
+        <location filename="../app/node_dialog.cpp" line="25"/>
         <source>&amp;Notes</source>
         <translation>&amp;Note</translation>
     </message>
@@ -639,17 +633,17 @@
 <context>
     <name>cicerone::widgets::FloorPlanItem</name>
     <message>
-        <location filename="../widgets/floor_plan_item.cpp" line="226"/>
+        <location filename="../widgets/floor_plan_item.cpp" line="229"/>
         <source>Split wall %1 here</source>
         <translation>Dividi qui il muro %1</translation>
     </message>
     <message>
-        <location filename="../widgets/floor_plan_item.cpp" line="229"/>
+        <location filename="../widgets/floor_plan_item.cpp" line="232"/>
         <source>Merge with the selected wall %1</source>
         <translation>Unisci al muro selezionato %1</translation>
     </message>
     <message>
-        <location filename="../widgets/floor_plan_item.cpp" line="230"/>
+        <location filename="../widgets/floor_plan_item.cpp" line="233"/>
         <source>Delete wall %1</source>
         <translation>Elimina il muro %1</translation>
     </message>
@@ -748,36 +742,63 @@
     </message>
 </context>
 <context>
-    <name>cicerone::widgets::NodeInspector</name>
+    <name>cicerone::widgets::NodeCategoryBox</name>
     <message>
-        <location filename="../widgets/node_inspector.cpp" line="44"/>
+        <location filename="../widgets/node_category_box.cpp" line="7"/>
         <source>exhibit</source>
         <translation>opera</translation>
     </message>
     <message>
-        <location filename="../widgets/node_inspector.cpp" line="44"/>
+        <location filename="../widgets/node_category_box.cpp" line="7"/>
         <source>room</source>
         <translation>sala</translation>
     </message>
     <message>
-        <location filename="../widgets/node_inspector.cpp" line="45"/>
+        <location filename="../widgets/node_category_box.cpp" line="8"/>
         <source>door</source>
         <translation>porta</translation>
     </message>
     <message>
-        <location filename="../widgets/node_inspector.cpp" line="45"/>
+        <location filename="../widgets/node_category_box.cpp" line="8"/>
         <source>corner</source>
         <translation>angolo</translation>
     </message>
     <message>
-        <location filename="../widgets/node_inspector.cpp" line="46"/>
+        <location filename="../widgets/node_category_box.cpp" line="9"/>
         <source>exit</source>
         <translation>uscita</translation>
     </message>
     <message>
-        <location filename="../widgets/node_inspector.cpp" line="46"/>
+        <location filename="../widgets/node_category_box.cpp" line="9"/>
         <source>other</source>
         <translation>altro</translation>
+    </message>
+</context>
+<context>
+    <name>cicerone::widgets::NodeInspector</name>
+    <message>
+        <source>exhibit</source>
+        <translation type="vanished">opera</translation>
+    </message>
+    <message>
+        <source>room</source>
+        <translation type="vanished">sala</translation>
+    </message>
+    <message>
+        <source>door</source>
+        <translation type="vanished">porta</translation>
+    </message>
+    <message>
+        <source>corner</source>
+        <translation type="vanished">angolo</translation>
+    </message>
+    <message>
+        <source>exit</source>
+        <translation type="vanished">uscita</translation>
+    </message>
+    <message>
+        <source>other</source>
+        <translation type="vanished">altro</translation>
     </message>
     <message>
         <location filename="../widgets/node_inspector.cpp" line="51"/>
@@ -825,34 +846,64 @@
         <translation>C&amp;ollega</translation>
     </message>
     <message>
-        <location filename="../widgets/node_inspector.cpp" line="124"/>
+        <location filename="../widgets/node_inspector.cpp" line="143"/>
         <source>No node selected</source>
         <translation>Nessun nodo selezionato</translation>
     </message>
     <message>
-        <location filename="../widgets/node_inspector.cpp" line="125"/>
+        <location filename="../widgets/node_inspector.cpp" line="144"/>
         <source>Click a node on the map to see it here; drag it to move it.</source>
         <translation>Fai clic su un nodo della mappa per vederlo qui; trascinalo per spostarlo.</translation>
     </message>
     <message>
-        <location filename="../widgets/node_inspector.cpp" line="130"/>
+        <location filename="../widgets/node_inspector.cpp" line="149"/>
         <source>U-node %1: %2</source>
         <translation>Nodo U %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/node_inspector.cpp" line="131"/>
+        <location filename="../widgets/node_inspector.cpp" line="150"/>
         <source>R-node %1: %2</source>
         <translation>Nodo R %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/node_inspector.cpp" line="132"/>
+        <location filename="../widgets/node_inspector.cpp" line="151"/>
         <source>x %1 m, y %2 m, heading %3°; made at %4 s%5</source>
         <translation>x %1 m, y %2 m, direzione %3°; creato a %4 s%5</translation>
     </message>
     <message>
-        <location filename="../widgets/node_inspector.cpp" line="137"/>
+        <location filename="../widgets/node_inspector.cpp" line="156"/>
         <source>; placed by you</source>
         <translation>; posizionato da te</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="174"/>
+        <source>The robot looks around here: 8 views, every 45°.</source>
+        <translation>Qui il robot si guarda intorno: 8 viste, ogni 45°.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="175"/>
+        <source>An R-node has only the robot&apos;s front view.</source>
+        <translation>Un nodo R ha solo la vista frontale del robot.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="177"/>
+        <source>Look-around: %1 of 8 views, %2 with an image%3</source>
+        <translation>Giro di osservazione: %1 di 8 viste, %2 con immagine%3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="180"/>
+        <source> (cut short)</source>
+        <translation> (interrotto)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="189"/>
+        <source>%1° from where the robot stood</source>
+        <translation>%1° da dove si trovava il robot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/node_inspector.cpp" line="192"/>
+        <source>%1°: no image</source>
+        <translation>%1°: nessuna immagine</translation>
     </message>
 </context>
 <context>

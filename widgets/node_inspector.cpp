@@ -1,5 +1,7 @@
 #include "widgets/node_inspector.h"
 
+#include "widgets/node_category_box.h"
+
 #include <QComboBox>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -41,13 +43,8 @@ NodeInspector::NodeInspector(QWidget* parent) : QWidget(parent) {
   auto* form = new QFormLayout;
   label_ = new QLineEdit(this);
   label_->setObjectName("nodeLabel");
-  category_ = new QComboBox(this);
+  category_ = new NodeCategoryBox(this);
   category_->setObjectName("nodeCategory");
-  const std::pair<topology::NodeCategory, QString> categories[] = {
-      {topology::NodeCategory::Exhibit, tr("exhibit")}, {topology::NodeCategory::Room, tr("room")},
-      {topology::NodeCategory::Door, tr("door")},       {topology::NodeCategory::Corner, tr("corner")},
-      {topology::NodeCategory::Exit, tr("exit")},       {topology::NodeCategory::Other, tr("other")}};
-  for (const auto& [c, name] : categories) category_->addItem(name, int(c));
   notes_ = new QPlainTextEdit(this);
   notes_->setObjectName("nodeNotes");
   notes_->setFixedHeight(64);
@@ -98,7 +95,7 @@ NodeInspector::NodeInspector(QWidget* parent) : QWidget(parent) {
   connect(apply_, &QPushButton::clicked, this, [this] {
     if (node_)
       emit relabelRequested(node_, label_->text().trimmed(),
-                            topology::NodeCategory(category_->currentData().toInt()), notes_->toPlainText());
+                            category_->category(), notes_->toPlainText());
   });
   connect(delete_, &QPushButton::clicked, this, [this] {
     if (node_) emit deleteRequested(node_);
@@ -160,7 +157,7 @@ void NodeInspector::refresh() {
   // Reload unless she is typing in them (undo and a new snapshot both show through otherwise).
   if (fields_for_ != n->id || !(label_->hasFocus() || notes_->hasFocus())) {
     label_->setText(QString::fromStdString(n->label));
-    category_->setCurrentIndex(category_->findData(int(n->category)));
+    category_->setCategory(n->category);
     notes_->setPlainText(QString::fromStdString(n->notes));
     fields_for_ = n->id;
   }

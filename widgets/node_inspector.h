@@ -19,6 +19,8 @@ class HybridMap;
 
 namespace cicerone::widgets {
 
+class NodeCategoryBox;
+
 /// The selected node of the hybrid map: what it is, where it is, its label, category and notes,
 /// and the curator's corrections (relabel, delete, merge another node into it, connect it to
 /// another). It only asks: the owner turns the requests into undoable edits.
@@ -51,7 +53,7 @@ class NodeInspector : public QWidget {
   QLabel* title_;
   QLabel* pose_;
   QLineEdit* label_;
-  QComboBox* category_;
+  NodeCategoryBox* category_;
   QPlainTextEdit* notes_;
   QPushButton* apply_;
   QComboBox* other_;
