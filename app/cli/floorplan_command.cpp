@@ -30,15 +30,6 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-/// The simulator's true walls as segments, in the world frame.
-std::vector<geometry::Segment2> trueWalls(const sim::World& world) {
-  std::vector<geometry::Segment2> out;
-  for (const auto& w : world.walls)
-    for (std::size_t i = 0; i + 1 < w.polyline.size(); ++i)
-      out.push_back({w.polyline[i], w.polyline[i + 1]});
-  return out;
-}
-
 }  // namespace
 
 int runFloorPlan(const QStringList& args) {
@@ -160,7 +151,7 @@ int runFloorPlan(const QStringList& args) {
       return false;
     };
     const auto evaluation = modeling::evaluatePlan(
-        modeling::transformPlan(plan, world->robot_start), trueWalls(*world), {}, observed);
+        modeling::transformPlan(plan, world->robot_start), world->wallSegments(), {}, observed);
     std::printf("against the truth:\n%s", evaluation.toString().c_str());
     for (const auto& r : evaluation.recovery)
       if (r.fraction < 0.95)

@@ -17,6 +17,13 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> World::bounds() const {
   return {lo, hi};
 }
 
+std::vector<geometry::Segment2> World::wallSegments() const {
+  std::vector<geometry::Segment2> out;
+  for (const Wall& w : walls)
+    for (std::size_t i = 0; i + 1 < w.polyline.size(); ++i) out.push_back({w.polyline[i], w.polyline[i + 1]});
+  return out;
+}
+
 const Walk* World::findTour(const std::string& tour_name) const {
   if (tours.empty()) return nullptr;
   if (tour_name.empty()) return &tours.front();

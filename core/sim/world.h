@@ -7,6 +7,7 @@
 #include "core/common/result.h"
 #include "core/geometry/polygon.h"
 #include "core/geometry/pose2.h"
+#include "core/geometry/segment.h"
 
 namespace cicerone::sim {
 
@@ -91,6 +92,8 @@ struct World {
 
   /// Axis-aligned bounds of all walls: min and max corners.
   std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds() const;
+  /// Every wall's polyline as segments, in file order (the true walls, for evaluations).
+  std::vector<geometry::Segment2> wallSegments() const;
   /// Finds a tour by name; empty name = the first tour. Returns nullptr when absent.
   const Walk* findTour(const std::string& name) const;
 };

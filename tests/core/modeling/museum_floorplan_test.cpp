@@ -73,14 +73,6 @@ std::vector<sensors::Message> recordGuidedTour(const sim::World& world, const st
   return scans;
 }
 
-std::vector<geometry::Segment2> trueWalls(const sim::World& world) {
-  std::vector<geometry::Segment2> out;
-  for (const auto& w : world.walls)
-    for (std::size_t i = 0; i + 1 < w.polyline.size(); ++i)
-      out.push_back({w.polyline[i], w.polyline[i + 1]});
-  return out;
-}
-
 }  // namespace
 
 // Measured with the defaults (docs/floorplan.md): 19 walls; corners and ends median 0.041 m,
@@ -120,7 +112,7 @@ TEST(MuseumFloorPlan, GuidedTourGivesThePlanOfTheMuseum) {
     return false;
   };
   const auto e = modeling::evaluatePlan(modeling::transformPlan(plan, world->robot_start),
-                                        trueWalls(*world), {}, observed);
+                                        world->wallSegments(), {}, observed);
   std::printf("%s", e.toString().c_str());
 
   // Target 0.05 m. Since FOLLOW gets round door jambs (the tour takes 208 s, not 362 s) this
@@ -174,7 +166,7 @@ TEST(MuseumFloorPlan, TheLiveMapOfTheTourGivesThePlanToo) {
     return false;
   };
   const auto e = modeling::evaluatePlan(modeling::transformPlan(plan, world->robot_start),
-                                        trueWalls(*world), {}, observed);
+                                        world->wallSegments(), {}, observed);
   std::printf("%s", e.toString().c_str());
   EXPECT_LE(e.median_vertex_error, 0.08);
   EXPECT_LE(e.p95_vertex_error, 0.25);
