@@ -31,6 +31,7 @@ find_package(BZip2 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(SQLiteCpp 3 REQUIRED)
 find_package(assimp 5.2 REQUIRED)
 # Only these components: highgui would load Debian's Qt5 into the process (see STACK.md).
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)

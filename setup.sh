@@ -12,6 +12,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libsqlite3-dev zlib1g-dev libbz2-dev
   xvfb xauth libgl1-mesa-dri mesa-utils imagemagick x11-utils
   python3 python3-numpy nlohmann-json3-dev libbz2-dev
+  libsqlitecpp-dev
 )
 
 missing=()

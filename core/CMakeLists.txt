@@ -23,13 +23,13 @@ target_link_libraries(cicerone_core_base INTERFACE Eigen3::Eigen Threads::Thread
 cicerone_core_module(common)
 cicerone_core_module(geometry DEPENDS cicerone_common)
 cicerone_core_module(sensors DEPENDS cicerone_geometry)
-cicerone_core_module(io DEPENDS cicerone_sensors PRIVATE ZLIB::ZLIB BZip2::BZip2 SQLite::SQLite3
-                      opencv_core opencv_imgcodecs)
+cicerone_core_module(io DEPENDS cicerone_sensors PRIVATE ZLIB::ZLIB BZip2::BZip2 SQLiteCpp SQLite::SQLite3
+                      opencv_core opencv_imgproc opencv_imgcodecs)
 cicerone_core_module(sim DEPENDS cicerone_sensors PRIVATE nlohmann_json::nlohmann_json)
 cicerone_core_module(people DEPENDS cicerone_sensors)
 cicerone_core_module(slam DEPENDS cicerone_sensors cicerone_io PRIVATE Ceres::ceres)
 cicerone_core_module(topology DEPENDS cicerone_geometry cicerone_sensors)
-cicerone_core_module(pipeline DEPENDS cicerone_sensors cicerone_people cicerone_slam cicerone_topology)
+cicerone_core_module(pipeline DEPENDS cicerone_sensors cicerone_io cicerone_people cicerone_slam cicerone_topology)
 cicerone_core_module(modeling DEPENDS cicerone_geometry cicerone_slam PRIVATE nlohmann_json::nlohmann_json)
 # Results out of Cicerone: 3D models (assimp, VRML by hand), 2D plans and maps, graphs.
 cicerone_core_module(export DEPENDS cicerone_modeling cicerone_topology cicerone_slam

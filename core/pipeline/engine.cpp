@@ -88,6 +88,10 @@ bool Engine::accept(const sensors::Message& m) {
 }
 
 void Engine::push(sensors::Message message) {
+  if (const auto* said = std::get_if<sensors::CuratorEvent>(&message)) {
+    applyCuratorEvent(*said);
+    return;
+  }
   {
     std::lock_guard lock(latest_mutex_);
     ++messages_;
@@ -98,6 +102,7 @@ void Engine::push(sensors::Message message) {
   }
   auto item = std::make_shared<const sensors::Message>(std::move(message));
   const double t = sensors::timestampOf(*item);
+  if (journal_) journal_->record(item);
   bool for_workers = false;
   bool for_tracking = false;  // the sonar ring: obstacle avoidance only
   std::shared_ptr<const sensors::LaserScan> new_scan;
@@ -320,7 +325,82 @@ void Engine::setTeleop(double linear, double angular) {
   teleop_time_ = Clock::now();
 }
 
+void Engine::journalCuratorEvent(sensors::CuratorEvent event) {
+  if (!journal_) return;
+  {
+    std::lock_guard lock(latest_mutex_);
+    event.timestamp = source_time_;
+  }
+  journal_->record(std::make_shared<const sensors::Message>(std::move(event)));
+}
+
+void Engine::applyCuratorEvent(const sensors::CuratorEvent& event) {
+  using Kind = sensors::CuratorEvent::Kind;
+  switch (event.kind) {
+    case Kind::Follow: setFollow(true); return;
+    case Kind::StopFollowing: setFollow(false); return;
+    case Kind::SelectTarget: selectFollowTarget(event.target_id); return;
+    case Kind::Quit: quitGuidance(); return;
+    case Kind::EmergencyStop: setEmergencyStop(true); return;
+    case Kind::ReleaseEmergencyStop: setEmergencyStop(false); return;
+    case Kind::NodeHere:
+    case Kind::NodeThere:
+    case Kind::NodeAtMapPoint: break;
+  }
+  GuidanceWorker::Command command;
+  command.where = event.kind == Kind::NodeHere    ? GuidanceWorker::Where::Here
+                  : event.kind == Kind::NodeThere ? GuidanceWorker::Where::There
+                                                  : GuidanceWorker::Where::AtMapPoint;
+  command.label = event.label;
+  command.category =
+      topology::nodeCategoryFromName(event.category).value_or(topology::NodeCategory::Other);
+  command.notes = event.notes;
+  command.map_point = {event.x, event.y};
+  requestNode(std::move(command));
+}
+
+void Engine::setFollow(bool engaged) {
+  sensors::CuratorEvent said;
+  said.kind = engaged ? sensors::CuratorEvent::Kind::Follow : sensors::CuratorEvent::Kind::StopFollowing;
+  journalCuratorEvent(std::move(said));
+  tracking_.setFollow(engaged);
+}
+
+void Engine::selectFollowTarget(int id) {
+  sensors::CuratorEvent said;
+  said.kind = sensors::CuratorEvent::Kind::SelectTarget;
+  said.target_id = id;
+  journalCuratorEvent(std::move(said));
+  tracking_.selectTarget(id);
+}
+
+void Engine::requestNode(GuidanceWorker::Command command) {
+  sensors::CuratorEvent said;
+  using Where = GuidanceWorker::Where;
+  said.kind = command.where == Where::Here    ? sensors::CuratorEvent::Kind::NodeHere
+              : command.where == Where::There ? sensors::CuratorEvent::Kind::NodeThere
+                                              : sensors::CuratorEvent::Kind::NodeAtMapPoint;
+  said.label = command.label;
+  said.category = topology::nodeCategoryName(command.category);
+  said.notes = command.notes;
+  said.x = command.map_point.x();
+  said.y = command.map_point.y();
+  journalCuratorEvent(std::move(said));
+  guidance_.request(std::move(command));
+}
+
+void Engine::quitGuidance() {
+  sensors::CuratorEvent said;
+  said.kind = sensors::CuratorEvent::Kind::Quit;
+  journalCuratorEvent(std::move(said));
+  guidance_.quit();
+}
+
 void Engine::setEmergencyStop(bool engaged) {
+  sensors::CuratorEvent said;
+  said.kind = engaged ? sensors::CuratorEvent::Kind::EmergencyStop
+                      : sensors::CuratorEvent::Kind::ReleaseEmergencyStop;
+  journalCuratorEvent(std::move(said));
   emergency_stop_ = engaged;
   tracking_.setEmergencyStop(engaged);
   if (!engaged) return;

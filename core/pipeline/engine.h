@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/io/journal_sink.h"
 #include "core/pipeline/bounded_queue.h"
 #include "core/pipeline/command_governor.h"
 #include "core/pipeline/odometry_map_builder.h"
@@ -57,6 +58,9 @@ class Engine {
   Engine& operator=(const Engine&) = delete;
 
   void setSnapshotListener(SnapshotListener listener);
+  /// Every accepted message and every curator command goes to the journal as it arrives
+  /// (the session store). Set it before start().
+  void setJournal(std::shared_ptr<io::JournalSink> journal) { journal_ = std::move(journal); }
   void setCommandListener(CommandListener listener);
 
   void start();
@@ -65,7 +69,8 @@ class Engine {
   /// Waits until everything pushed so far has been processed, then publishes a snapshot.
   void flush();
 
-  /// Hands a message to the engine (from the source's thread).
+  /// Hands a message to the engine (from the source's thread). A CuratorEvent (a replayed
+  /// session) does what the curator's command did.
   void push(sensors::Message message);
 
   /// The curator's teleoperation request (from the GUI); must be repeated while held.
@@ -74,17 +79,17 @@ class Engine {
   void setEmergencyStop(bool engaged);
   bool emergencyStopEngaged() const { return emergency_stop_; }
   /// FOLLOW on/off (thread-safe). While on, the follow controller drives instead of teleop.
-  void setFollow(bool engaged) { tracking_.setFollow(engaged); }
+  void setFollow(bool engaged);
   /// The curator picked a person (track id) to follow; engages FOLLOW.
-  void selectFollowTarget(int id) { tracking_.selectTarget(id); }
+  void selectFollowTarget(int id);
   people::FollowStatus followStatus() const { return tracking_.followStatus(); }
   std::shared_ptr<const people::PeopleFrame> latestPeople() const { return tracking_.latestFrame(); }
 
   /// The curator's guidance (Human Augmented Mapping): CREATE-A-NODE-HERE/-THERE or a node at a
   /// map point, made on the next scan and anchored on the SLAM trajectory (thread-safe).
-  void requestNode(GuidanceWorker::Command command) { guidance_.request(std::move(command)); }
+  void requestNode(GuidanceWorker::Command command);
   /// QUIT: the guidance ends; the map stays.
-  void quitGuidance() { guidance_.quit(); }
+  void quitGuidance();
   std::shared_ptr<const topology::HybridMap> topology() const { return guidance_.view(); }
   /// The curator's corrections of the hybrid map, all of them, in order (see TopologyEdit).
   void setTopologyEdits(std::vector<topology::TopologyEdit> edits) { guidance_.setEdits(std::move(edits)); }
@@ -110,8 +115,12 @@ class Engine {
   /// The newest odometry pose: wheel odometry, else the one a log recorded with its scan.
   geometry::Pose2 currentOdometryPose() const;
   bool accept(const sensors::Message& m);
+  /// Journals what the curator said, stamped with the source time.
+  void journalCuratorEvent(sensors::CuratorEvent event);
+  void applyCuratorEvent(const sensors::CuratorEvent& event);
 
   const EngineOptions options_;
+  std::shared_ptr<io::JournalSink> journal_;
   BoundedQueue<Item> mapping_queue_;
   BoundedQueue<Item> tracking_queue_;
 
