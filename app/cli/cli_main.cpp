@@ -22,6 +22,7 @@ void printUsage() {
       "  slam      --log FILE [--out TRAJ] [--map PREFIX] [--threads N]  2D laser SLAM\n"
       "  people    --log FILE --out TRACKS.csv [--truth CSV]  detect and track people in a log\n"
       "  floorplan (--log FILE | --sim WORLD [--tour NAME]) --out PLAN.json [--svg F] [--png F]  vector floor plan\n"
+      "  session   FILE [--verify] [--rebuild]  what a session holds; rebuild its map from the journal\n"
       "  help      this text; 'cicerone-cli <command> --help' for a command's options\n");
 }
 
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
   if (command == "slam") return cli::runSlam(args);
   if (command == "people") return cli::runPeople(args);
   if (command == "floorplan") return cli::runFloorPlan(args);
+  if (command == "session") return cli::runSession(args);
   std::fprintf(stderr, "cicerone-cli: unknown command '%s'\n\n", qPrintable(command));
   printUsage();
   return 2;

@@ -10,5 +10,6 @@ int runSimulate(const QStringList& args);
 int runSlam(const QStringList& args);
 int runPeople(const QStringList& args);
 int runFloorPlan(const QStringList& args);
+int runSession(const QStringList& args);
 
 }  // namespace cicerone::cli

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <mutex>
+#include <thread>
 
 #include "app/cli/follow_report.h"
 #include "app/cli/ham_report.h"
@@ -11,7 +12,10 @@
 #include "app/cli/commands.h"
 #include "app/curator_script.h"
 #include "app/simulator_options_cli.h"
+#include "core/export/session_cache.h"
 #include "core/pipeline/engine.h"
+#include "core/pipeline/session_recorder.h"
+#include "core/slam/slam_map_view.h"
 #include "core/topology/session_evaluator.h"
 #include "drivers/simulator_source.h"
 
@@ -21,11 +25,58 @@ namespace {
 /// s a scripted curator stands after asking for a node: the look-around takes about 12 s.
 constexpr double kCuratorWaitsForLookAround = 15.0;
 
+/// --session: the simulated session recorded as it runs, its results cached every few seconds.
+class SessionSaving {
+ public:
+  /// False (and a message) when the file cannot be made.
+  bool open(const QString& path, const std::string& title, pipeline::Engine& engine) {
+    if (path.isEmpty()) return true;
+    auto recorder = pipeline::SessionRecorder::create(path.toStdString(), {{"title", title}, {"source", "simulator"}});
+    if (!recorder.ok()) {
+      std::fprintf(stderr, "simulate: %s\n", recorder.error().message.c_str());
+      return false;
+    }
+    recorder_ = std::move(*recorder);
+    engine.setJournal(recorder_->journal());
+    title_ = title;
+    last_ = std::chrono::steady_clock::now();
+    return true;
+  }
+  /// Caches the results if the last cache is older than `every` seconds (wall time).
+  void maybeSave(const pipeline::Engine& engine, double every = 2.0) {
+    if (!recorder_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_).count() < every) return;
+    last_ = now;
+    save(engine);
+  }
+  void finish(const pipeline::Engine& engine) {
+    if (!recorder_) return;
+    save(engine);
+    recorder_->flush();
+    const auto st = recorder_->journal()->stats();
+    std::printf("session:          %s (%llu records, %.1f MB)\n", recorder_->path().c_str(), st.records,
+                double(st.bytes) / 1e6);
+  }
+
+ private:
+  void save(const pipeline::Engine& engine) {
+    const auto snapshot = engine.latestSnapshot();
+    if (!snapshot || !snapshot->slam) return;
+    auto results = exporting::resultsFromSlam(*snapshot->slam);
+    results.title = title_;
+    if (auto s = recorder_->saveResults(results); !s) std::fprintf(stderr, "simulate: %s\n", s.error().message.c_str());
+  }
+  std::unique_ptr<pipeline::SessionRecorder> recorder_;
+  std::string title_;
+  std::chrono::steady_clock::time_point last_;
+};
+
 /// A whole guided tour with FOLLOW, stepped in lock-step with the engine (every message is
 /// processed before the simulator steps on), so a run is deterministic and as fast as the CPU.
 int runFollowTour(sim::World world, sim::SimulatorOptions options, double duration,
                   const QString& report_path, double follow_distance,
-                  const QString& record_path, bool ham) {
+                  const QString& record_path, bool ham, const QString& session_path) {
   // --record: the tour as a CARMEN log (FLASER + ODOM) and the people's true legs beside it.
   std::FILE* log = nullptr;
   std::FILE* truth_csv = nullptr;
@@ -47,6 +98,9 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
   engine_options.tracking.follow.distance = follow_distance;
   engine_options.tracking.follow.robot_radius = options.robot.radius;
   pipeline::Engine engine(engine_options);
+  SessionSaving session;
+  if (!session.open(session_path, world.name + (options.tour.empty() ? "" : ", tour " + options.tour), engine))
+    return 1;
   std::mutex command_mutex;
   std::optional<sensors::VelocityCommand> command;
   engine.setCommandListener([&](const sensors::VelocityCommand& c) {
@@ -122,12 +176,14 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
       report.add(*truth, engine.followStatus(), same_time ? frame.get() : nullptr,
                  same_time ? scan.get() : nullptr);
     }
+    session.maybeSave(engine);
     if (simulator.tourFinished() && finished_at < 0) finished_at = simulator.time();
     if (finished_at >= 0 && simulator.time() > finished_at + 5.0) break;  // she has arrived
   }
   if (ham) engine.quitGuidance();  // a tour without QUIT ends the guidance when she is done
   engine.flush();
   const auto topology = engine.topology();
+  session.finish(engine);
   engine.stop();
   if (log) std::fclose(log);
   if (truth_csv) std::fclose(truth_csv);
@@ -174,6 +230,8 @@ int runSimulate(const QStringList& args) {
   parser.addOption({"report", "With --follow: write the tour's report (JSON) to this file.", "file"});
   parser.addOption({"record", "With --follow: also write the tour as a CARMEN log (FLASER, ODOM) "
                     "with the people's true positions in FILE.truth.csv.", "file"});
+  parser.addOption({"session", "Record the session into this new file (*.cicerone): the sensor "
+                    "journal, the curator's commands and the cached map.", "file"});
   parser.addOption({"distance", "With --follow: distance kept to the curator (1-2.5 m).", "m", "1.5"});
   parser.addOption({"curator-waits", "With --follow: the curator waits while the robot is farther "
                     "than this behind her (m; 0 = never).", "m", "2.3"});
@@ -218,19 +276,28 @@ int runSimulate(const QStringList& args) {
     }
     const double limit = parser.isSet("duration") ? duration : 1800.0;
     return runFollowTour(std::move(world.value()), o, limit, parser.value("report"),
-                         parser.value("distance").toDouble(), parser.value("record"), ham);
+                         parser.value("distance").toDouble(), parser.value("record"), ham,
+                         parser.value("session"));
   }
   pipeline::EngineOptions engine_options;
   engine_options.mapping_overflow = pipeline::OverflowPolicy::Block;
+  engine_options.slam_enabled = parser.isSet("session");  // a saved session has its map
   pipeline::Engine engine(engine_options);
+  SessionSaving session;
+  if (!session.open(parser.value("session"), world->name, engine)) return 1;
   drivers::SimulatorSource source(std::move(world.value()), options.value(), duration);
   engine.setCommandListener([&source](const sensors::VelocityCommand& c) { source.sendCommand(c); });
   engine.start();
   const auto t0 = std::chrono::steady_clock::now();
   source.setSpeed(*speed);
   source.start([&engine](sensors::Message&& m) { engine.push(std::move(m)); });
+  while (!source.status().finished) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    session.maybeSave(engine);
+  }
   source.waitUntilFinished();
   engine.flush();
+  session.finish(engine);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto st = engine.stats();
   engine.stop();

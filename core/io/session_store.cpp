@@ -192,6 +192,15 @@ std::string SessionStore::where(std::int64_t seq) const {
   return path_ + ", journal record " + std::to_string(seq);
 }
 
+std::int64_t SessionStore::lastSeq() const {
+  try {
+    SQLite::Statement q(impl_->db, "SELECT max(seq) FROM journal");
+    return q.executeStep() && !q.getColumn(0).isNull() ? q.getColumn(0).getInt64() : 0;
+  } catch (const SQLite::Exception&) {
+    return 0;
+  }
+}
+
 Result<JournalSummary> SessionStore::journalSummary() const {
   try {
     JournalSummary s;

@@ -72,7 +72,10 @@ class SessionStore {
   std::optional<std::string> meta(const std::string& key) const;
   Status setMeta(const std::string& key, const std::string& value);
 
+  /// Counts every record: reads the whole journal's index (about 0.1 s per 100k records).
   Result<JournalSummary> journalSummary() const;
+  /// The newest record's seq (0: none), at once.
+  std::int64_t lastSeq() const;
   /// Up to `limit` records with seq > after_seq, in order.
   Result<std::vector<JournalRecord>> readJournal(std::int64_t after_seq, std::size_t limit) const;
   /// "FILE, journal record SEQ": for messages about one record.

@@ -87,8 +87,11 @@ void LiveSlam::publish(bool force) {
   }
   requestComposite(finished, submap_poses);
   view->trajectory.reserve(graph_.numNodes());
-  for (std::size_t n = 0; n < graph_.numNodes(); ++n)
+  view->trajectory_stamps.reserve(graph_.numNodes());
+  for (std::size_t n = 0; n < graph_.numNodes(); ++n) {
     view->trajectory.push_back(graph_.nodeGlobalPose(int(n)));
+    view->trajectory_stamps.push_back(graph_.nodeTime(int(n)));
+  }
   for (const auto& c : graph_.constraints()) {
     if (c.kind != Constraint::Kind::kLoopClosure || !c.active) continue;
     view->loop_closures.emplace_back(graph_.submapCentre(c.submap),

@@ -45,6 +45,7 @@ class PoseGraph {
   std::size_t numNodes() const { return nodes_.size(); }
   const geometry::Pose2& nodeGlobalPose(int node) const { return node_poses_[size_t(node)]; }
   const geometry::Pose2& nodeLocalPose(int node) const { return nodes_[size_t(node)].local_pose; }
+  sensors::Timestamp nodeTime(int node) const { return nodes_[size_t(node)].time; }
   const RangeData& nodeRangeData(int node) const { return *nodes_[size_t(node)].data; }
   const std::vector<geometry::Pose2>& submapGlobalPoses() const { return submap_poses_; }
   std::size_t numSubmaps() const { return submaps_.size(); }

@@ -35,6 +35,7 @@ struct SlamMapView {
   /// The finished submaps 0 … composite->submaps - 1 pasted into one image at their poses.
   std::shared_ptr<const CompositeImage> composite;
   std::vector<geometry::Pose2> trajectory;  ///< optimised node poses, map frame
+  std::vector<double> trajectory_stamps;    ///< the scan time of each trajectory pose
   /// Loop-closure constraints as segments from the submap centre to the node (map frame).
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> loop_closures;
   geometry::Pose2 current_pose;  ///< T_map_base of the latest scan

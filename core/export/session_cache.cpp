@@ -1,0 +1,165 @@
+#include "core/export/session_cache.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <limits>
+
+#include "core/io/byte_buffer.h"
+#include "core/modeling/plan_json.h"
+
+namespace cicerone::exporting {
+namespace {
+
+constexpr std::uint8_t kVersion = 1;
+
+std::vector<std::uint8_t> encodeTrajectory(const std::vector<TrajectoryPose>& trajectory) {
+  std::vector<std::uint8_t> out;
+  io::ByteWriter w(out);
+  w.put(kVersion);
+  w.put<std::uint32_t>(std::uint32_t(trajectory.size()));
+  for (const auto& p : trajectory) {
+    w.put(p.timestamp);
+    w.put(p.pose.x());
+    w.put(p.pose.y());
+    w.put(p.pose.theta());
+  }
+  return out;
+}
+
+bool decodeTrajectory(const std::vector<std::uint8_t>& bytes, std::vector<TrajectoryPose>& out) {
+  io::ByteReader r(bytes.data(), bytes.size());
+  if (r.get<std::uint8_t>() != kVersion) return false;
+  const auto n = r.get<std::uint32_t>();
+  if (r.failed() || std::size_t(n) * 32 != bytes.size() - r.position()) return false;
+  out.resize(n);
+  for (auto& p : out) {
+    p.timestamp = r.get<double>();
+    const double x = r.get<double>(), y = r.get<double>(), theta = r.get<double>();
+    p.pose = {x, y, theta};
+  }
+  return !r.failed();
+}
+
+// The occupancy image as a lossless grey PNG: a 100 m × 100 m map at 5 cm is 4 MB raw and a
+// few hundred kB as PNG, and any image tool can look at it.
+std::vector<std::uint8_t> encodeOccupancy(const slam::CompositeImage& image) {
+  std::vector<std::uint8_t> out;
+  io::ByteWriter w(out);
+  w.put(kVersion);
+  w.put<std::int32_t>(image.width);
+  w.put<std::int32_t>(image.height);
+  w.put(image.resolution);
+  w.put(image.origin.x());
+  w.put(image.origin.y());
+  w.put<std::uint64_t>(image.submaps);
+  std::vector<std::uint8_t> png;
+  if (image.width > 0 && image.height > 0 && image.pixels) {
+    const cv::Mat grey(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.pixels->data()));
+    cv::imencode(".png", grey, png, {cv::IMWRITE_PNG_COMPRESSION, 3});
+  }
+  w.putVector(png);
+  return out;
+}
+
+bool decodeOccupancy(const std::vector<std::uint8_t>& bytes, slam::CompositeImage& image) {
+  io::ByteReader r(bytes.data(), bytes.size());
+  if (r.get<std::uint8_t>() != kVersion) return false;
+  image.width = r.get<std::int32_t>();
+  image.height = r.get<std::int32_t>();
+  image.resolution = r.get<double>();
+  const double ox = r.get<double>(), oy = r.get<double>();
+  image.origin = {ox, oy};
+  image.submaps = r.get<std::uint64_t>();
+  const auto png = r.getVector<std::uint8_t>();
+  if (r.failed() || !r.atEnd() || image.width < 0 || image.height < 0 || !(image.resolution > 0)) return false;
+  auto pixels = std::make_shared<std::vector<std::uint8_t>>();
+  if (image.width > 0 && image.height > 0) {
+    const cv::Mat grey = cv::imdecode(png, cv::IMREAD_GRAYSCALE);
+    if (grey.cols != image.width || grey.rows != image.height || !grey.isContinuous()) return false;
+    pixels->assign(grey.data, grey.data + grey.total());
+  }
+  image.pixels = std::move(pixels);
+  return true;
+}
+
+std::vector<std::uint8_t> bytesOf(const std::string& s) { return {s.begin(), s.end()}; }
+
+}  // namespace
+
+SessionResults resultsFromSlam(const slam::SlamMapView& slam) {
+  SessionResults results;
+  results.trajectory.reserve(slam.trajectory.size());
+  for (std::size_t i = 0; i < slam.trajectory.size(); ++i) {
+    const double t = i < slam.trajectory_stamps.size() ? slam.trajectory_stamps[i] : 0.0;
+    results.trajectory.push_back({t, slam.trajectory[i]});
+  }
+  // The composite holds the finished submaps; the others still carry their own pixels.
+  std::vector<slam::SubmapImage> parts;
+  double resolution = 0.05;
+  if (slam.composite && slam.composite->pixels && slam.composite->width > 0) {
+    slam::SubmapImage whole;
+    whole.width = slam.composite->width;
+    whole.height = slam.composite->height;
+    whole.resolution = resolution = slam.composite->resolution;
+    whole.T_map_grid = {slam.composite->origin.x(), slam.composite->origin.y(), 0.0};
+    whole.pixels = slam.composite->pixels;
+    parts.push_back(std::move(whole));
+  }
+  for (const auto& s : slam.submaps) {
+    if (!s.pixels) continue;
+    resolution = s.resolution;
+    parts.push_back(s);
+  }
+  if (!parts.empty()) {
+    auto image = std::make_shared<slam::CompositeImage>(slam::compositeSubmaps(parts, resolution));
+    image->submaps = slam.submaps.size();
+    results.occupancy = std::move(image);
+  }
+  return results;
+}
+
+Status saveResults(io::SessionStore& store, const SessionResults& results, std::int64_t journal_seq) {
+  if (auto s = store.setResult("trajectory", {journal_seq, encodeTrajectory(results.trajectory)}); !s) return s;
+  if (results.occupancy) {
+    if (auto s = store.setResult("occupancy", {journal_seq, encodeOccupancy(*results.occupancy)}); !s) return s;
+  }
+  if (!results.plan.walls.empty()) {
+    if (auto s = store.setResult("plan", {journal_seq, bytesOf(modeling::floorPlanToJson(results.plan))}); !s)
+      return s;
+  }
+  if (!results.title.empty()) return store.setMeta("title", results.title);
+  return Ok{};
+}
+
+Result<SessionResults> loadResults(const io::SessionStore& store, std::int64_t* journal_seq) {
+  SessionResults results;
+  results.title = store.meta("title").value_or("");
+  std::int64_t covered = std::numeric_limits<std::int64_t>::max();
+  bool any = false;
+  auto garbled = [&](const char* name) {
+    return Error{store.path() + ": the cached " + std::string(name) + " is garbled (rebuild it from the journal)"};
+  };
+  if (auto r = store.result("trajectory")) {
+    if (!decodeTrajectory(r->body, results.trajectory)) return garbled("trajectory");
+    covered = std::min(covered, r->journal_seq);
+    any = true;
+  }
+  if (auto r = store.result("occupancy")) {
+    auto image = std::make_shared<slam::CompositeImage>();
+    if (!decodeOccupancy(r->body, *image)) return garbled("occupancy map");
+    results.occupancy = std::move(image);
+    covered = std::min(covered, r->journal_seq);
+    any = true;
+  }
+  if (auto r = store.result("plan")) {
+    auto plan = modeling::floorPlanFromJson(std::string(r->body.begin(), r->body.end()),
+                                            store.path() + ", cached floor plan");
+    if (!plan.ok()) return plan.error();
+    results.plan = std::move(*plan);
+  }
+  if (journal_seq) *journal_seq = any ? covered : 0;
+  return results;
+}
+
+}  // namespace cicerone::exporting

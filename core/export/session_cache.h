@@ -1,0 +1,24 @@
+#pragma once
+
+#include <cstdint>
+
+#include "core/common/result.h"
+#include "core/export/session_results.h"
+#include "core/io/session_store.h"
+#include "core/slam/slam_map_view.h"
+
+namespace cicerone::exporting {
+
+/// The results as the views saw them last, from live SLAM: the trajectory with its scan times
+/// and one occupancy image of every submap (finished or not).
+SessionResults resultsFromSlam(const slam::SlamMapView& slam);
+
+/// Keeps the results in the session (tables `results`: trajectory, occupancy, plan, topology),
+/// marked with how much of the journal they cover, so that reopening shows them at once.
+Status saveResults(io::SessionStore& store, const SessionResults& results, std::int64_t journal_seq);
+
+/// What the session has cached (empty parts where nothing was saved); a garbled result is an
+/// Error that names the file and the result. `journal_seq` is set to the oldest coverage.
+Result<SessionResults> loadResults(const io::SessionStore& store, std::int64_t* journal_seq = nullptr);
+
+}  // namespace cicerone::exporting
