@@ -46,6 +46,13 @@ class SessionSaving {
   void maybeSave(const pipeline::Engine& engine, double every = 2.0) {
     if (!recorder_) return;
     const auto now = std::chrono::steady_clock::now();
+    if (progress_ && std::chrono::duration<double>(now - last_progress_).count() >= 0.1) {
+      // For the crash test: what had been handed to the journal, and when.
+      const auto st = recorder_->journal()->stats();
+      std::printf("journal queued %llu committed %llu\n", st.queued, st.records);
+      std::fflush(stdout);
+      last_progress_ = now;
+    }
     if (std::chrono::duration<double>(now - last_).count() < every) return;
     last_ = now;
     save(engine);
@@ -69,6 +76,12 @@ class SessionSaving {
   }
   std::unique_ptr<pipeline::SessionRecorder> recorder_;
   std::string title_;
+  std::chrono::steady_clock::time_point last_progress_;
+
+ public:
+  bool progress_ = false;  ///< --journal-progress
+
+ private:
   std::chrono::steady_clock::time_point last_;
 };
 
@@ -76,7 +89,7 @@ class SessionSaving {
 /// processed before the simulator steps on), so a run is deterministic and as fast as the CPU.
 int runFollowTour(sim::World world, sim::SimulatorOptions options, double duration,
                   const QString& report_path, double follow_distance,
-                  const QString& record_path, bool ham, const QString& session_path) {
+                  const QString& record_path, bool ham, const QString& session_path, bool journal_progress) {
   // --record: the tour as a CARMEN log (FLASER + ODOM) and the people's true legs beside it.
   std::FILE* log = nullptr;
   std::FILE* truth_csv = nullptr;
@@ -99,6 +112,7 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
   engine_options.tracking.follow.robot_radius = options.robot.radius;
   pipeline::Engine engine(engine_options);
   SessionSaving session;
+  session.progress_ = journal_progress;
   if (!session.open(session_path, world.name + (options.tour.empty() ? "" : ", tour " + options.tour), engine))
     return 1;
   std::mutex command_mutex;
@@ -232,6 +246,8 @@ int runSimulate(const QStringList& args) {
                     "with the people's true positions in FILE.truth.csv.", "file"});
   parser.addOption({"session", "Record the session into this new file (*.cicerone): the sensor "
                     "journal, the curator's commands and the cached map.", "file"});
+  parser.addOption({"journal-progress", "With --session: print what the journal has taken every "
+                    "0.1 s (for the crash test)."});
   parser.addOption({"distance", "With --follow: distance kept to the curator (1-2.5 m).", "m", "1.5"});
   parser.addOption({"curator-waits", "With --follow: the curator waits while the robot is farther "
                     "than this behind her (m; 0 = never).", "m", "2.3"});
@@ -277,13 +293,14 @@ int runSimulate(const QStringList& args) {
     const double limit = parser.isSet("duration") ? duration : 1800.0;
     return runFollowTour(std::move(world.value()), o, limit, parser.value("report"),
                          parser.value("distance").toDouble(), parser.value("record"), ham,
-                         parser.value("session"));
+                         parser.value("session"), parser.isSet("journal-progress"));
   }
   pipeline::EngineOptions engine_options;
   engine_options.mapping_overflow = pipeline::OverflowPolicy::Block;
   engine_options.slam_enabled = parser.isSet("session");  // a saved session has its map
   pipeline::Engine engine(engine_options);
   SessionSaving session;
+  session.progress_ = parser.isSet("journal-progress");
   if (!session.open(parser.value("session"), world->name, engine)) return 1;
   drivers::SimulatorSource source(std::move(world.value()), options.value(), duration);
   engine.setCommandListener([&source](const sensors::VelocityCommand& c) { source.sendCommand(c); });

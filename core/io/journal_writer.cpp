@@ -43,6 +43,7 @@ void JournalWriter::record(std::shared_ptr<const sensors::Message> message) {
   {
     std::lock_guard lock(mutex_);
     queue_.push_back(std::move(message));
+    ++stats_.queued;
     stats_.backlog = queue_.size() + in_flight_;
     stats_.max_backlog = std::max(stats_.max_backlog, stats_.backlog);
   }

@@ -24,6 +24,7 @@ struct JournalWriterOptions {
 };
 
 struct JournalWriterStats {
+  unsigned long long queued = 0;       ///< handed to record() so far
   unsigned long long records = 0;      ///< committed
   unsigned long long bytes = 0;        ///< payload bytes committed
   unsigned long long transactions = 0;

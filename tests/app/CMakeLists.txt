@@ -72,3 +72,27 @@ add_test(NAME cli.simulate_ham_museum
 set_tests_properties(cli.simulate_ham_museum PROPERTIES
   PASS_REGULAR_EXPRESSION "tour finished[^\n]*\n.*U-nodes: +7, [^\n]*\nR-nodes:[^\n]*\nspacing:[^\n]*. 0 not allowed by the rules\nturns > 20 deg: +[0-9]+, 0 without a node[^\n]*\nlook-around: +7 of 7 U-nodes with all 8 views, 56 images"
   TIMEOUT 180 DISABLED TRUE)
+
+# Sessions (#8): kill -9 in the middle of a recorded guided tour, five times; each reopened
+# session holds everything handed to the journal more than 1 s before the kill.
+add_test(NAME cli.session_crash
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/tools/session_crash_test.py $<TARGET_FILE:cicerone-cli>
+          ${CICERONE_ARTIFACTS_DIR}/session_crash 5)
+set_tests_properties(cli.session_crash PROPERTIES
+  PASS_REGULAR_EXPRESSION "5 of 5 rounds held everything older than 1 s" TIMEOUT 200)
+# A 60 s guided session saved, then its map rebuilt from the journal alone.
+add_test(NAME cli.session_record
+  COMMAND ${CMAKE_COMMAND} -E rm -f ${CICERONE_ARTIFACTS_DIR}/museum60.cicerone
+          ${CICERONE_ARTIFACTS_DIR}/museum60.cicerone-wal ${CICERONE_ARTIFACTS_DIR}/museum60.cicerone-shm)
+set_tests_properties(cli.session_record PROPERTIES FIXTURES_SETUP museum60_clean)
+add_test(NAME cli.session_simulate
+  COMMAND cicerone-cli simulate --ham --duration 60 --session ${CICERONE_ARTIFACTS_DIR}/museum60.cicerone)
+set_tests_properties(cli.session_simulate PROPERTIES FIXTURES_REQUIRED museum60_clean
+  FIXTURES_SETUP museum60 PASS_REGULAR_EXPRESSION "session: +.*museum60.cicerone .[1-9][0-9]+ records" TIMEOUT 200)
+add_test(NAME cli.session_rebuild
+  COMMAND cicerone-cli session ${CICERONE_ARTIFACTS_DIR}/museum60.cicerone --verify --rebuild)
+set_tests_properties(cli.session_rebuild PROPERTIES FIXTURES_REQUIRED museum60
+  PASS_REGULAR_EXPRESSION "verify: +every page is sound.*rebuilt: +[0-9]+ records played.*trajectory [1-9][0-9]* poses, [1-9][0-9]* nodes; 0 records skipped"
+  TIMEOUT 200)
+add_test(NAME cli.session_foreign_file COMMAND cicerone-cli session ${PROJECT_SOURCE_DIR}/README.md)
+set_tests_properties(cli.session_foreign_file PROPERTIES WILL_FAIL TRUE)
