@@ -72,7 +72,8 @@ void JournalWriter::run() {
     {
       std::unique_lock lock(mutex_);
       wake_.wait_for(lock, interval, [&] {
-        return stop_ || flush_requested_ || queue_.size() >= options_.max_records_per_transaction;
+        return stop_ || flush_requested_ || !batch.empty() ||
+               queue_.size() >= options_.max_records_per_transaction;
       });
       flush_requested_ = false;
       if (queue_.empty() && batch.empty()) {
@@ -88,10 +89,14 @@ void JournalWriter::run() {
     }
     const auto started = Clock::now();
     unsigned long long bytes = 0;
+    std::size_t written = 0;
     std::string error;
     try {
       SQLite::Transaction tx(impl_->db);
       for (const auto& m : batch) {
+        // A backlog (a disk that was slow) is written in transactions of one interval each,
+        // so that a crash while catching up still loses no more than that.
+        if (written > 0 && Clock::now() - started > interval) break;
         // Encoded here, not in record(): JPEG takes milliseconds that the engine must not wait.
         const std::vector<std::uint8_t> payload = encodeMessage(*m, options_.images);
         insert.bind(1, sensors::timestampOf(*m));
@@ -100,6 +105,7 @@ void JournalWriter::run() {
         insert.exec();
         insert.reset();
         bytes += payload.size();
+        ++written;
       }
       tx.commit();
     } catch (const SQLite::Exception& e) {
@@ -109,11 +115,11 @@ void JournalWriter::run() {
     const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
     std::lock_guard lock(mutex_);
     if (error.empty()) {
-      stats_.records += batch.size();
+      stats_.records += written;
       stats_.bytes += bytes;
       ++stats_.transactions;
       stats_.max_transaction_seconds = std::max(stats_.max_transaction_seconds, seconds);
-      batch.clear();
+      batch.erase(batch.begin(), batch.begin() + std::ptrdiff_t(written));
     } else {
       ++stats_.failed_transactions;  // the batch stays and is retried
       stats_.last_error = error;
