@@ -48,7 +48,7 @@ class SessionSaving {
     const auto now = std::chrono::steady_clock::now();
     if (progress_ && std::chrono::duration<double>(now - last_progress_).count() >= 0.1) {
       // For the crash test: what had been handed to the journal, and when.
-      const auto st = recorder_->journal()->stats();
+      const auto st = recorder_->journalStats();
       std::printf("journal queued %llu committed %llu\n", st.queued, st.records);
       std::fflush(stdout);
       last_progress_ = now;
@@ -61,7 +61,7 @@ class SessionSaving {
     if (!recorder_) return;
     save(engine);
     recorder_->flush();
-    const auto st = recorder_->journal()->stats();
+    const auto st = recorder_->journalStats();
     std::printf("session:          %s (%llu records, %.1f MB)\n", recorder_->path().c_str(), st.records,
                 double(st.bytes) / 1e6);
   }

@@ -168,6 +168,21 @@ Status SessionStore::verify() {
   }
 }
 
+Status SessionStore::copyTo(const std::string& path) const {
+  std::error_code ec;
+  if (fs::exists(path, ec)) return Error{path + ": exists already"};
+  try {
+    // VACUUM INTO writes a compact, consistent copy in one statement, WAL content included.
+    SQLite::Statement q(impl_->db, "VACUUM INTO ?");
+    q.bind(1, path);
+    q.exec();
+    return Ok{};
+  } catch (const SQLite::Exception& e) {
+    fs::remove(path, ec);
+    return Error{path + ": cannot copy the session there: " + e.what()};
+  }
+}
+
 std::optional<std::string> SessionStore::meta(const std::string& key) const {
   try {
     return readMeta(impl_->db, key);

@@ -62,6 +62,8 @@ class SessionStore {
   static Result<std::unique_ptr<SessionStore>> open(const std::string& path, Mode mode = Mode::ReadWrite);
   /// Reads every page (SQLite's quick_check): slow for big files, so not part of open().
   Status verify();
+  /// A consistent copy of the whole session in a new file (SQLite's online backup).
+  Status copyTo(const std::string& path) const;
 
   ~SessionStore();
   SessionStore(const SessionStore&) = delete;

@@ -2,7 +2,9 @@
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "core/common/result.h"
 #include "core/export/session_results.h"
@@ -11,9 +13,9 @@
 
 namespace cicerone::pipeline {
 
-/// A session being recorded: the file, the journal writer the engine feeds (Engine::setJournal)
-/// and the cached results, saved now and then so that reopening shows the map at once.
-/// Used from one thread (the GUI's or the CLI's main thread); the journal from any.
+/// A session being recorded: the file, the journal the engine feeds (Engine::setJournal) and
+/// the cached results, saved now and then so that reopening shows the map at once.
+/// The store and saveAs belong to one thread (the GUI's or the CLI's); the journal to any.
 class SessionRecorder {
  public:
   /// A new session file (fails if it exists).
@@ -25,19 +27,28 @@ class SessionRecorder {
                                                          io::JournalWriterOptions options = {});
   ~SessionRecorder();
 
-  std::shared_ptr<io::JournalWriter> journal() const { return journal_; }
+  /// What the engine records into; it stays the same object across saveAs.
+  std::shared_ptr<io::JournalSink> journal() const;
+  io::JournalWriterStats journalStats() const;
   io::SessionStore& store() { return *store_; }
   const std::string& path() const { return store_->path(); }
 
   /// Caches the results, covering the journal so far.
   Status saveResults(const exporting::SessionResults& results);
   /// Everything journaled so far is on disk when this returns.
-  void flush() { journal_->flush(); }
+  void flush();
+  /// Copies the session to a new file (SQLite's online backup) and records into that one from
+  /// now on; messages that arrive meanwhile are held and go to the new file. On failure the
+  /// session goes on in the old file.
+  Status saveAs(const std::string& path);
 
  private:
-  SessionRecorder(std::unique_ptr<io::SessionStore> store, std::shared_ptr<io::JournalWriter> journal);
+  class Sink;
+  SessionRecorder(std::unique_ptr<io::SessionStore> store, std::shared_ptr<io::JournalWriter> writer,
+                  io::JournalWriterOptions options);
   std::unique_ptr<io::SessionStore> store_;
-  std::shared_ptr<io::JournalWriter> journal_;
+  std::shared_ptr<Sink> sink_;
+  io::JournalWriterOptions options_;
 };
 
 }  // namespace cicerone::pipeline
