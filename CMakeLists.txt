@@ -41,7 +41,7 @@ if(CICERONE_BUILD_GUI)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonTransforms FiltersCore FiltersSources
     FiltersGeneral RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
-    InteractionStyle IOImage)
+    InteractionStyle IOImage IOImport)
 endif()
 if(TARGET Qt5::Core)
   message(FATAL_ERROR "A Qt5 target was imported; Cicerone must never link Qt5 (see STACK.md).")

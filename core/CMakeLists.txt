@@ -34,6 +34,15 @@ cicerone_core_module(modeling DEPENDS cicerone_geometry cicerone_slam PRIVATE nl
 # Results out of Cicerone: 3D models (assimp, VRML by hand), 2D plans and maps, graphs.
 cicerone_core_module(export DEPENDS cicerone_modeling cicerone_topology cicerone_slam
                      PRIVATE nlohmann_json::nlohmann_json assimp::assimp opencv_core opencv_imgproc opencv_imgcodecs)
+# The exhibition package's viewer: three.js from npm, bundled into one classic script at build
+# time (resources/exhibit); writeExhibitPackage copies it from here unless told another folder.
+include(${PROJECT_SOURCE_DIR}/cmake/CiceroneNpm.cmake)
+set(CICERONE_EXHIBIT_VIEWER_DIR ${PROJECT_BINARY_DIR}/exhibit-npm)
+cicerone_npm_install(cicerone_exhibit_viewer
+  SOURCE_DIR ${PROJECT_SOURCE_DIR}/resources/exhibit OUTPUT_DIR ${CICERONE_EXHIBIT_VIEWER_DIR}
+  FILES viewer.js BUILD_OUTPUT viewer.bundle.js)
+target_compile_definitions(cicerone_export PRIVATE
+  CICERONE_EXHIBIT_VIEWER_DIR="${CICERONE_EXHIBIT_VIEWER_DIR}")
 
 add_library(cicerone_core INTERFACE)
 target_link_libraries(cicerone_core INTERFACE

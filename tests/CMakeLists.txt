@@ -46,3 +46,6 @@ if(CICERONE_BUILD_GUI)
   add_subdirectory(widgets)
   add_subdirectory(app)
 endif()
+# Readers of the 3D exports and the exhibition package that need more than assimp: the glTF
+# validator and headless Chromium (npm, at build time), VTK's VRML importer.
+add_subdirectory(export)

@@ -103,11 +103,10 @@ Status exportWithAssimp(const ExhibitScene& scene, const std::string& path,
   std::copy(meshes.begin(), meshes.end(), out->mMeshes);
   out->mRootNode->addChildren(static_cast<unsigned>(nodes.size()), nodes.data());
 
-  if (options.texture_files)
-    if (auto s = writeTextureFiles(scene, path); !s) return s;
   Assimp::Exporter exporter;
   if (exporter.Export(out.get(), options.format_id, path) != AI_SUCCESS)
     return Error{"cannot write " + path + ": " + exporter.GetErrorString()};
+  if (options.texture_files) return writeTextureFiles(scene, path);
   return Ok{};
 }
 
