@@ -48,7 +48,7 @@ std::string colorOf(const SceneMaterial& m) {
   return num(m.color[0]) + ' ' + num(m.color[1]) + ' ' + num(m.color[2]);
 }
 
-/// VRML and X3D strings: backslash and double quote escaped.
+/// X3D strings (MFString items): backslash and double quote escaped.
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -56,6 +56,16 @@ std::string quoted(const std::string& s) {
     out += (c == '\n' || c == '\r') ? ' ' : c;
   }
   return out + "\"";
+}
+
+/// VRML strings: VRML 97 allows \" in strings, but readers such as VTK's importer reject the
+/// whole file for it, so double quotes become single ones and backslashes slashes.
+std::string vrmlQuoted(std::string s) {
+  for (char& c : s) {
+    if (c == '"') c = '\'';
+    if (c == '\\') c = '/';
+  }
+  return quoted(s);
 }
 
 std::string xmlEscaped(const std::string& s) {
@@ -97,7 +107,7 @@ void vrmlShape(std::ostringstream& out, const ExhibitScene& scene, const SceneMe
     out << pad << "    material Material { " << (m->unlit ? "emissiveColor " : "diffuseColor ")
         << colorOf(*m) << " transparency " << num(1.0 - m->color[3]) << " }\n";
     if (const std::string url = textureUrl(scene, m, model_path); !url.empty())
-      out << pad << "    texture ImageTexture { url " << quoted(url)
+      out << pad << "    texture ImageTexture { url " << vrmlQuoted(url)
           << " repeatS FALSE repeatT FALSE }\n";
   }
   out << pad << "  }\n";
@@ -200,11 +210,11 @@ std::string vrmlText(const ExhibitScene& scene, const std::string& model_path) {
   out << "#VRML V2.0 utf8\n"
       << "# Cicerone model. Metres, y up: map x (east) is x, map y (north) is -z.\n";
   // VRML 97 has no metadata fields: the U-nodes' labels go into WorldInfo's info strings.
-  out << "WorldInfo {\n  title " << quoted(title.empty() ? "Cicerone model" : title)
+  out << "WorldInfo {\n  title " << vrmlQuoted(title.empty() ? "Cicerone model" : title)
       << "\n  info [ \"generator: Cicerone\", \"units: m\"";
   for (const auto& node : scene.nodes)
     if (extra(node, "cicerone_type") == "user_node")
-      out << ",\n    " << quoted(node.name + ": " + extra(node, "label") + " (" +
+      out << ",\n    " << vrmlQuoted(node.name + ": " + extra(node, "label") + " (" +
                                  extra(node, "category") + ") " + extra(node, "notes"));
   out << " ]\n}\nNavigationInfo { type [ \"EXAMINE\", \"ANY\" ] }\n";
   vrmlNode(out, scene, 0, model_path, "");

@@ -51,14 +51,17 @@ function start() {
 
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0xf4f1ea);
-  scene.add(new THREE.HemisphereLight(0xffffff, 0x8a8070, 2.2));
-  const sun = new THREE.DirectionalLight(0xffffff, 1.5);
-  sun.position.set(5, 12, 8);
+  // A low sun from the east-south-east: walls facing different ways get different shades, so
+  // the rooms read as rooms even though every wall has the same plain material.
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x8a8070, 1.3));
+  const sun = new THREE.DirectionalLight(0xffffff, 2.4);
+  sun.position.set(6, 5, 2.5);
   scene.add(sun);
   const camera = new THREE.PerspectiveCamera(
     45, container.clientWidth / container.clientHeight, 0.05, 2000);
   const controls = new OrbitControls(camera, renderer.domElement);
   controls.enableDamping = true;
+  controls.maxPolarAngle = Math.PI * 0.49;  // never below the floor
 
   const hotspots = [];  // { node, element }
   const layer = document.getElementById('hotspots');
@@ -66,11 +69,12 @@ function start() {
 
   new GLTFLoader().parse(base64ToArrayBuffer(window.CICERONE_MODEL_GLB_BASE64), '', (gltf) => {
     scene.add(gltf.scene);
-    // Frame the whole model from the south-east, above (glTF: y up, map north is -z).
+    // Frame the whole model from the south-south-east, high enough to see into the rooms
+    // (glTF: y up, map north is -z).
     const box = new THREE.Box3().setFromObject(gltf.scene);
     const centre = box.getCenter(new THREE.Vector3());
     const size = box.getSize(new THREE.Vector3()).length() || 1;
-    camera.position.copy(centre).add(new THREE.Vector3(0.45, 0.75, 0.6).multiplyScalar(size));
+    camera.position.copy(centre).add(new THREE.Vector3(0.3, 0.95, 0.55).multiplyScalar(size));
     camera.near = size / 1000;
     camera.far = size * 20;
     camera.updateProjectionMatrix();

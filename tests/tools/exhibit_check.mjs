@@ -1,5 +1,6 @@
 // Opens an exhibition package's index.html from disk (file://) in headless Chromium, waits for
-// the viewer to show the model, clicks the first hotspot, saves a screenshot and prints
+// the viewer to show the model, saves a screenshot, clicks the first hotspot (a second
+// screenshot, *_hotspot.png) and prints
 // "loaded=... nodes=N hotspots=N info=... network=N" and "labels=A|B|...".
 // Usage: node exhibit_check.mjs PACKAGE_DIR SCREENSHOT.png [CHROMIUM]
 // Run from the build tree's test-tools-npm folder, beside its node_modules.
@@ -41,14 +42,15 @@ try {
                              { timeout: 90000 });
   const body = await page.evaluate(() => ({ ...document.body.dataset }));
   const labels = await page.$$eval('.hotspot', (els) => els.map((e) => e.textContent));
+  await page.screenshot({ path: screenshot });
   let info = '';
   if (labels.length > 0) {
     await page.click('.hotspot');
     await page.waitForSelector('#info:not([hidden]) h2', { timeout: 10000 });
     info = await page.textContent('#info h2');
     await page.waitForTimeout(500);  // let the camera settle on the new target
+    await page.screenshot({ path: screenshot.replace(/\.png$/, '_hotspot.png') });
   }
-  await page.screenshot({ path: screenshot });
   console.log(`loaded=${body.modelLoaded ?? 'false'} nodes=${body.nodeCount ?? 0} ` +
               `hotspots=${body.hotspots ?? 0} info=${info} network=${network}`);
   console.log(`labels=${labels.join('|')}`);

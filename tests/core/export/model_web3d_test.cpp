@@ -57,7 +57,8 @@ TEST(ModelVrml, IsVrml97WithNamesAndYUpCoordinates) {
                           "DEF trajectory Transform"})
     EXPECT_NE(text.find(def), std::string::npos) << def;
   EXPECT_NE(text.find("Fresco of the Annunciation (exhibit)"), std::string::npos);
-  EXPECT_NE(text.find("Tempera & gold leaf, \\\"restored\\\" <1998>"), std::string::npos);
+  // VTK's reader rejects \" in strings, so the notes' double quotes become single ones.
+  EXPECT_NE(text.find("Tempera & gold leaf, 'restored' <1998>"), std::string::npos);
   // Wall 4's top corner above map (4, 3) at 2.5 m is (4, 2.5, -3) in VRML's y-up axes.
   const std::string wall = text.substr(text.find("DEF wall_4 Transform"), 800);
   EXPECT_NE(wall.find("4 2.5 -3"), std::string::npos) << wall;
