@@ -12,7 +12,13 @@ PACKAGES=(
   libgtest-dev libgmock-dev libsqlite3-dev zlib1g-dev libbz2-dev
   xvfb xauth libgl1-mesa-dri mesa-utils imagemagick x11-utils
   python3 python3-numpy nlohmann-json3-dev libbz2-dev
+  chromium fonts-dejavu-core
 )
+# node and npm (the exhibition viewer and the export tests' readers come from npm at build
+# time): Debian's packages only where no npm is installed, so a NodeSource build is kept.
+if ! command -v npm >/dev/null 2>&1; then
+  PACKAGES+=(nodejs npm)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

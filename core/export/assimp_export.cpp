@@ -1,8 +1,8 @@
 #include "core/export/assimp_export.h"
 
-#include <assimp/Exporter.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
 #include <memory>
 
 #include "core/export/model_files.h"
@@ -51,8 +51,9 @@ aiMesh* toAiMesh(const SceneMesh& mesh, const Eigen::Vector3f& offset, const std
     for (unsigned i = 0; i < out->mNumVertices; ++i)
       out->mTextureCoords[0][i] = aiVector3D(mesh.uvs[i].x(), mesh.uvs[i].y(), 0.f);
   }
-  const unsigned per_face =
-      mesh.primitive == Primitive::Triangles ? 3 : mesh.primitive == Primitive::Lines ? 2 : 1;
+  const unsigned per_face = mesh.primitive == Primitive::Triangles ? 3
+                            : mesh.primitive == Primitive::Lines   ? 2
+                                                                   : 1;
   out->mPrimitiveTypes = per_face == 3   ? aiPrimitiveType_TRIANGLE
                          : per_face == 2 ? aiPrimitiveType_LINE
                                          : aiPrimitiveType_POINT;
@@ -61,7 +62,8 @@ aiMesh* toAiMesh(const SceneMesh& mesh, const Eigen::Vector3f& offset, const std
   for (unsigned f = 0; f < out->mNumFaces; ++f) {
     out->mFaces[f].mNumIndices = per_face;
     out->mFaces[f].mIndices = new unsigned[per_face];
-    for (unsigned k = 0; k < per_face; ++k) out->mFaces[f].mIndices[k] = mesh.indices[f * per_face + k];
+    for (unsigned k = 0; k < per_face; ++k)
+      out->mFaces[f].mIndices[k] = mesh.indices[f * per_face + k];
   }
   return out;
 }

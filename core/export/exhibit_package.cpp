@@ -22,11 +22,20 @@ std::string htmlEscaped(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -119,7 +128,8 @@ Files
   model.js          the same model, packed for the page
   viewer.js         the viewer program (three.js)
 )";
-  if (with_plan) text += "  plan.svg          the floor plan (opens in any browser or drawing program)\n";
+  if (with_plan)
+    text += "  plan.svg          the floor plan (opens in any browser or drawing program)\n";
   text += R"(  LICENSE-three.txt the licence of three.js, which the viewer uses
 
 If the page stays empty
@@ -176,7 +186,8 @@ Status writeExhibitPackage(const SessionResults& results, const std::string& dir
   const bool with_plan = !options.plan_svg.empty();
   const std::string model_js =
       "// The model as base64: a page opened from disk cannot fetch() model.glb.\n"
-      "window.CICERONE_MODEL_GLB_BASE64 = \"" + base64(glb) + "\";\n";
+      "window.CICERONE_MODEL_GLB_BASE64 = \"" +
+      base64(glb) + "\";\n";
   if (auto s = writeBytes((out / "model.glb").string(), glb); !s) return s;
   if (auto s = writeText((out / "model.js").string(), model_js); !s) return s;
   if (auto s = copyFile(viewer, out / "viewer.js"); !s) return s;

@@ -17,8 +17,8 @@ using Eigen::Vector3f;
 constexpr float kUserMarkerRadius = 0.15f;
 constexpr float kUserMarkerHeight = 1.6f;
 constexpr float kRobotMarkerRadius = 0.08f;
-constexpr float kTrajectoryHeight = 0.03f;       // just above the floor, so it is not hidden
-constexpr double kTrajectoryMinStep = 0.05;      // m between kept trajectory points
+constexpr float kTrajectoryHeight = 0.03f;   // just above the floor, so it is not hidden
+constexpr double kTrajectoryMinStep = 0.05;  // m between kept trajectory points
 
 /// A flat-shaded octahedron (8 faces, 3 own vertices each, so each face has its normal).
 SceneMesh octahedron(const std::string& name, float radius, float centre_z, int material) {
@@ -163,8 +163,8 @@ void addWalls(ExhibitScene& scene, const modeling::FloorPlan& plan, const SceneO
     int material = plain;
     if (const auto it = options.wall_textures.find(wall.id);
         it != options.wall_textures.end() && !it->second.png.empty()) {
-      scene.textures.push_back({"wall_" + std::to_string(wall.id), it->second.png,
-                                it->second.width, it->second.height});
+      scene.textures.push_back(
+          {"wall_" + std::to_string(wall.id), it->second.png, it->second.width, it->second.height});
       material = addMaterial(scene, "wall_" + std::to_string(wall.id) + "_mosaic",
                              Eigen::Vector4f::Ones(), static_cast<int>(scene.textures.size()) - 1);
     }
@@ -178,8 +178,7 @@ void addWalls(ExhibitScene& scene, const modeling::FloorPlan& plan, const SceneO
   }
 }
 
-void addTopology(ExhibitScene& scene, const topology::HybridMap& map,
-                 const SceneOptions& options) {
+void addTopology(ExhibitScene& scene, const topology::HybridMap& map, const SceneOptions& options) {
   int user_marker = -1, robot_marker = -1, user_group = -1, robot_group = -1;
   for (const auto& n : map.nodes()) {
     const bool user = n.type == topology::NodeType::User;

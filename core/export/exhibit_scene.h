@@ -13,8 +13,8 @@ namespace cicerone::exporting {
 
 /// A PNG image held in memory, ready to embed or to write beside a model.
 struct SceneTexture {
-  std::string name;                ///< file stem when written beside a model, e.g. "floor"
-  std::vector<std::uint8_t> png;   ///< the encoded file
+  std::string name;               ///< file stem when written beside a model, e.g. "floor"
+  std::vector<std::uint8_t> png;  ///< the encoded file
   int width = 0;
   int height = 0;
 };
@@ -61,7 +61,7 @@ struct ExhibitScene {
   const SceneNode& root() const { return nodes.front(); }
   /// The node's translation plus its ancestors' (the tree has translations only).
   Eigen::Vector3d worldTranslation(int node) const;
-  int parentOf(int node) const;  ///< -1 for the root
+  int parentOf(int node) const;                 ///< -1 for the root
   int findNode(const std::string& name) const;  ///< -1 if absent
 };
 
@@ -84,7 +84,7 @@ struct SceneOptions {
   double floor_margin = 0.5;  ///< m around the walls when the floor follows the plan
 };
 
-/// `sensible-name`-style slug of a label for node names: lower case ASCII letters and digits,
+/// A label as it goes into node names: lower case ASCII letters and digits,
 /// other runs of characters as one '_', at most 32 characters ("node" if nothing is left).
 std::string labelSlug(const std::string& label);
 

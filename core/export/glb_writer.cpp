@@ -73,11 +73,10 @@ class BufferBuilder {
   }
 
   int indices(const std::vector<std::uint32_t>& values) {
-    return accessor(
-        {{"bufferView", view(values.data(), values.size() * 4, kElementArrayBuffer)},
-         {"componentType", kUnsignedInt},
-         {"count", values.size()},
-         {"type", "SCALAR"}});
+    return accessor({{"bufferView", view(values.data(), values.size() * 4, kElementArrayBuffer)},
+                     {"componentType", kUnsignedInt},
+                     {"count", values.size()},
+                     {"type", "SCALAR"}});
   }
 
   std::vector<std::uint8_t>& bytes() {
@@ -116,9 +115,10 @@ std::vector<std::uint8_t> glbBytes(const ExhibitScene& scene) {
   BufferBuilder buffer(doc);
 
   for (const auto& texture : scene.textures) {
-    doc["images"].push_back({{"name", texture.name},
-                             {"mimeType", "image/png"},
-                             {"bufferView", buffer.view(texture.png.data(), texture.png.size(), 0)}});
+    doc["images"].push_back(
+        {{"name", texture.name},
+         {"mimeType", "image/png"},
+         {"bufferView", buffer.view(texture.png.data(), texture.png.size(), 0)}});
     doc["textures"].push_back({{"source", doc["images"].size() - 1}, {"sampler", 0}});
   }
   if (!scene.textures.empty())

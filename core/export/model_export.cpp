@@ -9,12 +9,18 @@ namespace cicerone::exporting {
 
 const char* modelFormatName(ModelFormat format) {
   switch (format) {
-    case ModelFormat::Glb: return "glb";
-    case ModelFormat::Obj: return "obj";
-    case ModelFormat::Ply: return "ply";
-    case ModelFormat::PlyPointCloud: return "ply-points";
-    case ModelFormat::X3d: return "x3d";
-    case ModelFormat::Vrml: return "wrl";
+    case ModelFormat::Glb:
+      return "glb";
+    case ModelFormat::Obj:
+      return "obj";
+    case ModelFormat::Ply:
+      return "ply";
+    case ModelFormat::PlyPointCloud:
+      return "ply-points";
+    case ModelFormat::X3d:
+      return "x3d";
+    case ModelFormat::Vrml:
+      return "wrl";
   }
   return "?";
 }
@@ -30,12 +36,17 @@ Result<ModelFormat> modelFormatFromName(const std::string& name) {
 
 const char* modelFormatExtension(ModelFormat format) {
   switch (format) {
-    case ModelFormat::Glb: return ".glb";
-    case ModelFormat::Obj: return ".obj";
+    case ModelFormat::Glb:
+      return ".glb";
+    case ModelFormat::Obj:
+      return ".obj";
     case ModelFormat::Ply:
-    case ModelFormat::PlyPointCloud: return ".ply";
-    case ModelFormat::X3d: return ".x3d";
-    case ModelFormat::Vrml: return ".wrl";
+    case ModelFormat::PlyPointCloud:
+      return ".ply";
+    case ModelFormat::X3d:
+      return ".x3d";
+    case ModelFormat::Vrml:
+      return ".wrl";
   }
   return "";
 }
@@ -50,16 +61,20 @@ Status writeModel(const SessionResults& results, ModelFormat format, const std::
   }
   const ExhibitScene scene = buildExhibitScene(results, options.scene);
   switch (format) {
-    case ModelFormat::Glb: return writeGlb(scene, path);
+    case ModelFormat::Glb:
+      return writeGlb(scene, path);
     case ModelFormat::Obj:
-      return exportWithAssimp(scene, path, {.format_id = "obj", .up = UpAxis::Y,
-                                            .texture_files = true});
+      return exportWithAssimp(scene, path,
+                              {.format_id = "obj", .up = UpAxis::Y, .texture_files = true});
     case ModelFormat::Ply:
-      return exportWithAssimp(scene, path, {.format_id = "ply", .up = UpAxis::Z,
-                                            .triangles_only = true});
-    case ModelFormat::X3d: return writeX3d(scene, path);
-    case ModelFormat::Vrml: return writeVrml(scene, path);
-    case ModelFormat::PlyPointCloud: break;
+      return exportWithAssimp(scene, path,
+                              {.format_id = "ply", .up = UpAxis::Z, .triangles_only = true});
+    case ModelFormat::X3d:
+      return writeX3d(scene, path);
+    case ModelFormat::Vrml:
+      return writeVrml(scene, path);
+    case ModelFormat::PlyPointCloud:
+      break;
   }
   return Error{"cannot write " + path + ": unsupported format"};
 }

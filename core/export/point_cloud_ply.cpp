@@ -44,7 +44,8 @@ std::vector<Eigen::Vector3f> sessionPoints(const SessionResults& results, double
 Status writePointCloudPly(const std::vector<Eigen::Vector3f>& points, const std::string& path) {
   const std::string header =
       "ply\nformat binary_little_endian 1.0\ncomment Cicerone point cloud, metres, z up\n"
-      "element vertex " + std::to_string(points.size()) +
+      "element vertex " +
+      std::to_string(points.size()) +
       "\nproperty float x\nproperty float y\nproperty float z\n"
       "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
   std::vector<std::uint8_t> out(header.begin(), header.end());

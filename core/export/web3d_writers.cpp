@@ -20,7 +20,9 @@ std::string num(double v) {
   return s;
 }
 
-std::string vec(const Eigen::Vector3f& v) { return num(v.x()) + ' ' + num(v.y()) + ' ' + num(v.z()); }
+std::string vec(const Eigen::Vector3f& v) {
+  return num(v.x()) + ' ' + num(v.y()) + ' ' + num(v.z());
+}
 
 /// The mesh's arrays as Web3D field values, in y-up axes: comma-separated tuples.
 struct ShapeArrays {
@@ -72,12 +74,23 @@ std::string xmlEscaped(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '\'': out += "&apos;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -115,14 +128,16 @@ void vrmlShape(std::ostringstream& out, const ExhibitScene& scene, const SceneMe
   switch (mesh.primitive) {
     case Primitive::Triangles:
       out << pad << "  geometry IndexedFaceSet {\n" << pad << "    solid FALSE\n" << coord;
-      if (!a.normals.empty()) out << pad << "    normal Normal { vector [ " << a.normals << " ] }\n";
+      if (!a.normals.empty())
+        out << pad << "    normal Normal { vector [ " << a.normals << " ] }\n";
       if (!a.uvs.empty())
         out << pad << "    texCoord TextureCoordinate { point [ " << a.uvs << " ] }\n";
       out << pad << "    coordIndex [ " << a.index << " ]\n" << pad << "  }\n";
       break;
     case Primitive::Lines:
-      out << pad << "  geometry IndexedLineSet {\n" << coord << pad << "    coordIndex [ " << a.index
-          << " ]\n" << pad << "  }\n";
+      out << pad << "  geometry IndexedLineSet {\n"
+          << coord << pad << "    coordIndex [ " << a.index << " ]\n"
+          << pad << "  }\n";
       break;
     case Primitive::Points:
       out << pad << "  geometry PointSet {\n" << coord << pad << "  }\n";
@@ -214,8 +229,9 @@ std::string vrmlText(const ExhibitScene& scene, const std::string& model_path) {
       << "\n  info [ \"generator: Cicerone\", \"units: m\"";
   for (const auto& node : scene.nodes)
     if (extra(node, "cicerone_type") == "user_node")
-      out << ",\n    " << vrmlQuoted(node.name + ": " + extra(node, "label") + " (" +
-                                 extra(node, "category") + ") " + extra(node, "notes"));
+      out << ",\n    "
+          << vrmlQuoted(node.name + ": " + extra(node, "label") + " (" + extra(node, "category") +
+                        ") " + extra(node, "notes"));
   out << " ]\n}\nNavigationInfo { type [ \"EXAMINE\", \"ANY\" ] }\n";
   vrmlNode(out, scene, 0, model_path, "");
   return out.str();

@@ -62,9 +62,9 @@ TEST(ExhibitPackage, OpensFromDiskInHeadlessChromium) {
   const std::string dir = writeRoomPackage("exhibit_browser");
   const std::string screenshot = std::string(CICERONE_ARTIFACTS_DIR) + "/exhibit_package.png";
   fs::remove(screenshot);
-  const auto result = fixtures::runCommand(std::string("node ") + CICERONE_TEST_TOOLS_DIR +
-                                           "/exhibit_check.mjs " + dir + " " + screenshot +
-                                           " " + kChromium);
+  const auto result =
+      fixtures::runCommand(std::string("node ") + CICERONE_TEST_TOOLS_DIR + "/exhibit_check.mjs " +
+                           dir + " " + screenshot + " " + kChromium);
   std::cout << result.output;
   ASSERT_EQ(result.exit_code, 0) << result.output;
   // 14 glTF nodes: the root, 3 groups, 5 walls, the floor, 2 U-nodes, 1 R-node, the trajectory.

@@ -46,8 +46,7 @@ TEST(ExhibitPackage, MissingViewerIsAClearError) {
   const auto status =
       writeExhibitPackage(fixtures::smallRoom(), fixtures::scratchDir("no_viewer"), options);
   ASSERT_FALSE(status);
-  EXPECT_NE(status.error().message.find("/nonexistent-viewer/viewer.bundle.js"),
-            std::string::npos)
+  EXPECT_NE(status.error().message.find("/nonexistent-viewer/viewer.bundle.js"), std::string::npos)
       << status.error().message;
 }
 

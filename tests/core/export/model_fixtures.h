@@ -74,7 +74,8 @@ inline SessionResults smallRoom() {
   auto pixels = std::make_shared<std::vector<std::uint8_t>>(map->width * map->height);
   for (int row = 0; row < map->height; ++row)
     for (int col = 0; col < map->width; ++col) {
-      const Eigen::Vector2d p = map->origin + map->resolution * Eigen::Vector2d(col + 0.5, row + 0.5);
+      const Eigen::Vector2d p =
+          map->origin + map->resolution * Eigen::Vector2d(col + 0.5, row + 0.5);
       double d = 1e9;
       for (const auto& w : r.plan.walls) d = std::min(d, segmentDistance(p, w.a, w.b));
       const bool inside = p.x() > 0 && p.x() < 4 && p.y() > 0 && p.y() < 3;

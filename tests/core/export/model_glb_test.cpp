@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <assimp/Importer.hpp>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 #include <fstream>
 
 #include "core/export/model_export.h"
@@ -49,9 +49,9 @@ TEST(ModelGlb, AssimpReimportsMeshesTextureAndNamedNodes) {
   EXPECT_EQ(vertices, kGlbVertices);
   ASSERT_EQ(scene->mNumTextures, 1u);  // the occupancy map, embedded
   EXPECT_STREQ(scene->mTextures[0]->achFormatHint, "png");
-  for (const char* name : {"cicerone_model", "wall_1", "wall_2", "wall_3", "wall_4", "wall_5",
-                           "floor", "node_1_entrance", "node_3_fresco_of_the_annunciation",
-                           "robot_node_2", "trajectory"})
+  for (const char* name :
+       {"cicerone_model", "wall_1", "wall_2", "wall_3", "wall_4", "wall_5", "floor",
+        "node_1_entrance", "node_3_fresco_of_the_annunciation", "robot_node_2", "trajectory"})
     EXPECT_NE(scene->mRootNode->FindNode(name), nullptr) << name;
   const aiNode* fresco = scene->mRootNode->FindNode("node_3_fresco_of_the_annunciation");
   ASSERT_NE(fresco, nullptr);
@@ -82,8 +82,8 @@ TEST(ModelGlb, CoordinatesAreYUpMetres) {
 
 TEST(ModelGlb, KhronosValidatorReportsNoErrors) {
   const std::string path = writeRoomGlb("glb_validator");
-  const auto result = fixtures::runCommand("node " CICERONE_TEST_TOOLS_DIR "/validate_gltf.mjs " +
-                                           path);
+  const auto result =
+      fixtures::runCommand("node " CICERONE_TEST_TOOLS_DIR "/validate_gltf.mjs " + path);
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("errors=0 "), std::string::npos) << result.output;
   // Warnings are not failures for the validator, but the writer aims for none.

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 #include <filesystem>
 
 #include "core/export/model_export.h"

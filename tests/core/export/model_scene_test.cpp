@@ -13,9 +13,9 @@ TEST(ExhibitScene, NamesWallsNodesAndGroups) {
   EXPECT_EQ(scene.root().name, "cicerone_model");
   for (int id = 1; id <= fixtures::kWalls; ++id)
     EXPECT_GE(scene.findNode("wall_" + std::to_string(id)), 0) << id;
-  for (const char* name : {"walls", "floor", "user_nodes", "node_1_entrance",
-                           "node_3_fresco_of_the_annunciation", "robot_nodes", "robot_node_2",
-                           "trajectory"})
+  for (const char* name :
+       {"walls", "floor", "user_nodes", "node_1_entrance", "node_3_fresco_of_the_annunciation",
+        "robot_nodes", "robot_node_2", "trajectory"})
     EXPECT_GE(scene.findNode(name), 0) << name;
   EXPECT_LT(scene.findNode("ceiling"), 0);  // off by default
   const SceneNode& fresco = scene.nodes[scene.findNode("node_3_fresco_of_the_annunciation")];
@@ -58,9 +58,9 @@ TEST(ExhibitScene, FloorCarriesTheOccupancyMapAndWallTexturesPlugIn) {
   // The picture is the map seen from above: its first row is the north (largest y).
   const cv::Mat picture = cv::imdecode(texture.png, cv::IMREAD_UNCHANGED);
   ASSERT_EQ(picture.type(), CV_8UC1);
-  EXPECT_EQ(picture.at<std::uint8_t>(69 - 64, 45), 0);    // north wall 4, y = 2.975
-  EXPECT_EQ(picture.at<std::uint8_t>(69 - 5, 10), 0);     // south wall 1, y = 0.025
-  EXPECT_EQ(picture.at<std::uint8_t>(69 - 5, 40), 254);   // the door, free
+  EXPECT_EQ(picture.at<std::uint8_t>(69 - 64, 45), 0);      // north wall 4, y = 2.975
+  EXPECT_EQ(picture.at<std::uint8_t>(69 - 5, 10), 0);       // south wall 1, y = 0.025
+  EXPECT_EQ(picture.at<std::uint8_t>(69 - 5, 40), 254);     // the door, free
   EXPECT_EQ(picture.at<std::uint8_t>(0, 0), kUnknownGrey);  // outside: never seen
   EXPECT_TRUE(floor.positions[0].isApprox(Eigen::Vector3f(-0.25f, -0.25f, 0)));
   EXPECT_TRUE(floor.positions[2].isApprox(Eigen::Vector3f(4.25f, 3.25f, 0)));

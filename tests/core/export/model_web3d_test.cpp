@@ -39,12 +39,10 @@ TEST(ModelX3d, ParsesAsXmlWithShapesNamesAndLabels) {
                            "node_3_fresco_of_the_annunciation", "robot_node_2", "trajectory"})
     EXPECT_NE(result.output.find(name), std::string::npos) << name;
   // MFString values, quoted; XML escapes undone by the parser.
-  EXPECT_NE(result.output.find(
-                "labels=\"Entrance\"|\"Fresco of the Annunciation\""),
+  EXPECT_NE(result.output.find("labels=\"Entrance\"|\"Fresco of the Annunciation\""),
             std::string::npos)
       << result.output;
-  EXPECT_NE(result.output.find("textures=\"room_floor.png\""), std::string::npos)
-      << result.output;
+  EXPECT_NE(result.output.find("textures=\"room_floor.png\""), std::string::npos) << result.output;
 }
 
 TEST(ModelVrml, IsVrml97WithNamesAndYUpCoordinates) {
@@ -53,8 +51,8 @@ TEST(ModelVrml, IsVrml97WithNamesAndYUpCoordinates) {
   ASSERT_TRUE(status) << status.error().message;
   const std::string text = readText(path);
   EXPECT_EQ(text.rfind("#VRML V2.0 utf8\n", 0), 0u);
-  for (const char* def : {"DEF wall_4 Transform", "DEF node_1_entrance Transform",
-                          "DEF trajectory Transform"})
+  for (const char* def :
+       {"DEF wall_4 Transform", "DEF node_1_entrance Transform", "DEF trajectory Transform"})
     EXPECT_NE(text.find(def), std::string::npos) << def;
   EXPECT_NE(text.find("Fresco of the Annunciation (exhibit)"), std::string::npos);
   // VTK's reader rejects \" in strings, so the notes' double quotes become single ones.
@@ -63,7 +61,8 @@ TEST(ModelVrml, IsVrml97WithNamesAndYUpCoordinates) {
   const std::string wall = text.substr(text.find("DEF wall_4 Transform"), 800);
   EXPECT_NE(wall.find("4 2.5 -3"), std::string::npos) << wall;
   std::size_t shapes = 0;
-  for (std::size_t p = text.find("Shape {"); p != std::string::npos; p = text.find("Shape {", p + 1))
+  for (std::size_t p = text.find("Shape {"); p != std::string::npos;
+       p = text.find("Shape {", p + 1))
     ++shapes;
   EXPECT_EQ(shapes, static_cast<std::size_t>(kShapes));
 }
