@@ -4,11 +4,15 @@
 #include <QLocale>
 #include <QScreen>
 #include <QSettings>
+#include <QElapsedTimer>
+#include <QFileInfo>
 #include <QTimer>
+#include <cstdio>
 #include <QTranslator>
 
 #include "app/floor_plan_controller.h"
 #include "app/main_window.h"
+#include "app/session_files.h"
 #include "app/session_controller.h"
 #include "app/simulator_options_cli.h"
 #include "widgets/camera_view.h"
@@ -38,6 +42,15 @@ const QCommandLineOption kPlanOption("floor-plan-after",
                                      "Extract the floor plan after this many seconds, as Map → "
                                      "Extract floor plan does (for scripts and screenshots).",
                                      "s");
+// Not "--session": QGuiApplication takes "-session ID" (X11 session management) out of the
+// arguments before any parser sees them.
+const QCommandLineOption kSessionOption(
+    "session-file",
+    "A session file (*.cicerone): an existing one is opened for review (its map at once, "
+    "rebuilt from the journal if a crash left the cache behind); a new name records the "
+    "simulator session into it. Without it, sessions are recorded under the user's data folder.",
+    "file");
+const QCommandLineOption kNoRecordOption("no-record", "Do not record the session to a file.");
 const QCommandLineOption kFollowOption("follow", "Engage FOLLOW as soon as the session starts.");
 const QCommandLineOption kScriptOption("scripted-curator",
                                        "Simulator: the curator's tour commands (nodes with labels, "
@@ -51,7 +64,7 @@ void setUpParser(QCommandLineParser& parser) {
   parser.addVersionOption();
   app_cli::addSimulatorOptions(parser);
   parser.addOptions({kLogOption, kLangOption, kShotOption, kQuitOption, kFollowOption, kScriptOption,
-                     kPlanOption});
+                     kPlanOption, kSessionOption, kNoRecordOption});
 }
 
 void setApplicationNames() {
@@ -74,6 +87,8 @@ bool asksForHelpOrVersion(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  QElapsedTimer since_start;
+  since_start.start();
   if (asksForHelpOrVersion(argc, argv)) {
     QCoreApplication core(argc, argv);
     setApplicationNames();
@@ -98,7 +113,14 @@ int main(int argc, char** argv) {
   app::MainWindow window;
   window.show();
   bool opened = false;
-  if (parser.isSet(kLogOption)) {
+  const QString session_path = parser.value(kSessionOption);
+  if (!session_path.isEmpty() && QFileInfo::exists(session_path)) {
+    if (!window.sessionFiles()->openSession(session_path)) return 1;
+    // Measured for docs/sessions.md: from the start of the process to the map on screen.
+    QTimer::singleShot(0, &window, [&since_start] {
+      std::fprintf(stderr, "cicerone: session shown %.2f s after start\n", since_start.elapsed() / 1000.0);
+    });
+  } else if (parser.isSet(kLogOption)) {
     opened = window.openLog(parser.value(kLogOption));
   } else {
     auto options = app_cli::simulatorOptionsFrom(parser);
@@ -112,7 +134,10 @@ int main(int argc, char** argv) {
       o.curator_waits_beyond = 2.3;
       o.curator_waits_for_look_around = 15.0;  // the robot looks around at each of her nodes
     }
-    opened = window.openSimulator(app_cli::worldFrom(parser), o);
+    const QString record = parser.isSet(kNoRecordOption) ? QString()
+                           : !session_path.isEmpty()     ? session_path
+                                                         : app::SessionFiles::automaticSessionPath();
+    opened = window.openSimulator(app_cli::worldFrom(parser), o, record);
   }
   auto speed = app_cli::speedFrom(parser, 1.0);
   if (!speed) {

@@ -22,6 +22,9 @@
 #include "app/node_dialog.h"
 #include "app/topology_edit_command.h"
 #include "app/session_controller.h"
+#include "app/session_files.h"
+#include "core/export/session_cache.h"
+#include "core/slam/slam_map_view.h"
 #include "core/geometry/angle.h"
 #include "core/slam/slam_map_view.h"
 #include "drivers/simulator_source.h"
@@ -329,6 +332,21 @@ void MainWindow::showFollowStatus(const people::FollowStatus& st) {
 }
 
 void MainWindow::buildMenus() {
+  files_ = new SessionFiles(this, session_.get(), [this] {
+    exporting::SessionResults results;
+    const auto snap = session_->latestSnapshot();
+    if (snap && snap->slam) results = exporting::resultsFromSlam(*snap->slam);
+    if (auto map = session_->topology()) results.topology = *map;
+    results.plan = floor_plan_->plan();
+    results.title = session_->world() ? session_->world()->name : session_->sourceName().toStdString();
+    return results;
+  });
+  connect(files_, &SessionFiles::message, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+  connect(files_, &SessionFiles::resultsReady, this,
+          [this](const std::shared_ptr<const exporting::SessionResults>& r) { showResults(*r); });
+  connect(files_, &SessionFiles::newSessionRequested, this, [this](const QString& path) {
+    if (openSimulator(last_world_, last_options_, path)) startSession();
+  });
   auto* file = menuBar()->addMenu(tr("&File"));
   auto* worlds = file->addMenu(tr("&Simulator"));
   for (const auto& name : drivers::builtinWorldNames()) {
@@ -338,6 +356,8 @@ void MainWindow::buildMenus() {
     });
   }
   file->addAction(tr("Open &log…"), QKeySequence::Open, this, &MainWindow::openLogDialog);
+  file->addSeparator();
+  files_->addActions(file);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -478,6 +498,7 @@ void MainWindow::restoreLayout() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  files_->saveLayout();
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
   settings.setValue("window/state", saveState());
@@ -485,8 +506,11 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   event->accept();
 }
 
-bool MainWindow::openSimulator(const QString& world, const sim::SimulatorOptions& options) {
-  const QString error = session_->openSimulator(world, options);
+bool MainWindow::openSimulator(const QString& world, const sim::SimulatorOptions& options,
+                               const QString& record_path) {
+  last_world_ = world;
+  last_options_ = options;
+  const QString error = session_->openSimulator(world, options, record_path);
   if (!error.isEmpty()) {
     statusBar()->showMessage(tr("Cannot open the simulator: %1").arg(error));
     return false;
@@ -580,6 +604,27 @@ void MainWindow::onSnapshot(const pipeline::SnapshotPtr& snap) {
                            .arg(snap->command.linear, 0, 'f', 2)
                            .arg(geometry::radToDeg(snap->command.angular), 0, 'f', 0)
                            .arg(snap->source_time - time_origin_.value_or(0.0), 0, 'f', 1));
+}
+
+void MainWindow::showResults(const exporting::SessionResults& results) {
+  auto view = std::make_shared<slam::SlamMapView>();
+  view->composite = results.occupancy;
+  for (const auto& p : results.trajectory) {
+    view->trajectory.push_back(p.pose);
+    view->trajectory_stamps.push_back(p.timestamp);
+  }
+  if (!view->trajectory.empty()) view->current_pose = view->trajectory.back();
+  auto snap = std::make_shared<pipeline::Snapshot>();
+  snap->slam = view;
+  snap->topology = std::make_shared<const topology::HybridMap>(results.topology);
+  // The status bar reads the topics and the mapping queue: a reviewed session has none moving.
+  snap->stats.topics.resize(3);
+  snap->stats.queues.resize(1);
+  if (!view->trajectory.empty()) snap->odometry_pose = view->trajectory.back();
+  map_canvas_->clearMap();
+  onSnapshot(snap);
+  map_canvas_->fitAll();
+  setWindowTitle(tr("Cicerone — %1").arg(QString::fromStdString(results.title)));
 }
 
 void MainWindow::updateRunState() {

@@ -6,6 +6,7 @@
 
 #include "core/pipeline/guidance_worker.h"
 #include "core/topology/topology_edit.h"
+#include "core/export/session_results.h"
 #include "core/pipeline/snapshot.h"
 #include "core/sim/simulator.h"
 
@@ -31,6 +32,7 @@ namespace cicerone::app {
 
 class FloorPlanController;
 class SessionController;
+class SessionFiles;
 
 /// The main window: the map in the middle, lidar, camera, 3D model and drive pad as docks,
 /// the session toolbar with the always-visible emergency stop, and the status bar.
@@ -42,7 +44,9 @@ class MainWindow : public QMainWindow {
 
   SessionController& session() { return *session_; }
   /// Opens a source; on failure shows the error in the status bar and returns false.
-  bool openSimulator(const QString& world, const sim::SimulatorOptions& options);
+  /// With `record_path`, the session is recorded into that new file (*.cicerone).
+  bool openSimulator(const QString& world, const sim::SimulatorOptions& options,
+                     const QString& record_path = {});
   bool openLog(const QString& path);
   void startSession();
   /// Playback or simulation speed (0 = as fast as possible), as chosen in the toolbar.
@@ -60,6 +64,7 @@ class MainWindow : public QMainWindow {
   widgets::NodeInspector* nodeInspector() const { return node_inspector_; }
   QUndoStack* undoStack() const { return undo_stack_; }
   FloorPlanController* floorPlan() const { return floor_plan_; }
+  SessionFiles* sessionFiles() const { return files_; }
   widgets::WallInspector* wallInspector() const { return wall_inspector_; }
 
  protected:
@@ -75,6 +80,8 @@ class MainWindow : public QMainWindow {
   void restoreLayout();
   void onSourceChanged();
   void onSnapshot(const pipeline::SnapshotPtr& snapshot);
+  /// A reviewed session's results (no live source): the map, trajectory and nodes.
+  void showResults(const exporting::SessionResults& results);
   void updateRunState();
   void toggleEmergencyStop(bool engaged);
   void setFollow(bool engaged);
@@ -102,6 +109,9 @@ class MainWindow : public QMainWindow {
   widgets::WallInspector* wall_inspector_ = nullptr;
   QDockWidget* wall_dock_ = nullptr;
   FloorPlanController* floor_plan_ = nullptr;  ///< the floor plan job, its edits and views
+  SessionFiles* files_ = nullptr;              ///< New/Open/Save As, exports, layout in the session
+  QString last_world_ = QStringLiteral("museum");  ///< for File > New session
+  sim::SimulatorOptions last_options_;
   QUndoStack* undo_stack_ = nullptr;
   std::vector<topology::TopologyEdit> topology_edits_;  ///< in force: the undo stack's
 

@@ -3,7 +3,11 @@
 #include "app/curator_script.h"
 #include "core/common/log.h"
 #include "core/pipeline/engine.h"
+#include "core/export/session_cache.h"
+#include "core/pipeline/session_recorder.h"
+#include "core/slam/slam_map_view.h"
 #include "drivers/log_playback_source.h"
+#include "drivers/session_playback_source.h"
 #include "drivers/simulator_source.h"
 
 namespace cicerone::app {
@@ -13,19 +17,32 @@ SessionController::SessionController(QObject* parent) : QObject(parent) {
   // widget is composed by OpenGL, which costs on a software renderer.
   fast_timer_.setInterval(25);
   connect(&fast_timer_, &QTimer::timeout, this, &SessionController::pollFastPath);
+  // A crash loses the journal's last second and the cache's last few: reopening shows this
+  // cache at once, and rebuilds from the journal only what is newer.
+  cache_timer_.setInterval(5000);
+  connect(&cache_timer_, &QTimer::timeout, this, &SessionController::cacheResults);
 }
 
 SessionController::~SessionController() { close(); }
 
 QString SessionController::openSimulator(const QString& world_name,
-                                         const sim::SimulatorOptions& options) {
+                                         const sim::SimulatorOptions& options,
+                                         const QString& record_path) {
   auto world = drivers::loadWorldByName(world_name.toStdString());
   if (!world) return QString::fromStdString(world.error().message);
+  std::unique_ptr<pipeline::SessionRecorder> recorder;
+  if (!record_path.isEmpty()) {
+    std::string title = world->name + (options.tour.empty() ? "" : ", tour " + options.tour);
+    auto made = pipeline::SessionRecorder::create(record_path.toStdString(),
+                                                  {{"title", title}, {"source", "simulator"}});
+    if (!made) return QString::fromStdString(made.error().message);
+    recorder = std::move(made.value());
+  }
   close();
   world_ = world.value();
   auto source = std::make_unique<drivers::SimulatorSource>(std::move(world.value()), options);
   auto* simulator = source.get();
-  installSource(std::move(source));
+  installSource(std::move(source), std::move(recorder));
   simulator_ = simulator;
   return {};
 }
@@ -39,13 +56,51 @@ QString SessionController::openLog(const QString& path) {
   return {};
 }
 
-void SessionController::installSource(std::unique_ptr<drivers::DataSource> source) {
+QString SessionController::openSessionReplay(const QString& path) {
+  auto source = drivers::SessionPlaybackSource::open(path.toStdString());
+  if (!source) return QString::fromStdString(source.error().message);
+  close();
+  installSource(std::move(source.value()));
+  return {};
+}
+
+QString SessionController::saveSessionAs(const QString& path) {
+  if (!recorder_) return tr("no session is being recorded");
+  if (auto s = recorder_->saveAs(path.toStdString()); !s) return QString::fromStdString(s.error().message);
+  return {};
+}
+
+void SessionController::cacheResults() {
+  if (!recorder_ || !engine_ || caching_) return;
+  const auto snapshot = engine_->latestSnapshot();
+  if (!snapshot || !snapshot->slam) return;
+  if (cache_thread_.joinable()) cache_thread_.join();  // finished: caching_ is false
+  caching_ = true;
+  recorder_->flush();
+  // Its own connection: SQLite connections are not shared between threads here.
+  cache_thread_ = std::thread([this, snapshot, path = recorder_->path()] {
+    auto results = exporting::resultsFromSlam(*snapshot->slam);
+    if (snapshot->topology) results.topology = *snapshot->topology;
+    auto store = io::SessionStore::open(path);
+    if (!store) {
+      log::warning(store.error().message);
+    } else if (auto s = exporting::saveResults(**store, results, (*store)->lastSeq()); !s) {
+      log::warning(s.error().message);
+    }
+    caching_ = false;
+  });
+}
+
+void SessionController::installSource(std::unique_ptr<drivers::DataSource> source,
+                                      std::unique_ptr<pipeline::SessionRecorder> recorder) {
   simulator_ = nullptr;
+  recorder_ = std::move(recorder);
   pipeline::EngineOptions options;
   // A live session never stalls its source; a log waits for the engine and loses nothing.
   options.mapping_overflow = world_ ? pipeline::OverflowPolicy::DropOldest : pipeline::OverflowPolicy::Block;
   options.slam_enabled = true;  // every session maps: simulator and log playback alike
   engine_ = std::make_unique<pipeline::Engine>(options);
+  if (recorder_) engine_->setJournal(recorder_->journal());
   source_ = std::move(source);
   auto* src = source_.get();
   engine_->setCommandListener([src](const sensors::VelocityCommand& c) { src->sendCommand(c); });
@@ -65,13 +120,22 @@ void SessionController::installSource(std::unique_ptr<drivers::DataSource> sourc
 
 void SessionController::close() {
   fast_timer_.stop();
+  cache_timer_.stop();
   if (source_) source_->stop();
   if (engine_) {
     engine_->setSnapshotListener(nullptr);
     engine_->stop();
   }
+  if (cache_thread_.joinable()) cache_thread_.join();
+  caching_ = false;
+  if (recorder_ && engine_) {
+    // The last word on the map before the file is closed.
+    cacheResults();
+    if (cache_thread_.joinable()) cache_thread_.join();
+  }
   source_.reset();
   engine_.reset();
+  recorder_.reset();
   world_.reset();
   started_ = false;
   last_scan_.reset();
@@ -89,6 +153,7 @@ void SessionController::start() {
     started_ = true;
     source_->start([engine = engine_.get()](sensors::Message&& m) { engine->push(std::move(m)); });
     fast_timer_.start();
+    if (recorder_) cache_timer_.start();
   }
   source_->setPaused(false);
   emit runStateChanged();

@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <thread>
 
 #include "core/pipeline/guidance_worker.h"
 #include "core/pipeline/snapshot.h"
@@ -18,6 +19,7 @@ class SimulatorSource;
 }
 namespace cicerone::pipeline {
 class Engine;
+class SessionRecorder;
 }
 
 namespace cicerone::app {
@@ -31,13 +33,21 @@ class SessionController : public QObject {
   explicit SessionController(QObject* parent = nullptr);
   ~SessionController() override;
 
-  /// Opens the simulator on a world (built-in name or file). Returns an error text or empty.
-  QString openSimulator(const QString& world, const sim::SimulatorOptions& options);
+  /// Opens the simulator on a world (built-in name or file), recording the session into
+  /// `record_path` (a new *.cicerone file) unless it is empty. Returns an error text or empty.
+  QString openSimulator(const QString& world, const sim::SimulatorOptions& options,
+                        const QString& record_path = {});
+  /// Plays a session's journal back like a log (read only; nothing is recorded).
+  QString openSessionReplay(const QString& path);
   /// Opens a CARMEN log for playback. Returns an error text or empty.
   QString openLog(const QString& path);
   void close();
 
   bool hasSource() const { return source_ != nullptr; }
+  /// The session being recorded (null when none): its file, edits and layout.
+  pipeline::SessionRecorder* recorder() const { return recorder_.get(); }
+  /// Copies the recorded session to a new file and goes on recording there.
+  QString saveSessionAs(const QString& path);
   QString sourceName() const;
   /// The simulated world, when the source is the simulator.
   const sim::World* world() const { return world_ ? &*world_ : nullptr; }
@@ -90,11 +100,18 @@ class SessionController : public QObject {
   void runStateChanged();
 
  private:
-  void installSource(std::unique_ptr<drivers::DataSource> source);
+  void installSource(std::unique_ptr<drivers::DataSource> source,
+                     std::unique_ptr<pipeline::SessionRecorder> recorder = nullptr);
+  /// Caches the map in the session file, on a thread of its own (the GUI never waits for it).
+  void cacheResults();
   void deliverSnapshot();
   void pollFastPath();
 
+  std::unique_ptr<pipeline::SessionRecorder> recorder_;  ///< outlives nothing the engine uses
   std::unique_ptr<pipeline::Engine> engine_;
+  QTimer cache_timer_;      ///< the results cache, every few seconds
+  std::thread cache_thread_;
+  std::atomic<bool> caching_{false};
   std::unique_ptr<drivers::DataSource> source_;
   std::optional<sim::World> world_;
   drivers::SimulatorSource* simulator_ = nullptr;  ///< the source, when it is the simulator

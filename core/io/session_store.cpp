@@ -63,7 +63,9 @@ std::optional<std::string> readMeta(SQLite::Database& db, const std::string& key
 /// not in the middle of a replay. Throws SQLite::Exception.
 void touchTables(SQLite::Database& db) {
   for (const char* sql : {"SELECT count(*) FROM results", "SELECT count(*) FROM edits",
-                          "SELECT max(seq), min(seq) FROM journal",
+                          // One min or max per query: SQLite answers it from the b-tree's
+                          // edge; both in one query would scan the whole journal.
+                          "SELECT max(seq) FROM journal", "SELECT min(seq) FROM journal",
                           "SELECT length(payload) FROM journal ORDER BY seq DESC LIMIT 1"}) {
     SQLite::Statement q(db, sql);
     while (q.executeStep()) {

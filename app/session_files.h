@@ -1,0 +1,81 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <functional>
+#include <optional>
+#include <memory>
+
+#include "core/export/session_results.h"
+
+class QMainWindow;
+class QMenu;
+class QProgressBar;
+class QToolButton;
+
+namespace cicerone::pipeline {
+struct RebuiltSession;
+}
+
+namespace cicerone::app {
+
+class SessionController;
+class SessionRebuildJob;
+
+/// The session files of the File menu: New, Open, Save As, recent sessions, replay, exports and
+/// the exhibition package; the curator's layout kept in the session; a reopened session's map
+/// shown at once from its cache and rebuilt from the journal in the background when the cache
+/// is older (after a crash).
+class SessionFiles : public QObject {
+  Q_OBJECT
+ public:
+  /// `results` gives what the session has produced as the curator sees it now (her edits in).
+  SessionFiles(QMainWindow* window, SessionController* session,
+               std::function<exporting::SessionResults()> results);
+  ~SessionFiles() override;
+
+  void addActions(QMenu* file_menu);
+  /// Where sessions are recorded when the curator has not named a file: an automatic name in
+  /// the user's data folder, so that a crash never loses an unnamed session.
+  static QString automaticSessionPath();
+  QStringList recentSessions() const;
+
+  /// Opens a session for review: the cached map at once, the layout restored, a rebuild from
+  /// the journal if the cache is older. False (and a message) if the file cannot be opened.
+  bool openSession(const QString& path);
+  /// The reviewed session's results (empty until a session is opened).
+  const exporting::SessionResults* reviewed() const { return reviewed_ ? &*reviewed_ : nullptr; }
+  QString reviewedPath() const { return reviewed_path_; }
+  /// Writes the current results in one format ("glb", "obj", "ply", "ply-points", "x3d", "wrl").
+  QString exportTo(const QString& format, const QString& path);
+  QString exhibitTo(const QString& dir);
+  /// Keeps the window layout in the session being recorded or reviewed.
+  void saveLayout();
+
+ signals:
+  /// New results to show (a reopened session's cache, then its rebuild).
+  void resultsReady(std::shared_ptr<const cicerone::exporting::SessionResults> results);
+  /// The curator asked for a new recorded session in this file.
+  void newSessionRequested(const QString& path);
+  void message(const QString& text);
+
+ private:
+  void remember(const QString& path);
+  void rebuildMenu();
+  void restoreLayout(const QString& path);
+  void onRebuilt(const std::shared_ptr<const pipeline::RebuiltSession>& rebuilt);
+  exporting::SessionResults currentResults() const;
+
+  QMainWindow* window_;
+  SessionController* session_;
+  std::function<exporting::SessionResults()> results_;
+  SessionRebuildJob* rebuild_;
+  QMenu* recent_menu_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QToolButton* cancel_ = nullptr;
+  std::optional<exporting::SessionResults> reviewed_;
+  QString reviewed_path_;
+};
+
+}  // namespace cicerone::app
