@@ -78,9 +78,11 @@ void SessionController::cacheResults() {
   caching_ = true;
   recorder_->flush();
   // Its own connection: SQLite connections are not shared between threads here.
-  cache_thread_ = std::thread([this, snapshot, path = recorder_->path()] {
+  // The robot's map, not her edits: they are kept apart in the session, on top of it.
+  const auto computed = engine_->computedTopology();
+  cache_thread_ = std::thread([this, snapshot, computed, path = recorder_->path()] {
     auto results = exporting::resultsFromSlam(*snapshot->slam);
-    if (snapshot->topology) results.topology = *snapshot->topology;
+    if (computed) results.topology = *computed;
     auto store = io::SessionStore::open(path);
     if (!store) {
       log::warning(store.error().message);
@@ -136,6 +138,8 @@ void SessionController::close() {
   source_.reset();
   engine_.reset();
   recorder_.reset();
+  review_computed_.reset();
+  review_edits_.clear();
   world_.reset();
   started_ = false;
   last_scan_.reset();
@@ -213,14 +217,30 @@ void SessionController::quitGuidance() {
   if (engine_) engine_->quitGuidance();
 }
 
+void SessionController::setReviewTopology(topology::HybridMap computed) {
+  review_computed_ = std::move(computed);
+  emit topologyChanged(topology());
+}
+
+std::shared_ptr<const topology::HybridMap> SessionController::computedTopology() const {
+  if (engine_) return engine_->computedTopology();
+  return review_computed_ ? std::make_shared<const topology::HybridMap>(*review_computed_) : nullptr;
+}
+
 void SessionController::setTopologyEdits(std::vector<topology::TopologyEdit> edits) {
-  if (!engine_) return;
+  if (!engine_) {
+    review_edits_ = std::move(edits);
+    if (review_computed_) emit topologyChanged(topology());
+    return;
+  }
   engine_->setTopologyEdits(std::move(edits));
   emit topologyChanged(engine_->topology());
 }
 
 std::shared_ptr<const topology::HybridMap> SessionController::topology() const {
-  return engine_ ? engine_->topology() : nullptr;
+  if (engine_) return engine_->topology();
+  if (review_computed_) return std::make_shared<const topology::HybridMap>(topology::withEdits(*review_computed_, review_edits_));
+  return nullptr;
 }
 
 people::FollowStatus SessionController::followStatus() const {

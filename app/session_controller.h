@@ -77,6 +77,10 @@ class SessionController : public QObject {
   void setScriptedCurator(bool on) { scripted_curator_ = on; }
   /// The curator's corrections of the hybrid map, all of them in order (the undo stack's).
   void setTopologyEdits(std::vector<topology::TopologyEdit> edits);
+  /// A reviewed session (no source): its computed hybrid map, on which her edits then apply.
+  void setReviewTopology(topology::HybridMap computed);
+  /// The hybrid map as computed (without her edits): for the session's cache.
+  std::shared_ptr<const topology::HybridMap> computedTopology() const;
   /// The hybrid map as shown: computed, with her edits.
   std::shared_ptr<const topology::HybridMap> topology() const;
   bool emergencyStopEngaged() const;
@@ -108,6 +112,8 @@ class SessionController : public QObject {
   void pollFastPath();
 
   std::unique_ptr<pipeline::SessionRecorder> recorder_;  ///< outlives nothing the engine uses
+  std::optional<topology::HybridMap> review_computed_;  ///< a reviewed session's map
+  std::vector<topology::TopologyEdit> review_edits_;
   std::unique_ptr<pipeline::Engine> engine_;
   QTimer cache_timer_;      ///< the results cache, every few seconds
   std::thread cache_thread_;

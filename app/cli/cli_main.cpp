@@ -23,6 +23,8 @@ void printUsage() {
       "  people    --log FILE --out TRACKS.csv [--truth CSV]  detect and track people in a log\n"
       "  floorplan (--log FILE | --sim WORLD [--tour NAME]) --out PLAN.json [--svg F] [--png F]  vector floor plan\n"
       "  session   FILE [--verify] [--rebuild]  what a session holds; rebuild its map from the journal\n"
+      "  export    --session FILE --format F --out PATH  glb obj ply ply-points x3d wrl svg png pgm json graphml csv\n"
+      "  exhibit   --session FILE --out DIR  an exhibition package that opens offline in a browser\n"
       "  help      this text; 'cicerone-cli <command> --help' for a command's options\n");
 }
 
@@ -52,6 +54,8 @@ int main(int argc, char** argv) {
   if (command == "people") return cli::runPeople(args);
   if (command == "floorplan") return cli::runFloorPlan(args);
   if (command == "session") return cli::runSession(args);
+  if (command == "export") return cli::runExport(args);
+  if (command == "exhibit") return cli::runExhibit(args);
   std::fprintf(stderr, "cicerone-cli: unknown command '%s'\n\n", qPrintable(command));
   printUsage();
   return 2;

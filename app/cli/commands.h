@@ -11,5 +11,7 @@ int runSlam(const QStringList& args);
 int runPeople(const QStringList& args);
 int runFloorPlan(const QStringList& args);
 int runSession(const QStringList& args);
+int runExport(const QStringList& args);
+int runExhibit(const QStringList& args);
 
 }  // namespace cicerone::cli

@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "app/cli/commands.h"
+#include "app/cli/input_messages.h"
+#include "core/io/session_store.h"
 #include "app/cli/plan_image.h"
 #include "core/io/carmen_reader.h"
 #include "core/modeling/floor_plan_extractor.h"
@@ -41,6 +43,8 @@ int runFloorPlan(const QStringList& args) {
       "world's true walls).");
   parser.addHelpOption();
   parser.addOption({"log", "A CARMEN log (.clf, .gz, .bz2).", "file"});
+  parser.addOption({"session", "Or a session file (*.cicerone): its journal; the plan is also "
+                    "cached in the session.", "file"});
   parser.addOption({"sim", "A simulator world (built-in name or file).", "world"});
   parser.addOption(
       {"tour", "With --sim: the curator's tour (default: the world's first).", "name"});
@@ -63,8 +67,8 @@ int runFloorPlan(const QStringList& args) {
                     "Sets one extraction option, as key=value (keys as printed); repeatable.",
                     "key=value"});
   parser.process(args);
-  if (parser.isSet("log") == parser.isSet("sim")) {
-    std::fprintf(stderr, "floorplan: give either --log FILE or --sim WORLD\n");
+  if (int(parser.isSet("log")) + int(parser.isSet("sim")) + int(parser.isSet("session")) != 1) {
+    std::fprintf(stderr, "floorplan: give one of --log FILE, --session FILE or --sim WORLD\n");
     return 2;
   }
   if (!parser.isSet("out")) {
@@ -111,8 +115,11 @@ int runFloorPlan(const QStringList& args) {
   }
 
   auto t = Clock::now();
-  auto log = io::readCarmenLog(log_path.toStdString());
+  const bool from_session = parser.isSet("session");
+  if (from_session) source = parser.value("session").toStdString();
+  auto log = from_session ? readSessionMessages(source) : readLogMessages(log_path.toStdString());
   if (!log) return fail(log.error().message);
+  for (const auto& issue : log->issues) std::fprintf(stderr, "%s\n", issue.c_str());
   slam::SlamOptions slam_options;
   const auto slam = slam::runOfflineSlam(log->messages, slam_options);
   const double slam_seconds = since(t);
@@ -162,6 +169,18 @@ int runFloorPlan(const QStringList& args) {
 
   if (auto s = modeling::writeFloorPlanJson(plan, parser.value("out").toStdString()); !s)
     return fail(s.error().message);
+  if (from_session) {
+    // The computed plan goes into the session's cache; the curator's edits stay on top of it.
+    auto store = io::SessionStore::open(source);
+    if (!store) return fail(store.error().message);
+    if (auto s = (*store)->setResult("plan", {(*store)->lastSeq(), [&] {
+          const std::string text = modeling::floorPlanToJson(plan);
+          return std::vector<std::uint8_t>(text.begin(), text.end());
+        }()});
+        !s)
+      return fail(s.error().message);
+    std::printf("session:          plan cached in %s\n", source.c_str());
+  }
   const std::string title = "Cicerone floor plan: " + source;
   if (parser.isSet("svg"))
     if (auto s =

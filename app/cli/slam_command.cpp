@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "app/cli/commands.h"
+#include "app/cli/input_messages.h"
 #include "core/io/carmen_reader.h"
 #include "core/slam/map_writer.h"
 #include "core/slam/offline_slam.h"
@@ -30,6 +31,7 @@ int runSlam(const QStringList& args) {
       "pose-graph optimisation. Prints the settings used and what it did.");
   parser.addHelpOption();
   parser.addOption({"log", "The CARMEN log (.clf, .gz, .bz2).", "file"});
+  parser.addOption({"session", "Or a session file (*.cicerone): SLAM over its journal.", "file"});
   parser.addOption({"out", "Trajectory: one 'timestamp x y theta' line per laser scan.", "traj"});
   parser.addOption({"map", "Writes PREFIX.pgm, PREFIX.yaml (ROS map_server) and PREFIX.png.",
                     "prefix"});
@@ -37,8 +39,8 @@ int runSlam(const QStringList& args) {
   parser.addOption({"set", "Sets one option, as key=value (keys as printed); repeatable.",
                     "key=value"});
   parser.process(args);
-  if (!parser.isSet("log")) {
-    std::fprintf(stderr, "slam: --log FILE is required\n");
+  if (parser.isSet("log") == parser.isSet("session")) {
+    std::fprintf(stderr, "slam: give either --log FILE or --session FILE\n");
     return 2;
   }
   slam::SlamOptions options;
@@ -55,10 +57,11 @@ int runSlam(const QStringList& args) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string log_path = parser.value("log").toStdString();
-  auto log = io::readCarmenLog(log_path);
+  const bool from_session = parser.isSet("session");
+  const std::string log_path = parser.value(from_session ? "session" : "log").toStdString();
+  auto log = from_session ? readSessionMessages(log_path) : readLogMessages(log_path);
   if (!log) return fail(log.error().message);
-  for (const auto& issue : log->issues) std::fprintf(stderr, "%s\n", issue.toString().c_str());
+  for (const auto& issue : log->issues) std::fprintf(stderr, "%s\n", issue.c_str());
 
   const std::string settings = slam::toString(options);
   std::printf("settings:\n%s", settings.c_str());

@@ -260,6 +260,25 @@ Result<std::vector<JournalRecord>> SessionStore::readJournal(std::int64_t after_
   }
 }
 
+Result<std::vector<sensors::Message>> SessionStore::readAllMessages(std::vector<std::string>* issues) const {
+  std::vector<sensors::Message> out;
+  std::int64_t after = 0;
+  for (;;) {
+    auto chunk = readJournal(after, 1024);
+    if (!chunk.ok()) return chunk.error();
+    if (chunk->empty()) return out;
+    for (const auto& r : *chunk) {
+      auto m = decodeMessage(r.kind, r.payload.data(), r.payload.size(), where(r.seq));
+      if (m.ok()) {
+        out.push_back(std::move(*m));
+      } else if (issues) {
+        issues->push_back(m.error().message);
+      }
+    }
+    after = chunk->back().seq;
+  }
+}
+
 Result<EditHistory> SessionStore::editHistory(const std::string& layer) const {
   try {
     EditHistory h;

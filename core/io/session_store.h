@@ -80,6 +80,9 @@ class SessionStore {
   std::int64_t lastSeq() const;
   /// Up to `limit` records with seq > after_seq, in order.
   Result<std::vector<JournalRecord>> readJournal(std::int64_t after_seq, std::size_t limit) const;
+  /// Every message of the journal, decoded, in order (for offline SLAM and the floor plan);
+  /// records that cannot be decoded are skipped and named in `issues`.
+  Result<std::vector<sensors::Message>> readAllMessages(std::vector<std::string>* issues = nullptr) const;
   /// "FILE, journal record SEQ": for messages about one record.
   std::string where(std::int64_t seq) const;
 

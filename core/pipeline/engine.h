@@ -91,6 +91,8 @@ class Engine {
   /// QUIT: the guidance ends; the map stays.
   void quitGuidance();
   std::shared_ptr<const topology::HybridMap> topology() const { return guidance_.view(); }
+  /// The hybrid map as the robot computed it, without the curator's edits.
+  std::shared_ptr<const topology::HybridMap> computedTopology() const { return guidance_.computedView(); }
   /// The curator's corrections of the hybrid map, all of them, in order (see TopologyEdit).
   void setTopologyEdits(std::vector<topology::TopologyEdit> edits) { guidance_.setEdits(std::move(edits)); }
   /// Why commands were refused since the last call.
