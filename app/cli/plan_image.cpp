@@ -4,32 +4,23 @@
 #include <QPainter>
 #include <algorithm>
 
-#include "core/modeling/plan_svg.h"
+#include "core/modeling/plan_frame.h"
 
 namespace cicerone::cli {
 
 bool writeFloorPlanPng(const modeling::FloorPlan& plan, const QString& path, const QString& title,
                        double pixels_per_metre) {
-  Eigen::Vector2d lo(0, 0), hi(1, 1);
-  if (!plan.walls.empty()) {
-    lo = hi = plan.walls.front().a;
-    for (const auto& w : plan.walls) {
-      lo = lo.cwiseMin(w.a).cwiseMin(w.b);
-      hi = hi.cwiseMax(w.a).cwiseMax(w.b);
-    }
-  }
-  // The same frame as floorPlanToSvg: 1 m margin, 0.8 m more below and above.
-  lo -= Eigen::Vector2d(1.0, 1.8);
-  hi += Eigen::Vector2d(1.0, 1.8);
-  const double k = pixels_per_metre;
-  QImage image(int((hi.x() - lo.x()) * k), int((hi.y() - lo.y()) * k), QImage::Format_RGB32);
+  const modeling::PlanFrame frame = modeling::planFrame(plan, pixels_per_metre);
+  QImage image(int(frame.width()), int(frame.height()), QImage::Format_RGB32);
   if (image.isNull()) return false;
   image.fill(Qt::white);
   QPainter p(&image);
   p.setRenderHint(QPainter::Antialiasing);
   auto at = [&](const Eigen::Vector2d& v) {
-    return QPointF((v.x() - lo.x()) * k, (hi.y() - v.y()) * k);
+    const Eigen::Vector2d px = frame.toPixel(v);
+    return QPointF(px.x(), px.y());
   };
+  const double k = frame.pixels_per_metre;
 
   p.setPen(QPen(QColor(0x9a, 0xa0, 0xa6), 1.5, Qt::DashLine));
   for (const auto& o : plan.openings) p.drawLine(at(o.a), at(o.b));
@@ -40,8 +31,8 @@ bool writeFloorPlanPng(const modeling::FloorPlan& plan, const QString& path, con
   const double r = std::max(2.0, 0.06 * k);
   for (const auto& c : plan.corners) p.drawEllipse(at(c.position), r, r);
 
-  const double bar = modeling::scaleBarLength(hi.x() - lo.x());
-  const Eigen::Vector2d b0(lo.x() + 0.3, lo.y() + 0.4), b1 = b0 + Eigen::Vector2d(bar, 0);
+  const double bar = frame.scaleBar();
+  const Eigen::Vector2d b0 = frame.scaleBarStart(), b1 = b0 + Eigen::Vector2d(bar, 0);
   p.setPen(QPen(QColor(0x20, 0x21, 0x24), 2));
   p.drawLine(at(b0), at(b1));
   p.drawLine(at(b0) + QPointF(0, -5), at(b0) + QPointF(0, 5));

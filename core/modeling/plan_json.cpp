@@ -2,34 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
+
+#include "core/common/json_fields.h"
+#include "core/common/text_file.h"
 
 namespace cicerone::modeling {
 namespace {
 
-using json = nlohmann::json;
+using Json = nlohmann::json;
 
 constexpr const char* kFormat = "cicerone-floorplan";
 
 /// Rounded to 0.1 mm: the file stays readable and diffs of re-runs stay small.
 double rounded(double v) { return std::round(v * 1e4) / 1e4; }
 
-Result<double> number(const json& item, const char* key, const std::string& where) {
-  const auto it = item.find(key);
-  if (it == item.end() || !it->is_number())
-    return Error{where + ": \"" + key + "\" must be a number"};
-  const double v = it->get<double>();
-  if (!std::isfinite(v)) return Error{where + ": \"" + key + "\" must be finite"};
-  return v;
-}
-
 }  // namespace
 
 std::string floorPlanToJson(const FloorPlan& plan) {
-  json walls = json::array(), corners = json::array(), openings = json::array();
+  Json walls = Json::array(), corners = Json::array(), openings = Json::array();
   for (const auto& w : plan.walls)
     walls.push_back({{"id", w.id},
                      {"x1", rounded(w.a.x())},
@@ -52,81 +44,48 @@ std::string floorPlanToJson(const FloorPlan& plan) {
                         {"x2", rounded(o.b.x())},
                         {"y2", rounded(o.b.y())},
                         {"width", rounded(o.width())}});
-  const json doc = {{"format", kFormat},   {"version", 1},   {"frame", "map"},
+  const Json doc = {{"format", kFormat},   {"version", 1},   {"frame", "map"},
                     {"units", "m"},        {"walls", walls}, {"corners", corners},
                     {"openings", openings}};
   return doc.dump(1) + "\n";
 }
 
 Result<FloorPlan> floorPlanFromJson(const std::string& text, const std::string& origin) {
-  const json doc = json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded()) return Error{origin + ": not valid JSON"};
-  if (!doc.is_object()) return Error{origin + ": expected an object"};
-  const auto format = doc.find("format");
-  if (format == doc.end() || !format->is_string() || format->get<std::string>() != kFormat)
-    return Error{origin + ": \"format\" must be \"" + std::string(kFormat) + "\""};
-  const auto walls = doc.find("walls");
-  if (walls == doc.end() || !walls->is_array())
-    return Error{origin + ": \"walls\" must be an array"};
-  FloorPlan plan;
-  std::set<int> ids;
-  for (std::size_t i = 0; i < walls->size(); ++i) {
-    const json& item = (*walls)[i];
-    const std::string where = origin + ": walls[" + std::to_string(i) + "]";
-    if (!item.is_object()) return Error{where + ": expected an object"};
-    const auto id = item.find("id");
-    if (id == item.end() || !id->is_number_integer())
-      return Error{where + ": \"id\" must be an integer"};
-    Wall w;
-    const auto v = id->get<std::int64_t>();
-    if (v < 1 || v > 2'000'000'000) return Error{where + ": \"id\" must be in 1 .. 2000000000"};
-    w.id = int(v);
-    if (!ids.insert(w.id).second)
-      return Error{where + ": id " + std::to_string(w.id) + " is used twice"};
-    double* targets[] = {&w.a.x(), &w.a.y(), &w.b.x(), &w.b.y()};
-    const char* keys[] = {"x1", "y1", "x2", "y2"};
-    for (int k = 0; k < 4; ++k) {
-      auto value = number(item, keys[k], where);
-      if (!value) return value.error();
-      *targets[k] = *value;
+  return json::decode(text, origin, [&](const nlohmann::json& value) {
+    const json::Fields doc(value, origin);
+    if (doc.string("format") != kFormat)
+      doc.fail("\"format\" must be \"" + std::string(kFormat) + "\"");
+    const auto& walls = doc.array("walls");
+    FloorPlan plan;
+    std::set<int> ids;
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+      const auto item = json::Fields::element(walls, i, origin + ": walls");
+      Wall w;
+      w.id = item.integer("id", 1, 2'000'000'000);
+      if (!ids.insert(w.id).second) item.fail("id " + std::to_string(w.id) + " is used twice");
+      w.a = {item.number("x1"), item.number("y1")};
+      w.b = {item.number("x2"), item.number("y2")};
+      if (item.has("height")) {
+        w.height = item.number("height");
+        if (w.height <= 0) item.fail("\"height\" must be positive");
+      }
+      if (item.has("support")) w.support = item.integer("support", 0, 2'000'000'000);
+      if (item.has("confidence")) w.confidence = std::clamp(item.number("confidence"), 0.0, 1.0);
+      plan.walls.push_back(w);
     }
-    if (item.contains("height")) {
-      auto h = number(item, "height", where);
-      if (!h) return h.error();
-      if (*h <= 0) return Error{where + ": \"height\" must be positive"};
-      w.height = *h;
-    }
-    if (item.contains("support")) {
-      if (!item["support"].is_number_integer() || item["support"].get<std::int64_t>() < 0 ||
-          item["support"].get<std::int64_t>() > 2'000'000'000)
-        return Error{where + ": \"support\" must be a whole number >= 0"};
-      w.support = int(item["support"].get<std::int64_t>());
-    }
-    if (item.contains("confidence")) {
-      auto c = number(item, "confidence", where);
-      if (!c) return c.error();
-      w.confidence = std::clamp(*c, 0.0, 1.0);
-    }
-    plan.walls.push_back(w);
-  }
-  deriveTopology(plan);
-  return plan;
+    deriveTopology(plan);
+    return plan;
+  });
 }
 
 Status writeFloorPlanJson(const FloorPlan& plan, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) return Error{"cannot write " + path};
-  out << floorPlanToJson(plan);
-  if (!out) return Error{"cannot write " + path};
-  return Ok{};
+  return writeTextFile(path, floorPlanToJson(plan));
 }
 
 Result<FloorPlan> readFloorPlanJson(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Error{"cannot read " + path};
-  std::stringstream text;
-  text << in.rdbuf();
-  return floorPlanFromJson(text.str(), path);
+  auto text = readTextFile(path);
+  if (!text) return text.error();
+  return floorPlanFromJson(*text, path);
 }
 
 }  // namespace cicerone::modeling
