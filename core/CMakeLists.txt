@@ -28,7 +28,7 @@ cicerone_core_module(io DEPENDS cicerone_sensors PRIVATE ZLIB::ZLIB BZip2::BZip2
 cicerone_core_module(sim DEPENDS cicerone_sensors PRIVATE nlohmann_json::nlohmann_json)
 cicerone_core_module(people DEPENDS cicerone_sensors)
 cicerone_core_module(slam DEPENDS cicerone_sensors cicerone_io PRIVATE Ceres::ceres)
-cicerone_core_module(topology DEPENDS cicerone_geometry cicerone_sensors)
+cicerone_core_module(topology DEPENDS cicerone_geometry cicerone_sensors PRIVATE nlohmann_json::nlohmann_json)
 cicerone_core_module(pipeline DEPENDS cicerone_sensors cicerone_io cicerone_people cicerone_slam cicerone_topology cicerone_export)
 cicerone_core_module(modeling DEPENDS cicerone_geometry cicerone_slam PRIVATE nlohmann_json::nlohmann_json)
 # Results out of Cicerone: 3D models (assimp, VRML by hand), 2D plans and maps, graphs.

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/common/result.h"
 
@@ -28,6 +29,8 @@ class Fields {
 
   const std::string& where() const { return where_; }
   bool has(const char* key) const { return value_.contains(key); }
+  /// There and not null (null stands for "none", e.g. no corrected pose).
+  bool hasValue(const char* key) const { return has(key) && !value_.at(key).is_null(); }
 
   double number(const char* key) const {
     const auto& v = field(key, "a number");
@@ -111,6 +114,29 @@ inline void expectFormat(const Fields& doc, const char* format, int version) {
   if (v > version)
     doc.fail("version " + std::to_string(v) + " is newer than this Cicerone reads (" +
              std::to_string(version) + ")");
+}
+
+/// A file that holds one list: {"format": format, "version": version, key: [items]}.
+inline std::string listDocument(const char* format, int version, const char* key,
+                                nlohmann::json items) {
+  return nlohmann::json{{"format", format}, {"version", version}, {key, std::move(items)}}.dump(1) +
+         "\n";
+}
+
+/// Reads what listDocument wrote, each item by `read_item(Fields)`.
+template <typename ReadItem>
+auto decodeList(const std::string& text, const std::string& origin, const char* format,
+                int version, const char* key, ReadItem read_item) {
+  using Item = decltype(read_item(std::declval<const Fields&>()));
+  return decode(text, origin, [&](const nlohmann::json& value) {
+    const Fields doc(value, origin);
+    expectFormat(doc, format, version);
+    const nlohmann::json& items = doc.array(key);
+    std::vector<Item> out;
+    for (std::size_t i = 0; i < items.size(); ++i)
+      out.push_back(read_item(Fields::element(items, i, origin + ": " + key)));
+    return out;
+  });
 }
 
 }  // namespace cicerone::json

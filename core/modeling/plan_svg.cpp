@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <locale>
 #include <sstream>
 
 #include "core/common/text_file.h"
@@ -18,6 +19,7 @@ constexpr double kMinWidth = 420.0;      // px: room for the title block's longe
 class SvgStream {
  public:
   SvgStream() {
+    out_.imbue(std::locale::classic());  // a decimal point whatever the application's locale
     out_.setf(std::ios::fixed);
     out_.precision(2);
   }

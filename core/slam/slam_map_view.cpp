@@ -1,5 +1,7 @@
 #include "core/slam/slam_map_view.h"
 
+#include "core/slam/map_pixel.h"
+
 namespace cicerone::slam {
 
 SubmapImage renderSubmapImage(const Submap& submap, const geometry::Pose2& T_map_submap, int id) {
@@ -23,9 +25,7 @@ SubmapImage renderSubmapImage(const Submap& submap, const geometry::Pose2& T_map
     for (int x = lo.x(); x <= hi.x(); ++x) {
       const Eigen::Array2i c(x, y);
       if (!grid.isKnown(c)) continue;
-      const float p = grid.probability(c);
-      // The map_server convention of the PGM maps, so that screen and files agree.
-      row[x - lo.x()] = p > 0.65f ? 0 : p < 0.196f ? 254 : std::uint8_t(254.0f * (1.0f - p));
+      row[x - lo.x()] = occupancyPixel(grid.probability(c));
     }
   }
   image.pixels = std::move(pixels);

@@ -4,6 +4,16 @@
 
 namespace cicerone::topology {
 
+HybridMap HybridMap::restore(std::vector<Node> nodes, std::vector<Edge> edges, int next_id,
+                             int last_node) {
+  HybridMap map;
+  map.nodes_ = std::move(nodes);
+  map.edges_ = std::move(edges);
+  map.next_id_ = next_id;
+  map.last_node_ = last_node;
+  return map;
+}
+
 int HybridMap::addNode(Node node) {
   node.id = next_id_++;
   if (node.corrected_pose) node.pose = *node.corrected_pose;

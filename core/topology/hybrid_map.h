@@ -17,6 +17,12 @@ class HybridMap {
   /// unknown.
   using PoseAt = std::function<std::optional<geometry::Pose2>(int key)>;
 
+  /// A map as it was saved (see hybrid_map_json.h): nodes and edges as they are, new ids handed
+  /// out from `next_id` on, `last_node` the newest along the path. The caller has checked them:
+  /// unique ids below next_id, edges between existing nodes.
+  static HybridMap restore(std::vector<Node> nodes, std::vector<Edge> edges, int next_id,
+                           int last_node);
+
   /// Adds a node and an edge from the node added before it (the path order); returns its id.
   int addNode(Node node);
   /// Inserts a node into the chain between two connected nodes (an R-node placed afterwards).
@@ -40,6 +46,8 @@ class HybridMap {
   const std::vector<Edge>& edges() const { return edges_; }
   const Node* find(int id) const;
   int lastNodeId() const { return last_node_; }
+  /// The id the next new node will get (ids are never reused, so edits keep naming one node).
+  int nextId() const { return next_id_; }
   bool connected(int a, int b) const;
 
  private:

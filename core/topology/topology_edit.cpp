@@ -1,13 +1,10 @@
 #include "core/topology/topology_edit.h"
 
+#include "core/common/overloaded.h"
+
 namespace cicerone::topology {
 
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
 
 std::string nameOf(const HybridMap& map, int id) {
   const Node* n = map.find(id);

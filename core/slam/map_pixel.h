@@ -1,0 +1,17 @@
+#pragma once
+
+#include <cstdint>
+
+namespace cicerone::slam {
+
+/// ROS map_server's value for unknown cells in an 8-bit map image.
+inline constexpr std::uint8_t kRosUnknownPixel = 205;
+
+/// The map_server value of a cell with occupancy probability p, used by the views and the map
+/// files alike so that screen and files agree: 0 (occupied) above 0.65, 254 (free) below 0.196
+/// (map_server's default thresholds), a grey in between, which never reaches 205 (unknown).
+inline std::uint8_t occupancyPixel(float p) {
+  return p > 0.65f ? 0 : p < 0.196f ? 254 : std::uint8_t(254.0f * (1.0f - p));
+}
+
+}  // namespace cicerone::slam
