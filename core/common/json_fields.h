@@ -94,11 +94,16 @@ class Fields {
 template <typename Read>
 auto decode(const std::string& text, const std::string& origin, Read read)
     -> Result<decltype(read(std::declval<const nlohmann::json&>()))> {
+  nlohmann::json doc;
   try {
-    const nlohmann::json doc = nlohmann::json::parse(text);
-    return read(doc);
+    doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     return Error{origin + ": not valid JSON (at byte " + std::to_string(e.byte) + ")"};
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
+    return Error{origin + ": not valid JSON (" + e.what() + ")"};
+  }
+  try {
+    return read(doc);
   } catch (const FormatError& e) {
     return Error{e.what()};
   } catch (const nlohmann::json::exception& e) {
@@ -125,8 +130,8 @@ inline std::string listDocument(const char* format, int version, const char* key
 
 /// Reads what listDocument wrote, each item by `read_item(Fields)`.
 template <typename ReadItem>
-auto decodeList(const std::string& text, const std::string& origin, const char* format,
-                int version, const char* key, ReadItem read_item) {
+auto decodeList(const std::string& text, const std::string& origin, const char* format, int version,
+                const char* key, ReadItem read_item) {
   using Item = decltype(read_item(std::declval<const Fields&>()));
   return decode(text, origin, [&](const nlohmann::json& value) {
     const Fields doc(value, origin);

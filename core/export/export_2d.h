@@ -24,7 +24,7 @@ std::optional<Format2d> format2dFromName(const std::string& name);
 const char* format2dName(Format2d format);
 
 struct Export2dOptions {
-  std::string date = {};  ///< for the SVG's title block; empty: today (local time, YYYY-MM-DD)
+  std::string date = {};   ///< for the SVG's title block; empty: today (local time, YYYY-MM-DD)
   bool waypoints = false;  ///< the SVG also marks the R-nodes (unlabelled)
   double pixels_per_metre = 40.0;  ///< the SVG's drawing scale
 };

@@ -15,9 +15,10 @@ struct Key {
   const char* type;    // GraphML attr.type
 };
 constexpr Key kKeys[] = {
-    {"label", "node", "string"}, {"type", "node", "string"},  {"category", "node", "string"},
-    {"notes", "node", "string"}, {"x", "node", "double"},     {"y", "node", "double"},
-    {"theta", "node", "double"}, {"added_by_curator", "edge", "boolean"},
+    {"label", "node", "string"},    {"type", "node", "string"},
+    {"category", "node", "string"}, {"notes", "node", "string"},
+    {"x", "node", "double"},        {"y", "node", "double"},
+    {"theta", "node", "double"},    {"added_by_curator", "edge", "boolean"},
     {"length", "edge", "double"},
 };
 

@@ -18,9 +18,11 @@ Json editToJson(const PlanEdit& edit) {
   return std::visit(
       Overloaded{
           [](const edit::MoveEndpoint& e) -> Json {
-            return {{"edit", "move_endpoint"}, {"wall", e.wall},
+            return {{"edit", "move_endpoint"},
+                    {"wall", e.wall},
                     {"end", e.end == WallEnd::A ? "a" : "b"},
-                    {"x", e.position.x()},     {"y", e.position.y()},
+                    {"x", e.position.x()},
+                    {"y", e.position.y()},
                     {"with_connected", e.with_connected}};
           },
           [](const edit::SplitWall& e) -> Json {
@@ -30,9 +32,11 @@ Json editToJson(const PlanEdit& edit) {
           [](const edit::MergeWalls& e) -> Json {
             return {{"edit", "merge"}, {"first", e.first}, {"second", e.second}};
           },
-          [](const edit::DeleteWall& e) -> Json { return {{"edit", "delete"}, {"wall", e.wall}}; },
+          [](const edit::DeleteWall& e) -> Json {
+            return {{"edit", "delete"}, {"wall", e.wall}};
+          },
           [](const edit::AddWall& e) -> Json {
-            return {{"edit", "add"},   {"id", e.id},     {"x1", e.a.x()},        {"y1", e.a.y()},
+            return {{"edit", "add"}, {"id", e.id},    {"x1", e.a.x()},     {"y1", e.a.y()},
                     {"x2", e.b.x()}, {"y2", e.b.y()}, {"height", e.height}};
           },
           [](const edit::SetHeight& e) -> Json {

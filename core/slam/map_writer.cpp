@@ -53,8 +53,8 @@ Status writePgmYaml(const RosMapImage& map, const std::string& pgm_path) {
   if (map.width <= 0 || map.height <= 0 ||
       map.pixels.size() != std::size_t(map.width) * std::size_t(map.height))
     return Error{"cannot write " + pgm_path + ": the map is empty"};
-  std::string pgm = "P5\n" + std::to_string(map.width) + ' ' + std::to_string(map.height) +
-                    "\n255\n";
+  std::string pgm =
+      "P5\n" + std::to_string(map.width) + ' ' + std::to_string(map.height) + "\n255\n";
   pgm.append(map.pixels.begin(), map.pixels.end());
   if (auto s = writeTextFile(pgm_path, pgm); !s) return s;
 

@@ -37,7 +37,8 @@ Node nodeFromJson(const json::Fields& item, bool& has_views) {
   n.anchor.key = anchor.integer("key", -1, kMaxId);
   n.anchor.relative = poseFromJson(anchor.object("relative"));
   n.offset = poseFromJson(item.object("offset"));
-  if (item.hasValue("corrected_pose")) n.corrected_pose = poseFromJson(item.object("corrected_pose"));
+  if (item.hasValue("corrected_pose"))
+    n.corrected_pose = poseFromJson(item.object("corrected_pose"));
   has_views = item.boolean("has_views");
   return n;
 }
@@ -49,26 +50,26 @@ const char* nodeTypeName(NodeType type) { return type == NodeType::User ? "user"
 std::string hybridMapToJson(const HybridMap& map) {
   Json nodes = Json::array(), edges = Json::array();
   for (const Node& n : map.nodes())
-    nodes.push_back({{"id", n.id},
-                     {"type", nodeTypeName(n.type)},
-                     {"label", n.label},
-                     {"category", nodeCategoryName(n.category)},
-                     {"notes", n.notes},
-                     {"created", n.created},
-                     {"pose", poseToJson(n.pose)},
-                     {"anchor", {{"key", n.anchor.key}, {"relative", poseToJson(n.anchor.relative)}}},
-                     {"offset", poseToJson(n.offset)},
-                     {"corrected_pose", n.corrected_pose ? poseToJson(*n.corrected_pose) : Json()},
-                     {"has_views", n.views != nullptr}});
+    nodes.push_back(
+        {{"id", n.id},
+         {"type", nodeTypeName(n.type)},
+         {"label", n.label},
+         {"category", nodeCategoryName(n.category)},
+         {"notes", n.notes},
+         {"created", n.created},
+         {"pose", poseToJson(n.pose)},
+         {"anchor", {{"key", n.anchor.key}, {"relative", poseToJson(n.anchor.relative)}}},
+         {"offset", poseToJson(n.offset)},
+         {"corrected_pose", n.corrected_pose ? poseToJson(*n.corrected_pose) : Json()},
+         {"has_views", n.views != nullptr}});
   for (const Edge& e : map.edges())
     edges.push_back({{"from", e.from},
                      {"to", e.to},
                      {"relative", poseToJson(e.relative)},
                      {"added_by_curator", e.added_by_curator}});
-  const Json doc = {{"format", kFormat},        {"version", kVersion},
-                    {"frame", "map"},           {"units", "m"},
-                    {"next_id", map.nextId()},  {"last_node", map.lastNodeId()},
-                    {"nodes", nodes},           {"edges", edges}};
+  const Json doc = {{"format", kFormat}, {"version", kVersion},     {"frame", "map"},
+                    {"units", "m"},      {"next_id", map.nextId()}, {"last_node", map.lastNodeId()},
+                    {"nodes", nodes},    {"edges", edges}};
   return doc.dump(1) + "\n";
 }
 

@@ -17,27 +17,28 @@ constexpr int kVersion = 1;
 constexpr int kMaxId = std::numeric_limits<int>::max() - 1;
 
 Json editToJson(const TopologyEdit& edit) {
-  return std::visit(
-      Overloaded{
-          [](const MoveNodeEdit& e) -> Json {
-            return {{"edit", "move"}, {"id", e.id}, {"pose", poseToJson(e.pose)}};
-          },
-          [](const RelabelEdit& e) -> Json {
-            return {{"edit", "relabel"},
-                    {"id", e.id},
-                    {"label", e.label},
-                    {"category", nodeCategoryName(e.category)},
-                    {"notes", e.notes}};
-          },
-          [](const RemoveNodeEdit& e) -> Json { return {{"edit", "remove"}, {"id", e.id}}; },
-          [](const MergeNodesEdit& e) -> Json {
-            return {{"edit", "merge"}, {"kept", e.kept}, {"removed", e.removed}};
-          },
-          [](const AddEdgeEdit& e) -> Json {
-            return {{"edit", "add_edge"}, {"from", e.from}, {"to", e.to}};
-          },
-      },
-      edit);
+  return std::visit(Overloaded{
+                        [](const MoveNodeEdit& e) -> Json {
+                          return {{"edit", "move"}, {"id", e.id}, {"pose", poseToJson(e.pose)}};
+                        },
+                        [](const RelabelEdit& e) -> Json {
+                          return {{"edit", "relabel"},
+                                  {"id", e.id},
+                                  {"label", e.label},
+                                  {"category", nodeCategoryName(e.category)},
+                                  {"notes", e.notes}};
+                        },
+                        [](const RemoveNodeEdit& e) -> Json {
+                          return {{"edit", "remove"}, {"id", e.id}};
+                        },
+                        [](const MergeNodesEdit& e) -> Json {
+                          return {{"edit", "merge"}, {"kept", e.kept}, {"removed", e.removed}};
+                        },
+                        [](const AddEdgeEdit& e) -> Json {
+                          return {{"edit", "add_edge"}, {"from", e.from}, {"to", e.to}};
+                        },
+                    },
+                    edit);
 }
 
 TopologyEdit editFromJson(const json::Fields& item) {

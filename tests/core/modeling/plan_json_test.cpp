@@ -1,10 +1,9 @@
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "core/modeling/plan_json.h"
 #include "core/modeling/plan_svg.h"
 #include "plan_fixtures.h"
+#include "tests/support/text_mutations.h"
 
 using namespace cicerone;
 using namespace cicerone::modeling;
@@ -56,34 +55,13 @@ TEST(PlanJson, BadFilesAreReportedWithThePlace) {
 // Fuzz-style: thousands of mutated documents (bytes flipped, dropped, duplicated, truncated)
 // must each give a plan or an error, never a crash or an exception.
 TEST(PlanJson, MutatedFilesNeverCrash) {
-  const std::string good = floorPlanToJson(fixtures::roomPlan());
-  std::mt19937 rng(7);
-  const std::string alphabet = "{}[]\":,.-+eE0123456789 truefalsn\\x";
   int parsed = 0;
-  for (int round = 0; round < 3000; ++round) {
-    std::string text = good;
-    const int mutations = 1 + int(rng() % 4);
-    for (int m = 0; m < mutations && !text.empty(); ++m) {
-      const std::size_t at = rng() % text.size();
-      switch (rng() % 4) {
-        case 0:
-          text[at] = alphabet[rng() % alphabet.size()];
-          break;
-        case 1:
-          text.erase(at, 1 + rng() % 8);
-          break;
-        case 2:
-          text.insert(at, text.substr(at, 1 + rng() % 16));
-          break;
-        default:
-          text.resize(at);
-          break;
-      }
-    }
-    Result<FloorPlan> r = Error{""};
-    EXPECT_NO_THROW(r = floorPlanFromJson(text, "fuzz")) << text;
-    if (r) ++parsed;
-  }
+  test_support::forEachMutation(floorPlanToJson(fixtures::roomPlan()), 3000, 7,
+                                [&](const std::string& text) {
+                                  Result<FloorPlan> r = Error{""};
+                                  EXPECT_NO_THROW(r = floorPlanFromJson(text, "fuzz")) << text;
+                                  if (r) ++parsed;
+                                });
   EXPECT_GT(parsed, 0);
 }
 
