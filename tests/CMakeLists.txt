@@ -49,3 +49,15 @@ endif()
 # Readers of the 3D exports and the exhibition package that need more than assimp: the glTF
 # validator and headless Chromium (npm, at build time), VTK's VRML importer.
 add_subdirectory(export)
+
+# The 2D export tests (#8) read back what the exporters write with independent readers: SVG and
+# GraphML through Python's XML parser (tests/tools/xml_summary.py), JSON through nlohmann, PNG
+# through OpenCV.
+if(TARGET cicerone_export_tests)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  target_link_libraries(cicerone_export_tests PRIVATE nlohmann_json::nlohmann_json opencv_core
+                        opencv_imgcodecs)
+  target_compile_definitions(cicerone_export_tests PRIVATE
+    CICERONE_PYTHON3="${Python3_EXECUTABLE}"
+    CICERONE_XML_SUMMARY="${CMAKE_CURRENT_SOURCE_DIR}/tools/xml_summary.py")
+endif()
