@@ -64,7 +64,8 @@ Status writePgmYaml(const RosMapImage& map, const std::string& pgm_path) {
   yaml << "image: " << std::filesystem::path(pgm_path).filename().string() << '\n'
        << "resolution: " << map.resolution << '\n'
        << "origin: [" << map.origin.x() << ", " << map.origin.y() << ", 0.0]\n"
-       << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+       << "negate: 0\noccupied_thresh: " << kRosOccupiedThreshold << '\n'
+       << "free_thresh: " << kRosFreeThreshold << '\n';
   return writeTextFile(yamlPathFor(pgm_path), yaml.str());
 }
 
