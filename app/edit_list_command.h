@@ -24,6 +24,8 @@ class EditListCommand : public QUndoCommand {
     edits_->pop_back();
     changed_();
   }
+  /// The correction itself (the session keeps the undo history).
+  const Edit& edit() const { return edit_; }
 
  protected:
   std::vector<Edit>* edits_;

@@ -21,6 +21,7 @@
 #include "app/floor_plan_controller.h"
 #include "app/node_dialog.h"
 #include "app/topology_edit_command.h"
+#include "app/plan_edit_command.h"
 #include "app/session_controller.h"
 #include "app/session_files.h"
 #include "core/export/session_cache.h"
@@ -340,7 +341,9 @@ void MainWindow::buildMenus() {
     results.plan = floor_plan_->plan();
     results.title = session_->world() ? session_->world()->name : session_->sourceName().toStdString();
     return results;
-  });
+  }, [this] { return undoHistory(); });
+  connect(files_, &SessionFiles::historyReady, this, &MainWindow::restoreHistory);
+  connect(undo_stack_, &QUndoStack::indexChanged, files_, &SessionFiles::saveHistory);
   connect(files_, &SessionFiles::message, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
   connect(files_, &SessionFiles::resultsReady, this,
           [this](const std::shared_ptr<const exporting::SessionResults>& r) { showResults(*r); });
@@ -372,6 +375,8 @@ void MainWindow::buildMenus() {
 
   floor_plan_ = new FloorPlanController(
       {map_canvas_, model_view_, wall_inspector_, undo_stack_, statusBar()}, this);
+  connect(floor_plan_, &FloorPlanController::extractionFinished, files_,
+          [this] { files_->saveComputedPlan(floor_plan_->computedPlan()); });
   connect(wall_inspector_, &widgets::WallInspector::heightEdited, wall_dock_, &QWidget::raise);
   connect(map_canvas_->floorPlanItem(), &widgets::FloorPlanItem::wallSelected, wall_dock_, &QWidget::raise);
   connect(model_view_, &widgets::ModelView::wallPicked, wall_dock_, &QWidget::raise);
@@ -622,9 +627,35 @@ void MainWindow::showResults(const exporting::SessionResults& results) {
   snap->stats.queues.resize(1);
   if (!view->trajectory.empty()) snap->odometry_pose = view->trajectory.back();
   map_canvas_->clearMap();
+  session_->setReviewTopology(results.topology);
   onSnapshot(snap);
+  if (!results.plan.walls.empty()) floor_plan_->setComputedPlan(results.plan);
   map_canvas_->fitAll();
   setWindowTitle(tr("Cicerone — %1").arg(QString::fromStdString(results.title)));
+}
+
+exporting::CuratorHistory MainWindow::undoHistory() const {
+  exporting::CuratorHistory history;
+  history.applied = std::size_t(undo_stack_->index());
+  for (int i = 0; i < undo_stack_->count(); ++i) {
+    const QUndoCommand* c = undo_stack_->command(i);
+    if (const auto* t = dynamic_cast<const TopologyEditCommand*>(c)) history.edits.emplace_back(t->edit());
+    else if (const auto* p = dynamic_cast<const PlanEditCommand*>(c)) history.edits.emplace_back(p->edit());
+  }
+  return history;
+}
+
+void MainWindow::restoreHistory(const exporting::CuratorHistory& history) {
+  undo_stack_->clear();
+  topology_edits_.clear();
+  for (const auto& e : history.edits) {
+    if (const auto* t = std::get_if<topology::TopologyEdit>(&e)) {
+      editTopology(*t);
+    } else {
+      floor_plan_->edit(std::get<modeling::PlanEdit>(e));
+    }
+  }
+  undo_stack_->setIndex(int(std::min<std::size_t>(history.applied, std::size_t(undo_stack_->count()))));
 }
 
 void MainWindow::updateRunState() {

@@ -6,6 +6,7 @@
 
 #include "core/pipeline/guidance_worker.h"
 #include "core/topology/topology_edit.h"
+#include "core/export/curator_edits.h"
 #include "core/export/session_results.h"
 #include "core/pipeline/snapshot.h"
 #include "core/sim/simulator.h"
@@ -80,8 +81,11 @@ class MainWindow : public QMainWindow {
   void restoreLayout();
   void onSourceChanged();
   void onSnapshot(const pipeline::SnapshotPtr& snapshot);
-  /// A reviewed session's results (no live source): the map, trajectory and nodes.
+  /// A reviewed session's results (no live source): the map, trajectory, nodes and plan.
   void showResults(const exporting::SessionResults& results);
+  /// The undo stack as the session keeps it, and put back from it.
+  exporting::CuratorHistory undoHistory() const;
+  void restoreHistory(const exporting::CuratorHistory& history);
   void updateRunState();
   void toggleEmergencyStop(bool engaged);
   void setFollow(bool engaged);

@@ -18,7 +18,8 @@
 #include "core/export/model_export.h"
 #include "core/export/session_cache.h"
 #include "core/io/session_store.h"
-#include "core/modeling/plan_svg.h"
+#include "core/export/export_2d.h"
+#include "core/modeling/plan_json.h"
 #include "core/pipeline/session_recorder.h"
 
 namespace cicerone::app {
@@ -33,8 +34,10 @@ std::vector<std::uint8_t> bytesOf(const QByteArray& a) { return {a.begin(), a.en
 }  // namespace
 
 SessionFiles::SessionFiles(QMainWindow* window, SessionController* session,
-                           std::function<exporting::SessionResults()> results)
+                           std::function<exporting::SessionResults()> results,
+                           std::function<exporting::CuratorHistory()> history)
     : QObject(window), window_(window), session_(session), results_(std::move(results)),
+      history_(std::move(history)),
       rebuild_(new SessionRebuildJob(this)) {
   progress_ = new QProgressBar;
   progress_->setObjectName("sessionRebuildProgress");
@@ -48,6 +51,12 @@ SessionFiles::SessionFiles(QMainWindow* window, SessionController* session,
   progress_->hide();
   cancel_->hide();
   connect(cancel_, &QToolButton::clicked, rebuild_, &SessionRebuildJob::cancel);
+  // A live source replaces a reviewed session.
+  connect(session_, &SessionController::sourceChanged, this, [this] {
+    rebuild_->cancel();
+    reviewed_.reset();
+    reviewed_path_.clear();
+  });
   connect(rebuild_, &SessionRebuildJob::progress, progress_, &QProgressBar::setValue);
   connect(rebuild_, &SessionRebuildJob::finished, this, &SessionFiles::onRebuilt);
   auto done = [this] {
@@ -123,7 +132,12 @@ void SessionFiles::addActions(QMenu* file) {
   const std::pair<const char*, QString> formats[] = {
       {"glb", tr("glTF binary (*.glb)")},      {"obj", tr("OBJ with materials (*.obj)")},
       {"ply", tr("PLY mesh (*.ply)")},         {"ply-points", tr("PLY point cloud (*.ply)")},
-      {"x3d", tr("X3D (*.x3d)")},              {"wrl", tr("VRML 97 (*.wrl)")}};
+      {"x3d", tr("X3D (*.x3d)")},              {"wrl", tr("VRML 97 (*.wrl)")},
+      {"svg", tr("Floor plan, SVG (*.svg)")},  {"png", tr("Occupancy map, PNG (*.png)")},
+      {"pgm", tr("Occupancy map for ROS, PGM + YAML (*.pgm)")},
+      {"json", tr("Topological map, JSON (*.json)")},
+      {"graphml", tr("Topological map, GraphML (*.graphml)")},
+      {"csv", tr("Trajectory, CSV (*.csv)")}};
   for (const auto& [name, label] : formats) {
     const QString format = QString::fromLatin1(name);
     exports->addAction(label, this, [this, format, label] {
@@ -164,7 +178,18 @@ bool SessionFiles::openSession(const QString& path) {
   reviewed_ = cached ? std::move(cached.value()) : exporting::SessionResults{};
   if (reviewed_->title.empty()) reviewed_->title = QFileInfo(path).completeBaseName().toStdString();
   emit resultsReady(std::make_shared<const exporting::SessionResults>(*reviewed_));
+  auto history = (*store)->editHistory(exporting::kUndoLayer);
+  auto decoded = history ? exporting::decodeHistory(*history, path.toStdString())
+                         : Result<exporting::CuratorHistory>(history.error());
   store->reset();  // the rebuild reads it on a connection of its own
+  if (decoded) {
+    restoring_ = true;
+    emit historyReady(*decoded);
+    restoring_ = false;
+  } else {
+    emit message(tr("The undo history is unreadable and was left out: %1")
+                     .arg(QString::fromStdString(decoded.error().message)));
+  }
   restoreLayout(path);
   remember(path);
   if (!cached || covered < last) {
@@ -206,29 +231,56 @@ void SessionFiles::restoreLayout(const QString& path) {
     window_->restoreState(QByteArray(reinterpret_cast<const char*>(state->data()), int(state->size())));
 }
 
+void SessionFiles::withStore(const std::function<void(io::SessionStore&)>& write) {
+  if (!reviewed_ && session_->recorder()) return write(session_->recorder()->store());
+  if (!reviewed_) return;
+  if (auto store = io::SessionStore::open(reviewed_path_.toStdString())) write(**store);
+}
+
 void SessionFiles::saveLayout() {
-  const QString path = reviewed_ ? reviewed_path_
-                       : session_->recorder() ? QString::fromStdString(session_->recorder()->path())
-                                              : QString();
-  if (path.isEmpty()) return;
-  auto write = [this](io::SessionStore& store) {
+  withStore([this](io::SessionStore& store) {
     if (auto s = store.setUiState(kLayoutKey, bytesOf(window_->saveState())); !s)
       emit message(QString::fromStdString(s.error().message));
-  };
-  if (!reviewed_ && session_->recorder()) return write(session_->recorder()->store());
-  if (auto store = io::SessionStore::open(path.toStdString())) write(**store);
+  });
+}
+
+void SessionFiles::saveHistory() {
+  if (restoring_) return;
+  const io::EditHistory stored = exporting::encodeHistory(history_());
+  withStore([this, &stored](io::SessionStore& store) {
+    if (auto s = store.setEditHistory(exporting::kUndoLayer, stored); !s)
+      emit message(QString::fromStdString(s.error().message));
+  });
+}
+
+void SessionFiles::saveComputedPlan(const modeling::FloorPlan& plan) {
+  if (reviewed_) reviewed_->plan = plan;
+  const std::string text = modeling::floorPlanToJson(plan);
+  withStore([this, &text](io::SessionStore& store) {
+    if (auto s = store.setResult("plan", {store.lastSeq(), {text.begin(), text.end()}}); !s)
+      emit message(QString::fromStdString(s.error().message));
+  });
 }
 
 exporting::SessionResults SessionFiles::currentResults() const {
-  if (reviewed_) return *reviewed_;
-  return results_();
+  exporting::SessionResults now = results_();  // the map and plan with her edits, as shown
+  if (!reviewed_) return now;
+  exporting::SessionResults out = *reviewed_;  // a reviewed session's map comes from its file
+  out.topology = std::move(now.topology);
+  out.plan = std::move(now.plan);
+  return out;
 }
 
 QString SessionFiles::exportTo(const QString& format, const QString& path) {
-  auto parsed = exporting::modelFormatFromName(format.toStdString());
-  if (!parsed) return QString::fromStdString(parsed.error().message);
   const auto results = currentResults();
-  if (auto s = exporting::writeModel(results, *parsed, path.toStdString()); !s)
+  if (const auto flat = exporting::format2dFromName(format.toStdString())) {
+    if (auto s = exporting::writeExport2d(results, *flat, path.toStdString()); !s)
+      return QString::fromStdString(s.error().message);
+    return {};
+  }
+  auto model = exporting::modelFormatFromName(format.toStdString());
+  if (!model) return QString::fromStdString(model.error().message);
+  if (auto s = exporting::writeModel(results, *model, path.toStdString()); !s)
     return QString::fromStdString(s.error().message);
   return {};
 }
@@ -236,7 +288,7 @@ QString SessionFiles::exportTo(const QString& format, const QString& path) {
 QString SessionFiles::exhibitTo(const QString& dir) {
   const auto results = currentResults();
   exporting::ExhibitOptions options;
-  options.plan_svg = modeling::floorPlanToSvg(results.plan, {.title = results.title});
+  options.plan_svg = exporting::sessionFloorPlanSvg(results);
   if (auto s = exporting::writeExhibitPackage(results, dir.toStdString(), options); !s)
     return QString::fromStdString(s.error().message);
   return {};

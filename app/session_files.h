@@ -7,12 +7,17 @@
 #include <optional>
 #include <memory>
 
+#include "core/export/curator_edits.h"
 #include "core/export/session_results.h"
 
 class QMainWindow;
 class QMenu;
 class QProgressBar;
 class QToolButton;
+
+namespace cicerone::io {
+class SessionStore;
+}
 
 namespace cicerone::pipeline {
 struct RebuiltSession;
@@ -31,8 +36,10 @@ class SessionFiles : public QObject {
   Q_OBJECT
  public:
   /// `results` gives what the session has produced as the curator sees it now (her edits in).
+  /// `history` gives the window's undo stack as the session keeps it.
   SessionFiles(QMainWindow* window, SessionController* session,
-               std::function<exporting::SessionResults()> results);
+               std::function<exporting::SessionResults()> results,
+               std::function<exporting::CuratorHistory()> history);
   ~SessionFiles() override;
 
   void addActions(QMenu* file_menu);
@@ -52,12 +59,18 @@ class SessionFiles : public QObject {
   QString exhibitTo(const QString& dir);
   /// Keeps the window layout in the session being recorded or reviewed.
   void saveLayout();
+  /// Keeps the undo history (call at every change of the undo stack), so reopening keeps it.
+  void saveHistory();
+  /// Keeps the floor plan as extracted (her edits are kept apart, in the history).
+  void saveComputedPlan(const modeling::FloorPlan& plan);
 
  signals:
   /// New results to show (a reopened session's cache, then its rebuild).
   void resultsReady(std::shared_ptr<const cicerone::exporting::SessionResults> results);
   /// The curator asked for a new recorded session in this file.
   void newSessionRequested(const QString& path);
+  /// A reopened session's undo history, to be put back on the window's undo stack.
+  void historyReady(const cicerone::exporting::CuratorHistory& history);
   void message(const QString& text);
 
  private:
@@ -66,10 +79,14 @@ class SessionFiles : public QObject {
   void restoreLayout(const QString& path);
   void onRebuilt(const std::shared_ptr<const pipeline::RebuiltSession>& rebuilt);
   exporting::SessionResults currentResults() const;
+  /// Runs `write` on the session in use: the recorder's store, or the reviewed file's.
+  void withStore(const std::function<void(io::SessionStore&)>& write);
 
   QMainWindow* window_;
   SessionController* session_;
   std::function<exporting::SessionResults()> results_;
+  std::function<exporting::CuratorHistory()> history_;
+  bool restoring_ = false;  ///< while the history is put back: not saved again
   SessionRebuildJob* rebuild_;
   QMenu* recent_menu_ = nullptr;
   QProgressBar* progress_ = nullptr;

@@ -34,11 +34,14 @@ int main(int argc, char** argv) {
   // floorplan draws PNGs with text, which needs a QGuiApplication; offscreen: no display needed.
   const bool gui = argc > 1 && std::string_view(argv[1]) == "floorplan";
   if (gui && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  // Read before the application exists: QGuiApplication takes "-session ID" (X11 session
+  // management) out of argv, and --session is ours.
+  QStringList args;
+  for (int i = 0; i < argc; ++i) args << QString::fromLocal8Bit(argv[i]);
   const std::unique_ptr<QCoreApplication> app = gui ? std::make_unique<QGuiApplication>(argc, argv)
                                                     : std::make_unique<QCoreApplication>(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("cicerone-cli"));
   QCoreApplication::setApplicationVersion(QStringLiteral(CICERONE_VERSION));
-  QStringList args = app->arguments();
   if (args.size() < 2 || args[1] == "help" || args[1] == "--help" || args[1] == "-h") {
     printUsage();
     return args.size() < 2 ? 2 : 0;

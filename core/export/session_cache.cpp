@@ -6,7 +6,9 @@
 #include <limits>
 
 #include "core/io/byte_buffer.h"
+#include "core/export/curator_edits.h"
 #include "core/modeling/plan_json.h"
+#include "core/topology/hybrid_map_json.h"
 
 namespace cicerone::exporting {
 namespace {
@@ -124,6 +126,10 @@ Status saveResults(io::SessionStore& store, const SessionResults& results, std::
   if (results.occupancy) {
     if (auto s = store.setResult("occupancy", {journal_seq, encodeOccupancy(*results.occupancy)}); !s) return s;
   }
+  if (!results.topology.nodes().empty()) {
+    if (auto s = store.setResult("topology", {journal_seq, bytesOf(topology::hybridMapToJson(results.topology))}); !s)
+      return s;
+  }
   if (!results.plan.walls.empty()) {
     if (auto s = store.setResult("plan", {journal_seq, bytesOf(modeling::floorPlanToJson(results.plan))}); !s)
       return s;
@@ -158,8 +164,25 @@ Result<SessionResults> loadResults(const io::SessionStore& store, std::int64_t* 
     if (!plan.ok()) return plan.error();
     results.plan = std::move(*plan);
   }
+  if (auto r = store.result("topology")) {
+    auto map = topology::hybridMapFromJson(std::string(r->body.begin(), r->body.end()),
+                                           store.path() + ", cached hybrid map");
+    if (!map.ok()) return map.error();
+    results.topology = std::move(map->map);
+    covered = std::min(covered, r->journal_seq);
+  }
   if (journal_seq) *journal_seq = any ? covered : 0;
   return results;
+}
+
+Status applyCuratorEdits(const io::SessionStore& store, SessionResults& results) {
+  auto stored = store.editHistory(kUndoLayer);
+  if (!stored) return stored.error();
+  auto history = decodeHistory(*stored, store.path());
+  if (!history) return history.error();
+  results.topology = topology::withEdits(std::move(results.topology), topologyEditsInForce(*history));
+  results.plan = modeling::applyEdits(results.plan, planEditsInForce(*history));
+  return Ok{};
 }
 
 }  // namespace cicerone::exporting

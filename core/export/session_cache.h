@@ -21,4 +21,8 @@ Status saveResults(io::SessionStore& store, const SessionResults& results, std::
 /// Error that names the file and the result. `journal_seq` is set to the oldest coverage.
 Result<SessionResults> loadResults(const io::SessionStore& store, std::int64_t* journal_seq = nullptr);
 
+/// Puts the curator's corrections in force (the session's undo history) on top of cached or
+/// rebuilt results: the hybrid map and the floor plan as she left them.
+Status applyCuratorEdits(const io::SessionStore& store, SessionResults& results);
+
 }  // namespace cicerone::exporting
