@@ -96,3 +96,10 @@ set_tests_properties(cli.session_rebuild PROPERTIES FIXTURES_REQUIRED museum60
   TIMEOUT 200)
 add_test(NAME cli.session_foreign_file COMMAND cicerone-cli session ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(cli.session_foreign_file PROPERTIES WILL_FAIL TRUE)
+# The whole of #8 end to end: a guided tour recorded, killed with SIGKILL, reopened and rebuilt,
+# exported to every format (each read back by a reader that is not ours) and packaged for an
+# exhibition that headless Chromium shows with the labelled U-nodes.
+add_test(NAME cli.session_end_to_end
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/tools/session_end_to_end.py $<TARGET_FILE:cicerone-cli>
+          ${PROJECT_BINARY_DIR}/test-tools-npm ${CICERONE_ARTIFACTS_DIR}/session_end_to_end)
+set_tests_properties(cli.session_end_to_end PROPERTIES PASS_REGULAR_EXPRESSION "\n0 failures" TIMEOUT 400)

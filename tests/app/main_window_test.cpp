@@ -11,6 +11,8 @@
 
 #include "app/main_window.h"
 #include "app/session_controller.h"
+#include "app/session_files.h"
+#include <QFile>
 #include "widgets/camera_view.h"
 #include "widgets/lidar_view.h"
 #include "widgets/map_canvas.h"
@@ -42,6 +44,7 @@ class MainWindowTest : public QObject {
   void curatorCorrectsNodesAndUndoes();
   void floorPlanFromTheMenuEditedIn2DFollowedIn3D();
   void italianTranslationIsSelectable();
+  void aRecordedSessionReopensWithItsMapAndUndoHistory();
 };
 
 namespace {
@@ -501,6 +504,80 @@ void MainWindowTest::italianTranslationIsSelectable() {
   app::MainWindow english;
   QCOMPARE(english.findChild<QToolButton*>("emergencyStopButton")->text(),
            QStringLiteral("EMERGENCY STOP"));
+}
+
+void MainWindowTest::aRecordedSessionReopensWithItsMapAndUndoHistory() {
+  const QString path = QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_session.cicerone");
+  for (const char* suffix : {"", "-wal", "-shm"}) QFile::remove(path + suffix);
+  int id = 0;
+  std::size_t nodes = 0;
+  {
+    app::MainWindow w;
+    w.resize(1280, 800);
+    w.show();
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QVERIFY(w.openSimulator("museum", testOptions(), path));
+    w.setSpeed(2.0);
+    w.startSession();
+    w.setFollowEngaged(true);
+    QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Following; }, 8000));
+    QTest::qWait(1000);
+    w.createNode(false, "Entrance", topology::NodeCategory::Room);
+    auto shown = [&] { return w.session().topology(); };
+    QVERIFY(waitFor([&] { return shown() && !shown()->nodes().empty(); }, 4000));
+    for (const auto& n : shown()->nodes())
+      if (n.label == "Entrance") id = n.id;
+    QVERIFY(id);
+    // Her correction, on the undo stack and (so) in the session.
+    auto* label = w.nodeInspector()->findChild<QLineEdit*>("nodeLabel");
+    QVERIFY(label);
+    QVERIFY(waitFor([&] {
+      w.nodeInspector()->setNode(id);
+      return label->text() == QStringLiteral("Entrance");
+    }, 4000));
+    label->setText("Entrance hall");
+    QTest::mouseClick(w.nodeInspector()->findChild<QPushButton*>("nodeApply"), Qt::LeftButton);
+    QCOMPARE(w.undoStack()->count(), 1);
+    QTest::qWait(6000);  // the map goes on; the cache is written every 5 s
+    nodes = shown()->nodes().size();
+    w.close();  // the last cache and the layout go into the file
+  }
+  QVERIFY(QFile::exists(path));
+  app::MainWindow w;
+  w.resize(1280, 800);
+  w.show();
+  w.activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(&w));
+  QVERIFY(w.sessionFiles()->openSession(path));
+  // At once, from the cache: the map, and her node as she left it.
+  auto shown = [&] { return w.session().topology(); };
+  QVERIFY(shown());
+  QVERIFY(w.sessionFiles()->reviewed());
+  QVERIFY(w.sessionFiles()->reviewed()->occupancy);
+  QVERIFY(!w.sessionFiles()->reviewed()->trajectory.empty());
+  QVERIFY(shown()->find(id));
+  QCOMPARE(shown()->find(id)->label, std::string("Entrance hall"));
+  QVERIFY(shown()->nodes().size() >= 1 && shown()->nodes().size() <= nodes);
+  // The undo history came back with it: undo gives the robot's label again.
+  QCOMPARE(w.undoStack()->count(), 1);
+  QCOMPARE(w.undoStack()->index(), 1);
+  w.undoStack()->undo();
+  QCOMPARE(shown()->find(id)->label, std::string("Entrance"));
+  w.undoStack()->redo();
+  QCOMPARE(shown()->find(id)->label, std::string("Entrance hall"));
+  // The window showed the cached map; a screenshot for the docs.
+  QTest::qWait(500);
+  w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_reopened_session.png"));
+  // A damaged file opens nothing and says why.
+  const QString bad = QStringLiteral(CICERONE_ARTIFACTS_DIR "/not_a_session.cicerone");
+  {
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("just text\n");
+  }
+  QVERIFY(!w.sessionFiles()->openSession(bad));
+  QVERIFY(w.sessionFiles()->reviewed());  // the open session stays
 }
 
 int main(int argc, char** argv) {
