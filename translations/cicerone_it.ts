@@ -131,318 +131,318 @@
 <context>
     <name>cicerone::app::MainWindow</name>
     <message>
-        <location filename="../app/main_window.cpp" line="44"/>
+        <location filename="../app/main_window.cpp" line="48"/>
         <source>Cicerone</source>
         <translation>Cicerone</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="61"/>
+        <location filename="../app/main_window.cpp" line="65"/>
         <source>Following person #%1.</source>
         <translation>Segue la persona n. %1.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="92"/>
+        <location filename="../app/main_window.cpp" line="96"/>
         <source>cursor %1, %2 m</source>
         <translation>cursore %1, %2 m</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="117"/>
+        <location filename="../app/main_window.cpp" line="121"/>
         <source>Lidar</source>
         <translation>Lidar</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="118"/>
+        <location filename="../app/main_window.cpp" line="122"/>
         <source>Camera</source>
         <translation>Telecamera</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="119"/>
+        <location filename="../app/main_window.cpp" line="123"/>
         <source>3D model</source>
         <translation>Modello 3D</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="120"/>
+        <location filename="../app/main_window.cpp" line="124"/>
         <source>Drive</source>
         <translation>Guida</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="121"/>
+        <location filename="../app/main_window.cpp" line="125"/>
         <source>Node</source>
         <translation>Nodo</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="123"/>
+        <location filename="../app/main_window.cpp" line="127"/>
         <source>Wall</source>
         <translation>Muro</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="137"/>
+        <location filename="../app/main_window.cpp" line="141"/>
         <source>&amp;Start</source>
         <translation>&amp;Avvia</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="139"/>
+        <location filename="../app/main_window.cpp" line="143"/>
         <source>Start or resume the session (Ctrl+R)</source>
         <translation>Avvia o riprendi la sessione (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="142"/>
+        <location filename="../app/main_window.cpp" line="146"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pausa</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="149"/>
+        <location filename="../app/main_window.cpp" line="153"/>
         <source>S&amp;tep</source>
         <translation>&amp;Passo</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="151"/>
+        <location filename="../app/main_window.cpp" line="155"/>
         <source>Paused: advance to the next laser scan (Ctrl+T)</source>
         <translation>In pausa: avanza alla prossima scansione laser (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="154"/>
+        <location filename="../app/main_window.cpp" line="158"/>
         <source>St&amp;op</source>
         <translation>&amp;Ferma</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="155"/>
+        <location filename="../app/main_window.cpp" line="159"/>
         <source>End the session and close the source</source>
         <translation>Termina la sessione e chiudi la sorgente</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="161"/>
-        <location filename="../app/main_window.cpp" line="597"/>
+        <location filename="../app/main_window.cpp" line="165"/>
+        <location filename="../app/main_window.cpp" line="673"/>
         <source>EMERGENCY STOP</source>
         <translation>ARRESTO DI EMERGENZA</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="165"/>
+        <location filename="../app/main_window.cpp" line="169"/>
         <source>Stops the robot at once and keeps it stopped until released (Space or Esc engages; click to release)</source>
         <translation>Ferma subito il robot e lo tiene fermo finché non viene rilasciato (Spazio o Esc lo attivano; clic per rilasciare)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="169"/>
+        <location filename="../app/main_window.cpp" line="173"/>
         <source>FOLLOW</source>
         <translation>SEGUI</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="172"/>
+        <location filename="../app/main_window.cpp" line="176"/>
         <source>Follow the curator: the nearest moving person within 1 m in front of the robot, or the person you click in the lidar view (F). Driving by hand ends it.</source>
         <translation>Segue la curatrice: la persona in movimento più vicina entro 1 m davanti al robot, oppure la persona su cui si fa clic nella vista lidar (F). La guida manuale lo interrompe.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="177"/>
+        <location filename="../app/main_window.cpp" line="181"/>
         <source>Node HERE</source>
         <translation>Nodo QUI</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="179"/>
+        <location filename="../app/main_window.cpp" line="183"/>
         <source>CREATE-A-NODE-HERE: register a place where the curator stands (needs FOLLOW) (N)</source>
         <translation>CREA-UN-NODO-QUI: registra un luogo dove si trova la curatrice (serve SEGUI) (N)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="183"/>
+        <location filename="../app/main_window.cpp" line="187"/>
         <source>Node THERE</source>
         <translation>Nodo LÌ</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="185"/>
+        <location filename="../app/main_window.cpp" line="189"/>
         <source>CREATE-A-NODE-THERE: register a place where the robot is (Shift+N). Shift+click on the map: a node there.</source>
         <translation>CREA-UN-NODO-LÌ: registra un luogo dove si trova il robot (Maiusc+N). Maiusc+clic sulla mappa: un nodo lì.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="189"/>
+        <location filename="../app/main_window.cpp" line="193"/>
         <source>QUIT guidance</source>
         <translation>FINE guida</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="190"/>
+        <location filename="../app/main_window.cpp" line="194"/>
         <source>End the guidance: no more nodes; the map stays for review</source>
         <translation>Termina la guida: niente più nodi; la mappa resta per la revisione</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="194"/>
+        <location filename="../app/main_window.cpp" line="198"/>
         <source>Guidance ended. The map and its nodes stay for review.</source>
         <translation>Guida terminata. La mappa e i suoi nodi restano per la revisione.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="197"/>
+        <location filename="../app/main_window.cpp" line="201"/>
         <source>&amp;Fit map</source>
         <translation>&amp;Adatta mappa</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="210"/>
+        <location filename="../app/main_window.cpp" line="214"/>
         <source>Emergency stop engaged: the robot will not move until you release it.</source>
         <translation>Arresto di emergenza attivo: il robot non si muoverà finché non lo rilasci.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="212"/>
+        <location filename="../app/main_window.cpp" line="216"/>
         <source>Emergency stop released.</source>
         <translation>Arresto di emergenza rilasciato.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="220"/>
+        <location filename="../app/main_window.cpp" line="224"/>
         <source>FOLLOW on: walk in front of the robot, within 1 m.</source>
         <translation>SEGUI attivo: camminate davanti al robot, entro 1 m.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="221"/>
+        <location filename="../app/main_window.cpp" line="225"/>
         <source>FOLLOW off.</source>
         <translation>SEGUI disattivato.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="241"/>
+        <location filename="../app/main_window.cpp" line="245"/>
         <source>Node where the curator is</source>
         <translation>Nodo dove si trova la curatrice</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="242"/>
+        <location filename="../app/main_window.cpp" line="246"/>
         <source>Node where the robot is</source>
         <translation>Nodo dove si trova il robot</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="243"/>
+        <location filename="../app/main_window.cpp" line="247"/>
         <source>Node on the map</source>
         <translation>Nodo sulla mappa</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="244"/>
+        <location filename="../app/main_window.cpp" line="248"/>
         <source>Place %1</source>
         <translation>Luogo %1</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="286"/>
+        <location filename="../app/main_window.cpp" line="290"/>
         <source>Driving by hand: FOLLOW is off.</source>
         <translation>Guida manuale: SEGUI è disattivato.</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="295"/>
+        <location filename="../app/main_window.cpp" line="299"/>
         <source>follow: off</source>
         <translation>segui: spento</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="299"/>
-        <location filename="../app/main_window.cpp" line="445"/>
+        <location filename="../app/main_window.cpp" line="303"/>
+        <location filename="../app/main_window.cpp" line="470"/>
         <source>follow: searching</source>
         <translation>segui: in cerca</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="303"/>
-        <location filename="../app/main_window.cpp" line="444"/>
+        <location filename="../app/main_window.cpp" line="307"/>
+        <location filename="../app/main_window.cpp" line="469"/>
         <source>following #%1 · %2 m</source>
         <translation>segue n. %1 · %2 m</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="307"/>
-        <location filename="../app/main_window.cpp" line="444"/>
+        <location filename="../app/main_window.cpp" line="311"/>
+        <location filename="../app/main_window.cpp" line="469"/>
         <source>target #%1 lost · waiting</source>
         <translation>n. %1 perso · in attesa</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="311"/>
-        <location filename="../app/main_window.cpp" line="445"/>
+        <location filename="../app/main_window.cpp" line="315"/>
+        <location filename="../app/main_window.cpp" line="470"/>
         <source>obstacle at %1 m · stopped</source>
         <translation>ostacolo a %1 m · fermo</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="315"/>
-        <location filename="../app/main_window.cpp" line="445"/>
+        <location filename="../app/main_window.cpp" line="319"/>
+        <location filename="../app/main_window.cpp" line="470"/>
         <source>emergency stop</source>
         <translation>arresto di emergenza</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="332"/>
+        <location filename="../app/main_window.cpp" line="353"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="333"/>
+        <location filename="../app/main_window.cpp" line="354"/>
         <source>&amp;Simulator</source>
         <translation>&amp;Simulatore</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="340"/>
+        <location filename="../app/main_window.cpp" line="361"/>
         <source>Open &amp;log…</source>
         <translation>Apri &amp;registrazione…</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="342"/>
+        <location filename="../app/main_window.cpp" line="365"/>
         <source>&amp;Quit</source>
         <translation>&amp;Esci</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="344"/>
+        <location filename="../app/main_window.cpp" line="367"/>
         <source>&amp;Edit</source>
         <translation>&amp;Modifica</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="345"/>
+        <location filename="../app/main_window.cpp" line="368"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annulla</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="348"/>
+        <location filename="../app/main_window.cpp" line="371"/>
         <source>&amp;Redo</source>
         <translation>&amp;Ripeti</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="359"/>
+        <location filename="../app/main_window.cpp" line="384"/>
         <source>&amp;Session</source>
         <translation>&amp;Sessione</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="366"/>
+        <location filename="../app/main_window.cpp" line="391"/>
         <source>&amp;Map</source>
         <translation>M&amp;appa</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="368"/>
+        <location filename="../app/main_window.cpp" line="393"/>
         <source>&amp;View</source>
         <translation>&amp;Vista</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="383"/>
+        <location filename="../app/main_window.cpp" line="408"/>
         <source>SLAM map</source>
         <translation>Mappa SLAM</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="384"/>
+        <location filename="../app/main_window.cpp" line="409"/>
         <source>Submap outlines</source>
         <translation>Contorni delle sottomappe</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="385"/>
+        <location filename="../app/main_window.cpp" line="410"/>
         <source>SLAM trajectory</source>
         <translation>Traiettoria SLAM</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="386"/>
+        <location filename="../app/main_window.cpp" line="411"/>
         <source>Loop closures</source>
         <translation>Chiusure di anello</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="387"/>
+        <location filename="../app/main_window.cpp" line="412"/>
         <source>Nodes</source>
         <translation>Nodi</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="388"/>
+        <location filename="../app/main_window.cpp" line="413"/>
         <source>Robot&apos;s nodes (R-nodes)</source>
         <translation>Nodi del robot (nodi R)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="391"/>
+        <location filename="../app/main_window.cpp" line="416"/>
         <source>Ground truth (simulator)</source>
         <translation>Riferimento reale (simulatore)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="393"/>
+        <location filename="../app/main_window.cpp" line="418"/>
         <source>Scan points by odometry</source>
         <translation>Punti delle scansioni da odometria</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="394"/>
+        <location filename="../app/main_window.cpp" line="419"/>
         <source>Odometry trajectory</source>
         <translation>Traiettoria odometrica</translation>
     </message>
@@ -455,117 +455,122 @@
         <translation type="vanished">Traiettoria</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="397"/>
+        <location filename="../app/main_window.cpp" line="422"/>
         <source>&amp;Language</source>
         <translation>&amp;Lingua</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="401"/>
+        <location filename="../app/main_window.cpp" line="426"/>
         <source>&amp;Help</source>
         <translation>&amp;Aiuto</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="402"/>
+        <location filename="../app/main_window.cpp" line="427"/>
         <source>&amp;About Cicerone</source>
         <translation>&amp;Informazioni su Cicerone</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="403"/>
+        <location filename="../app/main_window.cpp" line="428"/>
         <source>About &amp;Qt</source>
         <translation>Informazioni su &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="407"/>
+        <location filename="../app/main_window.cpp" line="432"/>
         <source>Session</source>
         <translation>Sessione</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="411"/>
+        <location filename="../app/main_window.cpp" line="436"/>
         <source> Speed </source>
         <translation> Velocità </translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="415"/>
+        <location filename="../app/main_window.cpp" line="440"/>
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="417"/>
+        <location filename="../app/main_window.cpp" line="442"/>
         <source>Simulation or playback speed relative to real time</source>
         <translation>Velocità della simulazione o della riproduzione rispetto al tempo reale</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="425"/>
+        <location filename="../app/main_window.cpp" line="450"/>
         <source>Safety</source>
         <translation>Sicurezza</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="491"/>
+        <location filename="../app/main_window.cpp" line="520"/>
         <source>Cannot open the simulator: %1</source>
         <translation>Impossibile aprire il simulatore: %1</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="500"/>
+        <location filename="../app/main_window.cpp" line="529"/>
         <source>Cannot open the log: %1</source>
         <translation>Impossibile aprire la registrazione: %1</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="504"/>
+        <location filename="../app/main_window.cpp" line="533"/>
         <source>%1 malformed lines skipped (see the log output)</source>
         <translation>%1 righe malformate saltate (vedi i messaggi)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="524"/>
+        <location filename="../app/main_window.cpp" line="553"/>
         <source>Open a CARMEN log</source>
         <translation>Apri una registrazione CARMEN</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="524"/>
+        <location filename="../app/main_window.cpp" line="553"/>
         <source>CARMEN logs (*.clf *.log *.gz *.bz2);;All files (*)</source>
         <translation>Registrazioni CARMEN (*.clf *.log *.gz *.bz2);;Tutti i file (*)</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="562"/>
+        <location filename="../app/main_window.cpp" line="591"/>
         <source>laser %1 Hz · odometry %2 Hz · camera %3 Hz</source>
         <translation>laser %1 Hz · odometria %2 Hz · telecamera %3 Hz</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="567"/>
+        <location filename="../app/main_window.cpp" line="596"/>
         <source>mapping queue %1/%2, dropped %3</source>
         <translation>coda mappatura %1/%2, scartati %3</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="569"/>
+        <location filename="../app/main_window.cpp" line="598"/>
         <source> · SLAM %1 submaps, %2 loop closures, %3 ms/scan</source>
         <translation> · SLAM %1 sottomappe, %2 chiusure di anello, %3 ms/scansione</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="576"/>
+        <location filename="../app/main_window.cpp" line="605"/>
         <source>pose %1, %2 m, %3°  ·  cmd %4 m/s %5°/s  ·  t %6 s</source>
         <translation>posa %1, %2 m, %3°  ·  comando %4 m/s %5°/s  ·  t %6 s</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="597"/>
+        <location filename="../app/main_window.cpp" line="634"/>
+        <source>Cicerone — %1</source>
+        <translation>Cicerone — %1</translation>
+    </message>
+    <message>
+        <location filename="../app/main_window.cpp" line="673"/>
         <source>RELEASE STOP</source>
         <translation>RILASCIA ARRESTO</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="632"/>
+        <location filename="../app/main_window.cpp" line="708"/>
         <source>About Cicerone</source>
         <translation>Informazioni su Cicerone</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="633"/>
+        <location filename="../app/main_window.cpp" line="709"/>
         <source>&lt;h3&gt;Cicerone %1&lt;/h3&gt;&lt;p&gt;Supervised robot mapping of cultural-heritage sites: the robot follows the curator, maps the site with its laser, and turns the walls into textured 3D models for exhibitions.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK, Eigen.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Cicerone %1&lt;/h3&gt;&lt;p&gt;Mappatura robotica supervisionata dei siti del patrimonio culturale: il robot segue la curatrice, mappa il sito con il suo laser e trasforma le pareti in modelli 3D texturizzati per le mostre.&lt;/p&gt;&lt;p&gt;Realizzato con Qt %2, VTK, Eigen.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="641"/>
+        <location filename="../app/main_window.cpp" line="717"/>
         <source>Language</source>
         <translation>Lingua</translation>
     </message>
     <message>
-        <location filename="../app/main_window.cpp" line="642"/>
+        <location filename="../app/main_window.cpp" line="718"/>
         <source>The language will change the next time Cicerone starts.</source>
         <translation>La lingua cambierà al prossimo avvio di Cicerone.</translation>
     </message>
@@ -615,6 +620,219 @@
         <location filename="../app/node_dialog.cpp" line="25"/>
         <source>&amp;Notes</source>
         <translation>&amp;Note</translation>
+    </message>
+</context>
+<context>
+    <name>cicerone::app::SessionFiles</name>
+    <message>
+        <location filename="../app/session_files.cpp" line="46"/>
+        <source>Rebuilding the map %p%</source>
+        <translation>Ricostruzione della mappa %p%</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="48"/>
+        <source>Cancel</source>
+        <translation>Annulla</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="68"/>
+        <source>Cannot rebuild the map: %1</source>
+        <translation>Impossibile ricostruire la mappa: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="72"/>
+        <source>Rebuilding cancelled: the cached map is shown.</source>
+        <translation>Ricostruzione annullata: si vede la mappa salvata.</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="97"/>
+        <source>Cicerone sessions (*.cicerone)</source>
+        <translation>Sessioni di Cicerone (*.cicerone)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="98"/>
+        <source>&amp;New session…</source>
+        <translation>&amp;Nuova sessione…</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="99"/>
+        <source>Record a new session</source>
+        <translation>Registra una nuova sessione</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="106"/>
+        <source>Open &amp;session…</source>
+        <translation>Apri &amp;sessione…</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="106"/>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="107"/>
+        <source>Open a session</source>
+        <translation>Apri una sessione</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="111"/>
+        <source>Recent sessions</source>
+        <translation>Sessioni recenti</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="113"/>
+        <source>Save session &amp;as…</source>
+        <translation>Salva sessione &amp;come…</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="114"/>
+        <source>Save the session as</source>
+        <translation>Salva la sessione come</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="119"/>
+        <source>Cannot save the session: %1</source>
+        <translation>Impossibile salvare la sessione: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="121"/>
+        <source>Recording into %1</source>
+        <translation>Registrazione in %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="124"/>
+        <source>&amp;Replay a session…</source>
+        <translation>&amp;Riproduci una sessione…</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="125"/>
+        <source>Replay a session</source>
+        <translation>Riproduci una sessione</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="128"/>
+        <source>Cannot replay the session: %1</source>
+        <translation>Impossibile riprodurre la sessione: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="131"/>
+        <source>&amp;Export</source>
+        <translation>&amp;Esporta</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="133"/>
+        <source>glTF binary (*.glb)</source>
+        <translation>glTF binario (*.glb)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="133"/>
+        <source>OBJ with materials (*.obj)</source>
+        <translation>OBJ con materiali (*.obj)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="134"/>
+        <source>PLY mesh (*.ply)</source>
+        <translation>Mesh PLY (*.ply)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="134"/>
+        <source>PLY point cloud (*.ply)</source>
+        <translation>Nuvola di punti PLY (*.ply)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="135"/>
+        <source>X3D (*.x3d)</source>
+        <translation>X3D (*.x3d)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="135"/>
+        <source>VRML 97 (*.wrl)</source>
+        <translation>VRML 97 (*.wrl)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="136"/>
+        <source>Floor plan, SVG (*.svg)</source>
+        <translation>Pianta, SVG (*.svg)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="136"/>
+        <source>Occupancy map, PNG (*.png)</source>
+        <translation>Mappa di occupazione, PNG (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="137"/>
+        <source>Occupancy map for ROS, PGM + YAML (*.pgm)</source>
+        <translation>Mappa di occupazione per ROS, PGM + YAML (*.pgm)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="138"/>
+        <source>Topological map, JSON (*.json)</source>
+        <translation>Mappa topologica, JSON (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="139"/>
+        <source>Topological map, GraphML (*.graphml)</source>
+        <translation>Mappa topologica, GraphML (*.graphml)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="140"/>
+        <source>Trajectory, CSV (*.csv)</source>
+        <translation>Traiettoria, CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="144"/>
+        <source>Export</source>
+        <translation>Esporta</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="147"/>
+        <source>Exported %1</source>
+        <translation>Esportato %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="150"/>
+        <source>E&amp;xhibition package…</source>
+        <translation>Pacchetto per la mo&amp;stra…</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="151"/>
+        <source>Folder for the exhibition package</source>
+        <translation>Cartella per il pacchetto della mostra</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="154"/>
+        <source>Exhibition package written to %1 (open index.html)</source>
+        <translation>Pacchetto della mostra scritto in %1 (aprire index.html)</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="170"/>
+        <source>Cannot open the session: %1</source>
+        <translation>Impossibile aprire la sessione: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="190"/>
+        <source>The undo history is unreadable and was left out: %1</source>
+        <translation>La cronologia delle modifiche è illeggibile ed è stata tralasciata: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="200"/>
+        <source>The cached map is unreadable; rebuilding it from the journal.</source>
+        <translation>La mappa salvata è illeggibile; la si ricostruisce dal giornale.</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="201"/>
+        <source>The cached map is older than the journal (%1 of %2 records); rebuilding.</source>
+        <translation>La mappa salvata è più vecchia del giornale (%1 di %2 registrazioni); ricostruzione in corso.</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="204"/>
+        <source>Opened %1</source>
+        <translation>Aperto %1</translation>
+    </message>
+    <message>
+        <location filename="../app/session_files.cpp" line="222"/>
+        <source>Map rebuilt from the journal: %1 records, %2 skipped</source>
+        <translation>Mappa ricostruita dal giornale: %1 registrazioni, %2 saltate</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,8 @@
 #include "core/export/exhibit_package.h"
 
+#include "core/common/text_file.h"
+#include "core/common/xml_text.h"
+
 #include <filesystem>
 #include <system_error>
 
@@ -18,31 +21,8 @@ namespace fs = std::filesystem;
 constexpr const char* kViewerBundle = "viewer.bundle.js";
 constexpr const char* kThreeLicence = "node_modules/three/LICENSE";
 
-std::string htmlEscaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string indexHtml(const std::string& title, bool with_plan) {
-  const std::string t = htmlEscaped(title.empty() ? "Cicerone model" : title);
+  const std::string t = escapeXml(title.empty() ? "Cicerone model" : title);
   std::string html = R"(<!DOCTYPE html>
 <html lang="en">
 <head>
@@ -189,17 +169,17 @@ Status writeExhibitPackage(const SessionResults& results, const std::string& dir
       "window.CICERONE_MODEL_GLB_BASE64 = \"" +
       base64(glb) + "\";\n";
   if (auto s = writeBytes((out / "model.glb").string(), glb); !s) return s;
-  if (auto s = writeText((out / "model.js").string(), model_js); !s) return s;
+  if (auto s = writeTextFile((out / "model.js").string(), model_js); !s) return s;
   if (auto s = copyFile(viewer, out / "viewer.js"); !s) return s;
   if (auto s = copyFile(fs::path(options.viewer_dir) / kThreeLicence, out / "LICENSE-three.txt");
       !s)
     return s;
-  if (auto s = writeText((out / "index.html").string(), indexHtml(results.title, with_plan)); !s)
+  if (auto s = writeTextFile((out / "index.html").string(), indexHtml(results.title, with_plan)); !s)
     return s;
-  if (auto s = writeText((out / "README.txt").string(), readme(results.title, with_plan)); !s)
+  if (auto s = writeTextFile((out / "README.txt").string(), readme(results.title, with_plan)); !s)
     return s;
   if (with_plan)
-    if (auto s = writeText((out / "plan.svg").string(), options.plan_svg); !s) return s;
+    if (auto s = writeTextFile((out / "plan.svg").string(), options.plan_svg); !s) return s;
   return Ok{};
 }
 

@@ -28,8 +28,4 @@ Status writeBytes(const std::string& path, const std::vector<std::uint8_t>& byte
   return Ok{};
 }
 
-Status writeText(const std::string& path, const std::string& text) {
-  return writeBytes(path, std::vector<std::uint8_t>(text.begin(), text.end()));
-}
-
 }  // namespace cicerone::exporting

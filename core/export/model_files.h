@@ -16,8 +16,7 @@ std::string textureFileName(const std::string& model_path, const SceneTexture& t
 /// Writes every texture of the scene beside the model, under textureFileName().
 Status writeTextureFiles(const ExhibitScene& scene, const std::string& model_path);
 
-/// Writes bytes (or text) to a file; errors name the path.
+/// Writes bytes to a file; errors name the path (text goes through writeTextFile).
 Status writeBytes(const std::string& path, const std::vector<std::uint8_t>& bytes);
-Status writeText(const std::string& path, const std::string& text);
 
 }  // namespace cicerone::exporting

@@ -5,9 +5,6 @@
 
 namespace cicerone::exporting {
 
-/// Grey value of unknown cells in the floor picture (as ROS map_server draws them).
-inline constexpr std::uint8_t kUnknownGrey = 205;
-
 /// The occupancy map as a floor picture: an 8-bit grey PNG, first row the map's largest y (as
 /// the map is seen from above), occupied black, free white, unknown mid grey; scaled down
 /// (area average) when its longest side exceeds `max_size`.

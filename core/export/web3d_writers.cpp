@@ -1,5 +1,8 @@
 #include "core/export/web3d_writers.h"
 
+#include "core/common/text_file.h"
+#include "core/common/xml_text.h"
+
 #include <cstdio>
 #include <sstream>
 
@@ -68,32 +71,6 @@ std::string vrmlQuoted(std::string s) {
     if (c == '\\') c = '/';
   }
   return quoted(s);
-}
-
-std::string xmlEscaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 const SceneMaterial* materialOf(const ExhibitScene& scene, const SceneMesh& mesh) {
@@ -169,7 +146,7 @@ void x3dShape(std::ostringstream& out, const ExhibitScene& scene, const SceneMes
     out << pad << "    <Material " << (m->unlit ? "emissiveColor" : "diffuseColor") << "='"
         << colorOf(*m) << "' transparency='" << num(1.0 - m->color[3]) << "'/>\n";
     if (const std::string url = textureUrl(scene, m, model_path); !url.empty())
-      out << pad << "    <ImageTexture url='" << xmlEscaped(quoted(url))
+      out << pad << "    <ImageTexture url='" << escapeXml(quoted(url))
           << "' repeatS='false' repeatT='false'/>\n";
   }
   out << pad << "  </Appearance>\n";
@@ -195,15 +172,15 @@ void x3dShape(std::ostringstream& out, const ExhibitScene& scene, const SceneMes
 void x3dNode(std::ostringstream& out, const ExhibitScene& scene, int index,
              const std::string& model_path, const std::string& pad) {
   const SceneNode& node = scene.nodes[index];
-  out << pad << "<Transform DEF='" << xmlEscaped(node.name) << "'";
+  out << pad << "<Transform DEF='" << escapeXml(node.name) << "'";
   if (!node.translation.isZero())
     out << " translation='" << vec(mapToYUp(node.translation).cast<float>()) << "'";
   out << ">\n";
   if (!node.extras.empty()) {
     out << pad << "  <MetadataSet containerField='metadata' name='cicerone'>\n";
     for (const auto& [key, value] : node.extras)
-      out << pad << "    <MetadataString name='" << xmlEscaped(key) << "' value='"
-          << xmlEscaped(quoted(value)) << "'/>\n";
+      out << pad << "    <MetadataString name='" << escapeXml(key) << "' value='"
+          << escapeXml(quoted(value)) << "'/>\n";
     out << pad << "  </MetadataSet>\n";
   }
   if (node.mesh >= 0) x3dShape(out, scene, scene.meshes[node.mesh], model_path, pad + "  ");
@@ -244,23 +221,23 @@ std::string x3dText(const ExhibitScene& scene, const std::string& model_path) {
       << "<!DOCTYPE X3D PUBLIC 'ISO//Web3D//DTD X3D 3.3//EN' "
          "'http://www.web3d.org/specifications/x3d-3.3.dtd'>\n"
       << "<X3D profile='Interchange' version='3.3'>\n  <head>\n"
-      << "    <meta name='title' content='" << xmlEscaped(title) << "'/>\n"
+      << "    <meta name='title' content='" << escapeXml(title) << "'/>\n"
       << "    <meta name='generator' content='Cicerone'/>\n"
       << "    <meta name='description' content='Metres, y up: map x (east) is x, map y "
          "(north) is -z.'/>\n  </head>\n  <Scene>\n"
-      << "    <WorldInfo title='" << xmlEscaped(title) << "'/>\n";
+      << "    <WorldInfo title='" << escapeXml(title) << "'/>\n";
   x3dNode(out, scene, 0, model_path, "    ");
   out << "  </Scene>\n</X3D>\n";
   return out.str();
 }
 
 Status writeVrml(const ExhibitScene& scene, const std::string& path) {
-  if (auto s = writeText(path, vrmlText(scene, path)); !s) return s;
+  if (auto s = writeTextFile(path, vrmlText(scene, path)); !s) return s;
   return writeTextureFiles(scene, path);
 }
 
 Status writeX3d(const ExhibitScene& scene, const std::string& path) {
-  if (auto s = writeText(path, x3dText(scene, path)); !s) return s;
+  if (auto s = writeTextFile(path, x3dText(scene, path)); !s) return s;
   return writeTextureFiles(scene, path);
 }
 

@@ -4,6 +4,7 @@
 
 #include "core/export/exhibit_scene.h"
 #include "core/export/occupancy_texture.h"
+#include "core/slam/map_pixel.h"
 #include "model_fixtures.h"
 
 using namespace cicerone::exporting;
@@ -61,7 +62,7 @@ TEST(ExhibitScene, FloorCarriesTheOccupancyMapAndWallTexturesPlugIn) {
   EXPECT_EQ(picture.at<std::uint8_t>(69 - 64, 45), 0);      // north wall 4, y = 2.975
   EXPECT_EQ(picture.at<std::uint8_t>(69 - 5, 10), 0);       // south wall 1, y = 0.025
   EXPECT_EQ(picture.at<std::uint8_t>(69 - 5, 40), 254);     // the door, free
-  EXPECT_EQ(picture.at<std::uint8_t>(0, 0), kUnknownGrey);  // outside: never seen
+  EXPECT_EQ(picture.at<std::uint8_t>(0, 0), cicerone::slam::kRosUnknownPixel);  // outside: never seen
   EXPECT_TRUE(floor.positions[0].isApprox(Eigen::Vector3f(-0.25f, -0.25f, 0)));
   EXPECT_TRUE(floor.positions[2].isApprox(Eigen::Vector3f(4.25f, 3.25f, 0)));
   const SceneMesh& wall4 = scene.meshes[scene.nodes[scene.findNode("wall_4")].mesh];
