@@ -343,6 +343,8 @@ void MainWindow::buildMenus() {
     return results;
   }, [this] { return undoHistory(); });
   connect(files_, &SessionFiles::historyReady, this, &MainWindow::restoreHistory);
+  files_->setViewState([this] { return map_canvas_->viewState(); },
+                       [this](const QByteArray& bytes) { map_canvas_->restoreViewState(bytes); });
   connect(undo_stack_, &QUndoStack::indexChanged, files_, &SessionFiles::saveHistory);
   connect(files_, &SessionFiles::message, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
   connect(files_, &SessionFiles::resultsReady, this,

@@ -28,6 +28,7 @@ namespace {
 constexpr int kMaxRecent = 8;
 const char* kRecentKey = "sessions/recent";
 const char* kLayoutKey = "window/state";
+const char* kViewKey = "map/view";
 
 std::vector<std::uint8_t> bytesOf(const QByteArray& a) { return {a.begin(), a.end()}; }
 
@@ -229,6 +230,8 @@ void SessionFiles::restoreLayout(const QString& path) {
   if (!store) return;
   if (auto state = (*store)->uiState(kLayoutKey))
     window_->restoreState(QByteArray(reinterpret_cast<const char*>(state->data()), int(state->size())));
+  if (auto view = (*store)->uiState(kViewKey); view && put_view_)
+    put_view_(QByteArray(reinterpret_cast<const char*>(view->data()), int(view->size())));
 }
 
 void SessionFiles::withStore(const std::function<void(io::SessionStore&)>& write) {
@@ -241,6 +244,7 @@ void SessionFiles::saveLayout() {
   withStore([this](io::SessionStore& store) {
     if (auto s = store.setUiState(kLayoutKey, bytesOf(window_->saveState())); !s)
       emit message(QString::fromStdString(s.error().message));
+    if (get_view_) store.setUiState(kViewKey, bytesOf(get_view_()));
   });
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QByteArray>
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -43,6 +44,11 @@ class SessionFiles : public QObject {
   ~SessionFiles() override;
 
   void addActions(QMenu* file_menu);
+  /// The map view (zoom and centre) as bytes, kept with the layout, and put back.
+  void setViewState(std::function<QByteArray()> get, std::function<void(const QByteArray&)> put) {
+    get_view_ = std::move(get);
+    put_view_ = std::move(put);
+  }
   /// Where sessions are recorded when the curator has not named a file: an automatic name in
   /// the user's data folder, so that a crash never loses an unnamed session.
   static QString automaticSessionPath();
@@ -86,6 +92,8 @@ class SessionFiles : public QObject {
   SessionController* session_;
   std::function<exporting::SessionResults()> results_;
   std::function<exporting::CuratorHistory()> history_;
+  std::function<QByteArray()> get_view_;
+  std::function<void(const QByteArray&)> put_view_;
   bool restoring_ = false;  ///< while the history is put back: not saved again
   SessionRebuildJob* rebuild_;
   QMenu* recent_menu_ = nullptr;

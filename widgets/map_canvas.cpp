@@ -1,5 +1,7 @@
 #include "widgets/map_canvas.h"
 
+#include <QDataStream>
+
 #include <QGraphicsItemGroup>
 #include <QGraphicsPathItem>
 #include <QGraphicsScene>
@@ -292,6 +294,29 @@ void MapCanvas::drawForeground(QPainter* painter, const QRectF&) {
                                      : QStringLiteral("%1 cm").arg(bar_m * 100.0);
   painter->drawText(QRectF(a.x(), a.y() - 22, bar_px, 16), Qt::AlignCenter, label);
   painter->restore();
+}
+
+}  // namespace cicerone::widgets
+
+namespace cicerone::widgets {
+
+QByteArray MapCanvas::viewState() const {
+  QByteArray bytes;
+  QDataStream out(&bytes, QIODevice::WriteOnly);
+  out << quint8(1) << transform() << mapToScene(viewport()->rect().center());
+  return bytes;
+}
+
+bool MapCanvas::restoreViewState(const QByteArray& state) {
+  QDataStream in(state);
+  quint8 version = 0;
+  QTransform t;
+  QPointF centre;
+  in >> version >> t >> centre;
+  if (in.status() != QDataStream::Ok || version != 1 || !t.isInvertible()) return false;
+  setTransform(t);
+  centerOn(centre);
+  return true;
 }
 
 }  // namespace cicerone::widgets

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QByteArray>
 #include <QGraphicsView>
 #include <memory>
 #include <vector>
@@ -53,6 +54,10 @@ class MapCanvas : public QGraphicsView {
   void clearMap();
   /// Zooms so that everything drawn fits.
   void fitAll();
+  /// Where the curator was looking (zoom and centre), to be kept in the session.
+  QByteArray viewState() const;
+  /// Puts the view back; false (and nothing changed) for bytes it did not write.
+  bool restoreViewState(const QByteArray& state);
   void setFollowRobot(bool follow) { follow_robot_ = follow; }
   /// R-nodes are the robot's own; the curator sees them only when she asks.
   void setRobotNodesVisible(bool visible);

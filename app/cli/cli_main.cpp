@@ -16,7 +16,7 @@ void printUsage() {
   std::printf(
       "Usage: cicerone-cli <command> [options]\n\n"
       "Commands:\n"
-      "  replay    --log FILE [--speed max|X]   replay a CARMEN log through the engine\n"
+      "  replay    (--log FILE | --session FILE) [--speed max|X]   replay a log or a session through the engine\n"
       "  simulate  [--world WORLD] [--tour NAME] [--follow|--ham --report FILE] [--session FILE] [--duration S] [--speed max|X]\n"
       "            run the simulator headless (with --follow: a whole guided tour)\n"
       "  slam      (--log FILE | --session FILE) [--out TRAJ] [--map PREFIX] [--threads N]  2D laser SLAM\n"

@@ -94,6 +94,10 @@ add_test(NAME cli.session_rebuild
 set_tests_properties(cli.session_rebuild PROPERTIES FIXTURES_REQUIRED museum60
   PASS_REGULAR_EXPRESSION "verify: +every page is sound.*rebuilt: +[0-9]+ records played.*trajectory [1-9][0-9]* poses, [1-9][0-9]* nodes; 0 records skipped"
   TIMEOUT 200)
+add_test(NAME cli.replay_session
+  COMMAND cicerone-cli replay --session ${CICERONE_ARTIFACTS_DIR}/museum60.cicerone --speed max)
+set_tests_properties(cli.replay_session PROPERTIES FIXTURES_REQUIRED museum60
+  PASS_REGULAR_EXPRESSION "laser scans: +600\n.*bad records: +0\n" TIMEOUT 120)
 add_test(NAME cli.session_foreign_file COMMAND cicerone-cli session ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(cli.session_foreign_file PROPERTIES WILL_FAIL TRUE)
 # The whole of #8 end to end: a guided tour recorded, killed with SIGKILL, reopened and rebuilt,

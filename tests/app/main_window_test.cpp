@@ -511,6 +511,7 @@ void MainWindowTest::aRecordedSessionReopensWithItsMapAndUndoHistory() {
   for (const char* suffix : {"", "-wal", "-shm"}) QFile::remove(path + suffix);
   int id = 0;
   std::size_t nodes = 0;
+  double zoom = 0.0;
   {
     app::MainWindow w;
     w.resize(1280, 800);
@@ -541,7 +542,12 @@ void MainWindowTest::aRecordedSessionReopensWithItsMapAndUndoHistory() {
     QCOMPARE(w.undoStack()->count(), 1);
     QTest::qWait(6000);  // the map goes on; the cache is written every 5 s
     nodes = shown()->nodes().size();
-    w.close();  // the last cache and the layout go into the file
+    w.mapCanvas()->setFollowRobot(false);
+    w.mapCanvas()->fitAll();
+    w.mapCanvas()->scale(2.0, 2.0);
+    w.mapCanvas()->centerOn(1.0, -0.5);
+    zoom = w.mapCanvas()->metresPerPixel();
+    w.close();  // the last cache, the layout and the view go into the file
   }
   QVERIFY(QFile::exists(path));
   app::MainWindow w;
@@ -559,6 +565,10 @@ void MainWindowTest::aRecordedSessionReopensWithItsMapAndUndoHistory() {
   QVERIFY(shown()->find(id));
   QCOMPARE(shown()->find(id)->label, std::string("Entrance hall"));
   QVERIFY(shown()->nodes().size() >= 1 && shown()->nodes().size() <= nodes);
+  // Where she was looking.
+  QVERIFY(std::abs(w.mapCanvas()->metresPerPixel() - zoom) < 1e-6 * zoom);
+  const QPointF centre = w.mapCanvas()->mapToScene(w.mapCanvas()->viewport()->rect().center());
+  QVERIFY(std::hypot(centre.x() - 1.0, centre.y() + 0.5) < 0.2);
   // The undo history came back with it: undo gives the robot's label again.
   QCOMPARE(w.undoStack()->count(), 1);
   QCOMPARE(w.undoStack()->index(), 1);
