@@ -108,6 +108,8 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
   pipeline::EngineOptions engine_options;
   engine_options.mapping_overflow = pipeline::OverflowPolicy::Block;
   engine_options.slam_enabled = ham;  // the nodes hang on the SLAM trajectory
+  engine_options.slam.repeatable_live = true;  // lock-step: the same seed, the same map
+  engine_options.watchdog_seconds = 0.0;       // the simulated world waits for the engine
   engine_options.tracking.follow.distance = follow_distance;
   engine_options.tracking.follow.robot_radius = options.robot.radius;
   pipeline::Engine engine(engine_options);

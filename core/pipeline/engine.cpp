@@ -208,7 +208,8 @@ void Engine::trackingLoop() {
     if (!item) {
       if (!running_) break;
       // Watchdog: the source has gone quiet while the base was told to move. Stop it.
-      if (Clock::now() - last_message_wall > 500ms) {
+      if (options_.watchdog_seconds > 0.0 &&
+          Clock::now() - last_message_wall > std::chrono::duration<double>(options_.watchdog_seconds)) {
         std::lock_guard lock(control_mutex_);
         if (last_command_.linear != 0.0 || last_command_.angular != 0.0) {
           last_command_ = governor_.stopNow(last_command_.timestamp);

@@ -33,6 +33,10 @@ struct EngineOptions {
   double snapshot_rate_hz = 10.0;
   /// Teleoperation requests older than this (wall time) count as "let go": the robot stops.
   double teleop_timeout_seconds = 0.5;
+  /// The base is stopped when no message has come for this long (wall time) while it moves.
+  /// 0 turns it off: only for lock-step runs, where the simulated world waits for the engine
+  /// and a slow optimisation is no silence of the source.
+  double watchdog_seconds = 0.5;
   MotionLimits limits;
   OdometryMapOptions odometry_map;
   /// Live SLAM in the mapping worker (sessions in the GUI); off for plain replays.

@@ -9,6 +9,8 @@ Result<RebuiltSession> rebuildFromJournal(const io::SessionStore& store, const R
   EngineOptions engine_options = options.engine;
   engine_options.slam_enabled = true;
   engine_options.mapping_overflow = OverflowPolicy::Block;  // nothing of the journal is dropped
+  engine_options.slam.repeatable_live = true;                // the same journal, the same map
+  engine_options.watchdog_seconds = 0.0;                     // a journal has no silences
   Engine engine(engine_options);
   engine.start();
   RebuiltSession out;

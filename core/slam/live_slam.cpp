@@ -7,7 +7,9 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 SlamOptions liveOptions(SlamOptions options) {
-  options.deterministic = false;  // never wait for a background result while live
+  // Live, never wait for a background result; a lock-step run (the caller sets
+  // repeatable_live) waits at fixed node counts, so that the same input gives the same map.
+  options.deterministic = options.repeatable_live;
   if (options.threads < 1) options.threads = 1;
   return options;
 }

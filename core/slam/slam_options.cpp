@@ -66,6 +66,7 @@ void visitOptions(Options& o, Visit&& kv) {
   kv("optimization.outlier_sigmas", o.optimization.outlier_sigmas);
   kv("threads", o.threads);
   kv("deterministic", o.deterministic);
+  kv("repeatable_live", o.repeatable_live);
 }
 
 template <typename T>

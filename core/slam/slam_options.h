@@ -155,6 +155,9 @@ struct SlamOptions {
   /// Offline: background results are applied at fixed node counts, so a log always gives the
   /// same map bit for bit. Live: results are applied as soon as they are ready.
   bool deterministic = true;
+  /// Live SLAM (the engine) is never deterministic, unless this is set: for lock-step runs
+  /// (a headless guided tour, a session rebuilt from its journal) that must be repeatable.
+  bool repeatable_live = false;
 };
 
 /// "key = value" lines, one per option: printed before a run and saved beside its results.
