@@ -34,7 +34,7 @@ find_package(SQLite3 REQUIRED)
 find_package(SQLiteCpp 3 REQUIRED)
 find_package(assimp 5.2 REQUIRED)
 # Only these components: highgui would load Debian's Qt5 into the process (see STACK.md).
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)
 if(CICERONE_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets LinguistTools)

@@ -27,6 +27,9 @@ cicerone_core_module(io DEPENDS cicerone_sensors PRIVATE ZLIB::ZLIB BZip2::BZip2
                       opencv_core opencv_imgproc opencv_imgcodecs)
 cicerone_core_module(sim DEPENDS cicerone_sensors PRIVATE nlohmann_json::nlohmann_json)
 cicerone_core_module(people DEPENDS cicerone_sensors)
+# Image registration and mosaics (#7): Harris + NCC and SIFT/AKAZE/ORB, homographies out as Eigen.
+cicerone_core_module(imaging DEPENDS cicerone_common cicerone_geometry PRIVATE opencv_core opencv_imgproc
+                     opencv_imgcodecs opencv_features2d opencv_calib3d)
 cicerone_core_module(slam DEPENDS cicerone_sensors cicerone_io PRIVATE Ceres::ceres)
 cicerone_core_module(topology DEPENDS cicerone_geometry cicerone_sensors PRIVATE nlohmann_json::nlohmann_json)
 cicerone_core_module(pipeline DEPENDS cicerone_sensors cicerone_io cicerone_people cicerone_slam cicerone_topology cicerone_export)
@@ -46,5 +49,5 @@ target_compile_definitions(cicerone_export PRIVATE
 
 add_library(cicerone_core INTERFACE)
 target_link_libraries(cicerone_core INTERFACE
-  cicerone_common cicerone_geometry cicerone_sensors cicerone_io cicerone_sim cicerone_people cicerone_pipeline
+  cicerone_common cicerone_geometry cicerone_sensors cicerone_io cicerone_sim cicerone_people cicerone_imaging cicerone_pipeline
   cicerone_slam cicerone_topology cicerone_modeling cicerone_export)

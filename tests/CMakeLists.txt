@@ -20,7 +20,7 @@ function(cicerone_gtest name subdir)
 endfunction()
 
 # One test program per core module, so a module's tests build without the others.
-foreach(module common geometry io sim people pipeline slam topology modeling export)
+foreach(module common geometry io sim people imaging pipeline slam topology modeling export)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/${module})
     cicerone_gtest(cicerone_${module}_tests core/${module} cicerone_${module})
   endif()

@@ -1,0 +1,109 @@
+#include "core/imaging/image_mosaic.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace cicerone::imaging {
+namespace {
+
+cv::Mat toCv(const Eigen::Matrix3d& H) {
+  cv::Mat m(3, 3, CV_64F);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m.at<double>(r, c) = H(r, c);
+  return m;
+}
+
+// Feathering weight: distance to the nearest border, so overlaps fade from one image to the next.
+cv::Mat featherWeight(cv::Size size) {
+  cv::Mat w(size, CV_32F);
+  for (int y = 0; y < size.height; ++y) {
+    float* row = w.ptr<float>(y);
+    for (int x = 0; x < size.width; ++x)
+      row[x] = float(std::min(std::min(x + 1, size.width - x), std::min(y + 1, size.height - y)));
+  }
+  return w;
+}
+
+}  // namespace
+
+std::vector<Eigen::Matrix3d> chainToFirst(const std::vector<Eigen::Matrix3d>& pairH) {
+  std::vector<Eigen::Matrix3d> toFirst{Eigen::Matrix3d::Identity()};
+  for (const auto& H : pairH) {
+    Eigen::Matrix3d next = toFirst.back() * H.inverse();  // k+1 -> k -> ... -> 0
+    if (std::abs(next(2, 2)) > 1e-15) next /= next(2, 2);
+    toFirst.push_back(next);
+  }
+  return toFirst;
+}
+
+Result<MosaicSummary> writeMosaic(const std::vector<std::string>& paths,
+                                  const std::vector<Eigen::Matrix3d>& pairH, const std::string& outPath,
+                                  const MosaicOptions& options) {
+  if (paths.empty()) return Error{"no images"};
+  if (pairH.size() + 1 != paths.size())
+    return Error{std::to_string(paths.size()) + " images need " + std::to_string(paths.size() - 1) +
+                 " pair homographies, got " + std::to_string(pairH.size())};
+  std::vector<cv::Mat> images;
+  for (const auto& path : paths) {
+    cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
+    if (image.empty()) return Error{path + ": not an image"};
+    images.push_back(image);
+  }
+  const std::vector<Eigen::Matrix3d> toFirst = chainToFirst(pairH);
+  // The canvas: the bounding box of every warped outline.
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    const double w = images[k].cols - 1.0, h = images[k].rows - 1.0;
+    for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0), Eigen::Vector2d(w, h),
+                                    Eigen::Vector2d(0, h)}) {
+      const Eigen::Vector3d p = toFirst[k] * c.homogeneous();
+      if (p.z() <= 1e-9 || !p.allFinite())
+        return Error{"image " + std::to_string(k + 1) + " (" + paths[k] +
+                     ") maps to infinity in the first image's frame"};
+      lo = lo.cwiseMin(p.hnormalized());
+      hi = hi.cwiseMax(p.hnormalized());
+    }
+  }
+  const double width = std::ceil(hi.x() - std::floor(lo.x())) + 1;
+  const double height = std::ceil(hi.y() - std::floor(lo.y())) + 1;
+  if (width > options.maxSide || height > options.maxSide)
+    return Error{"the mosaic would be " + std::to_string(long(width)) + " x " + std::to_string(long(height)) +
+                 " px: a pair's homography is degenerate"};
+  const cv::Size canvas{static_cast<int>(width), static_cast<int>(height)};
+  Eigen::Matrix3d offset = Eigen::Matrix3d::Identity();
+  offset(0, 2) = -std::floor(lo.x());
+  offset(1, 2) = -std::floor(lo.y());
+
+  cv::Mat sum = cv::Mat::zeros(canvas, CV_32FC3);
+  cv::Mat weightSum = cv::Mat::zeros(canvas, CV_32F);
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    const cv::Mat M = toCv(offset * toFirst[k]);
+    cv::Mat warped, weight, imageF;
+    images[k].convertTo(imageF, CV_32FC3);
+    cv::warpPerspective(imageF, warped, M, canvas, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    cv::warpPerspective(featherWeight(images[k].size()), weight, M, canvas, cv::INTER_LINEAR,
+                        cv::BORDER_CONSTANT);
+    cv::Mat weight3;
+    cv::merge(std::vector<cv::Mat>{weight, weight, weight}, weight3);
+    sum += warped.mul(weight3);
+    weightSum += weight;
+  }
+  cv::Mat weightSum3, mosaic;
+  cv::merge(std::vector<cv::Mat>{weightSum, weightSum, weightSum}, weightSum3);
+  cv::divide(sum, cv::max(weightSum3, 1e-6), mosaic);
+  mosaic.convertTo(mosaic, CV_8UC3);
+  try {
+    if (!cv::imwrite(outPath, mosaic)) return Error{outPath + ": cannot write the mosaic"};
+  } catch (const cv::Exception& e) {
+    return Error{outPath + ": cannot write the mosaic (" + e.what() + ")"};
+  }
+  MosaicSummary summary;
+  summary.width = canvas.width;
+  summary.height = canvas.height;
+  summary.originInFirst = Eigen::Vector2d(std::floor(lo.x()), std::floor(lo.y()));
+  return summary;
+}
+
+}  // namespace cicerone::imaging
