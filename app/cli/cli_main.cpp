@@ -25,6 +25,8 @@ void printUsage() {
       "  session   FILE [--verify] [--rebuild]  what a session holds; rebuild its map from the journal\n"
       "  export    --session FILE --format F --out PATH  glb obj ply ply-points x3d wrl svg png pgm json graphml csv\n"
       "  exhibit   --session FILE --out DIR  an exhibition package that opens offline in a browser\n"
+      "  mosaic    IMAGES... --out MOSAIC.png [--homographies H.txt] [--method auto|harris|sift|akaze|orb]\n"
+      "            register an ordered image sequence pair by pair and blend it into one mosaic\n"
       "  help      this text; 'cicerone-cli <command> --help' for a command's options\n");
 }
 
@@ -59,6 +61,7 @@ int main(int argc, char** argv) {
   if (command == "session") return cli::runSession(args);
   if (command == "export") return cli::runExport(args);
   if (command == "exhibit") return cli::runExhibit(args);
+  if (command == "mosaic") return cli::runMosaic(args);
   std::fprintf(stderr, "cicerone-cli: unknown command '%s'\n\n", qPrintable(command));
   printUsage();
   return 2;

@@ -13,5 +13,6 @@ int runFloorPlan(const QStringList& args);
 int runSession(const QStringList& args);
 int runExport(const QStringList& args);
 int runExhibit(const QStringList& args);
+int runMosaic(const QStringList& args);
 
 }  // namespace cicerone::cli

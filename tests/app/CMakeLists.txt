@@ -107,3 +107,24 @@ add_test(NAME cli.session_end_to_end
   COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/tools/session_end_to_end.py $<TARGET_FILE:cicerone-cli>
           ${PROJECT_BINARY_DIR}/test-tools-npm ${CICERONE_ARTIFACTS_DIR}/session_end_to_end)
 set_tests_properties(cli.session_end_to_end PROPERTIES PASS_REGULAR_EXPRESSION "\n0 failures" TIMEOUT 400)
+# #7, first part: an image sequence registered pair by pair and blended into one mosaic; the
+# files are checked by a script (H.txt: one line per pair), the bad inputs must fail by name.
+set(CICERONE_GRAF_DIR ${CICERONE_DATASETS_DIR}/images/graf)
+add_test(NAME cli.mosaic_graf
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:cicerone-cli> -DOUT_DIR=${CICERONE_ARTIFACTS_DIR}
+          -DNAME=graf "-DIMAGES=${CICERONE_GRAF_DIR}/img1.png|${CICERONE_GRAF_DIR}/img2.png|${CICERONE_GRAF_DIR}/img3.png"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mosaic.cmake)
+set_tests_properties(cli.mosaic_graf PROPERTIES PASS_REGULAR_EXPRESSION "mosaic check: ok, 2 homographies"
+  TIMEOUT 120)
+add_test(NAME cli.mosaic_one_image
+  COMMAND cicerone-cli mosaic ${CICERONE_GRAF_DIR}/img1.png --out ${CICERONE_ARTIFACTS_DIR}/one.png)
+set_tests_properties(cli.mosaic_one_image PROPERTIES PASS_REGULAR_EXPRESSION "at least two images")
+add_test(NAME cli.mosaic_not_an_image
+  COMMAND cicerone-cli mosaic ${CICERONE_GRAF_DIR}/img1.png ${CICERONE_GRAF_DIR}/PROVENANCE.md
+          --out ${CICERONE_ARTIFACTS_DIR}/bad.png)
+set_tests_properties(cli.mosaic_not_an_image PROPERTIES PASS_REGULAR_EXPRESSION "PROVENANCE.md: not an image")
+add_test(NAME cli.mosaic_no_overlap
+  COMMAND cicerone-cli mosaic ${CICERONE_GRAF_DIR}/img1.png ${CICERONE_DATASETS_DIR}/images/boat/img1.png
+          --out ${CICERONE_ARTIFACTS_DIR}/bad.png)
+set_tests_properties(cli.mosaic_no_overlap PROPERTIES PASS_REGULAR_EXPRESSION "images 1 and 2 .* cannot be registered"
+  TIMEOUT 60)
