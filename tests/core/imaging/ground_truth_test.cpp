@@ -68,8 +68,9 @@ INSTANTIATE_TEST_SUITE_P(OxfordAffine, GroundTruth,
                            return std::string(info.param.set) + "_1to" + std::to_string(info.param.to);
                          });
 
-// The paper's method on the pair it is made for (small steps) and the one it is not.
-TEST(GroundTruthHarris, RegistersGraf1To2AndIsNotTrustedOnGraf1To3) {
+// The paper's method alone on the 40-degree view change it is not made for: measured, it finds
+// 24 consistent corners there (and only 5 on graf 1->2); whenever it claims success it must be right.
+TEST(GroundTruthHarris, OnGraf1To3IsEitherUntrustedOrAccurate) {
   RegistrationOptions options;
   options.method = RegistrationMethod::kHarrisNcc;
   const auto first = readGrayImage(kImages + "graf/img1.png");
@@ -77,8 +78,11 @@ TEST(GroundTruthHarris, RegistersGraf1To2AndIsNotTrustedOnGraf1To3) {
   ASSERT_TRUE(first.ok() && third.ok());
   const auto far = registerPair(*first, *third, options);
   ASSERT_TRUE(far.ok());
+  std::printf("graf 1->3 harris only: %s, %d inliers, rms %.3f px, corner error %.2f px%s\n",
+              far->trustworthy ? "trustworthy" : "untrustworthy", far->inliers, far->rmsError,
+              meanCornerError(far->H, readGroundTruth(kImages + "graf/H1to3p"), first->width, first->height),
+              far->guided ? " (after guided NCC)" : "");
   if (far->trustworthy) {
-    // If it ever claims success on the 40-degree view change, it must be right.
     EXPECT_LE(meanCornerError(far->H, readGroundTruth(kImages + "graf/H1to3p"), first->width, first->height), 1.5);
   }
 }
