@@ -87,6 +87,22 @@ TEST(GroundTruthHarris, OnGraf1To3IsEitherUntrustedOrAccurate) {
   }
 }
 
+// What the mosaic chains: image 2 to image 3, against H1to3 * inverse(H1to2) (corners of image 2).
+TEST(GroundTruthChain, Graf2To3MatchesTheComposedGroundTruth) {
+  const auto second = readGrayImage(kImages + "graf/img2.png");
+  const auto third = readGrayImage(kImages + "graf/img3.png");
+  ASSERT_TRUE(second.ok() && third.ok());
+  Eigen::Matrix3d truth = readGroundTruth(kImages + "graf/H1to3p") * readGroundTruth(kImages + "graf/H1to2p").inverse();
+  truth /= truth(2, 2);
+  const auto result = registerPair(*second, *third);
+  ASSERT_TRUE(result.ok());
+  ASSERT_TRUE(result->trustworthy) << result->reason;
+  const double error = meanCornerError(result->H, truth, second->width, second->height);
+  std::printf("graf 2->3 final: %s, %d inliers, corner error %.2f px\n",
+              std::string(methodName(result->method)).c_str(), result->inliers, error);
+  EXPECT_LE(error, 1.5);
+}
+
 TEST(ImageFile, NamesAMissingFileAndAFileThatIsNotAnImage) {
   const auto missing = readGrayImage(kImages + "graf/no_such_image.png");
   ASSERT_FALSE(missing.ok());

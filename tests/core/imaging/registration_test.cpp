@@ -79,6 +79,25 @@ TEST(Registration, APureHorizontalStepGivesThatTranslation) {
   EXPECT_LT(result->rmsError, 0.5);
 }
 
+TEST(Registration, APriorTranslationWithASearchWindowGivesTheSameStep) {
+  Eigen::Matrix3d bToWall = Eigen::Matrix3d::Identity();
+  bToWall(0, 2) = 37.5;
+  const ViewPair pair = makePair(bToWall, 21);
+  RegistrationOptions options = only(RegistrationMethod::kHarrisNcc);
+  options.harris.translationGuess = Eigen::Vector2d(-33.0, 2.0);  // odometry: roughly 33 px
+  options.harris.searchRadius = 12.0;
+  const auto result = registerPair(pair.a, pair.b, options);
+  ASSERT_TRUE(result.ok());
+  ASSERT_TRUE(result->trustworthy) << result->reason;
+  EXPECT_NEAR(result->translation.x(), -37.5, 0.2);
+  // A wrong prior that excludes the true step finds nothing trustworthy, not a wrong step.
+  options.harris.translationGuess = Eigen::Vector2d(40.0, 0.0);
+  options.harris.searchRadius = 5.0;
+  const auto wrong = registerPair(pair.a, pair.b, options);
+  ASSERT_TRUE(wrong.ok());
+  EXPECT_FALSE(wrong->trustworthy) << wrong->inliers << " inliers, step " << wrong->translation.x();
+}
+
 TEST(Registration, UnrelatedRandomImagesAreNeverTrusted) {
   for (unsigned seed = 0; seed < 3; ++seed) {
     const GrayImage a = randomNoise(kWidth, kHeight, 100 + seed);
