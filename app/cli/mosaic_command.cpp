@@ -23,7 +23,9 @@ int fail(const std::string& message, int code = 1) {
   return code;
 }
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 std::string homographyLine(std::size_t i, const Eigen::Matrix3d& H) {
   const Eigen::Matrix3d n = H / H(2, 2);
@@ -40,8 +42,9 @@ std::string homographyLine(std::size_t i, const Eigen::Matrix3d& H) {
 void printAttempts(const imaging::PairRegistration& pair) {
   for (const auto& a : pair.attempts) {
     std::printf("      %-6s %5d matches %5d inliers  RMS %5.2f px  %5.2f s  %s\n",
-                std::string(imaging::methodName(a.method)).c_str(), a.matches, a.inliers, a.rmsError,
-                a.seconds, a.trustworthy ? "trustworthy" : ("untrustworthy: " + a.reason).c_str());
+                std::string(imaging::methodName(a.method)).c_str(), a.matches, a.inliers,
+                a.rmsError, a.seconds,
+                a.trustworthy ? "trustworthy" : ("untrustworthy: " + a.reason).c_str());
   }
 }
 
@@ -62,18 +65,23 @@ int runMosaic(const QStringList& args) {
                     "Also write the pair homographies: one line per pair 'i j h11 ... h33' mapping "
                     "pixels of image i to image j (from 1), h33 = 1.",
                     "H.txt"});
-  parser.addOption({"method", "auto (every method, the best by inlier count and RMS error), harris, "
-                    "sift, akaze or orb (default auto).", "method", "auto"});
+  parser.addOption({"method",
+                    "auto (every method, the best by inlier count and RMS error), harris, "
+                    "sift, akaze or orb (default auto).",
+                    "method", "auto"});
   parser.addOption({"verbose", "Print every method's figures for every pair."});
   parser.process(args);
 
   const QStringList positional = parser.positionalArguments();
   if (positional.size() < 2)
-    return fail("give at least two images to register (got " + std::to_string(positional.size()) + ")", 2);
+    return fail(
+        "give at least two images to register (got " + std::to_string(positional.size()) + ")", 2);
   if (!parser.isSet("out")) return fail("--out mosaic.png is required", 2);
   const auto method = imaging::parseMethod(parser.value("method").toStdString());
-  if (!method) return fail("unknown --method '" + parser.value("method").toStdString() +
-                           "' (auto, harris, sift, akaze, orb)", 2);
+  if (!method)
+    return fail("unknown --method '" + parser.value("method").toStdString() +
+                    "' (auto, harris, sift, akaze, orb)",
+                2);
 
   std::vector<std::string> paths;
   std::vector<imaging::GrayImage> images;
@@ -90,17 +98,19 @@ int runMosaic(const QStringList& args) {
   std::string lines;
   for (std::size_t i = 0; i + 1 < images.size(); ++i) {
     const auto pair = imaging::registerPair(images[i], images[i + 1], options);
-    const std::string name = "images " + std::to_string(i + 1) + " and " + std::to_string(i + 2) + " (" +
-                             paths[i] + ", " + paths[i + 1] + ")";
+    const std::string name = "images " + std::to_string(i + 1) + " and " + std::to_string(i + 2) +
+                             " (" + paths[i] + ", " + paths[i + 1] + ")";
     if (!pair) return fail(name + ": " + pair.error().message);
     if (!pair->trustworthy) {
       printAttempts(*pair);
-      return fail(name + " cannot be registered: they do not overlap or share too little texture (best " +
+      return fail(name +
+                  " cannot be registered: they do not overlap or share too little texture (best " +
                   std::string(imaging::methodName(pair->method)) + ": " + pair->reason + ")");
     }
-    std::printf("pair %zu->%zu: %-6s%s %5d inliers  RMS %.2f px  shift (%.1f, %.1f) px  %.2f s\n", i + 1, i + 2,
-                std::string(imaging::methodName(pair->method)).c_str(), pair->guided ? " +guided" : "        ",
-                pair->inliers, pair->rmsError, pair->translation.x(), pair->translation.y(), pair->totalSeconds);
+    std::printf("pair %zu->%zu: %-6s%s %5d inliers  RMS %.2f px  shift (%.1f, %.1f) px  %.2f s\n",
+                i + 1, i + 2, std::string(imaging::methodName(pair->method)).c_str(),
+                pair->guided ? " +guided" : "        ", pair->inliers, pair->rmsError,
+                pair->translation.x(), pair->translation.y(), pair->totalSeconds);
     if (parser.isSet("verbose")) printAttempts(*pair);
     pairH.push_back(pair->H);
     lines += homographyLine(i, pair->H);
@@ -114,8 +124,8 @@ int runMosaic(const QStringList& args) {
   const std::string outPath = parser.value("out").toStdString();
   const auto mosaic = imaging::writeMosaic(paths, pairH, outPath);
   if (!mosaic) return fail(mosaic.error().message);
-  std::printf("mosaic: %s (%d x %d px, %zu images)\n", outPath.c_str(), mosaic->width, mosaic->height,
-              paths.size());
+  std::printf("mosaic: %s (%d x %d px, %zu images)\n", outPath.c_str(), mosaic->width,
+              mosaic->height, paths.size());
   std::printf("total wall time: %.2f s\n", since(start));
   return 0;
 }

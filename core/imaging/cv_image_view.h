@@ -9,7 +9,8 @@ namespace cicerone::imaging {
 
 /// A CV_8UC1 header over the image's pixels (no copy; valid while the image lives, read only).
 inline cv::Mat cvView(const GrayImage& image) {
-  return cv::Mat(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.pixels.data()));
+  return cv::Mat(image.height, image.width, CV_8UC1,
+                 const_cast<std::uint8_t*>(image.pixels.data()));
 }
 
 }  // namespace cicerone::imaging

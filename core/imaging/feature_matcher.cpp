@@ -10,9 +10,12 @@ namespace {
 
 cv::Ptr<cv::Feature2D> makeDetector(FeatureKind kind, const FeatureMatchOptions& o) {
   switch (kind) {
-    case FeatureKind::kSift: return cv::SIFT::create(o.maxFeatures);
-    case FeatureKind::kAkaze: return cv::AKAZE::create();
-    case FeatureKind::kOrb: return cv::ORB::create(o.maxFeatures);
+    case FeatureKind::kSift:
+      return cv::SIFT::create(o.maxFeatures);
+    case FeatureKind::kAkaze:
+      return cv::AKAZE::create();
+    case FeatureKind::kOrb:
+      return cv::ORB::create(o.maxFeatures);
   }
   return cv::SIFT::create(o.maxFeatures);
 }

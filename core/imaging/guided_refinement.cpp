@@ -25,20 +25,24 @@ double parabolaPeak(float left, float centre, float right) {
 
 }  // namespace
 
-HomographyFit refineByGuidedMatching(const GrayImage& from, const GrayImage& to, const Eigen::Matrix3d& H,
-                                     const GuidedRefinementOptions& o) {
+HomographyFit refineByGuidedMatching(const GrayImage& from, const GrayImage& to,
+                                     const Eigen::Matrix3d& H, const GuidedRefinementOptions& o) {
   HomographyFit none;
   const int r = o.patchRadius, s = o.searchRadius;
-  if (from.empty() || to.empty() || to.width < 2 * (r + s) + 3 || to.height < 2 * (r + s) + 3) return none;
+  if (from.empty() || to.empty() || to.width < 2 * (r + s) + 3 || to.height < 2 * (r + s) + 3)
+    return none;
   try {
     const cv::Mat target = cvView(to);
     const cv::Mat M = toCv(H);
     cv::Mat warped, valid;
-    cv::warpPerspective(cvView(from), warped, M, target.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    cv::warpPerspective(cvView(from), warped, M, target.size(), cv::INTER_LINEAR,
+                        cv::BORDER_CONSTANT);
     // Corners only where the warped image has content all around the patch (not on its edge).
-    cv::warpPerspective(cv::Mat(from.height, from.width, CV_8UC1, cv::Scalar(255)), valid, M, target.size(),
-                        cv::INTER_NEAREST, cv::BORDER_CONSTANT);
-    cv::erode(valid, valid, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * (r + s) + 3, 2 * (r + s) + 3)));
+    cv::warpPerspective(cv::Mat(from.height, from.width, CV_8UC1, cv::Scalar(255)), valid, M,
+                        target.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT);
+    cv::erode(
+        valid, valid,
+        cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * (r + s) + 3, 2 * (r + s) + 3)));
     std::vector<cv::Point2f> corners;
     cv::goodFeaturesToTrack(warped, corners, o.maxCorners, 0.005, 6.0, valid, 3, true, 0.04);
     const Eigen::Matrix3d Hinv = H.inverse();
@@ -46,7 +50,8 @@ HomographyFit refineByGuidedMatching(const GrayImage& from, const GrayImage& to,
     const int side = 2 * r + 1, window = 2 * (r + s) + 1;
     for (const auto& c : corners) {
       const int x = int(std::lround(c.x)), y = int(std::lround(c.y));
-      if (x - r - s < 0 || y - r - s < 0 || x + r + s >= target.cols || y + r + s >= target.rows) continue;
+      if (x - r - s < 0 || y - r - s < 0 || x + r + s >= target.cols || y + r + s >= target.rows)
+        continue;
       const cv::Mat patch = warped(cv::Rect(x - r, y - r, side, side));
       const cv::Mat area = target(cv::Rect(x - r - s, y - r - s, window, window));
       cv::Mat score;
@@ -55,7 +60,9 @@ HomographyFit refineByGuidedMatching(const GrayImage& from, const GrayImage& to,
       cv::Point at;
       cv::minMaxLoc(score, nullptr, &best, nullptr, &at);
       // A peak on the window's edge may lie outside it: not located.
-      if (best < o.minNcc || at.x == 0 || at.y == 0 || at.x == score.cols - 1 || at.y == score.rows - 1) continue;
+      if (best < o.minNcc || at.x == 0 || at.y == 0 || at.x == score.cols - 1 ||
+          at.y == score.rows - 1)
+        continue;
       const double dx = parabolaPeak(score.at<float>(at.y, at.x - 1), score.at<float>(at.y, at.x),
                                      score.at<float>(at.y, at.x + 1));
       const double dy = parabolaPeak(score.at<float>(at.y - 1, at.x), score.at<float>(at.y, at.x),

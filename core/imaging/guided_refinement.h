@@ -24,7 +24,8 @@ struct GuidedRefinementOptions {
 };
 
 /// The refit, or valid = false when too few corners could be located.
-HomographyFit refineByGuidedMatching(const GrayImage& from, const GrayImage& to, const Eigen::Matrix3d& H,
+HomographyFit refineByGuidedMatching(const GrayImage& from, const GrayImage& to,
+                                     const Eigen::Matrix3d& H,
                                      const GuidedRefinementOptions& options = {});
 
 }  // namespace cicerone::imaging

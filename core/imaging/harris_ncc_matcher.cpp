@@ -47,13 +47,15 @@ Corners detectCorners(const GrayImage& image, const HarrisNccOptions& o) {
     corners.points.emplace_back(c.x, c.y);
   }
   corners.patches.resize(Eigen::Index(rows.size()), side * side);
-  for (std::size_t i = 0; i < rows.size(); ++i) corners.patches.row(Eigen::Index(i)) = rows[i].transpose();
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    corners.patches.row(Eigen::Index(i)) = rows[i].transpose();
   return corners;
 }
 
 }  // namespace
 
-PointMatches matchHarrisNcc(const GrayImage& from, const GrayImage& to, const HarrisNccOptions& options) {
+PointMatches matchHarrisNcc(const GrayImage& from, const GrayImage& to,
+                            const HarrisNccOptions& options) {
   PointMatches matches;
   if (from.empty() || to.empty()) return matches;
   Corners a, b;
@@ -72,7 +74,8 @@ PointMatches matchHarrisNcc(const GrayImage& from, const GrayImage& to, const Ha
     const Eigen::Vector2d guess = options.translationGuess.value_or(Eigen::Vector2d::Zero());
     for (Eigen::Index i = 0; i < score.rows(); ++i)
       for (Eigen::Index j = 0; j < score.cols(); ++j)
-        if ((b.points[std::size_t(j)] - a.points[std::size_t(i)] - guess).norm() > options.searchRadius)
+        if ((b.points[std::size_t(j)] - a.points[std::size_t(i)] - guess).norm() >
+            options.searchRadius)
           score(i, j) = -1.0f;
   }
   Eigen::VectorXi bestOfB(score.cols());

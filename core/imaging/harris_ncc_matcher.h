@@ -17,7 +17,7 @@ struct HarrisNccOptions {
   double qualityLevel = 0.005;  // of the strongest Harris response
   double minDistance = 6.0;     // px between corners (non-maximum suppression)
   double harrisK = 0.04;
-  int patchRadius = 7;          // patches are (2r+1)^2 px
+  int patchRadius = 7;  // patches are (2r+1)^2 px
   double minNcc = 0.8;
   /// Where corners of the first image are expected in the second, (to - from), if known
   /// (e.g. from odometry); with a search radius, only corners that near are compared.
@@ -25,6 +25,7 @@ struct HarrisNccOptions {
   double searchRadius = 0.0;  // px; 0 compares every corner with every corner
 };
 
-PointMatches matchHarrisNcc(const GrayImage& from, const GrayImage& to, const HarrisNccOptions& options = {});
+PointMatches matchHarrisNcc(const GrayImage& from, const GrayImage& to,
+                            const HarrisNccOptions& options = {});
 
 }  // namespace cicerone::imaging

@@ -32,7 +32,8 @@ double rmsOver(const Eigen::Matrix3d& H, const std::vector<Eigen::Vector2d>& fro
                const std::vector<Eigen::Vector2d>& to) {
   if (from.empty()) return 0.0;
   double sum = 0.0;
-  for (std::size_t k = 0; k < from.size(); ++k) sum += (applyHomography(H, from[k]) - to[k]).squaredNorm();
+  for (std::size_t k = 0; k < from.size(); ++k)
+    sum += (applyHomography(H, from[k]) - to[k]).squaredNorm();
   return std::sqrt(sum / double(from.size()));
 }
 
@@ -66,7 +67,8 @@ Eigen::Matrix3d homographyDlt(const std::vector<Eigen::Vector2d>& from,
   return H;
 }
 
-Eigen::Matrix3d refineHomography(const Eigen::Matrix3d& H0, const std::vector<Eigen::Vector2d>& from,
+Eigen::Matrix3d refineHomography(const Eigen::Matrix3d& H0,
+                                 const std::vector<Eigen::Vector2d>& from,
                                  const std::vector<Eigen::Vector2d>& to) {
   if (from.size() < 4) return H0;
   // Work in normalised coordinates (isotropic scalings, so the minimised error is the pixel
@@ -163,7 +165,8 @@ HomographyFit fitHomography(const PointMatches& matches, const HomographyFitOpti
     H = refineHomography(homographyDlt(from, to), from, to);
     if (!finite(H)) return fit;
     for (std::size_t k = 0; k < matches.size(); ++k) {
-      inlier[k] = (applyHomography(H, matches.from[k]) - matches.to[k]).norm() <= options.ransacThreshold;
+      inlier[k] =
+          (applyHomography(H, matches.from[k]) - matches.to[k]).norm() <= options.ransacThreshold;
     }
   }
   std::vector<Eigen::Vector2d> from, to;

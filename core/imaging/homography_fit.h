@@ -17,11 +17,11 @@ struct HomographyFitOptions {
 /// least squares over all inliers) gives the estimate, Levenberg-Marquardt on the inliers'
 /// reprojection error refines it, and the inliers are re-selected once with the refined model.
 struct HomographyFit {
-  bool valid = false;            // false when fewer than 4 matches or a degenerate configuration
+  bool valid = false;  // false when fewer than 4 matches or a degenerate configuration
   Eigen::Matrix3d H = Eigen::Matrix3d::Identity();  // maps "from" to "to", H(2,2) = 1
-  std::vector<bool> inlier;      // per match
+  std::vector<bool> inlier;                         // per match
   int inliers = 0;
-  double rmsError = 0.0;         // px, over the inliers
+  double rmsError = 0.0;  // px, over the inliers
 };
 
 HomographyFit fitHomography(const PointMatches& matches, const HomographyFitOptions& options = {});

@@ -39,8 +39,8 @@ std::vector<Eigen::Matrix3d> chainToFirst(const std::vector<Eigen::Matrix3d>& pa
 }
 
 Result<MosaicSummary> writeMosaic(const std::vector<std::string>& paths,
-                                  const std::vector<Eigen::Matrix3d>& pairH, const std::string& outPath,
-                                  const MosaicOptions& options) {
+                                  const std::vector<Eigen::Matrix3d>& pairH,
+                                  const std::string& outPath, const MosaicOptions& options) {
   if (paths.empty()) return Error{"no images"};
   if (pairH.size() + 1 != paths.size())
     return Error{std::to_string(paths.size()) + " images need " + std::to_string(paths.size() - 1) +
@@ -56,8 +56,8 @@ Result<MosaicSummary> writeMosaic(const std::vector<std::string>& paths,
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
   for (std::size_t k = 0; k < images.size(); ++k) {
     const double w = images[k].cols - 1.0, h = images[k].rows - 1.0;
-    for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0), Eigen::Vector2d(w, h),
-                                    Eigen::Vector2d(0, h)}) {
+    for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0),
+                                     Eigen::Vector2d(w, h), Eigen::Vector2d(0, h)}) {
       const Eigen::Vector3d p = toFirst[k] * c.homogeneous();
       if (p.z() <= 1e-9 || !p.allFinite())
         return Error{"image " + std::to_string(k + 1) + " (" + paths[k] +
@@ -69,8 +69,8 @@ Result<MosaicSummary> writeMosaic(const std::vector<std::string>& paths,
   const double width = std::ceil(hi.x() - std::floor(lo.x())) + 1;
   const double height = std::ceil(hi.y() - std::floor(lo.y())) + 1;
   if (width > options.maxSide || height > options.maxSide)
-    return Error{"the mosaic would be " + std::to_string(long(width)) + " x " + std::to_string(long(height)) +
-                 " px: a pair's homography is degenerate"};
+    return Error{"the mosaic would be " + std::to_string(long(width)) + " x " +
+                 std::to_string(long(height)) + " px: a pair's homography is degenerate"};
   const cv::Size canvas{static_cast<int>(width), static_cast<int>(height)};
   Eigen::Matrix3d offset = Eigen::Matrix3d::Identity();
   offset(0, 2) = -std::floor(lo.x());

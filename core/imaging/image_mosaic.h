@@ -19,14 +19,15 @@ struct MosaicOptions {
 struct MosaicSummary {
   int width = 0;
   int height = 0;
-  Eigen::Vector2d originInFirst = Eigen::Vector2d::Zero();  // where the canvas's (0,0) lies in image 1
+  Eigen::Vector2d originInFirst =
+      Eigen::Vector2d::Zero();  // where the canvas's (0,0) lies in image 1
 };
 
 /// Warps the images (colour, read from `paths`) into the first image's frame and blends them
 /// with feathering (weights falling to zero at each image's border); writes the mosaic to
 /// `outPath` (format from its extension).
 Result<MosaicSummary> writeMosaic(const std::vector<std::string>& paths,
-                                  const std::vector<Eigen::Matrix3d>& pairH, const std::string& outPath,
-                                  const MosaicOptions& options = {});
+                                  const std::vector<Eigen::Matrix3d>& pairH,
+                                  const std::string& outPath, const MosaicOptions& options = {});
 
 }  // namespace cicerone::imaging

@@ -18,7 +18,8 @@ constexpr std::array kNames{std::pair{RegistrationMethod::kAuto, std::string_vie
 
 std::array<Eigen::Vector2d, 4> imageCorners(const GrayImage& image) {
   const double w = image.width - 1.0, h = image.height - 1.0;
-  return {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0), Eigen::Vector2d(w, h), Eigen::Vector2d(0, h)};
+  return {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0), Eigen::Vector2d(w, h),
+          Eigen::Vector2d(0, h)};
 }
 
 double signedArea(const std::array<Eigen::Vector2d, 4>& q) {
@@ -48,7 +49,8 @@ std::string implausibility(const Eigen::Matrix3d& H, const GrayImage& from, cons
     if (sign * (e1.x() * e2.y() - e1.y() * e2.x()) <= 0) return "the homography folds the image";
   }
   const double ratio = std::abs(signedArea(mapped) / signedArea(corners));
-  if (ratio < 1.0 / 50.0 || ratio > 50.0) return "the homography changes the area more than 50 times";
+  if (ratio < 1.0 / 50.0 || ratio > 50.0)
+    return "the homography changes the area more than 50 times";
   // Some of the mapped outline must fall on the second image.
   Eigen::Vector2d lo = mapped[0], hi = mapped[0];
   for (const auto& m : mapped) {
@@ -67,18 +69,27 @@ RegistrationAttempt attempt(RegistrationMethod method, const GrayImage& from, co
   result.method = method;
   PointMatches matches;
   switch (method) {
-    case RegistrationMethod::kHarrisNcc: matches = matchHarrisNcc(from, to, options.harris); break;
-    case RegistrationMethod::kSift: matches = matchFeatures(from, to, FeatureKind::kSift, options.features); break;
-    case RegistrationMethod::kAkaze: matches = matchFeatures(from, to, FeatureKind::kAkaze, options.features); break;
-    case RegistrationMethod::kOrb: matches = matchFeatures(from, to, FeatureKind::kOrb, options.features); break;
-    case RegistrationMethod::kAuto: break;
+    case RegistrationMethod::kHarrisNcc:
+      matches = matchHarrisNcc(from, to, options.harris);
+      break;
+    case RegistrationMethod::kSift:
+      matches = matchFeatures(from, to, FeatureKind::kSift, options.features);
+      break;
+    case RegistrationMethod::kAkaze:
+      matches = matchFeatures(from, to, FeatureKind::kAkaze, options.features);
+      break;
+    case RegistrationMethod::kOrb:
+      matches = matchFeatures(from, to, FeatureKind::kOrb, options.features);
+      break;
+    case RegistrationMethod::kAuto:
+      break;
   }
   result.matches = int(matches.size());
   const HomographyFit fit = fitHomography(matches, options.fit);
   if (!fit.valid) {
     result.reason = "no homography: " + std::to_string(matches.size()) + " putative matches (" +
-                    std::to_string(matches.featuresFrom) + " and " + std::to_string(matches.featuresTo) +
-                    " features)";
+                    std::to_string(matches.featuresFrom) + " and " +
+                    std::to_string(matches.featuresTo) + " features)";
   } else {
     result.H = fit.H;
     result.inliers = fit.inliers;
@@ -87,8 +98,8 @@ RegistrationAttempt attempt(RegistrationMethod method, const GrayImage& from, co
       result.reason = "only " + std::to_string(fit.inliers) + " inliers (need " +
                       std::to_string(options.minInliers) + ")";
     } else if (double(fit.inliers) < options.minInlierRatio * double(matches.size())) {
-      result.reason = "only " + std::to_string(fit.inliers) + " of " + std::to_string(matches.size()) +
-                      " matches agree";
+      result.reason = "only " + std::to_string(fit.inliers) + " of " +
+                      std::to_string(matches.size()) + " matches agree";
     } else {
       result.reason = implausibility(fit.H, from, to);
     }
@@ -123,7 +134,8 @@ Result<PairRegistration> registerPair(const GrayImage& from, const GrayImage& to
           ? std::vector{RegistrationMethod::kHarrisNcc, RegistrationMethod::kSift,
                         RegistrationMethod::kAkaze, RegistrationMethod::kOrb}
           : std::vector{options.method};
-  for (const RegistrationMethod m : methods) result.attempts.push_back(attempt(m, from, to, options));
+  for (const RegistrationMethod m : methods)
+    result.attempts.push_back(attempt(m, from, to, options));
   // The best trustworthy attempt; if none is, the one with the most inliers, still untrusted.
   const RegistrationAttempt* best = &result.attempts.front();
   for (const auto& a : result.attempts) {
@@ -134,9 +146,12 @@ Result<PairRegistration> registerPair(const GrayImage& from, const GrayImage& to
   }
   static_cast<RegistrationAttempt&>(result) = *best;
   // Twice: the second warp, with the better homography, makes the patches look more alike.
-  for (int round = 0; round < options.guided.rounds && result.trustworthy && options.guided.enabled; ++round) {
+  for (int round = 0; round < options.guided.rounds && result.trustworthy && options.guided.enabled;
+       ++round) {
     const HomographyFit refit = refineByGuidedMatching(from, to, result.H, options.guided);
-    if (!refit.valid || refit.inliers < options.minInliers || !implausibility(refit.H, from, to).empty()) break;
+    if (!refit.valid || refit.inliers < options.minInliers ||
+        !implausibility(refit.H, from, to).empty())
+      break;
     result.H = refit.H;
     result.inliers = refit.inliers;
     result.rmsError = refit.rmsError;

@@ -38,11 +38,11 @@ struct RegistrationOptions {
 struct RegistrationAttempt {
   RegistrationMethod method = RegistrationMethod::kHarrisNcc;
   Eigen::Matrix3d H = Eigen::Matrix3d::Identity();  // pixel coordinates of "from" to "to", H(2,2)=1
-  int matches = 0;   // putative matches before RANSAC
+  int matches = 0;                                  // putative matches before RANSAC
   int inliers = 0;
   double rmsError = 0.0;  // px, transfer error over the inliers
   bool trustworthy = false;
-  std::string reason;     // why not trustworthy (empty when it is)
+  std::string reason;  // why not trustworthy (empty when it is)
   double seconds = 0.0;
 
   /// The ranking among trustworthy attempts: many inliers, small error.

@@ -45,17 +45,20 @@ TEST_P(GroundTruth, MeanCornerErrorIsWithinOneAndAHalfPixels) {
   ASSERT_TRUE(result.ok());
   // Every method's figure, for docs/texture.md: which one wins where.
   for (const auto& a : result->attempts) {
-    const double error = a.inliers > 0 ? meanCornerError(a.H, truth, first->width, first->height) : -1.0;
-    std::printf("%s 1->%d %-6s %-13s matches %5d inliers %5d rms %.3f px corner error %8.2f px %.2f s%s\n",
-                set, to, std::string(methodName(a.method)).c_str(),
-                a.trustworthy ? "trustworthy" : "untrustworthy", a.matches, a.inliers, a.rmsError, error,
-                a.seconds, a.method == result->method ? "  <- chosen" : "");
+    const double error =
+        a.inliers > 0 ? meanCornerError(a.H, truth, first->width, first->height) : -1.0;
+    std::printf(
+        "%s 1->%d %-6s %-13s matches %5d inliers %5d rms %.3f px corner error %8.2f px %.2f s%s\n",
+        set, to, std::string(methodName(a.method)).c_str(),
+        a.trustworthy ? "trustworthy" : "untrustworthy", a.matches, a.inliers, a.rmsError, error,
+        a.seconds, a.method == result->method ? "  <- chosen" : "");
   }
   ASSERT_TRUE(result->trustworthy) << result->reason;
   const double error = meanCornerError(result->H, truth, first->width, first->height);
-  std::printf("%s 1->%d final: %s%s, %d inliers, rms %.3f px, corner error %.2f px, %.2f s\n", set, to,
-              std::string(methodName(result->method)).c_str(), result->guided ? " + guided NCC" : "",
-              result->inliers, result->rmsError, error, result->totalSeconds);
+  std::printf("%s 1->%d final: %s%s, %d inliers, rms %.3f px, corner error %.2f px, %.2f s\n", set,
+              to, std::string(methodName(result->method)).c_str(),
+              result->guided ? " + guided NCC" : "", result->inliers, result->rmsError, error,
+              result->totalSeconds);
   RecordProperty("corner_error_px", std::to_string(error));
   RecordProperty("method", std::string(methodName(result->method)));
   EXPECT_LE(error, 1.5) << set << " 1->" << to << " with " << methodName(result->method);
@@ -65,11 +68,13 @@ INSTANTIATE_TEST_SUITE_P(OxfordAffine, GroundTruth,
                          ::testing::Values(GroundTruthPair{"graf", 2}, GroundTruthPair{"graf", 3},
                                            GroundTruthPair{"boat", 2}, GroundTruthPair{"boat", 3}),
                          [](const auto& info) {
-                           return std::string(info.param.set) + "_1to" + std::to_string(info.param.to);
+                           return std::string(info.param.set) + "_1to" +
+                                  std::to_string(info.param.to);
                          });
 
 // The paper's method alone on the 40-degree view change it is not made for: measured, it finds
-// 24 consistent corners there (and only 5 on graf 1->2); whenever it claims success it must be right.
+// 24 consistent corners there (and only 5 on graf 1->2); whenever it claims success it must be
+// right.
 TEST(GroundTruthHarris, OnGraf1To3IsEitherUntrustedOrAccurate) {
   RegistrationOptions options;
   options.method = RegistrationMethod::kHarrisNcc;
@@ -80,10 +85,13 @@ TEST(GroundTruthHarris, OnGraf1To3IsEitherUntrustedOrAccurate) {
   ASSERT_TRUE(far.ok());
   std::printf("graf 1->3 harris only: %s, %d inliers, rms %.3f px, corner error %.2f px%s\n",
               far->trustworthy ? "trustworthy" : "untrustworthy", far->inliers, far->rmsError,
-              meanCornerError(far->H, readGroundTruth(kImages + "graf/H1to3p"), first->width, first->height),
+              meanCornerError(far->H, readGroundTruth(kImages + "graf/H1to3p"), first->width,
+                              first->height),
               far->guided ? " (after guided NCC)" : "");
   if (far->trustworthy) {
-    EXPECT_LE(meanCornerError(far->H, readGroundTruth(kImages + "graf/H1to3p"), first->width, first->height), 1.5);
+    EXPECT_LE(meanCornerError(far->H, readGroundTruth(kImages + "graf/H1to3p"), first->width,
+                              first->height),
+              1.5);
   }
 }
 
@@ -92,7 +100,8 @@ TEST(GroundTruthChain, Graf2To3MatchesTheComposedGroundTruth) {
   const auto second = readGrayImage(kImages + "graf/img2.png");
   const auto third = readGrayImage(kImages + "graf/img3.png");
   ASSERT_TRUE(second.ok() && third.ok());
-  Eigen::Matrix3d truth = readGroundTruth(kImages + "graf/H1to3p") * readGroundTruth(kImages + "graf/H1to2p").inverse();
+  Eigen::Matrix3d truth =
+      readGroundTruth(kImages + "graf/H1to3p") * readGroundTruth(kImages + "graf/H1to2p").inverse();
   truth /= truth(2, 2);
   const auto result = registerPair(*second, *third);
   ASSERT_TRUE(result.ok());

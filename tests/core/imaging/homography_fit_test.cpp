@@ -23,7 +23,8 @@ std::vector<Eigen::Vector2d> gridPoints() {
 double maxTransferError(const Eigen::Matrix3d& H, const Eigen::Matrix3d& truth,
                         const std::vector<Eigen::Vector2d>& points) {
   double worst = 0.0;
-  for (const auto& p : points) worst = std::max(worst, (applyHomography(H, p) - applyHomography(truth, p)).norm());
+  for (const auto& p : points)
+    worst = std::max(worst, (applyHomography(H, p) - applyHomography(truth, p)).norm());
   return worst;
 }
 
@@ -41,10 +42,12 @@ TEST(HomographyRefinement, LowersTheReprojectionErrorOfTheLinearEstimateOnNoisyP
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 0.7);
   std::vector<Eigen::Vector2d> to;
-  for (const auto& p : from) to.push_back(applyHomography(someHomography(), p) + Eigen::Vector2d(noise(rng), noise(rng)));
+  for (const auto& p : from)
+    to.push_back(applyHomography(someHomography(), p) + Eigen::Vector2d(noise(rng), noise(rng)));
   auto rms = [&](const Eigen::Matrix3d& H) {
     double s = 0;
-    for (std::size_t k = 0; k < from.size(); ++k) s += (applyHomography(H, from[k]) - to[k]).squaredNorm();
+    for (std::size_t k = 0; k < from.size(); ++k)
+      s += (applyHomography(H, from[k]) - to[k]).squaredNorm();
     return std::sqrt(s / double(from.size()));
   };
   const Eigen::Matrix3d linear = homographyDlt(from, to);

@@ -44,7 +44,8 @@ TEST(WriteMosaic, BadInputIsAnErrorNamingTheProblem) {
   const std::string out = std::string(CICERONE_ARTIFACTS_DIR) + "/bad_mosaic.png";
   EXPECT_FALSE(writeMosaic({}, {}, out).ok());
   EXPECT_FALSE(writeMosaic({kGraf + "img1.png", kGraf + "img2.png"}, {}, out).ok());
-  const auto notImage = writeMosaic({kGraf + "img1.png", kGraf + "PROVENANCE.md"}, {Eigen::Matrix3d::Identity()}, out);
+  const auto notImage = writeMosaic({kGraf + "img1.png", kGraf + "PROVENANCE.md"},
+                                    {Eigen::Matrix3d::Identity()}, out);
   ASSERT_FALSE(notImage.ok());
   EXPECT_NE(notImage.error().message.find("PROVENANCE.md"), std::string::npos);
   Eigen::Matrix3d huge = Eigen::Matrix3d::Identity();

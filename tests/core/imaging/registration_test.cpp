@@ -24,7 +24,8 @@ struct ViewPair {
 
 ViewPair makePair(const Eigen::Matrix3d& viewBToWall, unsigned seed = 11) {
   const SyntheticWall wall(kWidth * 2, kHeight * 2, 900, seed);
-  return {wall.render(kWidth, kHeight, Eigen::Matrix3d::Identity()), wall.render(kWidth, kHeight, viewBToWall),
+  return {wall.render(kWidth, kHeight, Eigen::Matrix3d::Identity()),
+          wall.render(kWidth, kHeight, viewBToWall),
           viewBToWall.inverse() / viewBToWall.inverse()(2, 2)};
 }
 
@@ -122,8 +123,9 @@ TEST(Registration, TwoDifferentWallsAreNotTrusted) {
 }
 
 TEST(Registration, MethodNamesRoundTrip) {
-  for (const auto m : {RegistrationMethod::kAuto, RegistrationMethod::kHarrisNcc, RegistrationMethod::kSift,
-                       RegistrationMethod::kAkaze, RegistrationMethod::kOrb})
+  for (const auto m :
+       {RegistrationMethod::kAuto, RegistrationMethod::kHarrisNcc, RegistrationMethod::kSift,
+        RegistrationMethod::kAkaze, RegistrationMethod::kOrb})
     EXPECT_EQ(parseMethod(methodName(m)), m);
   EXPECT_FALSE(parseMethod("surf").has_value());
 }
@@ -137,8 +139,12 @@ TEST(RegistrationFuzz, EmptyTinyFlatAndOddImagesNeverCrash) {
 
   std::mt19937 rng(42);
   std::uniform_int_distribution<int> side(1, 90);
-  std::vector<GrayImage> odd{randomNoise(1, 1, 1), randomNoise(3, 3, 2), randomNoise(1, 400, 3),
-                             randomNoise(400, 1, 4), randomNoise(16, 16, 5), randomNoise(17, 23, 6),
+  std::vector<GrayImage> odd{randomNoise(1, 1, 1),
+                             randomNoise(3, 3, 2),
+                             randomNoise(1, 400, 3),
+                             randomNoise(400, 1, 4),
+                             randomNoise(16, 16, 5),
+                             randomNoise(17, 23, 6),
                              GrayImage{60, 40, std::vector<std::uint8_t>(2400, 0)},
                              GrayImage{60, 40, std::vector<std::uint8_t>(2400, 255)}};
   for (int i = 0; i < 12; ++i) odd.push_back(randomNoise(side(rng), side(rng), 1000 + unsigned(i)));

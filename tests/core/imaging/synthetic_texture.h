@@ -49,7 +49,8 @@ class SyntheticWall {
             const Eigen::Vector3d p = viewToWall * Eigen::Vector3d(x + sx / 3.0, y + sy / 3.0, 1.0);
             sum += greyAt(p.x() / p.z(), p.y() / p.z());
           }
-        image.pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)] = std::uint8_t(sum / 9.0 + 0.5);
+        image.pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)] =
+            std::uint8_t(sum / 9.0 + 0.5);
       }
     return image;
   }
@@ -61,7 +62,8 @@ class SyntheticWall {
 inline GrayImage randomNoise(int width, int height, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> grey(0, 255);
-  GrayImage image{width, height, std::vector<std::uint8_t>(std::size_t(width) * std::size_t(height))};
+  GrayImage image{width, height,
+                  std::vector<std::uint8_t>(std::size_t(width) * std::size_t(height))};
   for (auto& p : image.pixels) p = std::uint8_t(grey(rng));
   return image;
 }
@@ -70,9 +72,11 @@ inline GrayImage randomNoise(int width, int height, unsigned seed) {
 inline double meanCornerError(const Eigen::Matrix3d& H, const Eigen::Matrix3d& reference, int width,
                               int height) {
   double sum = 0.0;
-  for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(width - 1, 0),
-                                  Eigen::Vector2d(width - 1, height - 1), Eigen::Vector2d(0, height - 1)})
-    sum += ((H * c.homogeneous()).hnormalized() - (reference * c.homogeneous()).hnormalized()).norm();
+  for (const Eigen::Vector2d& c :
+       {Eigen::Vector2d(0, 0), Eigen::Vector2d(width - 1, 0),
+        Eigen::Vector2d(width - 1, height - 1), Eigen::Vector2d(0, height - 1)})
+    sum +=
+        ((H * c.homogeneous()).hnormalized() - (reference * c.homogeneous()).hnormalized()).norm();
   return sum / 4.0;
 }
 
