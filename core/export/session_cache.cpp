@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/io/byte_buffer.h"
+#include "core/io/message_codec.h"
 #include "core/export/curator_edits.h"
 #include "core/modeling/plan_json.h"
 #include "core/topology/hybrid_map_json.h"
@@ -87,6 +88,57 @@ bool decodeOccupancy(const std::vector<std::uint8_t>& bytes, slam::CompositeImag
 
 std::vector<std::uint8_t> bytesOf(const std::string& s) { return {s.begin(), s.end()}; }
 
+std::string viewsName(int node_id) { return "views/" + std::to_string(node_id); }
+
+// A U-node's look-around: each stop's heading and pose, and its image and scan as journal
+// records (the message codec: JPEG images), so that a reviewed session shows them at once.
+std::vector<std::uint8_t> encodeViews(const topology::NodeViews& views) {
+  std::vector<std::uint8_t> out;
+  io::ByteWriter w(out);
+  w.put(kVersion);
+  w.put<std::uint8_t>(views.complete ? 1 : 0);
+  w.put<std::uint32_t>(std::uint32_t(views.views.size()));
+  for (const auto& v : views.views) {
+    w.put(v.heading);
+    w.put(v.T_start_base.x());
+    w.put(v.T_start_base.y());
+    w.put(v.T_start_base.theta());
+    w.putVector(v.image ? io::encodeMessage(*v.image) : std::vector<std::uint8_t>{});
+    w.putVector(v.scan ? io::encodeMessage(*v.scan) : std::vector<std::uint8_t>{});
+  }
+  return out;
+}
+
+template <typename T>
+std::shared_ptr<const T> decodeRecord(const std::vector<std::uint8_t>& bytes, io::MessageKind kind,
+                                      const std::string& where, bool& ok) {
+  if (bytes.empty()) return nullptr;
+  auto m = io::decodeMessage(kind, bytes.data(), bytes.size(), where);
+  if (!m.ok() || !std::holds_alternative<T>(*m)) {
+    ok = false;
+    return nullptr;
+  }
+  return std::make_shared<const T>(std::get<T>(std::move(*m)));
+}
+
+bool decodeViews(const std::vector<std::uint8_t>& bytes, const std::string& where, topology::NodeViews& views) {
+  io::ByteReader r(bytes.data(), bytes.size());
+  if (r.get<std::uint8_t>() != kVersion) return false;
+  views.complete = r.get<std::uint8_t>() != 0;
+  const auto n = r.get<std::uint32_t>();
+  if (r.failed() || n > 64) return false;
+  bool ok = true;
+  views.views.resize(n);
+  for (auto& v : views.views) {
+    v.heading = r.get<double>();
+    const double x = r.get<double>(), y = r.get<double>(), theta = r.get<double>();
+    v.T_start_base = {x, y, theta};
+    v.image = decodeRecord<sensors::CameraFrame>(r.getVector<std::uint8_t>(), io::MessageKind::CameraFrame, where, ok);
+    v.scan = decodeRecord<sensors::LaserScan>(r.getVector<std::uint8_t>(), io::MessageKind::LaserScan, where, ok);
+  }
+  return ok && !r.failed() && r.atEnd();
+}
+
 }  // namespace
 
 SessionResults resultsFromSlam(const slam::SlamMapView& slam) {
@@ -129,6 +181,11 @@ Status saveResults(io::SessionStore& store, const SessionResults& results, std::
   if (!results.topology.nodes().empty()) {
     if (auto s = store.setResult("topology", {journal_seq, bytesOf(topology::hybridMapToJson(results.topology))}); !s)
       return s;
+    // Views never change once taken: each is written once.
+    for (const auto& node : results.topology.nodes()) {
+      if (!node.views || store.hasResult(viewsName(node.id))) continue;
+      if (auto s = store.setResult(viewsName(node.id), {journal_seq, encodeViews(*node.views)}); !s) return s;
+    }
   }
   if (!results.plan.walls.empty()) {
     if (auto s = store.setResult("plan", {journal_seq, bytesOf(modeling::floorPlanToJson(results.plan))}); !s)
@@ -170,6 +227,14 @@ Result<SessionResults> loadResults(const io::SessionStore& store, std::int64_t* 
     if (!map.ok()) return map.error();
     results.topology = std::move(map->map);
     covered = std::min(covered, r->journal_seq);
+    for (int id : map->nodes_with_views) {
+      const auto cached = store.result(viewsName(id));
+      if (!cached) continue;  // taken after the last cache: the rebuild brings it
+      auto views = std::make_shared<topology::NodeViews>();
+      if (!decodeViews(cached->body, store.path() + ", cached views of node " + std::to_string(id), *views))
+        return garbled("look-around views");
+      results.topology.setViews(id, std::move(views));
+    }
   }
   if (journal_seq) *journal_seq = any ? covered : 0;
   return results;

@@ -334,6 +334,16 @@ std::optional<CachedResult> SessionStore::result(const std::string& name) const 
   }
 }
 
+bool SessionStore::hasResult(const std::string& name) const {
+  try {
+    SQLite::Statement q(impl_->db, "SELECT 1 FROM results WHERE name = ?");
+    q.bind(1, name);
+    return q.executeStep();
+  } catch (const SQLite::Exception&) {
+    return false;
+  }
+}
+
 Status SessionStore::setResult(const std::string& name, const CachedResult& result) {
   try {
     SQLite::Statement q(impl_->db, "INSERT OR REPLACE INTO results(name, journal_seq, body) VALUES(?, ?, ?)");

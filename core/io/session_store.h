@@ -90,6 +90,8 @@ class SessionStore {
   Status setEditHistory(const std::string& layer, const EditHistory& history);
 
   std::optional<CachedResult> result(const std::string& name) const;
+  /// Whether a result is cached, without reading it.
+  bool hasResult(const std::string& name) const;
   Status setResult(const std::string& name, const CachedResult& result);
 
   /// The curator's last layout and view (opaque bytes the GUI writes).

@@ -6,7 +6,7 @@ cicerone_npm_install(cicerone_test_tools
   FILES validate_gltf.mjs exhibit_check.mjs)
 
 if(TARGET cicerone_export_tests)
-  target_link_libraries(cicerone_export_tests PRIVATE assimp::assimp opencv_core opencv_imgcodecs)
+  target_link_libraries(cicerone_export_tests PRIVATE assimp::assimp opencv_core opencv_imgcodecs SQLiteCpp SQLite::SQLite3)
   target_compile_definitions(cicerone_export_tests PRIVATE
     CICERONE_TEST_TOOLS_DIR="${CICERONE_TEST_TOOLS_DIR}")
   if(TARGET cicerone_test_tools)
