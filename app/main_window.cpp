@@ -623,13 +623,13 @@ void MainWindow::showResults(const exporting::SessionResults& results) {
   if (!view->trajectory.empty()) view->current_pose = view->trajectory.back();
   auto snap = std::make_shared<pipeline::Snapshot>();
   snap->slam = view;
-  snap->topology = std::make_shared<const topology::HybridMap>(results.topology);
   // The status bar reads the topics and the mapping queue: a reviewed session has none moving.
   snap->stats.topics.resize(3);
   snap->stats.queues.resize(1);
   if (!view->trajectory.empty()) snap->odometry_pose = view->trajectory.back();
   map_canvas_->clearMap();
   session_->setReviewTopology(results.topology);
+  snap->topology = session_->topology();  // with her edits, also after a rebuild
   onSnapshot(snap);
   if (!results.plan.walls.empty()) floor_plan_->setComputedPlan(results.plan);
   map_canvas_->fitAll();

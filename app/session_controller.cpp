@@ -76,17 +76,18 @@ void SessionController::cacheResults() {
   if (!snapshot || !snapshot->slam) return;
   if (cache_thread_.joinable()) cache_thread_.join();  // finished: caching_ is false
   caching_ = true;
-  recorder_->flush();
-  // Its own connection: SQLite connections are not shared between threads here.
+  // What the journal held before the snapshot: the cache never claims records it has not seen.
+  const std::int64_t covered = recorder_->store().lastSeq();
   // The robot's map, not her edits: they are kept apart in the session, on top of it.
   const auto computed = engine_->computedTopology();
-  cache_thread_ = std::thread([this, snapshot, computed, path = recorder_->path()] {
+  // Its own connection: SQLite connections are not shared between threads here.
+  cache_thread_ = std::thread([this, snapshot, computed, covered, path = recorder_->path()] {
     auto results = exporting::resultsFromSlam(*snapshot->slam);
     if (computed) results.topology = *computed;
     auto store = io::SessionStore::open(path);
     if (!store) {
       log::warning(store.error().message);
-    } else if (auto s = exporting::saveResults(**store, results, (*store)->lastSeq()); !s) {
+    } else if (auto s = exporting::saveResults(**store, results, covered); !s) {
       log::warning(s.error().message);
     }
     caching_ = false;
@@ -131,7 +132,8 @@ void SessionController::close() {
   if (cache_thread_.joinable()) cache_thread_.join();
   caching_ = false;
   if (recorder_ && engine_) {
-    // The last word on the map before the file is closed.
+    // The last word on the map before the file is closed, covering the whole journal.
+    recorder_->flush();
     cacheResults();
     if (cache_thread_.joinable()) cache_thread_.join();
   }
@@ -139,6 +141,7 @@ void SessionController::close() {
   engine_.reset();
   recorder_.reset();
   review_computed_.reset();
+  review_shown_.reset();
   review_edits_.clear();
   world_.reset();
   started_ = false;
@@ -218,19 +221,22 @@ void SessionController::quitGuidance() {
 }
 
 void SessionController::setReviewTopology(topology::HybridMap computed) {
-  review_computed_ = std::move(computed);
-  emit topologyChanged(topology());
+  review_computed_ = std::make_shared<const topology::HybridMap>(std::move(computed));
+  review_shown_ = std::make_shared<const topology::HybridMap>(topology::withEdits(*review_computed_, review_edits_));
+  emit topologyChanged(review_shown_);
 }
 
 std::shared_ptr<const topology::HybridMap> SessionController::computedTopology() const {
   if (engine_) return engine_->computedTopology();
-  return review_computed_ ? std::make_shared<const topology::HybridMap>(*review_computed_) : nullptr;
+  return review_computed_;
 }
 
 void SessionController::setTopologyEdits(std::vector<topology::TopologyEdit> edits) {
   if (!engine_) {
     review_edits_ = std::move(edits);
-    if (review_computed_) emit topologyChanged(topology());
+    if (!review_computed_) return;
+    review_shown_ = std::make_shared<const topology::HybridMap>(topology::withEdits(*review_computed_, review_edits_));
+    emit topologyChanged(review_shown_);
     return;
   }
   engine_->setTopologyEdits(std::move(edits));
@@ -239,8 +245,7 @@ void SessionController::setTopologyEdits(std::vector<topology::TopologyEdit> edi
 
 std::shared_ptr<const topology::HybridMap> SessionController::topology() const {
   if (engine_) return engine_->topology();
-  if (review_computed_) return std::make_shared<const topology::HybridMap>(topology::withEdits(*review_computed_, review_edits_));
-  return nullptr;
+  return review_shown_;
 }
 
 people::FollowStatus SessionController::followStatus() const {

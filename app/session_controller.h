@@ -112,7 +112,8 @@ class SessionController : public QObject {
   void pollFastPath();
 
   std::unique_ptr<pipeline::SessionRecorder> recorder_;  ///< outlives nothing the engine uses
-  std::optional<topology::HybridMap> review_computed_;  ///< a reviewed session's map
+  /// A reviewed session's map as computed, and with her edits (made when either changes).
+  std::shared_ptr<const topology::HybridMap> review_computed_, review_shown_;
   std::vector<topology::TopologyEdit> review_edits_;
   std::unique_ptr<pipeline::Engine> engine_;
   QTimer cache_timer_;      ///< the results cache, every few seconds

@@ -59,8 +59,8 @@ class SessionSaving {
   }
   void finish(const pipeline::Engine& engine) {
     if (!recorder_) return;
+    recorder_->flush();  // the last cache covers the whole journal
     save(engine);
-    recorder_->flush();
     const auto st = recorder_->journalStats();
     std::printf("session:          %s (%llu records, %.1f MB)\n", recorder_->path().c_str(), st.records,
                 double(st.bytes) / 1e6);
@@ -68,11 +68,15 @@ class SessionSaving {
 
  private:
   void save(const pipeline::Engine& engine) {
+    // What the journal held before the snapshot: the cache never claims records it has not seen.
+    const std::int64_t covered = recorder_->store().lastSeq();
     const auto snapshot = engine.latestSnapshot();
     if (!snapshot || !snapshot->slam) return;
     auto results = exporting::resultsFromSlam(*snapshot->slam);
+    if (const auto computed = engine.computedTopology()) results.topology = *computed;
     results.title = title_;
-    if (auto s = recorder_->saveResults(results); !s) std::fprintf(stderr, "simulate: %s\n", s.error().message.c_str());
+    if (auto s = recorder_->saveResults(results, covered); !s)
+      std::fprintf(stderr, "simulate: %s\n", s.error().message.c_str());
   }
   std::unique_ptr<pipeline::SessionRecorder> recorder_;
   std::string title_;

@@ -9,13 +9,6 @@
 namespace cicerone::imaging {
 namespace {
 
-cv::Mat toCv(const Eigen::Matrix3d& H) {
-  cv::Mat m(3, 3, CV_64F);
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m.at<double>(r, c) = H(r, c);
-  return m;
-}
-
 // Offset of a peak from three samples of a parabola through them (in [-0.5, 0.5]).
 double parabolaPeak(float left, float centre, float right) {
   const double denominator = double(left) - 2.0 * centre + right;
@@ -33,7 +26,7 @@ HomographyFit refineByGuidedMatching(const GrayImage& from, const GrayImage& to,
     return none;
   try {
     const cv::Mat target = cvView(to);
-    const cv::Mat M = toCv(H);
+    const cv::Mat M = cvMatrix(H);
     cv::Mat warped, valid;
     cv::warpPerspective(cvView(from), warped, M, target.size(), cv::INTER_LINEAR,
                         cv::BORDER_CONSTANT);

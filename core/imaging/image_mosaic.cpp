@@ -5,15 +5,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/imaging/cv_image_view.h"
+
 namespace cicerone::imaging {
 namespace {
-
-cv::Mat toCv(const Eigen::Matrix3d& H) {
-  cv::Mat m(3, 3, CV_64F);
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m.at<double>(r, c) = H(r, c);
-  return m;
-}
 
 // Feathering weight: distance to the nearest border, so overlaps fade from one image to the next.
 cv::Mat featherWeight(cv::Size size) {
@@ -79,7 +74,7 @@ Result<MosaicSummary> writeMosaic(const std::vector<std::string>& paths,
   cv::Mat sum = cv::Mat::zeros(canvas, CV_32FC3);
   cv::Mat weightSum = cv::Mat::zeros(canvas, CV_32F);
   for (std::size_t k = 0; k < images.size(); ++k) {
-    const cv::Mat M = toCv(offset * toFirst[k]);
+    const cv::Mat M = cvMatrix(offset * toFirst[k]);
     cv::Mat warped, weight, imageF;
     images[k].convertTo(imageF, CV_32FC3);
     cv::warpPerspective(imageF, warped, M, canvas, cv::INTER_LINEAR, cv::BORDER_CONSTANT);

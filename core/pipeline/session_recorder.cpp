@@ -75,8 +75,8 @@ io::JournalWriterStats SessionRecorder::journalStats() const { return sink_->wri
 
 void SessionRecorder::flush() { sink_->writer()->flush(); }
 
-Status SessionRecorder::saveResults(const exporting::SessionResults& results) {
-  return exporting::saveResults(*store_, results, store_->lastSeq());
+Status SessionRecorder::saveResults(const exporting::SessionResults& results, std::int64_t covered) {
+  return exporting::saveResults(*store_, results, covered);
 }
 
 Status SessionRecorder::saveAs(const std::string& path) {

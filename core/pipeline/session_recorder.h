@@ -33,8 +33,9 @@ class SessionRecorder {
   io::SessionStore& store() { return *store_; }
   const std::string& path() const { return store_->path(); }
 
-  /// Caches the results, covering the journal so far.
-  Status saveResults(const exporting::SessionResults& results);
+  /// Caches the results, which cover the journal up to record `covered` (read lastSeq() of
+  /// store() before taking them).
+  Status saveResults(const exporting::SessionResults& results, std::int64_t covered);
   /// Everything journaled so far is on disk when this returns.
   void flush();
   /// Copies the session to a new file (SQLite's online backup) and records into that one from
