@@ -89,11 +89,31 @@ class SessionSaving {
   std::chrono::steady_clock::time_point last_;
 };
 
+void writeTraceRow(std::FILE* trace, const sensors::GroundTruth& truth, const people::FollowStatus& status,
+                   const people::PeopleFrame* frame, const sensors::LaserScan* scan) {
+  const sensors::GroundTruth::Person* curator = nullptr;
+  for (const auto& p : truth.people)
+    if (p.is_curator) curator = &p;
+  // The tracked target's distance from the true curator (map frame via the true robot pose).
+  double error = -1.0;
+  int seen = 0;
+  if (frame && scan) {
+    for (const auto& p : frame->people) seen += p.seen ? 1 : 0;
+    if (const auto* target = frame->find(status.target_id); target && curator)
+      error = ((truth.robot * scan->T_base_laser) * target->position_laser - curator->position).norm();
+  }
+  std::fprintf(trace, "%.2f,%.3f,%.3f,%.4f,%.3f,%.3f,%s,%d,%.3f,%.3f,%d,%.3f\n", truth.timestamp,
+               truth.robot.x(), truth.robot.y(), truth.robot.theta(), curator ? curator->position.x() : 0.0,
+               curator ? curator->position.y() : 0.0, people::followStateName(status.state), status.target_id,
+               status.distance, status.bearing, seen, error);
+}
+
 /// A whole guided tour with FOLLOW, stepped in lock-step with the engine (every message is
 /// processed before the simulator steps on), so a run is deterministic and as fast as the CPU.
 int runFollowTour(sim::World world, sim::SimulatorOptions options, double duration,
                   const QString& report_path, double follow_distance,
-                  const QString& record_path, bool ham, const QString& session_path, bool journal_progress) {
+                  const QString& record_path, bool ham, const QString& session_path, bool journal_progress,
+                  const QString& trace_path) {
   // --record: the tour as a CARMEN log (FLASER + ODOM) and the people's true legs beside it.
   std::FILE* log = nullptr;
   std::FILE* truth_csv = nullptr;
@@ -107,6 +127,17 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
     std::fprintf(log, "# Cicerone simulator recording: world %s; people in %s.truth.csv\n",
                  world.name.c_str(), qPrintable(record_path));
     std::fprintf(truth_csv, "timestamp,person_id,x,y,left_x,left_y,right_x,right_y\n");
+  }
+  // --trace: one CSV row per ground-truth step, to see why FOLLOW did what it did.
+  std::FILE* trace = nullptr;
+  if (!trace_path.isEmpty()) {
+    trace = std::fopen(qPrintable(trace_path), "w");
+    if (!trace) {
+      std::fprintf(stderr, "simulate: cannot write %s\n", qPrintable(trace_path));
+      return 1;
+    }
+    std::fprintf(trace, "t,robot_x,robot_y,robot_theta,curator_x,curator_y,state,target,distance,bearing,"
+                        "people_seen,curator_track_error\n");
   }
   geometry::Pose2 odometry_pose;
   pipeline::EngineOptions engine_options;
@@ -195,6 +226,8 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
       const bool same_time = frame && scan && std::abs(frame->timestamp - truth->timestamp) < 1e-6;
       report.add(*truth, engine.followStatus(), same_time ? frame.get() : nullptr,
                  same_time ? scan.get() : nullptr);
+      if (trace) writeTraceRow(trace, *truth, engine.followStatus(), same_time ? frame.get() : nullptr,
+                               same_time ? scan.get() : nullptr);
     }
     session.maybeSave(engine);
     if (simulator.tourFinished() && finished_at < 0) finished_at = simulator.time();
@@ -206,6 +239,7 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
   session.finish(engine);
   engine.stop();
   if (log) std::fclose(log);
+  if (trace) std::fclose(trace);
   if (truth_csv) std::fclose(truth_csv);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   QJsonObject json = report.toJson(wall, finished_at >= 0);
@@ -254,6 +288,9 @@ int runSimulate(const QStringList& args) {
                     "journal, the curator's commands and the cached map.", "file"});
   parser.addOption({"journal-progress", "With --session: print what the journal has taken every "
                     "0.1 s (for the crash test)."});
+  parser.addOption({"trace", "With --follow: write one CSV row per ground-truth step (robot and "
+                    "curator, FOLLOW's state and target, the target's distance from the true curator).",
+                    "file"});
   parser.addOption({"distance", "With --follow: distance kept to the curator (1-2.5 m).", "m", "1.5"});
   parser.addOption({"curator-waits", "With --follow: the curator waits while the robot is farther "
                     "than this behind her (m; 0 = never).", "m", "2.3"});
@@ -299,7 +336,7 @@ int runSimulate(const QStringList& args) {
     const double limit = parser.isSet("duration") ? duration : 1800.0;
     return runFollowTour(std::move(world.value()), o, limit, parser.value("report"),
                          parser.value("distance").toDouble(), parser.value("record"), ham,
-                         parser.value("session"), parser.isSet("journal-progress"));
+                         parser.value("session"), parser.isSet("journal-progress"), parser.value("trace"));
   }
   pipeline::EngineOptions engine_options;
   engine_options.mapping_overflow = pipeline::OverflowPolicy::Block;

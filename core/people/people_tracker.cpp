@@ -16,12 +16,17 @@ struct Pairing {
 }  // namespace
 
 PeopleTracker::PeopleTracker(PeopleTrackerOptions options)
-    : options_(options), detector_(options.detector), clutter_(options.clutter), heading_(options.heading) {}
+    : options_(options),
+      detector_(options.detector),
+      clutter_(options.clutter),
+      returns_(options.returns),
+      heading_(options.heading) {}
 
 void PeopleTracker::reset() {
   tracks_.clear();
   lost_.clear();
   clutter_.clear();
+  returns_.clear();
   heading_.reset();
   frame_ = {};
   has_time_ = false;
@@ -107,12 +112,25 @@ double PeopleTracker::reidDistance(const Eigen::Vector2d& p, const Eigen::Vector
   return std::min((p - predicted).norm(), (p - position).norm()) / radius;
 }
 
+bool PeopleTracker::wasThereBefore(const Track& tr, double since, const Eigen::Vector2d& her,
+                                   double t) const {
+  if (tr.leg_count == 0) return false;
+  for (int l = 0; l < tr.leg_count; ++l) {
+    const Eigen::Vector2d& leg = tr.legs[size_t(l)];
+    if ((leg - her).norm() <= options_.reid_not_there_before) return false;
+    // A small margin: the scan that last saw her may also be the first to hit the place.
+    if (returns_.heldSince(leg, t) >= since - 0.3) return false;
+  }
+  return true;
+}
+
 int PeopleTracker::reidentify(const Track& tr, double t) {
   const Eigen::Vector2d p = tr.kf.position();
   double best = 1.0;
   int best_lost = -1, best_track = -1;
   for (int k = 0; k < int(lost_.size()); ++k) {
     const LostPerson& l = lost_[size_t(k)];
+    if (wasThereBefore(tr, l.last_seen, l.position, t)) continue;
     const double d = reidDistance(p, l.position, l.velocity, l.last_seen, t);
     if (d < best) best = d, best_lost = k, best_track = -1;
   }
@@ -121,6 +139,7 @@ int PeopleTracker::reidentify(const Track& tr, double t) {
   for (int k = 0; k < int(tracks_.size()); ++k) {
     const Track& o = tracks_[size_t(k)];
     if (o.id == 0 || o.seen || &o == &tr) continue;
+    if (wasThereBefore(tr, o.last_seen, o.seen_position, t)) continue;
     const double d = reidDistance(p, o.seen_position, o.seen_velocity, o.last_seen, t);
     if (d < best) best = d, best_track = k, best_lost = -1;
   }
@@ -219,6 +238,7 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
   frame_.T_odom_laser = T_odom_base * scan.T_base_laser;
   if (options_.refine_heading) frame_.T_odom_laser = heading_.refine(scan, frame_.T_odom_laser);
   T_laser_odom_ = frame_.T_odom_laser.inverse();
+  returns_.observe(scan, frame_.T_odom_laser);
   scan_ = &scan;
   detector_.detect(scan, frame_.candidates);
   candidates_odom_.resize(frame_.candidates.size());
@@ -305,7 +325,10 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
     tracks_.push_back(std::move(tr));
   }
 
-  if (std::fmod(t, 5.0) < 0.1) clutter_.expire(t);  // now and then: it is a linear sweep
+  if (std::fmod(t, 5.0) < 0.1) {  // now and then: they are linear sweeps
+    clutter_.expire(t);
+    returns_.expire(t);
+  }
   // Deaths, then duplicates (one person split in two tracks): the older identity survives.
   // Confirmed people unseen for too long are lost, but remembered for re-identification.
   for (Track& tr : tracks_) {
@@ -327,7 +350,9 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
     }
     lost_.push_back({tr.id, tr.seen_position, tr.seen_velocity, tr.last_seen});
   }
-  std::erase_if(lost_, [&](const LostPerson& l) { return t - l.last_seen > options_.reid_time; });
+  std::erase_if(lost_, [&](const LostPerson& l) {
+    return l.id != held_id_ && t - l.last_seen > options_.reid_time;
+  });
   std::erase_if(tracks_, [&](const Track& tr) {
     return tr.last_seen == -1e300 ||
            t - tr.last_seen > (tr.id > 0 ? options_.occlusion_timeout : options_.tentative_timeout);

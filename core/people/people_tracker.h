@@ -8,6 +8,7 @@
 #include "core/people/kalman_track.h"
 #include "core/people/leg_detector.h"
 #include "core/people/people_frame.h"
+#include "core/people/persistent_returns.h"
 #include "core/people/static_clutter_map.h"
 #include "core/people/vacated_space.h"
 #include "core/sensors/laser_scan.h"
@@ -58,6 +59,11 @@ struct PeopleTrackerOptions {
   /// Scans that must see a candidate before it takes a lost identity without walking first
   /// (she may stand and wait for the robot).
   int reacquire_hits = 3;
+  /// A track whose legs stand where the laser has had returns since before she was last seen,
+  /// farther than this from where she was (m), never takes her identity: it was there while she
+  /// was elsewhere (a pedestal's corner, a chair). See PersistentReturns.
+  double reid_not_there_before = 0.5;
+  PersistentReturnsOptions returns;
   /// Correct odometry's heading by aligning consecutive scans (wheel slip while turning).
   bool refine_heading = true;
   HeadingRefinerOptions heading;
@@ -78,6 +84,10 @@ class PeopleTracker {
   const PeopleFrame& update(const sensors::LaserScan& scan, const geometry::Pose2& T_odom_base);
   const PeopleFrame& frame() const { return frame_; }
   void reset();
+  /// Keeps identity `id` (0: none) remembered for re-identification however long she is unseen,
+  /// until called again: while the robot looks around at a node she is out of the laser's view
+  /// for longer than reid_time, and FOLLOW must find her as herself afterwards.
+  void holdIdentity(int id) { held_id_ = id; }
   const PeopleTrackerOptions& options() const { return options_; }
   const StaticClutterMap& clutter() const { return clutter_; }
 
@@ -112,6 +122,9 @@ class PeopleTracker {
   void associate(bool confirmed_pass, double t);
   void confirm(Track& track, double t);
   double gateOf(const Track& track) const;
+  /// True when every leg of `track` stands where returns began before `since` (she was last
+  /// seen then, at `her`) and away from her: something already there, not her.
+  bool wasThereBefore(const Track& track, double since, const Eigen::Vector2d& her, double t) const;
   bool leftAPlaceEmpty(const Track& track) const;
   /// The identity a newly confirmed track takes over (0: none), removed from the lost list or
   /// from the coasting track that held it.
@@ -127,6 +140,8 @@ class PeopleTracker {
   std::vector<Track> tracks_;
   std::vector<LostPerson> lost_;
   StaticClutterMap clutter_;
+  PersistentReturns returns_;
+  int held_id_ = 0;
   HeadingRefiner heading_;
   std::vector<Eigen::Vector2d> candidates_odom_;
   const sensors::LaserScan* scan_ = nullptr;  ///< the scan being processed, during update()

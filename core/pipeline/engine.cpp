@@ -8,10 +8,9 @@
 namespace cicerone::pipeline {
 
 namespace {
-// After a look-around: for this long (s), a lost FOLLOW takes the person nearest to where the
-// curator stood, within this radius (m).
+// After a look-around: for this long (s) the tracker still holds the curator's identity for
+// re-identification, however long she has been out of view.
 constexpr double kReacquireSeconds = 8.0;
-constexpr double kReacquireRadius = 1.5;
 }  // namespace
 
 using Clock = std::chrono::steady_clock;
@@ -105,7 +104,6 @@ void Engine::push(sensors::Message message) {
   if (journal_) journal_->record(item);
   bool for_workers = false;
   bool for_tracking = false;  // the sonar ring: obstacle avoidance only
-  std::shared_ptr<const sensors::LaserScan> new_scan;
   std::shared_ptr<const sensors::CameraFrame> new_image;
   {
     std::lock_guard lock(latest_mutex_);
@@ -116,7 +114,6 @@ void Engine::push(sensors::Message message) {
           if constexpr (std::is_same_v<T, sensors::LaserScan>) {
             // Aliasing constructor: the scan lives inside the shared message, no copy.
             latest_scan_ = std::shared_ptr<const sensors::LaserScan>(item, &v);
-            new_scan = latest_scan_;
             scan_rate_.tick(t);
             for_workers = true;
           } else if constexpr (std::is_same_v<T, sensors::Odometry>) {
@@ -142,14 +139,9 @@ void Engine::push(sensors::Message message) {
         },
         *item);
   }
-  if (new_scan || new_image) {
-    // The look-around keeps the newest scan and image for its next stop.
-    std::lock_guard lock(control_mutex_);
-    if (look_around_.active()) {
-      if (new_scan) look_around_.onScan(new_scan);
-      if (new_image) look_around_.onImage(new_image);
-    }
-  }
+  // Images go through the tracking thread too: the look-around there takes scans, images and
+  // odometry in the order they came, so that a lock-step run is the same every time.
+  if (new_image) for_tracking = true;
   if (for_workers) {
     tracking_queue_.push(item);
     mapping_queue_.push(std::move(item));
@@ -220,6 +212,23 @@ void Engine::trackingLoop() {
     }
     last_message_wall = Clock::now();
     tracking_.process(**item);
+    {
+      // The look-around keeps the newest scan and image for its next stop.
+      std::lock_guard lock(control_mutex_);
+      std::visit(
+          [&](const auto& v) {
+            using T = std::decay_t<decltype(v)>;
+            if constexpr (std::is_same_v<T, sensors::LaserScan>) {
+              if (v.has_odometry_pose) control_odometry_ = v.odometry_pose;  // CARMEN logs
+              if (look_around_.active()) look_around_.onScan(std::shared_ptr<const sensors::LaserScan>(*item, &v));
+            } else if constexpr (std::is_same_v<T, sensors::CameraFrame>) {
+              if (look_around_.active()) look_around_.onImage(std::shared_ptr<const sensors::CameraFrame>(*item, &v));
+            } else if constexpr (std::is_same_v<T, sensors::Odometry>) {
+              control_odometry_ = v.pose;
+            }
+          },
+          **item);
+    }
     control(sensors::timestampOf(**item));
     tracking_queue_.done();
   }
@@ -261,26 +270,18 @@ void Engine::control(double t) {
   tracking_.commandSent(cmd);
 }
 
-geometry::Pose2 Engine::currentOdometryPose() const {
-  std::lock_guard lock(latest_mutex_);
-  if (latest_odometry_) return latest_odometry_->pose;
-  if (latest_scan_ && latest_scan_->has_odometry_pose) return latest_scan_->odometry_pose;  // CARMEN
-  return {};
-}
 
 void Engine::startLookAround(int node_id, double t) {
-  // Where she stood, so that FOLLOW finds her again after the turn (the tracker may lose her
-  // while she is behind the robot).
-  std::optional<Eigen::Vector2d> curator;
-  if (const auto frame = tracking_.latestFrame())
-    if (const auto* p = frame->find(tracking_.followStatus().target_id)) curator = p->position;
-  const geometry::Pose2 pose = currentOdometryPose();
+  // She is out of the laser's view for most of the turn: the tracker keeps her identity until
+  // she is seen again, so that FOLLOW goes on with her, not with whoever stands nearest.
+  held_target_ = tracking_.followStatus().target_id;
+  tracking_.holdIdentity(held_target_);
+  const geometry::Pose2 pose = control_odometry_;
   if (look_around_.active()) {
     look_around_.abort();  // a newer node: the older one keeps the views it has
     if (auto done = look_around_.takeFinished()) guidance_.attachViews(done->first, std::move(done->second));
   }
   look_around_.start(node_id, t, pose);
-  curator_before_look_around_ = curator;
   guidance_.setLookingAround(true);
 }
 
@@ -290,30 +291,20 @@ bool Engine::lookAroundCommand(double t, sensors::VelocityCommand& want) {
   if (pending_look_around_ && t > pending_look_around_->second)
     startLookAround(std::exchange(pending_look_around_, std::nullopt)->first, t);
   if (look_around_.active()) {
-    want = look_around_.update(t, currentOdometryPose());
+    want = look_around_.update(t, control_odometry_);
   }
   if (auto done = look_around_.takeFinished()) {
     guidance_.attachViews(done->first, std::move(done->second));
     guidance_.setLookingAround(false);
     reacquire_until_ = t + kReacquireSeconds;
   }
-  // FOLLOW goes on with her: while she is lost after the turn, the person nearest to where
-  // she stood, if one is near it (she may have stepped on while the robot looked around).
-  if (curator_before_look_around_ && !look_around_.active()) {
+  // Her identity is held until FOLLOW sees her again, or for kReacquireSeconds after the turn.
+  if (held_target_ != 0 && !look_around_.active()) {
     const auto status = tracking_.followStatus();
-    const bool lost = status.state == people::FollowState::Waiting ||
-                      status.state == people::FollowState::Searching;
-    if (t > reacquire_until_ || status.state == people::FollowState::Off) {
-      curator_before_look_around_.reset();
-    } else if (const auto frame = tracking_.latestFrame(); frame && lost) {
-      const people::TrackedPerson* best = nullptr;
-      auto far = [&](const people::TrackedPerson& p) { return (p.position - *curator_before_look_around_).norm(); };
-      for (const auto& p : frame->people)
-        if (p.seen && far(p) < kReacquireRadius && (!best || far(p) < far(*best))) best = &p;
-      if (best) {
-        tracking_.selectTarget(best->id);
-        curator_before_look_around_.reset();
-      }
+    if (t > reacquire_until_ || status.state != people::FollowState::Waiting ||
+        status.target_id != held_target_) {
+      held_target_ = 0;
+      tracking_.holdIdentity(0);
     }
   }
   return look_around_.active();

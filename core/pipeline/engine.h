@@ -118,8 +118,6 @@ class Engine {
   /// command, and does what is due when it is over. False when it is not under way.
   bool lookAroundCommand(double t, sensors::VelocityCommand& want);
   void startLookAround(int node_id, double t);
-  /// The newest odometry pose: wheel odometry, else the one a log recorded with its scan.
-  geometry::Pose2 currentOdometryPose() const;
   bool accept(const sensors::Message& m);
   /// Journals what the curator said, stamped with the source time.
   void journalCuratorEvent(sensors::CuratorEvent event);
@@ -159,7 +157,10 @@ class Engine {
   std::atomic<bool> emergency_stop_{false};
   sensors::VelocityCommand last_command_;
   topology::LookAround look_around_;
-  std::optional<Eigen::Vector2d> curator_before_look_around_;  ///< tracker frame
+  /// The base's odometry pose as the tracking thread has seen it (messages in order; the
+  /// look-around steers by it). Guarded by control_mutex_.
+  geometry::Pose2 control_odometry_;
+  int held_target_ = 0;  ///< FOLLOW's target, whose identity the tracker holds after a look-around
   double reacquire_until_ = 0.0;
   /// A new U-node's id and its scan's time, from the mapping thread.
   std::optional<std::pair<int, double>> pending_look_around_;

@@ -60,6 +60,11 @@ void TrackingWorker::selectTarget(int id) {
   follow_.selectTarget(id);
 }
 
+void TrackingWorker::holdIdentity(int id) {
+  std::lock_guard lock(mutex_);
+  tracker_.holdIdentity(id);
+}
+
 void TrackingWorker::setEmergencyStop(bool engaged) {
   std::lock_guard lock(mutex_);
   follow_.setEmergencyStop(engaged);

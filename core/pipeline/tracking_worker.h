@@ -30,6 +30,8 @@ class TrackingWorker {
 
   void setFollow(bool engaged);
   void selectTarget(int id);
+  /// See PeopleTracker::holdIdentity.
+  void holdIdentity(int id);
   void setEmergencyStop(bool engaged);
 
   std::shared_ptr<const people::PeopleFrame> latestFrame() const;

@@ -73,6 +73,12 @@ set_tests_properties(cli.simulate_ham_museum PROPERTIES
   PASS_REGULAR_EXPRESSION "tour finished[^\n]*\n.*U-nodes: +7, [^\n]*\nR-nodes:[^\n]*\nspacing:[^\n]*. 0 not allowed by the rules\nturns > 20 deg: +[0-9]+, 0 without a node[^\n]*\nlook-around: +7 of 7 U-nodes with all 8 views, 56 images"
   TIMEOUT 180 DISABLED TRUE)
 
+# The guided tour is the same every time: the look-around and FOLLOW take messages in order.
+add_test(NAME cli.simulate_ham_repeatable
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:cicerone-cli> -DOUT=${CICERONE_ARTIFACTS_DIR}
+          -P ${PROJECT_SOURCE_DIR}/tests/tools/repeatable_run.cmake)
+set_tests_properties(cli.simulate_ham_repeatable PROPERTIES TIMEOUT 300)
+
 # Sessions (#8): kill -9 in the middle of a recorded guided tour, five times; each reopened
 # session holds everything handed to the journal more than 1 s before the kill.
 add_test(NAME cli.session_crash

@@ -52,3 +52,24 @@ TEST(Reidentification, SomeoneFarFromWhereSheVanishedIsNotHer) {
   for (int k = 0; k < 10; ++k, t += 0.1) tracker.update(syntheticScan(legsAt(1.5, -1.5), 5.0, t), {});
   EXPECT_EQ(idNear(tracker.frame(), 1.5, -1.5), 0);
 }
+
+TEST(Reidentification, AHeldIdentityOutlastsTheReidentificationTime) {
+  // The robot looks around at a node: she is out of view for longer than reid_time (10 s).
+  for (const bool held : {false, true}) {
+    PeopleTracker tracker;
+    double t = 0.0;
+    double y = -0.6;
+    for (; t < 1.5; t += 0.1, y += 0.08) tracker.update(syntheticScan(legsAt(2.5, y), 5.0, t), {});
+    const int id = idNear(tracker.frame(), 2.5, y - 0.08);
+    ASSERT_GT(id, 0);
+    if (held) tracker.holdIdentity(id);
+    for (; t < 14.0; t += 0.1) tracker.update(syntheticScan({}, 5.0, t), {});
+    int again = 0;
+    for (int k = 0; k < 6 && !again; ++k, t += 0.1)
+      again = idNear(tracker.update(syntheticScan(legsAt(2.5, y), 5.0, t), {}), 2.5, y);
+    if (held)
+      EXPECT_EQ(again, id);
+    else
+      EXPECT_NE(again, id) << "without the hold she is forgotten after reid_time";
+  }
+}

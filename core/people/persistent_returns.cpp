@@ -1,0 +1,40 @@
+#include "core/people/persistent_returns.h"
+
+#include <cmath>
+#include <limits>
+
+namespace cicerone::people {
+
+std::int64_t PersistentReturns::keyOf(const Eigen::Vector2d& p) const {
+  const auto ix = std::int64_t(std::floor(p.x() / options_.cell));
+  const auto iy = std::int64_t(std::floor(p.y() / options_.cell));
+  return (ix << 32) ^ std::int64_t(std::uint32_t(iy));
+}
+
+void PersistentReturns::observe(const sensors::LaserScan& scan, const geometry::Pose2& T_odom_laser) {
+  const double t = scan.timestamp;
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    const float r = scan.ranges[i];
+    if (!std::isfinite(r) || r <= scan.range_min || r >= scan.range_max) continue;
+    const double a = scan.angle(i), d = double(r) + options_.depth;
+    const Eigen::Vector2d p = T_odom_laser * Eigen::Vector2d(d * std::cos(a), d * std::sin(a));
+    auto [it, inserted] = cells_.try_emplace(keyOf(p), Cell{t, t});
+    if (inserted) continue;
+    Cell& c = it->second;
+    if (t - c.last > options_.max_gap) c.first = t;  // a new streak
+    c.last = t;
+  }
+}
+
+double PersistentReturns::heldSince(const Eigen::Vector2d& p, double t) const {
+  const auto it = cells_.find(keyOf(p));
+  if (it == cells_.end() || t - it->second.last > options_.max_gap)
+    return std::numeric_limits<double>::infinity();
+  return it->second.first;
+}
+
+void PersistentReturns::expire(double t) {
+  std::erase_if(cells_, [&](const auto& kv) { return t - kv.second.last > options_.memory; });
+}
+
+}  // namespace cicerone::people
