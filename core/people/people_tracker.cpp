@@ -56,6 +56,7 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
     for (int c = 0; c < int(candidates_odom_.size()); ++c) {
       if (owner_[size_t(c)] >= 0) continue;
       if (static_[size_t(c)]) continue;
+      if (confirmed_pass && predatesHerThere(tr, c, t)) continue;
       const double d = (candidates_odom_[size_t(c)] - p).norm();
       if (d < gate) pairs.push_back({k, c, d});
     }
@@ -122,6 +123,16 @@ bool PeopleTracker::wasThereBefore(const Track& tr, double since, const Eigen::V
     if (returns_.heldSince(leg, t) >= since - 0.3) return false;
   }
   return true;
+}
+
+bool PeopleTracker::predatesHerThere(const Track& tr, int c, double t) const {
+  const double since = candidate_since_[size_t(c)];
+  if (!(t - since >= options_.older_than_her) || tr.path.empty()) return false;
+  // Where she was when the place began returning (or, for a younger track, when it was born).
+  const auto at = std::find_if(tr.path.begin(), tr.path.end(), [&](const auto& s) { return s.first >= since; });
+  if (at == tr.path.end()) return false;
+  const bool veto = (at->second - candidates_odom_[size_t(c)]).norm() > options_.elsewhere;
+  return veto;
 }
 
 int PeopleTracker::reidentify(const Track& tr, double t) {
@@ -245,6 +256,10 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
   for (size_t c = 0; c < frame_.candidates.size(); ++c)
     candidates_odom_[c] = frame_.T_odom_laser * frame_.candidates[c].position;
   owner_.assign(frame_.candidates.size(), -1);
+  candidate_since_.resize(frame_.candidates.size());
+  for (size_t c = 0; c < frame_.candidates.size(); ++c)
+    candidate_since_[c] = returns_.intervalHeldSince(scan, frame_.T_odom_laser, frame_.candidates[c].first_beam,
+                                                     frame_.candidates[c].last_beam);
 
   for (Track& tr : tracks_) {
     tr.kf.predict(dt, options_.accel_sigma);
@@ -280,6 +295,8 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
     tr.last_seen = t;
     ++tr.hits;
     tr.history.push_back({t, z, tr.legs, tr.leg_count});
+    if (tr.path.empty() || t - tr.path.back().first >= options_.path_step) tr.path.emplace_back(t, tr.kf.position());
+    while (!tr.path.empty() && t - tr.path.front().first > options_.path_memory) tr.path.pop_front();
     while (tr.history.size() > 2 && t - tr.history[1].t >= options_.motion_window)
       tr.history.pop_front();
     confirm(tr, t);

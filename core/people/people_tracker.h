@@ -64,6 +64,14 @@ struct PeopleTrackerOptions {
   /// was elsewhere (a pedestal's corner, a chair). See PersistentReturns.
   double reid_not_there_before = 0.5;
   PersistentReturnsOptions returns;
+  /// A confirmed person never takes a leg-shaped return whose place has been returning steadily
+  /// for at least this long (s) and was farther than `elsewhere` from her when it began: the
+  /// door jamb she walks past was there before she came near it. (Another walker's legs may
+  /// have crossed the place a moment before hers: hence the long streak and the wide margin.)
+  double older_than_her = 2.0;
+  double elsewhere = 1.0;  ///< m from the return's place that makes her "elsewhere" then
+  double path_step = 0.25;    ///< s between remembered positions of a track
+  double path_memory = 15.0;  ///< s of them kept
   /// Correct odometry's heading by aligning consecutive scans (wheel slip while turning).
   bool refine_heading = true;
   HeadingRefinerOptions heading;
@@ -111,6 +119,9 @@ class PeopleTracker {
     std::deque<Sample> history;  ///< measurements within the motion window
     Eigen::Vector2d seen_position = Eigen::Vector2d::Zero();  ///< filter state at last_seen
     Eigen::Vector2d seen_velocity = Eigen::Vector2d::Zero();
+    /// Where it was, every path_step seconds over the last path_memory: to tell whether a
+    /// place that has been returning the laser for a while was hers then.
+    std::deque<std::pair<double, Eigen::Vector2d>> path;
     double confirmed_at = 0.0;  ///< when it became a person
     Eigen::Vector2d confirmed_position = Eigen::Vector2d::Zero();
   };
@@ -125,6 +136,9 @@ class PeopleTracker {
   /// True when every leg of `track` stands where returns began before `since` (she was last
   /// seen then, at `her`) and away from her: something already there, not her.
   bool wasThereBefore(const Track& track, double since, const Eigen::Vector2d& her, double t) const;
+  /// True when candidate c's place began returning while `track` was elsewhere (see
+  /// older_than_her).
+  bool predatesHerThere(const Track& track, int c, double t) const;
   bool leftAPlaceEmpty(const Track& track) const;
   /// The identity a newly confirmed track takes over (0: none), removed from the lost list or
   /// from the coasting track that held it.
@@ -149,6 +163,7 @@ class PeopleTracker {
   mutable std::vector<Eigen::Vector2d> own_legs_scratch_;
   std::vector<int> owner_;    ///< per candidate: index into tracks_, or -1
   std::vector<bool> static_;  ///< per candidate: on static clutter
+  std::vector<double> candidate_since_;  ///< per candidate: PersistentReturns::intervalHeldSince
   double last_time_ = 0.0;
   bool has_time_ = false;
   int next_key_ = 1;

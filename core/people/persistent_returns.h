@@ -15,6 +15,9 @@ struct PersistentReturnsOptions {
   /// keeps a place out of view. (Beams passing through a cell do not end its streak: tracing
   /// every beam would cost more than the whole tracker.)
   double max_gap = 14.0;
+  /// s without a return that still continues a cell's *steady* streak (legs flicker, someone
+  /// may pass in front for a moment).
+  double steady_gap = 1.0;
   double depth = 0.05;   ///< m a return is pushed along its beam: about a leg's radius, so the
                          ///< cell is that of the object's centre, where the leg detector puts it
   double memory = 20.0;  ///< s a cell is remembered after its last return
@@ -32,15 +35,22 @@ class PersistentReturns {
   /// Start of the current streak of returns at p (its cell), or +infinity when p returned nothing
   /// in the last max_gap seconds before t.
   double heldSince(const Eigen::Vector2d& p, double t) const;
+  /// The newest steady-streak start among beams [first, last] of `scan` (taken at
+  /// T_odom_laser): since when every part of that leg-shaped interval has been returning.
+  double intervalHeldSince(const sensors::LaserScan& scan, const geometry::Pose2& T_odom_laser,
+                           int first, int last) const;
   void expire(double t);
   void clear() { cells_.clear(); }
 
  private:
   struct Cell {
     double first = 0.0;
+    double first_steady = 0.0;
     double last = 0.0;
   };
   std::int64_t keyOf(const Eigen::Vector2d& p) const;
+  Eigen::Vector2d placeOf(const sensors::LaserScan& scan, const geometry::Pose2& T_odom_laser,
+                          size_t beam) const;
   PersistentReturnsOptions options_;
   std::unordered_map<std::int64_t, Cell> cells_;
 };
