@@ -64,6 +64,13 @@ MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), scene_(new QGraph
   ground_truth_item_ = new QGraphicsPathItem;
   ground_truth_item_->setPen(gt_pen);
   layerGroup(Layer::GroundTruth)->addToGroup(ground_truth_item_);
+  // Wide and translucent, under the plan's walls: it marks the wall, it does not hide it.
+  QPen missing_pen(QColor(255, 140, 0, 150), 9.0, Qt::SolidLine, Qt::FlatCap);
+  missing_pen.setCosmetic(true);
+  missing_texture_item_ = new QGraphicsPathItem;
+  missing_texture_item_->setPen(missing_pen);
+  missing_texture_item_->setToolTip(tr("No camera texture here yet: drive along this wall again"));
+  layerGroup(Layer::MissingTexture)->addToGroup(missing_texture_item_);
 
   slam_layer_ = std::make_unique<SlamMapLayer>(SlamMapLayer::Groups{
       layerGroup(Layer::Occupancy), layerGroup(Layer::OccupancyWalls), layerGroup(Layer::SubmapOutlines),
@@ -184,6 +191,16 @@ void MapCanvas::setGroundTruthWalls(const std::vector<geometry::Segment2>& walls
     path.lineTo(w.b.x(), w.b.y());
   }
   ground_truth_item_->setPath(path);
+}
+
+void MapCanvas::setMissingTexture(const std::vector<geometry::Segment2>& stretches) {
+  QPainterPath path;
+  for (const auto& w : stretches) {
+    path.moveTo(w.a.x(), w.a.y());
+    path.lineTo(w.b.x(), w.b.y());
+  }
+  missing_texture_item_->setPath(path);
+  missing_texture_count_ = stretches.size();
 }
 
 QRectF MapCanvas::visibleLayersBounds() const {

@@ -36,6 +36,7 @@ class MapCanvas : public QGraphicsView {
     Trajectory,      ///< odometry trajectory
     SlamTrajectory,  ///< optimised trajectory
     LoopClosures,
+    MissingTexture,  ///< stretches of wall the camera has not textured yet: drive there again
     FloorPlan,       ///< the vector floor plan, editable
     Nodes,           ///< the guided session's U-nodes and edges
     Robot,
@@ -49,6 +50,10 @@ class MapCanvas : public QGraphicsView {
   void showSnapshot(const pipeline::Snapshot& snapshot);
   /// Walls known to be true (simulator), in the frame the map is drawn in.
   void setGroundTruthWalls(const std::vector<geometry::Segment2>& walls);
+  /// Stretches of wall (map frame) that have no camera texture yet; drawn as a wide orange band
+  /// along them, so that the curator sees where to drive the robot again.
+  void setMissingTexture(const std::vector<geometry::Segment2>& stretches);
+  std::size_t missingTextureStretches() const { return missing_texture_count_; }
   void setLayerVisible(Layer layer, bool visible);
   bool isLayerVisible(Layer layer) const;
   void clearMap();
@@ -98,6 +103,8 @@ class MapCanvas : public QGraphicsView {
   PointChunkItem* tail_chunk_ = nullptr;
   QGraphicsPathItem* trajectory_item_ = nullptr;
   QGraphicsPathItem* ground_truth_item_ = nullptr;
+  QGraphicsPathItem* missing_texture_item_ = nullptr;
+  std::size_t missing_texture_count_ = 0;
   RobotItem* robot_item_ = nullptr;
   TopologyItem* topology_item_ = nullptr;
   FloorPlanItem* floor_plan_item_ = nullptr;

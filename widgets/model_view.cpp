@@ -36,11 +36,14 @@
 #include <cstring>
 #include <vector>
 
+#include "core/modeling/floor_plan.h"
 #include "core/geometry/pose2.h"
 #include "core/sim/texture.h"
 #include "core/sim/world.h"
 #include "core/topology/hybrid_map.h"
 #include "widgets/plan_model_layer.h"
+#include "widgets/textured_walls_layer.h"
+#include "widgets/vtk_texture.h"
 #include "widgets/vtk_widget.h"
 
 namespace cicerone::widgets {
@@ -74,31 +77,6 @@ vtkStandardNewMacro(SiteInteractorStyle);
 
 void setColour(vtkProperty* p, unsigned rgb) {
   p->SetColor(((rgb >> 16) & 0xff) / 255.0, ((rgb >> 8) & 0xff) / 255.0, (rgb & 0xff) / 255.0);
-}
-
-vtkSmartPointer<vtkTexture> makeTexture(const sensors::RgbImage& image) {
-  vtkNew<vtkUnsignedCharArray> scalars;
-  scalars->SetNumberOfComponents(3);
-  scalars->SetNumberOfTuples(vtkIdType(image.width) * image.height);
-  // RgbImage rows run top to bottom, VTK images bottom to top.
-  const size_t stride = size_t(image.width) * 3;
-  for (int y = 0; y < image.height; ++y) {
-    std::memcpy(scalars->GetPointer(vtkIdType(y) * vtkIdType(stride)), image.row(image.height - 1 - y),
-                stride);
-  }
-  vtkNew<vtkImageData> data;
-  data->SetDimensions(image.width, image.height, 1);
-  data->GetPointData()->SetScalars(scalars);
-  auto texture = vtkSmartPointer<vtkTexture>::New();
-  texture->SetInputData(data);
-  texture->InterpolateOn();
-  texture->MipmapOn();  // walls are seen at grazing angles from afar
-  // VTK's default 4x anisotropic filtering doubled the museum's frame time on the software
-  // renderer (10.8 → 7.1 ms per frame at 900×600); trilinear mipmaps alone keep walls calm.
-  texture->SetMaximumAnisotropicFiltering(1.0f);
-  texture->RepeatOff();
-  texture->EdgeClampOn();
-  return texture;
 }
 
 // One wall segment as a vertical quad from z = 0 to `height`, texture u along the segment.
@@ -173,6 +151,9 @@ struct ModelView::Impl {
   VtkWidget* view = nullptr;
   vtkNew<SiteInteractorStyle> style;
   std::unique_ptr<PlanModelLayer> plan;
+  std::unique_ptr<TexturedWallsLayer> textured;
+  std::unique_ptr<modeling::FloorPlan> last_plan;
+  std::vector<WallFaceImage> wall_faces;
   // Picking: a left press and release within a few pixels is a click, not an orbit.
   vtkNew<vtkCallbackCommand> click_observer;
   int press_at[2] = {0, 0};
@@ -259,6 +240,7 @@ ModelView::ModelView(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   impl_->robot->VisibilityOff();
   renderer->AddActor(impl_->robot);
   impl_->plan = std::make_unique<PlanModelLayer>(renderer);
+  impl_->textured = std::make_unique<TexturedWallsLayer>(renderer, impl_->plan->mapToWorldTransform());
   impl_->picked = [this](int id) { emit wallPicked(id); };
   impl_->click_observer->SetCallback(&Impl::onClick);
   impl_->click_observer->SetClientData(impl_.get());
@@ -317,7 +299,7 @@ void ModelView::setGroundTruthWorld(const sim::World& world) {
       auto actor = actorFor(wallQuad(a, b, wall.height));
       if (image.width > 0 && image.height > 0 &&
           image.pixels.size() == size_t(image.width) * size_t(image.height) * 3) {
-        actor->SetTexture(makeTexture(image));
+        actor->SetTexture(makeVtkTexture(image));
         actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
       } else {
         setColour(actor->GetProperty(), sim::sampleMaterial(wall.texture, 0.0, 0.0));
@@ -431,6 +413,9 @@ void ModelView::viewFromTop() {
 
 void ModelView::setFloorPlan(const modeling::FloorPlan& plan) {
   impl_->plan->setPlan(plan);
+  impl_->last_plan = std::make_unique<modeling::FloorPlan>(plan);
+  // A moved wall takes its texture with it; a deleted one drops it.
+  if (!impl_->wall_faces.empty()) impl_->textured->setFaces(plan, impl_->wall_faces);
   // Without a ground truth the plan is the site: frame it the first time it appears.
   if (!impl_->plan_fitted && planQuads() > 0) {
     impl_->plan_fitted = true;
@@ -439,6 +424,19 @@ void ModelView::setFloorPlan(const modeling::FloorPlan& plan) {
   }
   impl_->sceneChanged();
 }
+
+void ModelView::setWallTextures(const std::vector<WallFaceImage>& faces) {
+  impl_->wall_faces = faces;
+  impl_->textured->setFaces(impl_->last_plan ? *impl_->last_plan : modeling::FloorPlan{}, faces);
+  impl_->sceneChanged();
+}
+
+void ModelView::setWallTexturesVisible(bool visible) {
+  impl_->textured->setVisible(visible);
+  impl_->sceneChanged();
+}
+
+std::size_t ModelView::texturedFaces() const { return impl_->textured->faceCount(); }
 
 void ModelView::setSelectedWall(int id) {
   impl_->plan->setSelectedWall(id);

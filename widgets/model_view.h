@@ -23,6 +23,7 @@ class HybridMap;
 namespace cicerone::widgets {
 
 class VtkWidget;
+struct WallFaceImage;
 
 /// The 3D view of the site: the floor plan's walls extruded to their heights (wireframe or
 /// solid, optional floor and ceiling), the optimised trajectory and the session's nodes, the
@@ -56,6 +57,11 @@ class ModelView : public QWidget {
   /// The floor plan (map frame), shown through setMapToWorld; its 3D is rebuilt at every call.
   void setFloorPlan(const modeling::FloorPlan& plan);
   void setSelectedWall(int id);
+  /// The camera textures of the plan's wall faces (see TexturedWallsLayer); drawn over the
+  /// plan's walls, on the plan last given to setFloorPlan and on every later one.
+  void setWallTextures(const std::vector<WallFaceImage>& faces);
+  void setWallTexturesVisible(bool visible);
+  std::size_t texturedFaces() const;
   void setPlanWireframe(bool wireframe);
   bool isPlanWireframe() const;
   void setFloorAndCeilingVisible(bool visible);

@@ -270,6 +270,8 @@ void PlanModelLayer::setPath(const std::vector<geometry::Pose2>& trajectory,
   d.robot_nodes.data->Modified();
 }
 
+vtkTransform* PlanModelLayer::mapToWorldTransform() const { return impl_->T_world_map; }
+
 void PlanModelLayer::setMapToWorld(const geometry::Pose2& T_world_map) {
   auto& t = *impl_->T_world_map;
   t.Identity();

@@ -8,6 +8,7 @@
 
 // VTK stays in the .cpp (compile time): only a forward declaration here.
 class vtkRenderer;
+class vtkTransform;
 
 namespace cicerone::modeling {
 struct FloorPlan;
@@ -39,6 +40,8 @@ class PlanModelLayer {
   bool isFloorAndCeilingVisible() const;
   void setPath(const std::vector<geometry::Pose2>& trajectory, const topology::HybridMap* nodes);
   void setMapToWorld(const geometry::Pose2& T_world_map);
+  /// The map-to-world transform its actors use (for layers drawn with the plan).
+  vtkTransform* mapToWorldTransform() const;
 
   /// The wall under a display point (VTK display coordinates: pixels, origin bottom left); 0 if
   /// none.
