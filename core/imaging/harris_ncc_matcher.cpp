@@ -1,6 +1,7 @@
 #include "core/imaging/harris_ncc_matcher.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -9,16 +10,20 @@
 namespace cicerone::imaging {
 namespace {
 
-struct Corners {
-  std::vector<Eigen::Vector2d> points;
-  Eigen::MatrixXf patches;  // one zero-mean, unit-norm patch per row: NCC is then a dot product
-};
+double meanAbsoluteGradient(const cv::Mat& gray) {
+  cv::Mat gx, gy;
+  cv::Sobel(gray, gx, CV_16S, 1, 0);
+  cv::Sobel(gray, gy, CV_16S, 0, 1);
+  // Sobel's 3x3 kernel weighs the difference by 8 (2 px apart, weights 1-2-1).
+  return (cv::mean(cv::abs(gx))[0] + cv::mean(cv::abs(gy))[0]) / 8.0;
+}
 
-Corners detectCorners(const GrayImage& image, const HarrisNccOptions& o) {
-  Corners corners;
+HarrisCorners detect(const GrayImage& image, const HarrisNccOptions& o) {
+  HarrisCorners corners;
   const int r = o.patchRadius;
   if (image.width < 2 * r + 3 || image.height < 2 * r + 3) return corners;
   const cv::Mat gray = cvView(image);
+  corners.meanGradient = meanAbsoluteGradient(gray);
   std::vector<cv::Point2f> found;
   // Keep corners whose patch lies inside the image: mask out a border of r + 1 px.
   cv::Mat mask = cv::Mat::zeros(gray.size(), CV_8UC1);
@@ -52,32 +57,54 @@ Corners detectCorners(const GrayImage& image, const HarrisNccOptions& o) {
   return corners;
 }
 
+// Scores of every corner of a with every corner of b; -1 where b's corner lies outside the
+// search window. With a window, only the pairs inside it are correlated (b sorted by x).
+Eigen::MatrixXf scores(const HarrisCorners& a, const HarrisCorners& b, const HarrisNccOptions& o) {
+  if (o.searchRadius <= 0.0) return a.patches * b.patches.transpose();
+  const Eigen::Vector2d guess = o.translationGuess.value_or(Eigen::Vector2d::Zero());
+  Eigen::MatrixXf score = Eigen::MatrixXf::Constant(a.patches.rows(), b.patches.rows(), -1.0f);
+  std::vector<std::size_t> byX(b.points.size());
+  for (std::size_t j = 0; j < byX.size(); ++j) byX[j] = j;
+  std::sort(byX.begin(), byX.end(),
+            [&](std::size_t l, std::size_t r) { return b.points[l].x() < b.points[r].x(); });
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    const Eigen::Vector2d expected = a.points[i] + guess;
+    auto it = std::lower_bound(byX.begin(), byX.end(), expected.x() - o.searchRadius,
+                               [&](std::size_t j, double x) { return b.points[j].x() < x; });
+    for (; it != byX.end() && b.points[*it].x() <= expected.x() + o.searchRadius; ++it)
+      if ((b.points[*it] - expected).norm() <= o.searchRadius)
+        score(Eigen::Index(i), Eigen::Index(*it)) =
+            a.patches.row(Eigen::Index(i)).dot(b.patches.row(Eigen::Index(*it)));
+  }
+  return score;
+}
+
 }  // namespace
+
+HarrisCorners detectHarrisCorners(const GrayImage& image, const HarrisNccOptions& options) {
+  if (image.empty()) return {};
+  try {
+    return detect(image, options);
+  } catch (const cv::Exception&) {
+    return {};
+  }
+}
 
 PointMatches matchHarrisNcc(const GrayImage& from, const GrayImage& to,
                             const HarrisNccOptions& options) {
+  if (from.empty() || to.empty()) return {};
+  return matchHarrisCorners(detectHarrisCorners(from, options), detectHarrisCorners(to, options),
+                            options);
+}
+
+PointMatches matchHarrisCorners(const HarrisCorners& a, const HarrisCorners& b,
+                                const HarrisNccOptions& options) {
   PointMatches matches;
-  if (from.empty() || to.empty()) return matches;
-  Corners a, b;
-  try {
-    a = detectCorners(from, options);
-    b = detectCorners(to, options);
-  } catch (const cv::Exception&) {
-    return matches;
-  }
   matches.featuresFrom = int(a.points.size());
   matches.featuresTo = int(b.points.size());
   if (a.points.empty() || b.points.empty()) return matches;
-  // Every NCC at once: one matrix product of the normalised patches.
-  Eigen::MatrixXf score = a.patches * b.patches.transpose();
-  if (options.searchRadius > 0.0) {
-    const Eigen::Vector2d guess = options.translationGuess.value_or(Eigen::Vector2d::Zero());
-    for (Eigen::Index i = 0; i < score.rows(); ++i)
-      for (Eigen::Index j = 0; j < score.cols(); ++j)
-        if ((b.points[std::size_t(j)] - a.points[std::size_t(i)] - guess).norm() >
-            options.searchRadius)
-          score(i, j) = -1.0f;
-  }
+  // Every NCC at once: one matrix product of the normalised patches (or those in the window).
+  Eigen::MatrixXf score = scores(a, b, options);
   Eigen::VectorXi bestOfB(score.cols());
   for (Eigen::Index j = 0; j < score.cols(); ++j) score.col(j).maxCoeff(&bestOfB(j));
   for (Eigen::Index i = 0; i < score.rows(); ++i) {

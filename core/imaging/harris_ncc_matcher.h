@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <vector>
 
 #include "core/imaging/gray_image.h"
 #include "core/imaging/point_matches.h"
@@ -25,6 +26,25 @@ struct HarrisNccOptions {
   double searchRadius = 0.0;  // px; 0 compares every corner with every corner
 };
 
+/// One image's Harris corners (sub-pixel) with their patches, zero-mean and unit-norm, one per
+/// row: the NCC of two corners is then the dot product of their rows. Detected once per image
+/// and matched against both neighbours of a sequence.
+struct HarrisCorners {
+  std::vector<Eigen::Vector2d> points;
+  Eigen::MatrixXf patches;
+  /// How much texture the image has: its mean absolute Sobel gradient, grey levels per px.
+  double meanGradient = 0.0;
+};
+
+/// Corners of one image (only maxCorners, qualityLevel, minDistance, harrisK, patchRadius used).
+HarrisCorners detectHarrisCorners(const GrayImage& image, const HarrisNccOptions& options = {});
+
+/// Mutual best NCC matches between two corner sets (translationGuess, searchRadius and minNcc
+/// used).
+PointMatches matchHarrisCorners(const HarrisCorners& from, const HarrisCorners& to,
+                                const HarrisNccOptions& options = {});
+
+/// Both steps on a pair of images.
 PointMatches matchHarrisNcc(const GrayImage& from, const GrayImage& to,
                             const HarrisNccOptions& options = {});
 

@@ -21,6 +21,88 @@ cv::Mat featherWeight(cv::Size size) {
   return w;
 }
 
+// The pixels the image covers once mapped by H (its outline's bounding box, one pixel wider).
+cv::Rect outlineBox(const Eigen::Matrix3d& H, cv::Size size) {
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  const double w = size.width - 1.0, h = size.height - 1.0;
+  for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0),
+                                   Eigen::Vector2d(w, h), Eigen::Vector2d(0, h)}) {
+    const Eigen::Vector2d p = (H * c.homogeneous()).hnormalized();
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const int x0 = int(std::floor(lo.x())) - 1, y0 = int(std::floor(lo.y())) - 1;
+  return {x0, y0, int(std::ceil(hi.x())) + 2 - x0, int(std::ceil(hi.y())) + 2 - y0};
+}
+
+// Warps and blends colour images (BGR) into the first one's frame, writes the result. Each image
+// is warped only into the bounding box of its outline on the canvas, not the whole canvas: a
+// corridor's mosaic is 15 images wide.
+Result<MosaicSummary> blend(const std::vector<cv::Mat>& images,
+                            const std::vector<std::string>& names,
+                            const std::vector<Eigen::Matrix3d>& pairH, const std::string& outPath,
+                            const MosaicOptions& options) {
+  const std::vector<Eigen::Matrix3d> toFirst = chainToFirst(pairH);
+  // The canvas: the bounding box of every warped outline.
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    const double w = images[k].cols - 1.0, h = images[k].rows - 1.0;
+    for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0),
+                                     Eigen::Vector2d(w, h), Eigen::Vector2d(0, h)}) {
+      const Eigen::Vector3d p = toFirst[k] * c.homogeneous();
+      if (p.z() <= 1e-9 || !p.allFinite())
+        return Error{"image " + std::to_string(k + 1) + " (" + names[k] +
+                     ") maps to infinity in the first image's frame"};
+      lo = lo.cwiseMin(p.hnormalized());
+      hi = hi.cwiseMax(p.hnormalized());
+    }
+  }
+  const double width = std::ceil(hi.x() - std::floor(lo.x())) + 1;
+  const double height = std::ceil(hi.y() - std::floor(lo.y())) + 1;
+  if (width > options.maxSide || height > options.maxSide)
+    return Error{"the mosaic would be " + std::to_string(long(width)) + " x " +
+                 std::to_string(long(height)) + " px: a pair's homography is degenerate"};
+  const cv::Size canvas{static_cast<int>(width), static_cast<int>(height)};
+  Eigen::Matrix3d offset = Eigen::Matrix3d::Identity();
+  offset(0, 2) = -std::floor(lo.x());
+  offset(1, 2) = -std::floor(lo.y());
+
+  cv::Mat sum = cv::Mat::zeros(canvas, CV_32FC3);
+  cv::Mat weightSum = cv::Mat::zeros(canvas, CV_32F);
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    const Eigen::Matrix3d toCanvas = offset * toFirst[k];
+    const cv::Rect box = outlineBox(toCanvas, images[k].size()) & cv::Rect(cv::Point(), canvas);
+    if (box.empty()) continue;
+    Eigen::Matrix3d toBox = Eigen::Matrix3d::Identity();
+    toBox(0, 2) = -box.x;
+    toBox(1, 2) = -box.y;
+    const cv::Mat M = cvMatrix(toBox * toCanvas);
+    cv::Mat warped, weight, imageF;
+    images[k].convertTo(imageF, CV_32FC3);
+    cv::warpPerspective(imageF, warped, M, box.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    cv::warpPerspective(featherWeight(images[k].size()), weight, M, box.size(), cv::INTER_LINEAR,
+                        cv::BORDER_CONSTANT);
+    cv::Mat weight3;
+    cv::merge(std::vector<cv::Mat>{weight, weight, weight}, weight3);
+    sum(box) += warped.mul(weight3);
+    weightSum(box) += weight;
+  }
+  cv::Mat weightSum3, mosaic;
+  cv::merge(std::vector<cv::Mat>{weightSum, weightSum, weightSum}, weightSum3);
+  cv::divide(sum, cv::max(weightSum3, 1e-6), mosaic);
+  mosaic.convertTo(mosaic, CV_8UC3);
+  try {
+    if (!cv::imwrite(outPath, mosaic)) return Error{outPath + ": cannot write the mosaic"};
+  } catch (const cv::Exception& e) {
+    return Error{outPath + ": cannot write the mosaic (" + e.what() + ")"};
+  }
+  MosaicSummary summary;
+  summary.width = canvas.width;
+  summary.height = canvas.height;
+  summary.originInFirst = Eigen::Vector2d(std::floor(lo.x()), std::floor(lo.y()));
+  return summary;
+}
+
 }  // namespace
 
 std::vector<Eigen::Matrix3d> chainToFirst(const std::vector<Eigen::Matrix3d>& pairH) {
@@ -46,59 +128,32 @@ Result<MosaicSummary> writeMosaic(const std::vector<std::string>& paths,
     if (image.empty()) return Error{path + ": not an image"};
     images.push_back(image);
   }
-  const std::vector<Eigen::Matrix3d> toFirst = chainToFirst(pairH);
-  // The canvas: the bounding box of every warped outline.
-  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
-  for (std::size_t k = 0; k < images.size(); ++k) {
-    const double w = images[k].cols - 1.0, h = images[k].rows - 1.0;
-    for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0),
-                                     Eigen::Vector2d(w, h), Eigen::Vector2d(0, h)}) {
-      const Eigen::Vector3d p = toFirst[k] * c.homogeneous();
-      if (p.z() <= 1e-9 || !p.allFinite())
-        return Error{"image " + std::to_string(k + 1) + " (" + paths[k] +
-                     ") maps to infinity in the first image's frame"};
-      lo = lo.cwiseMin(p.hnormalized());
-      hi = hi.cwiseMax(p.hnormalized());
-    }
-  }
-  const double width = std::ceil(hi.x() - std::floor(lo.x())) + 1;
-  const double height = std::ceil(hi.y() - std::floor(lo.y())) + 1;
-  if (width > options.maxSide || height > options.maxSide)
-    return Error{"the mosaic would be " + std::to_string(long(width)) + " x " +
-                 std::to_string(long(height)) + " px: a pair's homography is degenerate"};
-  const cv::Size canvas{static_cast<int>(width), static_cast<int>(height)};
-  Eigen::Matrix3d offset = Eigen::Matrix3d::Identity();
-  offset(0, 2) = -std::floor(lo.x());
-  offset(1, 2) = -std::floor(lo.y());
+  return blend(images, paths, pairH, outPath, options);
+}
 
-  cv::Mat sum = cv::Mat::zeros(canvas, CV_32FC3);
-  cv::Mat weightSum = cv::Mat::zeros(canvas, CV_32F);
+Result<MosaicSummary> writeMosaicOf(const std::vector<RgbPixels>& images,
+                                    const std::vector<Eigen::Matrix3d>& pairH,
+                                    const std::string& outPath, const MosaicOptions& options) {
+  if (images.empty()) return Error{"no images"};
+  if (pairH.size() + 1 != images.size())
+    return Error{std::to_string(images.size()) + " images need " +
+                 std::to_string(images.size() - 1) + " pair homographies, got " +
+                 std::to_string(pairH.size())};
+  std::vector<cv::Mat> bgr;
+  std::vector<std::string> names;
   for (std::size_t k = 0; k < images.size(); ++k) {
-    const cv::Mat M = cvMatrix(offset * toFirst[k]);
-    cv::Mat warped, weight, imageF;
-    images[k].convertTo(imageF, CV_32FC3);
-    cv::warpPerspective(imageF, warped, M, canvas, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
-    cv::warpPerspective(featherWeight(images[k].size()), weight, M, canvas, cv::INTER_LINEAR,
-                        cv::BORDER_CONSTANT);
-    cv::Mat weight3;
-    cv::merge(std::vector<cv::Mat>{weight, weight, weight}, weight3);
-    sum += warped.mul(weight3);
-    weightSum += weight;
+    const RgbPixels& im = images[k];
+    names.push_back("image " + std::to_string(k + 1));
+    if (im.width <= 0 || im.height <= 0 ||
+        im.pixels.size() != std::size_t(im.width) * std::size_t(im.height) * 3)
+      return Error{names.back() + ": not a " + std::to_string(im.width) + " x " +
+                   std::to_string(im.height) + " RGB image"};
+    cv::Mat m;
+    cv::cvtColor(cv::Mat(im.height, im.width, CV_8UC3, const_cast<std::uint8_t*>(im.pixels.data())),
+                 m, cv::COLOR_RGB2BGR);
+    bgr.push_back(m);
   }
-  cv::Mat weightSum3, mosaic;
-  cv::merge(std::vector<cv::Mat>{weightSum, weightSum, weightSum}, weightSum3);
-  cv::divide(sum, cv::max(weightSum3, 1e-6), mosaic);
-  mosaic.convertTo(mosaic, CV_8UC3);
-  try {
-    if (!cv::imwrite(outPath, mosaic)) return Error{outPath + ": cannot write the mosaic"};
-  } catch (const cv::Exception& e) {
-    return Error{outPath + ": cannot write the mosaic (" + e.what() + ")"};
-  }
-  MosaicSummary summary;
-  summary.width = canvas.width;
-  summary.height = canvas.height;
-  summary.originInFirst = Eigen::Vector2d(std::floor(lo.x()), std::floor(lo.y()));
-  return summary;
+  return blend(bgr, names, pairH, outPath, options);
 }
 
 }  // namespace cicerone::imaging

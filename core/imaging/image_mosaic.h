@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,17 @@ struct MosaicSummary {
 Result<MosaicSummary> writeMosaic(const std::vector<std::string>& paths,
                                   const std::vector<Eigen::Matrix3d>& pairH,
                                   const std::string& outPath, const MosaicOptions& options = {});
+
+/// An 8-bit RGB image in memory, row-major, no padding (3 values per pixel).
+struct RgbPixels {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> pixels;
+};
+
+/// The same from images in memory (a robot's camera frames, no files in between).
+Result<MosaicSummary> writeMosaicOf(const std::vector<RgbPixels>& images,
+                                    const std::vector<Eigen::Matrix3d>& pairH,
+                                    const std::string& outPath, const MosaicOptions& options = {});
 
 }  // namespace cicerone::imaging

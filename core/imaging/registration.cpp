@@ -62,51 +62,21 @@ std::string implausibility(const Eigen::Matrix3d& H, const GrayImage& from, cons
   return {};
 }
 
-RegistrationAttempt attempt(RegistrationMethod method, const GrayImage& from, const GrayImage& to,
-                            const RegistrationOptions& options) {
-  const auto start = Clock::now();
-  RegistrationAttempt result;
-  result.method = method;
-  PointMatches matches;
+PointMatches matchesOf(RegistrationMethod method, const GrayImage& from, const GrayImage& to,
+                       const RegistrationOptions& options) {
   switch (method) {
     case RegistrationMethod::kHarrisNcc:
-      matches = matchHarrisNcc(from, to, options.harris);
-      break;
+      return matchHarrisNcc(from, to, options.harris);
     case RegistrationMethod::kSift:
-      matches = matchFeatures(from, to, FeatureKind::kSift, options.features);
-      break;
+      return matchFeatures(from, to, FeatureKind::kSift, options.features);
     case RegistrationMethod::kAkaze:
-      matches = matchFeatures(from, to, FeatureKind::kAkaze, options.features);
-      break;
+      return matchFeatures(from, to, FeatureKind::kAkaze, options.features);
     case RegistrationMethod::kOrb:
-      matches = matchFeatures(from, to, FeatureKind::kOrb, options.features);
-      break;
+      return matchFeatures(from, to, FeatureKind::kOrb, options.features);
     case RegistrationMethod::kAuto:
       break;
   }
-  result.matches = int(matches.size());
-  const HomographyFit fit = fitHomography(matches, options.fit);
-  if (!fit.valid) {
-    result.reason = "no homography: " + std::to_string(matches.size()) + " putative matches (" +
-                    std::to_string(matches.featuresFrom) + " and " +
-                    std::to_string(matches.featuresTo) + " features)";
-  } else {
-    result.H = fit.H;
-    result.inliers = fit.inliers;
-    result.rmsError = fit.rmsError;
-    if (fit.inliers < options.minInliers) {
-      result.reason = "only " + std::to_string(fit.inliers) + " inliers (need " +
-                      std::to_string(options.minInliers) + ")";
-    } else if (double(fit.inliers) < options.minInlierRatio * double(matches.size())) {
-      result.reason = "only " + std::to_string(fit.inliers) + " of " +
-                      std::to_string(matches.size()) + " matches agree";
-    } else {
-      result.reason = implausibility(fit.H, from, to);
-    }
-    result.trustworthy = result.reason.empty();
-  }
-  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return result;
+  return {};
 }
 
 }  // namespace
@@ -123,28 +93,48 @@ std::optional<RegistrationMethod> parseMethod(std::string_view name) {
   return std::nullopt;
 }
 
-Result<PairRegistration> registerPair(const GrayImage& from, const GrayImage& to,
-                                      const RegistrationOptions& options) {
-  if (from.empty()) return Error{"the first image is empty"};
-  if (to.empty()) return Error{"the second image is empty"};
-  const auto start = Clock::now();
-  PairRegistration result;
-  const std::vector<RegistrationMethod> methods =
-      options.method == RegistrationMethod::kAuto
-          ? std::vector{RegistrationMethod::kHarrisNcc, RegistrationMethod::kSift,
-                        RegistrationMethod::kAkaze, RegistrationMethod::kOrb}
-          : std::vector{options.method};
-  for (const RegistrationMethod m : methods)
-    result.attempts.push_back(attempt(m, from, to, options));
-  // The best trustworthy attempt; if none is, the one with the most inliers, still untrusted.
-  const RegistrationAttempt* best = &result.attempts.front();
-  for (const auto& a : result.attempts) {
-    const bool better = a.trustworthy != best->trustworthy ? a.trustworthy
-                        : a.trustworthy                    ? a.quality() > best->quality()
-                                                           : a.inliers > best->inliers;
-    if (better) best = &a;
+RegistrationAttempt judgeMatches(RegistrationMethod method, const PointMatches& matches,
+                                 const GrayImage& from, const GrayImage& to,
+                                 const RegistrationOptions& options) {
+  RegistrationAttempt result;
+  result.method = method;
+  result.matches = int(matches.size());
+  const HomographyFit fit = fitHomography(matches, options.fit);
+  if (!fit.valid) {
+    result.reason = "no homography: " + std::to_string(matches.size()) + " putative matches (" +
+                    std::to_string(matches.featuresFrom) + " and " +
+                    std::to_string(matches.featuresTo) + " features)";
+    return result;
   }
-  static_cast<RegistrationAttempt&>(result) = *best;
+  result.H = fit.H;
+  result.inliers = fit.inliers;
+  result.rmsError = fit.rmsError;
+  if (fit.inliers < options.minInliers) {
+    result.reason = "only " + std::to_string(fit.inliers) + " inliers (need " +
+                    std::to_string(options.minInliers) + ")";
+  } else if (double(fit.inliers) < options.minInlierRatio * double(matches.size())) {
+    result.reason = "only " + std::to_string(fit.inliers) + " of " +
+                    std::to_string(matches.size()) + " matches agree";
+  } else {
+    result.reason = implausibility(fit.H, from, to);
+  }
+  result.trustworthy = result.reason.empty();
+  return result;
+}
+
+RegistrationAttempt attemptMethod(RegistrationMethod method, const GrayImage& from,
+                                  const GrayImage& to, const RegistrationOptions& options) {
+  const auto start = Clock::now();
+  RegistrationAttempt result =
+      judgeMatches(method, matchesOf(method, from, to, options), from, to, options);
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+PairRegistration finishRegistration(const RegistrationAttempt& chosen, const GrayImage& from,
+                                    const GrayImage& to, const RegistrationOptions& options) {
+  PairRegistration result;
+  static_cast<RegistrationAttempt&>(result) = chosen;
   // Twice: the second warp, with the better homography, makes the patches look more alike.
   for (int round = 0; round < options.guided.rounds && result.trustworthy && options.guided.enabled;
        ++round) {
@@ -159,6 +149,32 @@ Result<PairRegistration> registerPair(const GrayImage& from, const GrayImage& to
   }
   const Eigen::Vector2d centre((from.width - 1) / 2.0, (from.height - 1) / 2.0);
   result.translation = applyHomography(result.H, centre) - centre;
+  return result;
+}
+
+Result<PairRegistration> registerPair(const GrayImage& from, const GrayImage& to,
+                                      const RegistrationOptions& options) {
+  if (from.empty()) return Error{"the first image is empty"};
+  if (to.empty()) return Error{"the second image is empty"};
+  const auto start = Clock::now();
+  const std::vector<RegistrationMethod> methods =
+      options.method == RegistrationMethod::kAuto
+          ? std::vector{RegistrationMethod::kHarrisNcc, RegistrationMethod::kSift,
+                        RegistrationMethod::kAkaze, RegistrationMethod::kOrb}
+          : std::vector{options.method};
+  std::vector<RegistrationAttempt> attempts;
+  for (const RegistrationMethod m : methods)
+    attempts.push_back(attemptMethod(m, from, to, options));
+  // The best trustworthy attempt; if none is, the one with the most inliers, still untrusted.
+  const RegistrationAttempt* best = &attempts.front();
+  for (const auto& a : attempts) {
+    const bool better = a.trustworthy != best->trustworthy ? a.trustworthy
+                        : a.trustworthy                    ? a.quality() > best->quality()
+                                                           : a.inliers > best->inliers;
+    if (better) best = &a;
+  }
+  PairRegistration result = finishRegistration(*best, from, to, options);
+  result.attempts = std::move(attempts);
   result.totalSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }

@@ -60,6 +60,21 @@ struct PairRegistration : RegistrationAttempt {
   double totalSeconds = 0.0;
 };
 
+/// One method's attempt from its putative matches: the robust fit and the trust checks (no
+/// timing; seconds = 0).
+RegistrationAttempt judgeMatches(RegistrationMethod method, const PointMatches& matches,
+                                 const GrayImage& from, const GrayImage& to,
+                                 const RegistrationOptions& options = {});
+
+/// One method (not kAuto) on a pair: its matches, then judgeMatches, timed.
+RegistrationAttempt attemptMethod(RegistrationMethod method, const GrayImage& from,
+                                  const GrayImage& to, const RegistrationOptions& options = {});
+
+/// The chosen attempt made final: the guided refit when enabled and trustworthy, and the
+/// translation of the image centre (attempts and totalSeconds left empty).
+PairRegistration finishRegistration(const RegistrationAttempt& chosen, const GrayImage& from,
+                                    const GrayImage& to, const RegistrationOptions& options = {});
+
 /// Registers `from` to `to`. Fails only on unusable input (an empty image); a pair that cannot
 /// be registered gives a result with trustworthy = false and the reason, never a confident
 /// wrong homography.

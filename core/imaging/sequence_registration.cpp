@@ -1,0 +1,271 @@
+#include "core/imaging/sequence_registration.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <thread>
+
+#include "core/imaging/harris_ncc_matcher.h"
+#include "core/imaging/homography_fit.h"
+
+namespace cicerone::imaging {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// Our threads each run OpenCV calls: its own pool on top would only oversubscribe the cores.
+class OpenCvThreadsOff {
+ public:
+  explicit OpenCvThreadsOff(bool off) : saved_(cv::getNumThreads()), off_(off) {
+    if (off_) cv::setNumThreads(1);
+  }
+  ~OpenCvThreadsOff() {
+    if (off_) cv::setNumThreads(saved_);
+  }
+  OpenCvThreadsOff(const OpenCvThreadsOff&) = delete;
+  OpenCvThreadsOff& operator=(const OpenCvThreadsOff&) = delete;
+
+ private:
+  int saved_;
+  bool off_;
+};
+
+// Runs job(k) for k in [0, count) on `threads` threads, taking the next k as each is free.
+void parallelFor(int count, int threads, const std::function<void(int)>& job) {
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int k = next++; k < count; k = next++) job(k);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min(threads, count); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& thread : pool) thread.join();
+}
+
+// Runs job(first, last) on contiguous chunks, one per thread: within a chunk the pairs go in
+// order, so each can take the previous pair's translation as its prior.
+void parallelChunks(int count, int threads, const std::function<void(int, int)>& job) {
+  const int chunks = std::max(1, std::min(threads, count));
+  std::vector<std::thread> pool;
+  for (int c = 1; c < chunks; ++c)
+    pool.emplace_back(job, c * count / chunks, (c + 1) * count / chunks);
+  job(0, count / chunks);
+  for (auto& thread : pool) thread.join();
+}
+
+Eigen::Vector2d centreShift(const Eigen::Matrix3d& H, const GrayImage& image) {
+  const Eigen::Vector2d centre((image.width - 1) / 2.0, (image.height - 1) / 2.0);
+  return applyHomography(H, centre) - centre;
+}
+
+Eigen::Matrix3d shiftHomography(const Eigen::Vector2d& t) {
+  Eigen::Matrix3d H = Eigen::Matrix3d::Identity();
+  H.block<2, 1>(0, 2) = t;
+  return H;
+}
+
+struct PairInput {
+  const GrayImage& from;
+  const GrayImage& to;
+  const HarrisCorners& cornersFrom;
+  const HarrisCorners& cornersTo;
+  std::optional<Eigen::Vector2d> prior;
+  bool priorFromOdometry = false;
+};
+
+RegistrationAttempt harrisAttempt(const PairInput& in, const SequenceOptions& o, bool windowed) {
+  const auto start = Clock::now();
+  HarrisNccOptions harris = o.registration.harris;
+  if (windowed && in.prior) {
+    harris.translationGuess = *in.prior;
+    harris.searchRadius = o.searchRadius;
+  }
+  RegistrationAttempt a = judgeMatches(RegistrationMethod::kHarrisNcc,
+                                       matchHarrisCorners(in.cornersFrom, in.cornersTo, harris),
+                                       in.from, in.to, o.registration);
+  a.seconds = since(start);
+  return a;
+}
+
+SequencePair registerOne(const PairInput& in, const SequenceOptions& o) {
+  const auto start = Clock::now();
+  SequencePair pair;
+  pair.prior = in.prior;
+  const RegistrationMethod method = o.registration.method;
+  std::vector<RegistrationAttempt> attempts;
+  const RegistrationAttempt* accepted = nullptr;
+  pair.textureless = in.cornersFrom.meanGradient < o.minMeanGradient ||
+                     in.cornersTo.meanGradient < o.minMeanGradient;
+  attempts.reserve(8);  // pointers into it stay valid
+  if (!pair.textureless) {
+    const bool harrisFirst =
+        method == RegistrationMethod::kAuto || method == RegistrationMethod::kHarrisNcc;
+    const auto good = [&](const RegistrationAttempt& a) {
+      return a.trustworthy && (method == RegistrationMethod::kHarrisNcc ||
+                               (a.inliers >= o.acceptInliers && a.rmsError <= o.acceptRms));
+    };
+    if (harrisFirst) {
+      attempts.push_back(harrisAttempt(in, o, true));
+      // A prior guessed from the previous pair may be wrong: once more over the whole image.
+      if (!good(attempts.back()) && in.prior && !in.priorFromOdometry)
+        attempts.push_back(harrisAttempt(in, o, false));
+      if (good(attempts.back())) accepted = &attempts.back();
+    }
+    std::vector<RegistrationMethod> others;
+    if (method == RegistrationMethod::kAuto)
+      others = o.fallbacks;
+    else if (method != RegistrationMethod::kHarrisNcc)
+      others = {method};
+    for (const RegistrationMethod m : others) {
+      if (accepted) break;
+      attempts.push_back(attemptMethod(m, in.from, in.to, o.registration));
+      RegistrationAttempt& a = attempts.back();
+      if (a.trustworthy && in.prior && in.priorFromOdometry &&
+          (centreShift(a.H, in.from) - *in.prior).norm() > o.priorTolerance) {
+        a.trustworthy = false;
+        a.reason = "disagrees with the odometry prior";
+      }
+      if (a.trustworthy) accepted = &a;
+    }
+  }
+  if (accepted) {
+    pair.registration = finishRegistration(*accepted, in.from, in.to, o.registration);
+    pair.source = accepted->method == RegistrationMethod::kHarrisNcc ? PairSource::kHarrisNcc
+                                                                     : PairSource::kFallback;
+  } else {
+    RegistrationAttempt none;
+    none.reason = pair.textureless ? "textureless" : "no method trusted";
+    for (const auto& a : attempts)
+      if (a.inliers > none.inliers) none = a, none.trustworthy = false;
+    static_cast<RegistrationAttempt&>(pair.registration) = none;
+    pair.registration.translation = centreShift(none.H, in.from);
+  }
+  pair.registration.attempts = std::move(attempts);
+  pair.registration.totalSeconds = since(start);
+  return pair;
+}
+
+double median(std::vector<double> values) {
+  const auto mid = values.begin() + std::ptrdiff_t(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  if (values.size() % 2 == 1) return *mid;
+  return 0.5 * (*mid + *std::max_element(values.begin(), mid));
+}
+
+std::optional<Eigen::Vector2d> medianOf(const std::vector<Eigen::Vector2d>& v) {
+  if (v.empty()) return std::nullopt;
+  std::vector<double> x, y;
+  for (const auto& p : v) x.push_back(p.x()), y.push_back(p.y());
+  return Eigen::Vector2d(median(x), median(y));
+}
+
+// Paper §4.2: the textureless pairs aligned by the median translation per metre of the pairs
+// that were registered, times their own travel (or the median translation without travel).
+void alignByMedian(SequenceRegistration& seq, const SequenceMotion& motion, bool onlyTextureless) {
+  const bool haveTravel = !motion.travel.empty();
+  std::vector<Eigen::Vector2d> ratios, shifts;
+  for (std::size_t i = 0; i < seq.pairs.size(); ++i) {
+    const SequencePair& p = seq.pairs[i];
+    if (p.source != PairSource::kHarrisNcc && p.source != PairSource::kFallback) continue;
+    shifts.push_back(p.registration.translation);
+    if (haveTravel && std::abs(motion.travel[i]) > 1e-6)
+      ratios.push_back(p.registration.translation / motion.travel[i]);
+  }
+  seq.medianPixelsPerMetre = medianOf(ratios);
+  seq.medianTranslation = medianOf(shifts);
+  // Nothing registered to learn from: the odometry prior's own scale, if given.
+  const std::optional<Eigen::Vector2d> perMetre =
+      seq.medianPixelsPerMetre ? seq.medianPixelsPerMetre : motion.pixelsPerMetre;
+  for (std::size_t i = 0; i < seq.pairs.size(); ++i) {
+    SequencePair& p = seq.pairs[i];
+    if (p.source != PairSource::kFailed || (onlyTextureless && !p.textureless)) continue;
+    std::optional<Eigen::Vector2d> shift;
+    if (haveTravel && perMetre)
+      shift = *perMetre * motion.travel[i];
+    else if (!haveTravel)
+      shift = seq.medianTranslation;
+    if (!shift) continue;
+    p.registration.H = shiftHomography(*shift);
+    p.registration.translation = *shift;
+    p.registration.reason.clear();
+    p.source = PairSource::kMedianOfTravel;
+    seq.alignedByMedian.push_back(int(i));
+  }
+}
+
+}  // namespace
+
+std::vector<Eigen::Matrix3d> SequenceRegistration::homographies() const {
+  std::vector<Eigen::Matrix3d> H;
+  for (const auto& p : pairs) H.push_back(p.registration.H);
+  return H;
+}
+
+int SequenceRegistration::count(PairSource source) const {
+  return int(std::count_if(pairs.begin(), pairs.end(),
+                           [&](const SequencePair& p) { return p.source == source; }));
+}
+
+Result<SequenceRegistration> registerSequence(const std::vector<GrayImage>& images,
+                                              const SequenceMotion& motion,
+                                              const SequenceOptions& options) {
+  if (images.size() < 2)
+    return Error{"a sequence needs at least two images (got " + std::to_string(images.size()) +
+                 ")"};
+  for (std::size_t i = 0; i < images.size(); ++i)
+    if (images[i].empty()) return Error{"image " + std::to_string(i + 1) + " is empty"};
+  const int pairCount = int(images.size()) - 1;
+  if (!motion.travel.empty() && int(motion.travel.size()) != pairCount)
+    return Error{std::to_string(images.size()) + " images need " + std::to_string(pairCount) +
+                 " travel values, got " + std::to_string(motion.travel.size())};
+  const auto start = Clock::now();
+  const int threads = std::max(1, options.threads);
+  const OpenCvThreadsOff openCvOff(threads > 1);
+
+  SequenceRegistration seq;
+  std::vector<HarrisCorners> corners(images.size());
+  parallelFor(int(images.size()), threads, [&](int k) {
+    corners[std::size_t(k)] =
+        detectHarrisCorners(images[std::size_t(k)], options.registration.harris);
+  });
+  seq.detectSeconds = since(start);
+
+  seq.pairs.resize(std::size_t(pairCount));
+  const auto input = [&](int i, std::optional<Eigen::Vector2d> prior, bool odometry) {
+    const auto k = std::size_t(i);
+    return PairInput{images[k], images[k + 1], corners[k], corners[k + 1], prior, odometry};
+  };
+  if (motion.pixelsPerMetre && !motion.travel.empty()) {
+    parallelFor(pairCount, threads, [&](int i) {
+      const Eigen::Vector2d prior = *motion.pixelsPerMetre * motion.travel[std::size_t(i)];
+      seq.pairs[std::size_t(i)] = registerOne(input(i, prior, true), options);
+    });
+  } else {
+    parallelChunks(pairCount, threads, [&](int first, int last) {
+      std::optional<Eigen::Vector2d> prior;
+      for (int i = first; i < last; ++i) {
+        SequencePair& p = seq.pairs[std::size_t(i)];
+        p = registerOne(input(i, prior, false), options);
+        if (p.source != PairSource::kFailed) prior = p.registration.translation;
+      }
+    });
+  }
+  if (options.alignTexturelessByMedian)
+    alignByMedian(seq, motion, options.medianOnlyForTextureless);
+  if (options.translationOnly)
+    for (auto& p : seq.pairs)
+      if (p.source != PairSource::kFailed)
+        p.registration.H = shiftHomography(p.registration.translation);
+  seq.seconds = since(start);
+  return seq;
+}
+
+}  // namespace cicerone::imaging
