@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/imaging/cv_image_view.h"
+#include "core/imaging/parallel.h"
 
 namespace cicerone::imaging {
 namespace {
@@ -33,6 +34,37 @@ cv::Rect outlineBox(const Eigen::Matrix3d& H, cv::Size size) {
   }
   const int x0 = int(std::floor(lo.x())) - 1, y0 = int(std::floor(lo.y())) - 1;
   return {x0, y0, int(std::ceil(hi.x())) + 2 - x0, int(std::ceil(hi.y())) + 2 - y0};
+}
+
+// Adds one image, warped by toCanvas and weighted by its feathering, into the canvas's `box`.
+// The image is warped in 8 bits (the mosaic is 8-bit) and by warpAffine when H is affine.
+void accumulate(const cv::Mat& image, const cv::Mat& feather, const Eigen::Matrix3d& toCanvas,
+                const cv::Rect& box, cv::Mat& sum, cv::Mat& weightSum) {
+  Eigen::Matrix3d toBox = Eigen::Matrix3d::Identity();
+  toBox(0, 2) = -box.x;
+  toBox(1, 2) = -box.y;
+  const Eigen::Matrix3d H = toBox * toCanvas;
+  cv::Mat warped, weight;
+  if (std::abs(H(2, 0)) < 1e-12 && std::abs(H(2, 1)) < 1e-12) {
+    const cv::Mat A = cvMatrix(H / H(2, 2)).rowRange(0, 2);
+    cv::warpAffine(image, warped, A, box.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    cv::warpAffine(feather, weight, A, box.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  } else {
+    const cv::Mat M = cvMatrix(H);
+    cv::warpPerspective(image, warped, M, box.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    cv::warpPerspective(feather, weight, M, box.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  }
+  for (int y = 0; y < box.height; ++y) {
+    const cv::Vec3b* p = warped.ptr<cv::Vec3b>(y);
+    const float* w = weight.ptr<float>(y);
+    cv::Vec3f* s = sum.ptr<cv::Vec3f>(box.y + y) + box.x;
+    float* ws = weightSum.ptr<float>(box.y + y) + box.x;
+    for (int x = 0; x < box.width; ++x) {
+      if (w[x] <= 0.0f) continue;
+      s[x] += cv::Vec3f(p[x][0], p[x][1], p[x][2]) * w[x];
+      ws[x] += w[x];
+    }
+  }
 }
 
 // Warps and blends colour images (BGR) into the first one's frame, writes the result. Each image
@@ -67,30 +99,36 @@ Result<MosaicSummary> blend(const std::vector<cv::Mat>& images,
   offset(0, 2) = -std::floor(lo.x());
   offset(1, 2) = -std::floor(lo.y());
 
+  // Vertical stripes of the canvas, one per thread: each warps the part of every image that
+  // falls in its stripe, so no two threads write the same pixel.
   cv::Mat sum = cv::Mat::zeros(canvas, CV_32FC3);
   cv::Mat weightSum = cv::Mat::zeros(canvas, CV_32F);
-  for (std::size_t k = 0; k < images.size(); ++k) {
-    const Eigen::Matrix3d toCanvas = offset * toFirst[k];
-    const cv::Rect box = outlineBox(toCanvas, images[k].size()) & cv::Rect(cv::Point(), canvas);
-    if (box.empty()) continue;
-    Eigen::Matrix3d toBox = Eigen::Matrix3d::Identity();
-    toBox(0, 2) = -box.x;
-    toBox(1, 2) = -box.y;
-    const cv::Mat M = cvMatrix(toBox * toCanvas);
-    cv::Mat warped, weight, imageF;
-    images[k].convertTo(imageF, CV_32FC3);
-    cv::warpPerspective(imageF, warped, M, box.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
-    cv::warpPerspective(featherWeight(images[k].size()), weight, M, box.size(), cv::INTER_LINEAR,
-                        cv::BORDER_CONSTANT);
-    cv::Mat weight3;
-    cv::merge(std::vector<cv::Mat>{weight, weight, weight}, weight3);
-    sum(box) += warped.mul(weight3);
-    weightSum(box) += weight;
+  const int stripes = std::max(1, std::min(options.threads, canvas.width / 64));
+  const OpenCvThreadsOff openCvOff(stripes > 1);
+  parallelFor(stripes, stripes, [&](int s) {
+    const int x0 = s * canvas.width / stripes, x1 = (s + 1) * canvas.width / stripes;
+    const cv::Rect stripe(x0, 0, x1 - x0, canvas.height);
+    cv::Mat feather;
+    for (std::size_t k = 0; k < images.size(); ++k) {
+      const Eigen::Matrix3d toCanvas = offset * toFirst[k];
+      const cv::Rect box = outlineBox(toCanvas, images[k].size()) & stripe;
+      if (box.empty()) continue;
+      if (feather.size() != images[k].size()) feather = featherWeight(images[k].size());
+      accumulate(images[k], feather, toCanvas, box, sum, weightSum);
+    }
+  });
+  cv::Mat mosaic(canvas, CV_8UC3);
+  for (int y = 0; y < canvas.height; ++y) {
+    const cv::Vec3f* s = sum.ptr<cv::Vec3f>(y);
+    const float* w = weightSum.ptr<float>(y);
+    cv::Vec3b* out = mosaic.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < canvas.width; ++x) {
+      const float inv = w[x] > 1e-6f ? 1.0f / w[x] : 0.0f;
+      out[x] = cv::Vec3b(cv::saturate_cast<std::uint8_t>(s[x][0] * inv),
+                         cv::saturate_cast<std::uint8_t>(s[x][1] * inv),
+                         cv::saturate_cast<std::uint8_t>(s[x][2] * inv));
+    }
   }
-  cv::Mat weightSum3, mosaic;
-  cv::merge(std::vector<cv::Mat>{weightSum, weightSum, weightSum}, weightSum3);
-  cv::divide(sum, cv::max(weightSum3, 1e-6), mosaic);
-  mosaic.convertTo(mosaic, CV_8UC3);
   try {
     if (!cv::imwrite(outPath, mosaic)) return Error{outPath + ": cannot write the mosaic"};
   } catch (const cv::Exception& e) {

@@ -15,6 +15,7 @@ std::vector<Eigen::Matrix3d> chainToFirst(const std::vector<Eigen::Matrix3d>& pa
 
 struct MosaicOptions {
   int maxSide = 16000;  // px: a larger canvas means a degenerate chain, not a real mosaic
+  int threads = 2;      // stripes of the canvas blended in parallel
 };
 
 struct MosaicSummary {

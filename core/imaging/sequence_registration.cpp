@@ -2,15 +2,14 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <opencv2/core.hpp>
 #include <thread>
 
 #include "core/imaging/harris_ncc_matcher.h"
 #include "core/imaging/homography_fit.h"
+#include "core/imaging/parallel.h"
 
 namespace cicerone::imaging {
 namespace {
@@ -19,35 +18,6 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-// Our threads each run OpenCV calls: its own pool on top would only oversubscribe the cores.
-class OpenCvThreadsOff {
- public:
-  explicit OpenCvThreadsOff(bool off) : saved_(cv::getNumThreads()), off_(off) {
-    if (off_) cv::setNumThreads(1);
-  }
-  ~OpenCvThreadsOff() {
-    if (off_) cv::setNumThreads(saved_);
-  }
-  OpenCvThreadsOff(const OpenCvThreadsOff&) = delete;
-  OpenCvThreadsOff& operator=(const OpenCvThreadsOff&) = delete;
-
- private:
-  int saved_;
-  bool off_;
-};
-
-// Runs job(k) for k in [0, count) on `threads` threads, taking the next k as each is free.
-void parallelFor(int count, int threads, const std::function<void(int)>& job) {
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int k = next++; k < count; k = next++) job(k);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(threads, count); ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& thread : pool) thread.join();
 }
 
 // Runs job(first, last) on contiguous chunks, one per thread: within a chunk the pairs go in
@@ -101,23 +71,30 @@ SequencePair registerOne(const PairInput& in, const SequenceOptions& o) {
   pair.prior = in.prior;
   const RegistrationMethod method = o.registration.method;
   std::vector<RegistrationAttempt> attempts;
-  const RegistrationAttempt* accepted = nullptr;
   pair.textureless = in.cornersFrom.meanGradient < o.minMeanGradient ||
                      in.cornersTo.meanGradient < o.minMeanGradient;
-  attempts.reserve(8);  // pointers into it stay valid
+  // The best trustworthy attempt by inlier quality; the search stops at the first good one.
+  std::optional<std::size_t> best;
+  const auto consider = [&] {
+    const RegistrationAttempt& a = attempts.back();
+    if (a.trustworthy && (!best || a.quality() > attempts[*best].quality()))
+      best = attempts.size() - 1;
+  };
+  const auto good = [&] {
+    if (!best) return false;
+    const RegistrationAttempt& a = attempts[*best];
+    return method == RegistrationMethod::kHarrisNcc ||
+           (a.inliers >= o.acceptInliers && a.rmsError <= o.acceptRms);
+  };
   if (!pair.textureless) {
-    const bool harrisFirst =
-        method == RegistrationMethod::kAuto || method == RegistrationMethod::kHarrisNcc;
-    const auto good = [&](const RegistrationAttempt& a) {
-      return a.trustworthy && (method == RegistrationMethod::kHarrisNcc ||
-                               (a.inliers >= o.acceptInliers && a.rmsError <= o.acceptRms));
-    };
-    if (harrisFirst) {
+    if (method == RegistrationMethod::kAuto || method == RegistrationMethod::kHarrisNcc) {
       attempts.push_back(harrisAttempt(in, o, true));
+      consider();
       // A prior guessed from the previous pair may be wrong: once more over the whole image.
-      if (!good(attempts.back()) && in.prior && !in.priorFromOdometry)
+      if (!good() && in.prior && !in.priorFromOdometry) {
         attempts.push_back(harrisAttempt(in, o, false));
-      if (good(attempts.back())) accepted = &attempts.back();
+        consider();
+      }
     }
     std::vector<RegistrationMethod> others;
     if (method == RegistrationMethod::kAuto)
@@ -125,7 +102,7 @@ SequencePair registerOne(const PairInput& in, const SequenceOptions& o) {
     else if (method != RegistrationMethod::kHarrisNcc)
       others = {method};
     for (const RegistrationMethod m : others) {
-      if (accepted) break;
+      if (good()) break;
       attempts.push_back(attemptMethod(m, in.from, in.to, o.registration));
       RegistrationAttempt& a = attempts.back();
       if (a.trustworthy && in.prior && in.priorFromOdometry &&
@@ -133,9 +110,10 @@ SequencePair registerOne(const PairInput& in, const SequenceOptions& o) {
         a.trustworthy = false;
         a.reason = "disagrees with the odometry prior";
       }
-      if (a.trustworthy) accepted = &a;
+      consider();
     }
   }
+  const RegistrationAttempt* accepted = best ? &attempts[*best] : nullptr;
   if (accepted) {
     pair.registration = finishRegistration(*accepted, in.from, in.to, o.registration);
     pair.source = accepted->method == RegistrationMethod::kHarrisNcc ? PairSource::kHarrisNcc

@@ -37,10 +37,12 @@ struct SequenceOptions {
   int threads = 2;
   /// Harris + NCC compares only corners this near where the prior translation puts them (px).
   double searchRadius = 40.0;
-  /// Harris + NCC is accepted when trustworthy with this many inliers and this RMS error.
+  /// A trustworthy attempt with this many inliers and this RMS error ends the search (Harris +
+  /// NCC usually is one); otherwise the next method is tried, and the trustworthy attempt with
+  /// the best inlier quality (inliers / (1 + RMS)) wins.
   int acceptInliers = 30;
   double acceptRms = 1.0;
-  /// Tried in order for the pairs Harris + NCC does not register; the first trustworthy wins.
+  /// Tried in order for the pairs Harris + NCC does not register well enough.
   std::vector<RegistrationMethod> fallbacks{RegistrationMethod::kOrb, RegistrationMethod::kSift,
                                             RegistrationMethod::kAkaze};
   /// With an odometry prior, a fallback result farther than this from it (px) is rejected.

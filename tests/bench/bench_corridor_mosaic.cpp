@@ -3,7 +3,7 @@
 // 1 m away; 123 frames are registered by registerSequence with odometry priors and blended into
 // one mosaic. Target (#7): 123 images in <= 10 s on two cores. Run by hand:
 //   build/default/tests/bench/bench_corridor_mosaic [mosaic.png] [--no-prior] [--threads N]
-//       [--method auto|harris|sift|akaze|orb] [--homography]
+//       [--method auto|harris|sift|akaze|orb] [--homography] [--pairs]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -27,8 +27,8 @@ constexpr double kSpeed = 0.7;  // m/s: 0.14 m (70 px on the wall) between frame
 struct Frame {
   imaging::GrayImage gray;
   imaging::RgbPixels rgb;
-  double odometryX = 0.0;  // odometry's travel so far, m (extrapolated to the frame's time)
-  double trueX = 0.0;      // the true pose
+  double odometryTravel = 0.0;  // odometry's path length so far, m (to the frame's time)
+  double trueX = 0.0;           // the true pose
   double trueY = 0.0;
   double fx = 0.0;
 };
@@ -70,14 +70,14 @@ std::vector<Frame> driveAlongTheCorridor(double& wallDistance, double& simSecond
   std::vector<Frame> frames;
   std::vector<sensors::Message> out;
   sensors::Odometry odometry;
-  double distanceStart = 0.0;
+  double travelled = 0.0;  // path length of the odometry poses: its heading drifts, its steps not
   bool haveOdometry = false;
   wallDistance = 0.0;
   while (int(frames.size()) < kImages && simulator.time() < 60.0) {
     simulator.step(out);
     for (const auto& m : out) {
       if (const auto* o = std::get_if<sensors::Odometry>(&m)) {
-        if (!haveOdometry) distanceStart = o->pose.x;
+        if (haveOdometry) travelled += (o->pose.translation() - odometry.pose.translation()).norm();
         odometry = *o;
         haveOdometry = true;
       } else if (const auto* s = std::get_if<sensors::LaserScan>(&m)) {
@@ -87,13 +87,11 @@ std::vector<Frame> driveAlongTheCorridor(double& wallDistance, double& simSecond
         Frame frame;
         frame.gray = toGray(*f->image);
         frame.rgb = {f->image->width, f->image->height, f->image->pixels};
-        // Odometry's distance along its own heading (it drifts a little in heading).
-        const double dt = f->timestamp - odometry.timestamp;
-        frame.odometryX = (odometry.pose.x - distanceStart) +
-                          odometry.linear_velocity * dt * std::cos(odometry.pose.theta);
+        frame.odometryTravel =
+            travelled + odometry.linear_velocity * (f->timestamp - odometry.timestamp);
         const auto truth = simulator.groundTruth();
-        frame.trueX = truth.robot.x;
-        frame.trueY = truth.robot.y;
+        frame.trueX = truth.robot.x();
+        frame.trueY = truth.robot.y();
         frame.fx = f->intrinsics.fx;
         frames.push_back(std::move(frame));
       }
@@ -114,7 +112,7 @@ double percentile(std::vector<double> v, double p) {
 
 int main(int argc, char** argv) {
   std::string mosaicPath = "corridor_mosaic.png";
-  bool usePrior = true;
+  bool usePrior = true, listPairs = false;
   imaging::SequenceOptions options;
   options.translationOnly = true;
   for (int i = 1; i < argc; ++i) {
@@ -123,6 +121,8 @@ int main(int argc, char** argv) {
       usePrior = false;
     else if (a == "--threads" && i + 1 < argc)
       options.threads = std::atoi(argv[++i]);
+    else if (a == "--pairs")
+      listPairs = true;
     else if (a == "--homography")
       options.translationOnly = false;
     else if (a == "--method" && i + 1 < argc) {
@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
   for (const Frame& f : frames) gray.push_back(f.gray), rgb.push_back(f.rgb);
   imaging::SequenceMotion motion;
   for (std::size_t k = 0; k + 1 < frames.size(); ++k)
-    motion.travel.push_back(frames[k + 1].odometryX - frames[k].odometryX);
+    motion.travel.push_back(frames[k + 1].odometryTravel - frames[k].odometryTravel);
   // The camera looks right: moving forward, the wall's content moves right in the image.
   if (usePrior) motion.pixelsPerMetre = Eigen::Vector2d(frames[0].fx / wallDistance, 0.0);
 
@@ -182,6 +182,17 @@ int main(int argc, char** argv) {
       medianErr.push_back(err);
     else if (p.source != imaging::PairSource::kFailed)
       measuredErr.push_back(err);
+    if (listPairs)
+      std::printf(
+          "pair %3zu-%3zu %-7s %-6s %4d inliers rms %.2f  shift %7.2f true %7.2f  error %5.2f "
+          "px  %.2f s %s\n",
+          k + 1, k + 2,
+          p.source == imaging::PairSource::kMedianOfTravel ? "median"
+          : p.source == imaging::PairSource::kFailed       ? "failed"
+                                                           : "method",
+          std::string(imaging::methodName(p.registration.method)).c_str(), p.registration.inliers,
+          p.registration.rmsError, p.registration.translation.x(), truth, err,
+          p.registration.totalSeconds, p.textureless ? "textureless" : "");
     chained += p.registration.translation.x();
     chainedTrue += truth;
     worstChain = std::max(worstChain, std::abs(chained - chainedTrue));
