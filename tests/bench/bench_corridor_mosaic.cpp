@@ -13,6 +13,8 @@
 #include <variant>
 #include <vector>
 
+#include "core/geometry/pose3.h"
+#include "core/imaging/corner_projection.h"
 #include "core/imaging/image_mosaic.h"
 #include "core/imaging/sequence_registration.h"
 #include "core/sim/simulator.h"
@@ -31,6 +33,7 @@ struct Frame {
   double trueX = 0.0;           // the true pose
   double trueY = 0.0;
   double fx = 0.0;
+  Eigen::Isometry3d T_map_camera = Eigen::Isometry3d::Identity();  // from the true pose
 };
 
 imaging::GrayImage toGray(const sensors::RgbImage& rgb) {
@@ -93,6 +96,7 @@ std::vector<Frame> driveAlongTheCorridor(double& wallDistance, double& simSecond
         frame.trueX = truth.robot.x();
         frame.trueY = truth.robot.y();
         frame.fx = f->intrinsics.fx;
+        frame.T_map_camera = geometry::liftToPose3(truth.robot) * f->T_base_camera;
         frames.push_back(std::move(frame));
       }
     }
@@ -106,6 +110,42 @@ double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))];
+}
+
+// The corner machinery checked on the corridor: the outer vertical edges of the south wall's
+// picture frames (segment 3 runs from x = 20 to x = 0 along y = 0) stand in for plan corners;
+// their columns predicted from the true camera poses against the Sobel + Hough lines.
+void reportVerticalLines(const std::vector<Frame>& frames) {
+  auto world = sim::loadWorld(std::string(CICERONE_SOURCE_DIR) + "/resources/worlds/corridor.json");
+  std::vector<Eigen::Vector2d> edges;
+  for (const auto& p : world->paintings)
+    if (p.segment == 3) {
+      edges.emplace_back(20.0 - p.offset, 0.0);
+      edges.emplace_back(20.0 - p.offset - p.width, 0.0);
+    }
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::vector<imaging::VerticalLine>> lines;
+  std::vector<Eigen::Isometry3d> poses;
+  std::size_t count = 0;
+  for (const Frame& f : frames) {
+    lines.push_back(imaging::findVerticalLines(f.gray));
+    poses.push_back(f.T_map_camera);
+    count += lines.back().size();
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const imaging::PinholeColumns camera{frames[0].fx, (frames[0].gray.width - 1) / 2.0,
+                                       frames[0].gray.width};
+  const auto seen = imaging::sightCorners(poses, camera, edges, lines, 10.0);
+  std::vector<double> offsets;
+  for (const auto& s : seen)
+    if (s.lineColumn) offsets.push_back(std::abs(*s.lineColumn - s.predictedColumn));
+  std::printf(
+      "vertical lines: %zu in %zu images (%.2f s, one thread); picture-frame edges seen "
+      "%zu times, on a detected line (within 10 px) %zu times: |line - predicted| median "
+      "%.2f px, max %.2f px\n",
+      count, frames.size(), seconds, seen.size(), offsets.size(), percentile(offsets, 0.5),
+      percentile(offsets, 1.0));
 }
 
 }  // namespace
@@ -243,6 +283,7 @@ int main(int argc, char** argv) {
       "%.1f px (%.1f mm on the wall)\n",
       chained, chainedTrue, chained - chainedTrue, worstChain,
       1000.0 * worstChain * wallDistance / frames[0].fx);
+  reportVerticalLines(frames);
   if (!mosaic) return std::fprintf(stderr, "mosaic: %s\n", mosaic.error().message.c_str()), 1;
   std::printf("mosaic: %s, %d x %d px\n", mosaicPath.c_str(), mosaic->width, mosaic->height);
   return 0;
