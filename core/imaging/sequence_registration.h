@@ -41,7 +41,7 @@ struct SequenceOptions {
   /// NCC usually is one); otherwise the next method is tried, and the trustworthy attempt with
   /// the best inlier quality (inliers / (1 + RMS)) wins.
   int acceptInliers = 30;
-  double acceptRms = 1.0;
+  double acceptRms = 1.5;  // px; real photographs give 1-1.5 before the guided refit
   /// Tried in order for the pairs Harris + NCC does not register well enough.
   std::vector<RegistrationMethod> fallbacks{RegistrationMethod::kOrb, RegistrationMethod::kSift,
                                             RegistrationMethod::kAkaze};

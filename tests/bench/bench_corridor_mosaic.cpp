@@ -15,6 +15,7 @@
 
 #include "core/geometry/pose3.h"
 #include "core/imaging/corner_projection.h"
+#include "core/imaging/harris_ncc_matcher.h"
 #include "core/imaging/image_mosaic.h"
 #include "core/imaging/sequence_registration.h"
 #include "core/sim/simulator.h"
@@ -283,6 +284,19 @@ int main(int argc, char** argv) {
       "%.1f px (%.1f mm on the wall)\n",
       chained, chainedTrue, chained - chainedTrue, worstChain,
       1000.0 * worstChain * wallDistance / frames[0].fx);
+  if (listPairs) {
+    // The textureless rule's margin: the mean gradients on either side of the threshold.
+    double plainMax = 0.0, texturedMin = 1e9;
+    for (const auto& g : gray) {
+      const double m = imaging::detectHarrisCorners(g).meanGradient;
+      if (m < options.minMeanGradient)
+        plainMax = std::max(plainMax, m);
+      else
+        texturedMin = std::min(texturedMin, m);
+    }
+    std::printf("mean gradient: textureless images up to %.2f, the others from %.2f\n", plainMax,
+                texturedMin);
+  }
   reportVerticalLines(frames);
   if (!mosaic) return std::fprintf(stderr, "mosaic: %s\n", mosaic.error().message.c_str()), 1;
   std::printf("mosaic: %s, %d x %d px\n", mosaicPath.c_str(), mosaic->width, mosaic->height);
