@@ -1,6 +1,7 @@
 #include "core/imaging/image_mosaic.h"
 
 #include <Eigen/Dense>
+#include <atomic>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -105,18 +106,26 @@ Result<MosaicSummary> blend(const std::vector<cv::Mat>& images,
   cv::Mat weightSum = cv::Mat::zeros(canvas, CV_32F);
   const int stripes = std::max(1, std::min(options.threads, canvas.width / 64));
   const OpenCvThreadsOff openCvOff(stripes > 1);
+  std::atomic<bool> failed{false};
   parallelFor(stripes, stripes, [&](int s) {
     const int x0 = s * canvas.width / stripes, x1 = (s + 1) * canvas.width / stripes;
     const cv::Rect stripe(x0, 0, x1 - x0, canvas.height);
     cv::Mat feather;
-    for (std::size_t k = 0; k < images.size(); ++k) {
-      const Eigen::Matrix3d toCanvas = offset * toFirst[k];
-      const cv::Rect box = outlineBox(toCanvas, images[k].size()) & stripe;
-      if (box.empty()) continue;
-      if (feather.size() != images[k].size()) feather = featherWeight(images[k].size());
-      accumulate(images[k], feather, toCanvas, box, sum, weightSum);
+    try {  // an exception must not leave a worker thread
+      for (std::size_t k = 0; k < images.size(); ++k) {
+        const Eigen::Matrix3d toCanvas = offset * toFirst[k];
+        const cv::Rect box = outlineBox(toCanvas, images[k].size()) & stripe;
+        if (box.empty()) continue;
+        if (feather.size() != images[k].size()) feather = featherWeight(images[k].size());
+        accumulate(images[k], feather, toCanvas, box, sum, weightSum);
+      }
+    } catch (const cv::Exception&) {
+      failed = true;
     }
   });
+  if (failed)
+    return Error{"cannot blend the mosaic (" + std::to_string(canvas.width) + " x " +
+                 std::to_string(canvas.height) + " px)"};
   cv::Mat mosaic(canvas, CV_8UC3);
   for (int y = 0; y < canvas.height; ++y) {
     const cv::Vec3f* s = sum.ptr<cv::Vec3f>(y);

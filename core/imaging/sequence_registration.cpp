@@ -173,6 +173,8 @@ void alignByMedian(SequenceRegistration& seq, const SequenceMotion& motion, bool
     if (!shift) continue;
     p.registration.H = shiftHomography(*shift);
     p.registration.translation = *shift;
+    p.registration.matches = p.registration.inliers = 0;
+    p.registration.rmsError = 0.0;
     p.registration.reason.clear();
     p.source = PairSource::kMedianOfTravel;
     seq.alignedByMedian.push_back(int(i));

@@ -61,7 +61,9 @@ struct SequenceOptions {
 };
 
 struct SequencePair {
-  PairRegistration registration;  // H maps image i to image i + 1; for the median rule a shift
+  /// H maps image i to image i + 1. For the median rule H is that shift, with no matches or
+  /// inliers, and trustworthy stays false (no method vouches for it; attempts says what failed).
+  PairRegistration registration;
   PairSource source = PairSource::kFailed;
   std::optional<Eigen::Vector2d> prior;  // the prior translation used, px
   bool textureless = false;              // an image of the pair is below minMeanGradient
