@@ -116,6 +116,13 @@ SequencePair registerOne(const PairInput& in, const SequenceOptions& o) {
   const RegistrationAttempt* accepted = best ? &attempts[*best] : nullptr;
   if (accepted) {
     pair.registration = finishRegistration(*accepted, in.from, in.to, o.registration);
+    // The refit is for poorly localised keypoints; an already exact fit (Harris on a narrow
+    // textured strip) it can only tilt, so it is kept only if it lowers the RMS error.
+    if (pair.registration.guided && pair.registration.rmsError > accepted->rmsError) {
+      RegistrationOptions unrefined = o.registration;
+      unrefined.guided.enabled = false;
+      pair.registration = finishRegistration(*accepted, in.from, in.to, unrefined);
+    }
     pair.source = accepted->method == RegistrationMethod::kHarrisNcc ? PairSource::kHarrisNcc
                                                                      : PairSource::kFallback;
   } else {
