@@ -3,7 +3,7 @@
 // 1 m away; 123 frames are registered by registerSequence with odometry priors and blended into
 // one mosaic. Target (#7): 123 images in <= 10 s on two cores. Run by hand:
 //   build/default/tests/bench/bench_corridor_mosaic [mosaic.png] [--no-prior] [--threads N]
-//       [--method auto|harris|sift|akaze|orb] [--homography] [--pairs]
+//       [--method auto|harris|sift|akaze|orb] [--homography] [--pairs] [--min-gradient G]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -162,6 +162,8 @@ int main(int argc, char** argv) {
       usePrior = false;
     else if (a == "--threads" && i + 1 < argc)
       options.threads = std::atoi(argv[++i]);
+    else if (a == "--min-gradient" && i + 1 < argc)
+      options.minMeanGradient = std::atof(argv[++i]);
     else if (a == "--pairs")
       listPairs = true;
     else if (a == "--homography")
@@ -296,6 +298,9 @@ int main(int argc, char** argv) {
     }
     std::printf("mean gradient: textureless images up to %.2f, the others from %.2f\n", plainMax,
                 texturedMin);
+    std::printf("mean gradient per image:");
+    for (const auto& g : gray) std::printf(" %.2f", imaging::detectHarrisCorners(g).meanGradient);
+    std::printf("\n");
   }
   reportVerticalLines(frames);
   if (!mosaic) return std::fprintf(stderr, "mosaic: %s\n", mosaic.error().message.c_str()), 1;
