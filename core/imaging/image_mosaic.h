@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ std::vector<Eigen::Matrix3d> chainToFirst(const std::vector<Eigen::Matrix3d>& pa
 
 struct MosaicOptions {
   int maxSide = 16000;  // px: a larger canvas means a degenerate chain, not a real mosaic
+  int threads = 2;      // stripes of the canvas blended in parallel
 };
 
 struct MosaicSummary {
@@ -29,5 +31,17 @@ struct MosaicSummary {
 Result<MosaicSummary> writeMosaic(const std::vector<std::string>& paths,
                                   const std::vector<Eigen::Matrix3d>& pairH,
                                   const std::string& outPath, const MosaicOptions& options = {});
+
+/// An 8-bit RGB image in memory, row-major, no padding (3 values per pixel).
+struct RgbPixels {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> pixels;
+};
+
+/// The same from images in memory (a robot's camera frames, no files in between).
+Result<MosaicSummary> writeMosaicOf(const std::vector<RgbPixels>& images,
+                                    const std::vector<Eigen::Matrix3d>& pairH,
+                                    const std::string& outPath, const MosaicOptions& options = {});
 
 }  // namespace cicerone::imaging
