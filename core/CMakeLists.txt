@@ -34,6 +34,10 @@ cicerone_core_module(slam DEPENDS cicerone_sensors cicerone_io PRIVATE Ceres::ce
 cicerone_core_module(topology DEPENDS cicerone_geometry cicerone_sensors PRIVATE nlohmann_json::nlohmann_json)
 cicerone_core_module(pipeline DEPENDS cicerone_sensors cicerone_io cicerone_people cicerone_slam cicerone_topology cicerone_export)
 cicerone_core_module(modeling DEPENDS cicerone_geometry cicerone_slam PRIVATE nlohmann_json::nlohmann_json)
+# Wall textures (#7), the direct method: images rectified onto the plan's wall faces through the
+# plane-induced homographies of their camera poses, blended, with coverage maps.
+cicerone_core_module(texturing DEPENDS cicerone_modeling cicerone_imaging cicerone_sensors cicerone_geometry
+                     PRIVATE nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 # Results out of Cicerone: 3D models (assimp, VRML by hand), 2D plans and maps, graphs.
 cicerone_core_module(export DEPENDS cicerone_modeling cicerone_topology cicerone_slam cicerone_io
                      PRIVATE nlohmann_json::nlohmann_json assimp::assimp opencv_core opencv_imgproc opencv_imgcodecs)
@@ -50,4 +54,4 @@ target_compile_definitions(cicerone_export PRIVATE
 add_library(cicerone_core INTERFACE)
 target_link_libraries(cicerone_core INTERFACE
   cicerone_common cicerone_geometry cicerone_sensors cicerone_io cicerone_sim cicerone_people cicerone_imaging cicerone_pipeline
-  cicerone_slam cicerone_topology cicerone_modeling cicerone_export)
+  cicerone_slam cicerone_topology cicerone_modeling cicerone_texturing cicerone_export)

@@ -20,7 +20,7 @@ function(cicerone_gtest name subdir)
 endfunction()
 
 # One test program per core module, so a module's tests build without the others.
-foreach(module common geometry io sim people imaging pipeline slam topology modeling export)
+foreach(module common geometry io sim people imaging pipeline slam topology modeling texturing export)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/${module})
     cicerone_gtest(cicerone_${module}_tests core/${module} cicerone_${module})
   endif()
@@ -36,6 +36,10 @@ endif()
 # The floor-plan tests drive a guided tour through the simulator and the engine.
 if(TARGET cicerone_modeling_tests)
   target_link_libraries(cicerone_modeling_tests PRIVATE cicerone_sim cicerone_pipeline)
+endif()
+# The texturing tests render their own walls and check the simulator's against its textures.
+if(TARGET cicerone_texturing_tests)
+  target_link_libraries(cicerone_texturing_tests PRIVATE cicerone_sim)
 endif()
 cicerone_gtest(cicerone_driver_tests drivers cicerone_drivers)
 # End-to-end tests across core modules (simulator + SLAM + ...).

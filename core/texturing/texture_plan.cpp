@@ -1,0 +1,253 @@
+#include "core/texturing/texture_plan.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <thread>
+
+#include "core/texturing/face_views.h"
+#include "core/texturing/gain_compensation.h"
+
+namespace cicerone::texturing {
+namespace {
+
+constexpr std::uint8_t kPlainWall[3] = {219, 214, 201};  // the exporters' plain wall colour
+constexpr double kMinOverlapArea = 0.01;                  // m² two images must share to count
+
+cv::Mat cvRgb(const sensors::RgbImage& image) {
+  return cv::Mat(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.pixels.data()));
+}
+
+/// The homography of texel (j, i) of the view's rectangle (origin at j0, i0) to the image.
+cv::Mat roiHomography(const FaceView& v) {
+  Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
+  shift(0, 2) = v.j0;
+  shift(1, 2) = v.i0;
+  const Eigen::Matrix3d H = v.H * shift;
+  cv::Mat m(3, 3, CV_64F);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m.at<double>(r, c) = H(r, c);
+  return m;
+}
+
+/// The view's image rectified onto its rectangle of the face's grid.
+cv::Mat rectify(const FaceView& v, const sensors::RgbImage& image) {
+  cv::Mat out;
+  cv::warpPerspective(cvRgb(image), out, roiHomography(v), cv::Size(v.j1 - v.j0, v.i1 - v.i0),
+                      cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT);
+  return out;
+}
+
+/// One view rectified at the overlap resolution: grey levels and weights.
+struct CoarseView {
+  cv::Rect rect;
+  cv::Mat grey;    // CV_32F
+  cv::Mat weight;  // CV_32F, 0 where not taken
+};
+
+CoarseView coarseView(const FaceView& v, const WallFace& face, const sensors::RgbImage& image, double min_cos) {
+  CoarseView c;
+  c.rect = cv::Rect(v.j0, v.i0, v.j1 - v.j0, v.i1 - v.i0);
+  cv::Mat grey;
+  cv::cvtColor(rectify(v, image), grey, cv::COLOR_RGB2GRAY);
+  grey.convertTo(c.grey, CV_32F);
+  c.weight = cv::Mat::zeros(c.rect.size(), CV_32F);
+  for (int i = v.i0; i < v.i1; ++i) {
+    float* w = c.weight.ptr<float>(i - v.i0);
+    for (int j = v.j0; j < v.j1; ++j) {
+      bool seen = false;
+      w[j - v.j0] = float(viewWeight(v, face, j, i, min_cos, seen));
+    }
+  }
+  return c;
+}
+
+struct PairStats {
+  Overlap overlap;
+  double ncc = 0.0;
+};
+
+/// Grey-level means and the NCC of two views over the texels both take.
+std::optional<PairStats> compare(const CoarseView& a, const CoarseView& b, double min_texels) {
+  const cv::Rect r = a.rect & b.rect;
+  if (r.area() < min_texels) return std::nullopt;
+  double n = 0, sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+  for (int y = r.y; y < r.y + r.height; ++y) {
+    const float* wa = a.weight.ptr<float>(y - a.rect.y) - a.rect.x;
+    const float* wb = b.weight.ptr<float>(y - b.rect.y) - b.rect.x;
+    const float* ga = a.grey.ptr<float>(y - a.rect.y) - a.rect.x;
+    const float* gb = b.grey.ptr<float>(y - b.rect.y) - b.rect.x;
+    for (int x = r.x; x < r.x + r.width; ++x) {
+      if (wa[x] <= 0.f || wb[x] <= 0.f) continue;
+      n += 1;
+      sa += ga[x], sb += gb[x];
+      saa += double(ga[x]) * ga[x], sbb += double(gb[x]) * gb[x], sab += double(ga[x]) * gb[x];
+    }
+  }
+  if (n < min_texels) return std::nullopt;
+  PairStats s;
+  s.overlap.texels = n;
+  s.overlap.mean_i = sa / n;
+  s.overlap.mean_j = sb / n;
+  const double va = saa - sa * sa / n, vb = sbb - sb * sb / n, cab = sab - sa * sb / n;
+  s.ncc = va > 1e-9 && vb > 1e-9 ? cab / std::sqrt(va * vb) : 0.0;
+  return s;
+}
+
+/// Gains and quality from the overlaps of the views at the coarse resolution.
+void measureOverlaps(const modeling::FloorPlan& plan, const WallFace& fine, const std::vector<FaceView>& views,
+                     const std::vector<PosedFrame>& frames, const TexturingOptions& options,
+                     std::vector<double>& gains, FaceTexture& out) {
+  const WallFace coarse = WallFace::make(plan.walls[size_t(fine.wall_index)], fine.wall_index, fine.side,
+                                         options.overlap_metres_per_pixel);
+  std::vector<CoarseView> rectified;
+  std::vector<int> slot(views.size(), -1);
+  for (size_t k = 0; k < views.size(); ++k) {
+    const auto v = viewOfFace(coarse, plan, frames[size_t(views[k].frame)], views[k].frame, options);
+    if (!v) continue;
+    slot[k] = int(rectified.size());
+    rectified.push_back(coarseView(*v, coarse, *frames[size_t(v->frame)].frame.image, options.min_cos));
+  }
+  const double min_texels = kMinOverlapArea / (coarse.su * coarse.sv);
+  std::vector<Overlap> overlaps;
+  double ncc_sum = 0.0, ncc_weight = 0.0;
+  for (size_t a = 0; a < views.size(); ++a) {
+    for (size_t b = a + 1; b < views.size(); ++b) {
+      if (slot[a] < 0 || slot[b] < 0) continue;
+      auto s = compare(rectified[size_t(slot[a])], rectified[size_t(slot[b])], min_texels);
+      if (!s) continue;
+      s->overlap.i = int(a);
+      s->overlap.j = int(b);
+      overlaps.push_back(s->overlap);
+      ncc_sum += s->ncc * s->overlap.texels;
+      ncc_weight += s->overlap.texels;
+      ++out.quality_pairs;
+    }
+  }
+  out.quality = ncc_weight > 0.0 ? ncc_sum / ncc_weight : std::numeric_limits<double>::quiet_NaN();
+  gains.assign(views.size(), 1.0);
+  if (options.exposure_compensation)
+    gains = solveGains(int(views.size()), overlaps, options.gain_sigma_noise, options.gain_sigma);
+}
+
+FaceTexture blend(const modeling::FloorPlan& plan, const WallFace& face, const std::vector<FaceView>& views,
+                  const std::vector<PosedFrame>& frames, const TexturingOptions& options) {
+  FaceTexture out;
+  out.wall_id = face.wall_id;
+  out.side = face.side;
+  out.metres_per_pixel_u = face.su;
+  out.metres_per_pixel_v = face.sv;
+  std::vector<double> gains;
+  measureOverlaps(plan, face, views, frames, options, gains, out);
+
+  // Weighted sums over the rectangle that some view reaches.
+  cv::Rect all(views.front().j0, views.front().i0, 0, 0);
+  for (const auto& v : views) all |= cv::Rect(v.j0, v.i0, v.j1 - v.j0, v.i1 - v.i0);
+  cv::Mat sum = cv::Mat::zeros(all.size(), CV_32FC3), weight = cv::Mat::zeros(all.size(), CV_32F);
+  cv::Mat seen = cv::Mat::zeros(all.size(), CV_8U);
+  for (size_t k = 0; k < views.size(); ++k) {
+    const FaceView& v = views[k];
+    const cv::Mat rect = rectify(v, *frames[size_t(v.frame)].frame.image);
+    const float g = float(gains[k]);
+    for (int i = v.i0; i < v.i1; ++i) {
+      const cv::Vec3b* px = rect.ptr<cv::Vec3b>(i - v.i0);
+      cv::Vec3f* s = sum.ptr<cv::Vec3f>(i - all.y);
+      float* w = weight.ptr<float>(i - all.y);
+      std::uint8_t* m = seen.ptr<std::uint8_t>(i - all.y);
+      for (int j = v.j0; j < v.j1; ++j) {
+        bool saw = false;
+        const float wt = float(viewWeight(v, face, j, i, options.min_cos, saw));
+        if (saw) m[j - all.x] = 1;
+        if (wt <= 0.f) continue;
+        const cv::Vec3b& c = px[j - v.j0];
+        s[j - all.x] += cv::Vec3f(c[0], c[1], c[2]) * (wt * g);
+        w[j - all.x] += wt;
+      }
+    }
+    out.frames.push_back(v.frame);
+  }
+  out.gains = gains;
+
+  out.image = sensors::RgbImage(face.width, face.rows);
+  out.textured.assign(size_t(face.width) * size_t(face.rows), 0);
+  out.seen.assign(out.textured.size(), 0);
+  size_t n_seen = 0, n_textured = 0;
+  for (int i = 0; i < face.rows; ++i) {
+    std::uint8_t* row = out.image.row(i);
+    for (int j = 0; j < face.width; ++j) {
+      std::uint8_t* p = row + 3 * j;
+      std::copy(kPlainWall, kPlainWall + 3, p);
+      if (!all.contains({j, i})) continue;
+      const size_t t = size_t(i) * size_t(face.width) + size_t(j);
+      out.seen[t] = seen.at<std::uint8_t>(i - all.y, j - all.x);
+      n_seen += out.seen[t];
+      const float w = weight.at<float>(i - all.y, j - all.x);
+      if (w <= 1e-6f) continue;
+      const cv::Vec3f c = sum.at<cv::Vec3f>(i - all.y, j - all.x) / w;
+      for (int ch = 0; ch < 3; ++ch) p[ch] = cv::saturate_cast<std::uint8_t>(c[ch]);
+      out.textured[t] = 1;
+      ++n_textured;
+    }
+  }
+  const double texel_area = face.su * face.sv;
+  out.seen_area = double(n_seen) * texel_area;
+  out.textured_area = double(n_textured) * texel_area;
+  out.coverage = n_seen > 0 ? double(n_textured) / double(n_seen) : 1.0;
+  return out;
+}
+
+std::optional<FaceTexture> textureWallFace(const modeling::FloorPlan& plan, int index, FaceSide side,
+                                           const std::vector<PosedFrame>& frames, const TexturingOptions& options) {
+  const auto& wall = plan.walls[size_t(index)];
+  if (wall.length() < 1e-6 || wall.height <= 0.0 || options.metres_per_pixel <= 0.0) return std::nullopt;
+  const WallFace face = WallFace::make(wall, index, side, options.metres_per_pixel);
+  std::vector<FaceView> views;
+  for (size_t k = 0; k < frames.size(); ++k)
+    if (auto v = viewOfFace(face, plan, frames[k], int(k), options)) views.push_back(std::move(*v));
+  if (views.empty()) return std::nullopt;
+  return blend(plan, face, views, frames, options);
+}
+
+}  // namespace
+
+const char* faceSideName(FaceSide side) { return side == FaceSide::Left ? "left" : "right"; }
+
+std::optional<FaceTexture> textureFace(const modeling::FloorPlan& plan, int wall_id, FaceSide side,
+                                       const std::vector<PosedFrame>& frames, const TexturingOptions& options) {
+  for (size_t w = 0; w < plan.walls.size(); ++w)
+    if (plan.walls[w].id == wall_id) return textureWallFace(plan, int(w), side, frames, options);
+  return std::nullopt;
+}
+
+std::vector<FaceTexture> texturePlan(const modeling::FloorPlan& plan, const std::vector<PosedFrame>& frames,
+                                     const TexturingOptions& options) {
+  const size_t faces = plan.walls.size() * 2;
+  std::vector<std::optional<FaceTexture>> done(faces);
+  std::atomic<size_t> next{0}, finished{0};
+  std::atomic<bool> cancelled{false};
+  std::mutex progress_mutex;
+  auto work = [&] {
+    for (size_t f; !cancelled && (f = next++) < faces;) {
+      done[f] = textureWallFace(plan, int(f / 2), f % 2 == 0 ? FaceSide::Left : FaceSide::Right, frames, options);
+      const double fraction = double(++finished) / double(faces);
+      if (options.progress) {
+        std::lock_guard lock(progress_mutex);
+        if (!options.progress(fraction)) cancelled = true;
+      }
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int t = 1; t < std::max(1, options.threads); ++t) workers.emplace_back(work);
+  work();
+  for (auto& t : workers) t.join();
+  std::vector<FaceTexture> out;
+  for (auto& f : done)
+    if (f) out.push_back(std::move(*f));
+  return out;
+}
+
+}  // namespace cicerone::texturing

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+#include "core/modeling/floor_plan.h"
+#include "core/sensors/camera_frame.h"
+#include "core/texturing/face_texture.h"
+
+namespace cicerone::texturing {
+
+/// A camera image with the robot's pose in the map frame when it was taken (from SLAM's
+/// optimised trajectory or ground truth).
+struct PosedFrame {
+  sensors::CameraFrame frame;
+  geometry::Pose2 T_map_base;
+};
+
+struct TexturingOptions {
+  double metres_per_pixel = 0.002;  ///< texture resolution on the wall
+  /// Texels seen at a grazing angle are not taken: below this cosine between the face's normal
+  /// and the viewing ray (0.26: beyond 75 degrees), and weighted by the cosine above it.
+  double min_cos = 0.26;
+  double max_distance = 8.0;  ///< m; images farther from the face are not used
+  /// Exposure compensation: one gain per image, least squares over overlapping texels
+  /// (Brown & Lowe); sigma_noise in grey levels, sigma_gain the prior on gain 1. The paper's
+  /// sigma_gain = 0.1 pulls an image 30 % too dark only half way back (gain ratio 1.28 for
+  /// 1.43); 0.5 still fixes the common scale and recovers the ratio to 1 %.
+  bool exposure_compensation = true;
+  double gain_sigma_noise = 10.0;
+  double gain_sigma = 0.5;
+  /// Resolution of the pass that measures overlaps (gains, quality): coarse is enough for means.
+  double overlap_metres_per_pixel = 0.01;
+  int threads = 2;  ///< faces are textured in parallel
+  /// Called with the fraction of faces done; returning false cancels (faces done so far return).
+  std::function<bool(double)> progress;
+};
+
+/// The direct method: every face of the plan's walls that some camera saw is rectified from
+/// every image that sees it through the plane-induced homography K R (I - C n^T / d) of the
+/// camera pose, hidden texels (another wall of the plan crosses the ray first) and grazing views
+/// left out, and blended with feathering and exposure compensation. Faces in plan order, the
+/// left face before the right.
+std::vector<FaceTexture> texturePlan(const modeling::FloorPlan& plan, const std::vector<PosedFrame>& frames,
+                                     const TexturingOptions& options = {});
+
+/// One face only (nullopt when no camera saw it).
+std::optional<FaceTexture> textureFace(const modeling::FloorPlan& plan, int wall_id, FaceSide side,
+                                       const std::vector<PosedFrame>& frames,
+                                       const TexturingOptions& options = {});
+
+}  // namespace cicerone::texturing
