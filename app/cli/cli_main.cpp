@@ -27,6 +27,8 @@ void printUsage() {
       "  exhibit   --session FILE --out DIR  an exhibition package that opens offline in a browser\n"
       "  mosaic    IMAGES... --out MOSAIC.png [--homographies H.txt] [--method auto|harris|sift|akaze|orb]\n"
       "            register an ordered image sequence pair by pair and blend it into one mosaic\n"
+      "  texture   --session FILE --out DIR [--resolution MM] [--model FILE.glb]\n"
+      "            texture the walls from the camera images through their poses; coverage per wall face\n"
       "  help      this text; 'cicerone-cli <command> --help' for a command's options\n");
 }
 
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
   if (command == "export") return cli::runExport(args);
   if (command == "exhibit") return cli::runExhibit(args);
   if (command == "mosaic") return cli::runMosaic(args);
+  if (command == "texture") return cli::runTexture(args);
   std::fprintf(stderr, "cicerone-cli: unknown command '%s'\n\n", qPrintable(command));
   printUsage();
   return 2;

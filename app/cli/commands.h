@@ -14,5 +14,6 @@ int runSession(const QStringList& args);
 int runExport(const QStringList& args);
 int runExhibit(const QStringList& args);
 int runMosaic(const QStringList& args);
+int runTexture(const QStringList& args);
 
 }  // namespace cicerone::cli

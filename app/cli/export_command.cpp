@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/cli/commands.h"
+#include "app/cli/session_results_cli.h"
 #include "core/export/exhibit_package.h"
 #include "core/export/export_2d.h"
 #include "core/export/model_export.h"
@@ -12,34 +13,6 @@
 
 namespace cicerone::cli {
 namespace {
-
-/// The session's results as the curator left them: the cache (rebuilt from the journal when it
-/// is missing, older than the journal and --rebuild is given, or garbled) with her edits on top.
-/// The file is only read.
-Result<exporting::SessionResults> sessionResults(const std::string& path, bool rebuild, const char* command) {
-  auto store = io::SessionStore::open(path, io::SessionStore::Mode::ReadOnly);
-  if (!store) return store.error();
-  std::int64_t covered = 0;
-  auto cached = exporting::loadResults(**store, &covered);
-  const bool stale = covered < (*store)->lastSeq();
-  if (!cached || (stale && rebuild) || (cached->trajectory.empty() && (*store)->lastSeq() > 0)) {
-    if (!cached) std::fprintf(stderr, "%s: %s; rebuilding\n", command, cached.error().message.c_str());
-    const auto t0 = std::chrono::steady_clock::now();
-    auto rebuilt = pipeline::rebuildFromJournal(**store);
-    if (!rebuilt) return rebuilt.error();
-    for (const auto& issue : rebuilt->issues) std::fprintf(stderr, "%s\n", issue.c_str());
-    std::printf("rebuilt:          %lld records in %.1f s\n", (long long)rebuilt->records,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    if (cached) rebuilt->results.plan = cached->plan;
-    cached = std::move(rebuilt->results);
-  } else if (stale) {
-    std::printf("note:             the cache covers %lld of %lld journal records (--rebuild to redo it)\n",
-                (long long)covered, (long long)(*store)->lastSeq());
-  }
-  if (auto s = exporting::applyCuratorEdits(**store, *cached); !s) return s.error();
-  if (cached->title.empty()) cached->title = path;
-  return cached;
-}
 
 struct Common {
   std::string session, out;

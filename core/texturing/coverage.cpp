@@ -72,13 +72,13 @@ sensors::RgbImage coverageImage(const std::vector<FaceTexture>& faces, double me
     }
     cv::Mat small;
     cv::resize(state, small, cv::Size(w, h), 0, 0, cv::INTER_AREA);
-    cv::Mat band(h + kLabel, w, CV_8UC3, cv::Scalar(255, 255, 255));
+    cv::Mat band(h + kLabel, std::max(w, 240), CV_8UC3, cv::Scalar(255, 255, 255));
     small.copyTo(band(cv::Rect(0, kLabel, w, h)));
     char label[96];
-    std::snprintf(label, sizeof label, "wall %d %s: %.1f %% of the seen area textured", face.wall_id,
+    std::snprintf(label, sizeof label, "wall %d %s: %.1f %% textured", face.wall_id,
                   faceSideName(face.side), 100.0 * face.coverage);
     cv::putText(band, label, {2, kLabel - 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    width = std::max(width, w);
+    width = std::max(width, band.cols);
     bands.push_back(band);
   }
   int height = kGap;

@@ -31,22 +31,39 @@ std::optional<FaceView> viewOfFace(const WallFace& face, const modeling::FloorPl
   if (distanceToSegment(c, face.a, face.b) > options.max_distance) return std::nullopt;
   v.H = texelToImage(face, v.camera);
 
-  // The reachable rectangle, from a sparse sample of the grid (about every 5 cm).
+  // The reachable rectangle, from a sparse sample of the grid (about every 5 cm): first the
+  // columns at the bottom, the camera's height and the top (cheap, and enough to reject most
+  // images), then every row of the columns in view.
   const int sj = std::max(1, int(0.05 / face.su)), si = std::max(1, int(0.05 / face.sv));
+  auto inView = [&](int j, int i) {
+    const Eigen::Vector3d p = v.H * Eigen::Vector3d(j, i, 1.0);
+    if (p.z() <= kMinDepth) return false;
+    const double x = p.x() / p.z(), y = p.y() / p.z();
+    return x >= 0.0 && y >= 0.0 && x <= v.camera.width - 1 && y <= v.camera.height - 1;
+  };
+  const int eye_row = std::clamp(int((face.height - v.camera.centre.z()) / face.sv), 0, face.rows - 1);
   int j0 = face.width, j1 = -1, i0 = face.rows, i1 = -1;
   for (int j = 0;; j = std::min(j + sj, face.width - 1)) {
+    for (const int i : {0, eye_row, face.rows - 1}) {
+      if (inView(j, i)) {
+        j0 = std::min(j0, j), j1 = std::max(j1, j);
+        break;
+      }
+    }
+    if (j == face.width - 1) break;
+  }
+  if (j1 < 0) return std::nullopt;
+  const int c0 = std::max(0, j0 - sj), c1 = std::min(face.width - 1, j1 + sj);
+  j0 = face.width, j1 = -1;
+  for (int j = c0;; j = std::min(j + sj, c1)) {
     for (int i = 0;; i = std::min(i + si, face.rows - 1)) {
-      const Eigen::Vector3d p = v.H * Eigen::Vector3d(j, i, 1.0);
-      if (p.z() > kMinDepth) {
-        const double x = p.x() / p.z(), y = p.y() / p.z();
-        if (x >= 0.0 && y >= 0.0 && x <= v.camera.width - 1 && y <= v.camera.height - 1) {
-          j0 = std::min(j0, j), j1 = std::max(j1, j);
-          i0 = std::min(i0, i), i1 = std::max(i1, i);
-        }
+      if (inView(j, i)) {
+        j0 = std::min(j0, j), j1 = std::max(j1, j);
+        i0 = std::min(i0, i), i1 = std::max(i1, i);
       }
       if (i == face.rows - 1) break;
     }
-    if (j == face.width - 1) break;
+    if (j == c1) break;
   }
   if (j1 < 0) return std::nullopt;
   v.j0 = std::max(0, j0 - sj), v.j1 = std::min(face.width, j1 + sj + 1);

@@ -128,3 +128,22 @@ add_test(NAME cli.mosaic_no_overlap
           --out ${CICERONE_ARTIFACTS_DIR}/bad.png)
 set_tests_properties(cli.mosaic_no_overlap PROPERTIES PASS_REGULAR_EXPRESSION "images 1 and 2 .* cannot be registered"
   TIMEOUT 60)
+# #7, the direct method: the 60 s guided session (a copy) gets its floor plan, then its walls
+# textured from its camera images; the textures go into a GLB model. A missing session fails.
+set(CICERONE_TEXTURE60 ${CICERONE_ARTIFACTS_DIR}/texture60.cicerone)
+add_test(NAME cli.texture_copy_session
+  COMMAND ${CMAKE_COMMAND} -E copy ${CICERONE_ARTIFACTS_DIR}/museum60.cicerone ${CICERONE_TEXTURE60})
+set_tests_properties(cli.texture_copy_session PROPERTIES FIXTURES_REQUIRED museum60 FIXTURES_SETUP texture60)
+add_test(NAME cli.texture_floorplan
+  COMMAND cicerone-cli floorplan --session ${CICERONE_TEXTURE60} --out ${CICERONE_ARTIFACTS_DIR}/texture60_plan.json)
+set_tests_properties(cli.texture_floorplan PROPERTIES FIXTURES_REQUIRED texture60 FIXTURES_SETUP texture60_plan
+  TIMEOUT 200)
+add_test(NAME cli.texture_session
+  COMMAND cicerone-cli texture --session ${CICERONE_TEXTURE60} --out ${CICERONE_ARTIFACTS_DIR}/texture60
+          --model ${CICERONE_ARTIFACTS_DIR}/texture60/model.glb)
+set_tests_properties(cli.texture_session PROPERTIES FIXTURES_REQUIRED texture60_plan
+  PASS_REGULAR_EXPRESSION "faces: +[1-9][0-9]* textured of [1-9][0-9]* walls.*model: .*model.glb .[1-9][0-9]* walls textured"
+  TIMEOUT 300)
+add_test(NAME cli.texture_missing_session
+  COMMAND cicerone-cli texture --session /nonexistent/x.cicerone --out ${CICERONE_ARTIFACTS_DIR}/texture_none)
+set_tests_properties(cli.texture_missing_session PROPERTIES WILL_FAIL TRUE)

@@ -24,3 +24,8 @@ endif()
 if(TARGET bench_ham_revision)
   target_sources(bench_ham_revision PRIVATE ${PROJECT_SOURCE_DIR}/tests/core/topology/loop_revision_scenario.cpp)
 endif()
+
+# The wall-texture bench compares textures with the simulator's by OpenCV's template matching.
+if(TARGET bench_wall_texture)
+  target_link_libraries(bench_wall_texture PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+endif()

@@ -1,0 +1,163 @@
+// cicerone-cli texture: the session's walls textured from its camera images by the direct
+// method (core/texturing), with coverage, and optionally a 3D model wearing the textures.
+#include <QCommandLineParser>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <variant>
+
+#include "app/cli/commands.h"
+#include "app/cli/session_results_cli.h"
+#include "core/export/model_export.h"
+#include "core/geometry/angle.h"
+#include "core/io/session_store.h"
+#include "core/texturing/frame_poses.h"
+#include "core/texturing/texture_files.h"
+#include "core/texturing/texture_plan.h"
+
+namespace cicerone::cli {
+namespace {
+
+struct FrameSelection {
+  double min_step = 0.1;  ///< m the camera moves between two images that are kept
+  double min_turn = 0.1;  ///< rad, or turns
+};
+
+/// The journal's camera images with the trajectory's pose at their time, one every min_step
+/// (or min_turn) of motion so that standing still does not pile up images.
+Result<std::vector<texturing::PosedFrame>> posedFrames(const std::string& path,
+                                                       const exporting::SessionResults& results,
+                                                       const FrameSelection& selection, int& images_in_journal) {
+  auto store = io::SessionStore::open(path, io::SessionStore::Mode::ReadOnly);
+  if (!store) return store.error();
+  std::vector<double> stamps;
+  std::vector<geometry::Pose2> poses;
+  for (const auto& p : results.trajectory) {
+    if (!stamps.empty() && p.timestamp <= stamps.back()) continue;
+    stamps.push_back(p.timestamp);
+    poses.push_back(p.pose);
+  }
+  std::vector<texturing::PosedFrame> out;
+  images_in_journal = 0;
+  for (std::int64_t after = 0;;) {
+    auto records = (*store)->readJournal(after, 2000);
+    if (!records) return records.error();
+    if (records->empty()) break;
+    for (const auto& r : *records) {
+      after = r.seq;
+      if (r.kind != io::MessageKind::CameraFrame) continue;
+      ++images_in_journal;
+      const auto pose = texturing::poseAtTime(stamps, poses, r.stamp);
+      if (!pose) continue;
+      if (!out.empty()) {
+        const auto& last = out.back().T_map_base;
+        if (last.distanceTo(*pose) < selection.min_step &&
+            std::abs(geometry::wrapAngle(pose->theta() - last.theta())) < selection.min_turn)
+          continue;
+      }
+      auto message = io::decodeMessage(r.kind, r.payload.data(), r.payload.size(), (*store)->where(r.seq));
+      if (!message) {
+        std::fprintf(stderr, "texture: %s (skipped)\n", message.error().message.c_str());
+        continue;
+      }
+      auto* frame = std::get_if<sensors::CameraFrame>(&*message);
+      if (!frame || !frame->image) continue;
+      out.push_back({std::move(*frame), *pose});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+int runTexture(const QStringList& args) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      "Textures the session's walls from its camera images (the direct method: each image "
+      "rectified onto the wall faces through its pose, blended with feathering and exposure "
+      "compensation). Writes one PNG per wall face, coverage.png and textures.json into DIR.");
+  parser.addHelpOption();
+  parser.addOption({"session", "The session file (*.cicerone).", "file"});
+  parser.addOption({"out", "The folder to write into.", "dir"});
+  parser.addOption({"resolution", "Millimetres per texture pixel on the wall (default 2).", "mm", "2"});
+  parser.addOption({"min-step", "Metres the camera moves between two images used (default 0.1).", "m", "0.1"});
+  parser.addOption({"model", "Also write a 3D model with the textures (.glb, .obj, ...).", "file"});
+  parser.addOption({"rebuild", "Rebuild the map from the journal first, when the cache is older."});
+  parser.process(args);
+  if (!parser.isSet("session") || !parser.isSet("out")) {
+    std::fprintf(stderr, "texture: --session FILE and --out DIR are required\n");
+    return 2;
+  }
+  bool ok_resolution = false, ok_step = false;
+  const double mm = parser.value("resolution").toDouble(&ok_resolution);
+  const double min_step = parser.value("min-step").toDouble(&ok_step);
+  if (!ok_resolution || !(mm > 0.1 && mm < 1000.0) || !ok_step || min_step < 0.0) {
+    std::fprintf(stderr, "texture: --resolution must be in (0.1, 1000) mm and --min-step >= 0\n");
+    return 2;
+  }
+  const std::string session = parser.value("session").toStdString(), out = parser.value("out").toStdString();
+  auto results = sessionResults(session, parser.isSet("rebuild"), "texture");
+  if (!results) {
+    std::fprintf(stderr, "texture: %s\n", results.error().message.c_str());
+    return 1;
+  }
+  if (results->plan.walls.empty()) {
+    std::fprintf(stderr, "texture: %s has no floor plan yet (cicerone-cli floorplan --session %s)\n",
+                 session.c_str(), session.c_str());
+    return 1;
+  }
+  int in_journal = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto frames = posedFrames(session, *results, {min_step, 0.1}, in_journal);
+  if (!frames) {
+    std::fprintf(stderr, "texture: %s\n", frames.error().message.c_str());
+    return 1;
+  }
+  std::printf("images:           %zu of %d used (posed by the trajectory, one per %.2f m)\n", frames->size(),
+              in_journal, min_step);
+  texturing::TexturingOptions options;
+  options.metres_per_pixel = mm / 1000.0;
+  const auto faces = texturing::texturePlan(results->plan, *frames, options);
+  if (auto s = texturing::writeTextureSet(out, faces, results->plan); !s) {
+    std::fprintf(stderr, "texture: %s\n", s.error().message.c_str());
+    return 1;
+  }
+  double seen = 0.0, textured = 0.0;
+  for (const auto& f : faces) {
+    seen += f.seen_area;
+    textured += f.textured_area;
+    std::printf("  %-22s %-7s %5zu images  coverage %5.1f %%  NCC %s\n", texturing::faceFileStem(f).c_str(),
+                f.method.c_str(), f.frames.size(), 100.0 * f.coverage,
+                f.quality_pairs > 0 ? std::to_string(f.quality).substr(0, 5).c_str() : "-");
+  }
+  std::printf("faces:            %zu textured of %zu walls; %.1f of %.1f m2 seen textured (%.1f %%)\n", faces.size(),
+              results->plan.walls.size(), textured, seen, seen > 0 ? 100.0 * textured / seen : 100.0);
+  if (parser.isSet("model")) {
+    exporting::ModelOptions model;
+    for (const auto& [wall, face] : texturing::bestFacePerWall(faces)) {
+      auto png = texturing::encodePng(*face, model.scene.max_texture_size);
+      if (!png) {
+        std::fprintf(stderr, "texture: %s\n", png.error().message.c_str());
+        return 1;
+      }
+      model.scene.wall_textures[wall] = {std::move(png->png), png->width, png->height};
+    }
+    const std::string path = parser.value("model").toStdString();
+    const auto dot = path.find_last_of('.');
+    auto format = exporting::modelFormatFromName(dot == std::string::npos ? "" : path.substr(dot + 1));
+    if (!format) {
+      std::fprintf(stderr, "texture: --model: %s\n", format.error().message.c_str());
+      return 2;
+    }
+    if (auto s = exporting::writeModel(*results, *format, path, model); !s) {
+      std::fprintf(stderr, "texture: %s\n", s.error().message.c_str());
+      return 1;
+    }
+    std::printf("model:            %s (%zu walls textured)\n", path.c_str(), model.scene.wall_textures.size());
+  }
+  std::printf("written:          %s/textures.json in %.1f s\n", out.c_str(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return 0;
+}
+
+}  // namespace cicerone::cli

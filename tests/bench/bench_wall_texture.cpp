@@ -1,0 +1,246 @@
+// The direct method of wall texturing (#7) against the simulator's ground-truth wall textures.
+// The robot drives past every wall face that it can reach (1.5 m off, or half the free space in
+// front of the face when that is less), its side camera taking an image every 8 cm (0.4 m/s at
+// 5 Hz); the floor plan is the world's true walls. Measured per world and pose source:
+//  - coverage: textured share of the wall area that some camera saw (frustum and occlusion);
+//  - placement: 64 x 64 texel patches of the texture located in the ground truth (upsampled to
+//    the texture's grid) by NCC with a parabolic sub-pixel peak; the displacement of each patch
+//    from where it belongs, median and 95th percentile, in texture pixels (2 mm).
+// Pose sources: ground truth, and ground truth with a slowly varying error of the size SLAM
+// leaves in the museum (docs/slam.md: 4.3 cm mean, 0.31 deg max heading error).
+// Run by hand:  build/default/tests/bench/bench_wall_texture [--out DIR] [--step M] [--world NAME]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <numbers>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/sim/camera_renderer.h"
+#include "core/sim/static_scene.h"
+#include "core/sim/texture.h"
+#include "core/sim/world.h"
+#include "core/texturing/texture_files.h"
+#include "core/texturing/texture_plan.h"
+
+using namespace cicerone;
+
+namespace {
+
+constexpr int kPatch = 64;     // texels (12.8 cm at 2 mm)
+constexpr int kSearch = 40;    // texels either way (8 cm)
+constexpr double kMinPeak = 0.6;
+
+struct SegmentRef {
+  int wall = 0, segment = 0;
+};
+
+/// The true walls as a floor plan: one wall per polyline segment, id = its index + 1.
+modeling::FloorPlan truePlan(const sim::World& world, std::vector<SegmentRef>& refs) {
+  modeling::FloorPlan plan;
+  for (size_t w = 0; w < world.walls.size(); ++w) {
+    const auto& poly = world.walls[w].polyline;
+    for (size_t s = 0; s + 1 < poly.size(); ++s) {
+      modeling::Wall wall;
+      wall.id = int(plan.walls.size()) + 1;
+      wall.a = poly[s];
+      wall.b = poly[s + 1];
+      wall.height = world.walls[w].height;
+      plan.walls.push_back(wall);
+      refs.push_back({int(w), int(s)});
+    }
+  }
+  return plan;
+}
+
+/// Inside the building: every direction meets a wall.
+bool inside(const sim::StaticScene& scene, const Eigen::Vector2d& p) {
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * std::numbers::pi / 4.0;
+    if (scene.castRay(p, {std::cos(a), std::sin(a)}, 60.0, 0.0, false).kind == sim::RayHit::Kind::None) return false;
+  }
+  return true;
+}
+
+/// Robot poses driving past every face: the camera (90 degrees right) looks at the face.
+std::vector<geometry::Pose2> drivePoses(const modeling::FloorPlan& plan, const sim::StaticScene& scene, double step) {
+  std::vector<geometry::Pose2> poses;
+  for (const auto& wall : plan.walls) {
+    const Eigen::Vector2d d = wall.direction();
+    for (const double side : {1.0, -1.0}) {  // left, right
+      const Eigen::Vector2d n = side * Eigen::Vector2d(-d.y(), d.x());
+      const Eigen::Vector2d mid = 0.5 * (wall.a + wall.b) + 0.01 * n;
+      const auto hit = scene.castRay(mid, n, 60.0, 0.0, true);
+      if (hit.kind == sim::RayHit::Kind::None || hit.t < 1.0) continue;
+      const double offset = std::min(1.5, 0.5 * hit.t);
+      const Eigen::Vector2d heading = side > 0 ? d : Eigen::Vector2d(-d);
+      const double theta = std::atan2(heading.y(), heading.x());
+      const double length = wall.length();
+      for (double s = 0.0; s <= length; s += step) {
+        const double along = side > 0 ? s : length - s;  // in driving order
+        const Eigen::Vector2d p = wall.a + d * along + n * offset;
+        if (scene.clearance(p, 1.0, 2.0) < 0.35 || !inside(scene, p)) continue;
+        poses.emplace_back(p.x(), p.y(), theta);
+      }
+    }
+  }
+  return poses;
+}
+
+/// A slowly varying pose error (first-order autoregressive, correlation length `corr` metres
+/// of travel), stationary standard deviations sigma_xy and sigma_theta.
+std::vector<geometry::Pose2> withSlamError(const std::vector<geometry::Pose2>& poses, double step, double sigma_xy,
+                                           double sigma_theta, double corr, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const double rho = std::exp(-step / corr), k = std::sqrt(1.0 - rho * rho);
+  double ex = sigma_xy * g(rng), ey = sigma_xy * g(rng), et = sigma_theta * g(rng);
+  std::vector<geometry::Pose2> out;
+  for (const auto& p : poses) {
+    ex = rho * ex + k * sigma_xy * g(rng);
+    ey = rho * ey + k * sigma_xy * g(rng);
+    et = rho * et + k * sigma_theta * g(rng);
+    out.emplace_back(p.x() + ex, p.y() + ey, p.theta() + et);
+  }
+  return out;
+}
+
+cv::Mat greyOf(const sensors::RgbImage& image) {
+  cv::Mat grey;
+  cv::cvtColor(cv::Mat(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.pixels.data())), grey,
+               cv::COLOR_RGB2GRAY);
+  return grey;
+}
+
+double parabola(double l, double c, double r) {
+  const double den = l - 2.0 * c + r;
+  return std::abs(den) < 1e-12 ? 0.0 : std::clamp(0.5 * (l - r) / den, -0.5, 0.5);
+}
+
+struct Placement {
+  std::vector<double> displacement;  // texels
+  int tried = 0;
+};
+
+/// Locates the face's fully textured patches in the ground truth of its segment.
+void placePatches(const texturing::FaceTexture& face, const sensors::RgbImage& truth_rgb, Placement& out) {
+  const cv::Mat tex = greyOf(face.image);
+  const cv::Mat truth = greyOf(truth_rgb);
+  const double ppm = sim::CameraRenderer::kTexturePixelsPerMetre;
+  const int win = kPatch + 2 * kSearch;
+  cv::Mat mx(win, win, CV_32F), my(win, win, CV_32F), gt, score;
+  for (int i0 = 0; i0 + kPatch <= face.height(); i0 += kPatch) {
+    for (int j0 = 0; j0 + kPatch <= face.width(); j0 += kPatch) {
+      bool full = true;
+      for (int i = i0; i < i0 + kPatch && full; i += 4)
+        for (int j = j0; j < j0 + kPatch && full; j += 4) full = face.texturedAt(j, i);
+      if (!full) continue;
+      // Ground truth at the texture's texel centres around the patch (bilinear).
+      for (int y = 0; y < win; ++y) {
+        for (int x = 0; x < win; ++x) {
+          const double j = j0 - kSearch + x, i = i0 - kSearch + y;
+          mx.at<float>(y, x) = float((j + 0.5) * face.metres_per_pixel_u * ppm - 0.5);
+          my.at<float>(y, x) = float((i + 0.5) * face.metres_per_pixel_v * ppm - 0.5);
+        }
+      }
+      cv::remap(truth, gt, mx, my, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+      const cv::Mat patch = tex(cv::Rect(j0, i0, kPatch, kPatch));
+      cv::Scalar mean, stddev;
+      cv::meanStdDev(gt(cv::Rect(kSearch, kSearch, kPatch, kPatch)), mean, stddev);
+      if (stddev[0] < 4.0) continue;  // no texture to place it by
+      ++out.tried;
+      cv::matchTemplate(gt, patch, score, cv::TM_CCOEFF_NORMED);
+      double peak;
+      cv::Point at;
+      cv::minMaxLoc(score, nullptr, &peak, nullptr, &at);
+      if (peak < kMinPeak || at.x == 0 || at.y == 0 || at.x == score.cols - 1 || at.y == score.rows - 1) continue;
+      const double dx = at.x - kSearch + parabola(score.at<float>(at.y, at.x - 1), peak, score.at<float>(at.y, at.x + 1));
+      const double dy = at.y - kSearch + parabola(score.at<float>(at.y - 1, at.x), peak, score.at<float>(at.y + 1, at.x));
+      out.displacement.push_back(std::hypot(dx, dy));
+    }
+  }
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v[size_t(q * double(v.size() - 1))];
+}
+
+void run(const std::string& name, const std::string& pose_source, const sim::World& world, double step,
+         const std::string& out_dir) {
+  std::vector<SegmentRef> refs;
+  const modeling::FloorPlan plan = truePlan(world, refs);
+  const sim::StaticScene scene(world);
+  sim::CameraRenderer renderer(world, scene, sim::CameraModel{});
+  const auto poses = drivePoses(plan, scene, step);
+  const auto used = pose_source == "ground truth" ? poses : withSlamError(poses, step, 0.043, 0.0035, 2.0, 7);
+  std::vector<texturing::PosedFrame> frames;
+  for (size_t k = 0; k < poses.size(); ++k) {
+    texturing::PosedFrame f;
+    f.frame.timestamp = 0.2 * double(k);
+    f.frame.T_base_camera = renderer.baseToCamera();
+    f.frame.image = renderer.render(poses[k], {});
+    f.T_map_base = used[k];
+    frames.push_back(std::move(f));
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto faces = texturing::texturePlan(plan, frames);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  double seen = 0.0, textured = 0.0, min_cov = 1.0, quality = 0.0;
+  int quality_faces = 0;
+  Placement placement;
+  for (const auto& f : faces) {
+    seen += f.seen_area;
+    textured += f.textured_area;
+    if (f.seen_area > 0.5) min_cov = std::min(min_cov, f.coverage);
+    if (f.quality_pairs > 0) quality += f.quality, ++quality_faces;
+    const SegmentRef& r = refs[size_t(f.wall_id - 1)];
+    placePatches(f, sim::renderWallSegmentTexture(world, world.walls[size_t(r.wall)], r.segment,
+                                                  sim::CameraRenderer::kTexturePixelsPerMetre),
+                 placement);
+  }
+  const auto& d = placement.displacement;
+  const double within2 = d.empty() ? 0.0 : double(std::count_if(d.begin(), d.end(), [](double x) { return x <= 2.0; })) / double(d.size());
+  std::printf("%-9s %-13s %6zu %5zu %8.1f %8.1f %7.2f %% %6.1f %% %7.3f %5d/%-5d %7.2f %7.2f %6.0f %% %7.1f\n",
+              name.c_str(), pose_source.c_str(), frames.size(), faces.size(), seen, textured,
+              seen > 0 ? 100.0 * textured / seen : 0.0, 100.0 * min_cov, quality_faces ? quality / quality_faces : 0.0,
+              int(d.size()), placement.tried, percentile(d, 0.5), percentile(d, 0.95), 100.0 * within2, seconds);
+  std::fflush(stdout);
+  if (!out_dir.empty()) {
+    const std::string dir = out_dir + "/" + name + (pose_source == "ground truth" ? "_gt" : "_slam");
+    if (auto s = texturing::writeTextureSet(dir, faces, plan); !s) std::fprintf(stderr, "%s\n", s.error().message.c_str());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string out_dir, only;
+  double step = 0.08;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--out")) out_dir = argv[i + 1];
+    if (!std::strcmp(argv[i], "--step")) step = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--world")) only = argv[i + 1];
+  }
+  std::printf("Wall texturing, direct method, 2 mm/px, images every %.2f m; placement in texture px (2 mm)\n", step);
+  std::printf("%-9s %-13s %6s %5s %8s %8s %9s %8s %7s %11s %7s %7s %8s %7s\n", "world", "poses", "images", "faces",
+              "seen m2", "tex m2", "coverage", "min face", "NCC", "patches", "median", "p95", "<= 2 px", "time s");
+  for (const std::string name : {"museum", "corridor"}) {
+    if (!only.empty() && only != name) continue;
+    auto world = sim::loadWorld(std::string(CICERONE_SOURCE_DIR) + "/resources/worlds/" + name + ".json");
+    if (!world.ok()) {
+      std::fprintf(stderr, "%s\n", world.error().message.c_str());
+      return 1;
+    }
+    for (const std::string source : {"ground truth", "SLAM-like"}) run(name, source, *world, step, out_dir);
+  }
+  return 0;
+}
