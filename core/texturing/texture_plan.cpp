@@ -11,6 +11,7 @@
 
 #include "core/texturing/face_views.h"
 #include "core/texturing/gain_compensation.h"
+#include "core/texturing/occluder_rejection.h"
 
 namespace cicerone::texturing {
 namespace {
@@ -42,19 +43,14 @@ cv::Mat rectify(const FaceView& v, const sensors::RgbImage& image) {
   return out;
 }
 
-/// One view rectified at the overlap resolution: grey levels and weights.
-struct CoarseView {
-  cv::Rect rect;
-  cv::Mat grey;    // CV_32F
-  cv::Mat weight;  // CV_32F, 0 where not taken
-};
-
 CoarseView coarseView(const FaceView& v, const WallFace& face, const sensors::RgbImage& image, double min_cos) {
   CoarseView c;
   c.rect = cv::Rect(v.j0, v.i0, v.j1 - v.j0, v.i1 - v.i0);
+  const cv::Mat rgb = rectify(v, image);
   cv::Mat grey;
-  cv::cvtColor(rectify(v, image), grey, cv::COLOR_RGB2GRAY);
+  cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
   grey.convertTo(c.grey, CV_32F);
+  rgb.convertTo(c.rgb, CV_32FC3);
   c.weight = cv::Mat::zeros(c.rect.size(), CV_32F);
   for (int i = v.i0; i < v.i1; ++i) {
     float* w = c.weight.ptr<float>(i - v.i0);
@@ -71,7 +67,8 @@ struct PairStats {
   double ncc = 0.0;
 };
 
-/// Grey-level means and the NCC of two views over the texels both take.
+/// Grey-level means and the NCC of two views over the texels both take (and keep, once the
+/// occluders are known).
 std::optional<PairStats> compare(const CoarseView& a, const CoarseView& b, double min_texels) {
   const cv::Rect r = a.rect & b.rect;
   if (r.area() < min_texels) return std::nullopt;
@@ -81,8 +78,11 @@ std::optional<PairStats> compare(const CoarseView& a, const CoarseView& b, doubl
     const float* wb = b.weight.ptr<float>(y - b.rect.y) - b.rect.x;
     const float* ga = a.grey.ptr<float>(y - a.rect.y) - a.rect.x;
     const float* gb = b.grey.ptr<float>(y - b.rect.y) - b.rect.x;
+    const std::uint8_t* ka = a.keep.empty() ? nullptr : a.keep.ptr<std::uint8_t>(y - a.rect.y) - a.rect.x;
+    const std::uint8_t* kb = b.keep.empty() ? nullptr : b.keep.ptr<std::uint8_t>(y - b.rect.y) - b.rect.x;
     for (int x = r.x; x < r.x + r.width; ++x) {
       if (wa[x] <= 0.f || wb[x] <= 0.f) continue;
+      if ((ka && !ka[x]) || (kb && !kb[x])) continue;
       n += 1;
       sa += ga[x], sb += gb[x];
       saa += double(ga[x]) * ga[x], sbb += double(gb[x]) * gb[x], sab += double(ga[x]) * gb[x];
@@ -98,40 +98,57 @@ std::optional<PairStats> compare(const CoarseView& a, const CoarseView& b, doubl
   return s;
 }
 
-/// Gains and quality from the overlaps of the views at the coarse resolution.
-void measureOverlaps(const modeling::FloorPlan& plan, const WallFace& fine, const std::vector<FaceView>& views,
-                     const std::vector<PosedFrame>& frames, const TexturingOptions& options,
-                     std::vector<double>& gains, FaceTexture& out) {
-  const WallFace coarse = WallFace::make(plan.walls[size_t(fine.wall_index)], fine.wall_index, fine.side,
-                                         options.overlap_metres_per_pixel);
-  std::vector<CoarseView> rectified;
-  std::vector<int> slot(views.size(), -1);
+/// What the coarse pass found: the views at the coarse resolution (slot[k] for view k, -1 when
+/// it has none) with their occluder masks, and the gains.
+struct CoarsePass {
+  WallFace face;
+  std::vector<CoarseView> views;
+  std::vector<int> slot;
+  std::vector<double> gains;
+};
+
+/// Gains, occluders and quality from the overlaps of the views at the coarse resolution.
+CoarsePass measureOverlaps(const modeling::FloorPlan& plan, const WallFace& fine, const std::vector<FaceView>& views,
+                           const std::vector<PosedFrame>& frames, const TexturingOptions& options, FaceTexture& out) {
+  CoarsePass pass{WallFace::make(plan.walls[size_t(fine.wall_index)], fine.wall_index, fine.side,
+                                 options.overlap_metres_per_pixel),
+                  {}, std::vector<int>(views.size(), -1), std::vector<double>(views.size(), 1.0)};
   for (size_t k = 0; k < views.size(); ++k) {
-    const auto v = viewOfFace(coarse, plan, frames[size_t(views[k].frame)], views[k].frame, options);
+    const auto v = viewOfFace(pass.face, plan, frames[size_t(views[k].frame)], views[k].frame, options);
     if (!v) continue;
-    slot[k] = int(rectified.size());
-    rectified.push_back(coarseView(*v, coarse, *frames[size_t(v->frame)].frame.image, options.min_cos));
+    pass.slot[k] = int(pass.views.size());
+    pass.views.push_back(coarseView(*v, pass.face, *frames[size_t(v->frame)].frame.image, options.min_cos));
   }
-  const double min_texels = kMinOverlapArea / (coarse.su * coarse.sv);
+  const double min_texels = kMinOverlapArea / (pass.face.su * pass.face.sv);
+  auto pairs = [&](auto&& each) {
+    for (size_t a = 0; a < views.size(); ++a)
+      for (size_t b = a + 1; b < views.size(); ++b)
+        if (pass.slot[a] >= 0 && pass.slot[b] >= 0)
+          if (auto st = compare(pass.views[size_t(pass.slot[a])], pass.views[size_t(pass.slot[b])], min_texels))
+            each(a, b, *st);
+  };
   std::vector<Overlap> overlaps;
-  double ncc_sum = 0.0, ncc_weight = 0.0;
-  for (size_t a = 0; a < views.size(); ++a) {
-    for (size_t b = a + 1; b < views.size(); ++b) {
-      if (slot[a] < 0 || slot[b] < 0) continue;
-      auto s = compare(rectified[size_t(slot[a])], rectified[size_t(slot[b])], min_texels);
-      if (!s) continue;
-      s->overlap.i = int(a);
-      s->overlap.j = int(b);
-      overlaps.push_back(s->overlap);
-      ncc_sum += s->ncc * s->overlap.texels;
-      ncc_weight += s->overlap.texels;
-      ++out.quality_pairs;
-    }
-  }
-  out.quality = ncc_weight > 0.0 ? ncc_sum / ncc_weight : std::numeric_limits<double>::quiet_NaN();
-  gains.assign(views.size(), 1.0);
+  pairs([&](size_t a, size_t b, PairStats& st) {
+    st.overlap.i = int(a);
+    st.overlap.j = int(b);
+    overlaps.push_back(st.overlap);
+  });
   if (options.exposure_compensation)
-    gains = solveGains(int(views.size()), overlaps, options.gain_sigma_noise, options.gain_sigma);
+    pass.gains = solveGains(int(views.size()), overlaps, options.gain_sigma_noise, options.gain_sigma);
+  if (options.reject_occluders) {
+    std::vector<double> slot_gains(pass.views.size(), 1.0);
+    for (size_t k = 0; k < views.size(); ++k)
+      if (pass.slot[k] >= 0) slot_gains[size_t(pass.slot[k])] = pass.gains[k];
+    rejectInconsistent(pass.views, slot_gains, options.occluder_threshold, options.occluder_relative);
+  }
+  double ncc_sum = 0.0, ncc_weight = 0.0;
+  pairs([&](size_t, size_t, PairStats& st) {
+    ncc_sum += st.ncc * st.overlap.texels;
+    ncc_weight += st.overlap.texels;
+    ++out.quality_pairs;
+  });
+  out.quality = ncc_weight > 0.0 ? ncc_sum / ncc_weight : std::numeric_limits<double>::quiet_NaN();
+  return pass;
 }
 
 FaceTexture blend(const modeling::FloorPlan& plan, const WallFace& face, const std::vector<FaceView>& views,
@@ -141,8 +158,12 @@ FaceTexture blend(const modeling::FloorPlan& plan, const WallFace& face, const s
   out.side = face.side;
   out.metres_per_pixel_u = face.su;
   out.metres_per_pixel_v = face.sv;
-  std::vector<double> gains;
-  measureOverlaps(plan, face, views, frames, options, gains, out);
+  const CoarsePass coarse = measureOverlaps(plan, face, views, frames, options, out);
+  const std::vector<double>& gains = coarse.gains;
+  // Fine texel -> coarse texel, for the occluder masks.
+  std::vector<int> coarse_col(size_t(face.width)), coarse_row(size_t(face.rows));
+  for (int j = 0; j < face.width; ++j) coarse_col[size_t(j)] = std::min(coarse.face.width - 1, int((j + 0.5) * face.su / coarse.face.su));
+  for (int i = 0; i < face.rows; ++i) coarse_row[size_t(i)] = std::min(coarse.face.rows - 1, int((i + 0.5) * face.sv / coarse.face.sv));
 
   // Weighted sums over the rectangle that some view reaches.
   cv::Rect all(views.front().j0, views.front().i0, 0, 0);
@@ -153,6 +174,7 @@ FaceTexture blend(const modeling::FloorPlan& plan, const WallFace& face, const s
     const FaceView& v = views[k];
     const cv::Mat rect = rectify(v, *frames[size_t(v.frame)].frame.image);
     const float g = float(gains[k]);
+    const CoarseView* cv_view = coarse.slot[k] >= 0 ? &coarse.views[size_t(coarse.slot[k])] : nullptr;
     for (int i = v.i0; i < v.i1; ++i) {
       const cv::Vec3b* px = rect.ptr<cv::Vec3b>(i - v.i0);
       cv::Vec3f* s = sum.ptr<cv::Vec3f>(i - all.y);
@@ -163,6 +185,10 @@ FaceTexture blend(const modeling::FloorPlan& plan, const WallFace& face, const s
         const float wt = float(viewWeight(v, face, j, i, options.min_cos, saw));
         if (saw) m[j - all.x] = 1;
         if (wt <= 0.f) continue;
+        if (cv_view) {
+          const cv::Point c(coarse_col[size_t(j)], coarse_row[size_t(i)]);
+          if (cv_view->rect.contains(c) && !cv_view->keep.at<std::uint8_t>(c - cv_view->rect.tl())) continue;
+        }
         const cv::Vec3b& c = px[j - v.j0];
         s[j - all.x] += cv::Vec3f(c[0], c[1], c[2]) * (wt * g);
         w[j - all.x] += wt;
