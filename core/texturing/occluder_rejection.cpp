@@ -12,16 +12,13 @@ struct Sample {
   int view;
 };
 
-float weightedMedian(std::vector<Sample>& s, int channel) {
-  std::sort(s.begin(), s.end(), [channel](const Sample& a, const Sample& b) { return a.value[channel] < b.value[channel]; });
-  float total = 0.f;
-  for (const auto& x : s) total += x.weight;
-  float acc = 0.f;
-  for (const auto& x : s) {
-    acc += x.weight;
-    if (acc >= 0.5f * total) return x.value[channel];
-  }
-  return s.back().value[channel];
+/// Each image one vote (a weighted median lets two well-placed images that see the occluder
+/// outvote three that see the wall).
+float median(std::vector<Sample>& s, int channel) {
+  const auto mid = s.begin() + std::ptrdiff_t(s.size() / 2);
+  std::nth_element(s.begin(), mid, s.end(),
+                   [channel](const Sample& a, const Sample& b) { return a.value[channel] < b.value[channel]; });
+  return mid->value[channel];
 }
 
 }  // namespace
@@ -47,12 +44,12 @@ void rejectInconsistent(std::vector<CoarseView>& views, const std::vector<double
         samples.push_back({{c[0], c[1], c[2]}, w, int(k)});
       }
       if (samples.size() < 3) continue;
-      float median[3];
-      for (int ch = 0; ch < 3; ++ch) median[ch] = weightedMedian(samples, ch);
+      float ref[3];
+      for (int ch = 0; ch < 3; ++ch) ref[ch] = median(samples, ch);
       for (const auto& s : samples) {
         for (int ch = 0; ch < 3; ++ch) {
-          const double limit = std::max(abs_threshold, rel_threshold * median[ch]);
-          if (std::abs(s.value[ch] - median[ch]) > limit) {
+          const double limit = std::max(abs_threshold, rel_threshold * ref[ch]);
+          if (std::abs(s.value[ch] - ref[ch]) > limit) {
             const auto& v = views[size_t(s.view)];
             reject[size_t(s.view)].at<std::uint8_t>(y - v.rect.y, x - v.rect.x) = 1;
             break;
@@ -61,7 +58,7 @@ void rejectInconsistent(std::vector<CoarseView>& views, const std::vector<double
       }
     }
   }
-  const cv::Mat grow = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  const cv::Mat grow = cv::getStructuringElement(cv::MORPH_RECT, {5, 5});
   for (size_t k = 0; k < views.size(); ++k) {
     cv::dilate(reject[k], reject[k], grow);
     views[k].keep.setTo(0, reject[k]);

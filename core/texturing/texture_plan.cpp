@@ -140,6 +140,16 @@ CoarsePass measureOverlaps(const modeling::FloorPlan& plan, const WallFace& fine
     for (size_t k = 0; k < views.size(); ++k)
       if (pass.slot[k] >= 0) slot_gains[size_t(pass.slot[k])] = pass.gains[k];
     rejectInconsistent(pass.views, slot_gains, options.occluder_threshold, options.occluder_relative);
+    // The gains again, from what the images agree on: an occluder in the overlap biases them.
+    if (options.exposure_compensation) {
+      overlaps.clear();
+      pairs([&](size_t a, size_t b, PairStats& st) {
+        st.overlap.i = int(a);
+        st.overlap.j = int(b);
+        overlaps.push_back(st.overlap);
+      });
+      pass.gains = solveGains(int(views.size()), overlaps, options.gain_sigma_noise, options.gain_sigma);
+    }
   }
   double ncc_sum = 0.0, ncc_weight = 0.0;
   pairs([&](size_t, size_t, PairStats& st) {
@@ -174,7 +184,9 @@ FaceTexture blend(const modeling::FloorPlan& plan, const WallFace& face, const s
     const FaceView& v = views[k];
     const cv::Mat rect = rectify(v, *frames[size_t(v.frame)].frame.image);
     const float g = float(gains[k]);
-    const CoarseView* cv_view = coarse.slot[k] >= 0 ? &coarse.views[size_t(coarse.slot[k])] : nullptr;
+    const CoarseView* cv_view = coarse.slot[k] >= 0 && !coarse.views[size_t(coarse.slot[k])].keep.empty()
+                                    ? &coarse.views[size_t(coarse.slot[k])]
+                                    : nullptr;
     for (int i = v.i0; i < v.i1; ++i) {
       const cv::Vec3b* px = rect.ptr<cv::Vec3b>(i - v.i0);
       cv::Vec3f* s = sum.ptr<cv::Vec3f>(i - all.y);

@@ -32,9 +32,10 @@ struct TexturingOptions {
   double gain_sigma_noise = 10.0;
   double gain_sigma = 0.5;
   /// Things in front of the walls that the plan does not know (pillars, furniture, people)
-  /// move across the wall from image to image: where an image differs from the weighted median
+  /// move across the wall from image to image: where an image differs from the median
   /// of the images at a texel by more than max(threshold, relative * median) grey levels in a
-  /// colour channel (after gains), it is not taken there. Needs three images at the texel.
+  /// colour channel (after gains), it is not taken there. Needs three images at the texel, most
+  /// of which see the wall.
   bool reject_occluders = true;
   double occluder_threshold = 30.0;
   double occluder_relative = 0.2;

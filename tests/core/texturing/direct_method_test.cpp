@@ -216,3 +216,40 @@ TEST(Coverage, UnseenWallIsReportedWhole) {
   // Looking away from every wall: nothing is textured.
   EXPECT_TRUE(texturePlan(plan, {render(walls, {2.0, -1.5, 0.0})}).empty());
 }
+
+// A white panel 0.8 m in front of the wall that the plan does not know (a pillar, a visitor):
+// from five places 0.3 m apart it hides a different stretch each time, at most two of the
+// images at any texel, so at every texel most images see the wall. The texture shows the board, not the panel; without the rejection
+// of inconsistent images the panel is smeared over it.
+TEST(DirectMethod, OccluderMissingFromThePlanIsNotPaintedOnTheWall) {
+  const auto white = [](double, double) { return 255.0; };
+  const std::vector<PatternedWall> scene{{wall(1, {0.0, 0.0}, {4.0, 0.0}, 2.5), checkerboard},
+                                         {wall(99, {1.9, -0.7}, {2.1, -0.7}, 2.5), white}};
+  const auto plan = planOf({scene[0]});
+  std::vector<PosedFrame> frames;
+  for (const double x : {1.4, 1.7, 2.0, 2.3, 2.6}) frames.push_back(render(scene, {x, -1.5, kPi}));
+  // Texels that differ from the board by more than the gains can explain (10 %), away from
+  // the squares' edges.
+  auto ghostShare = [](const FaceTexture& f) {
+    auto offEdge = [](double m) { return std::abs(m / 0.1 - std::round(m / 0.1)) > 0.1; };
+    int n = 0, ghost = 0;
+    for (int i = 0; i < f.height(); ++i) {
+      const double z = 2.5 - (i + 0.5) * f.metres_per_pixel_v;
+      for (int j = 0; j < f.width(); ++j) {
+        const double s = (j + 0.5) * f.metres_per_pixel_u;
+        if (!f.texturedAt(j, i) || !offEdge(s) || !offEdge(z)) continue;
+        ++n;
+        ghost += std::abs(grey(f, j, i) - checkerboard(s, z)) > 30.0;
+      }
+    }
+    return double(ghost) / std::max(1, n);
+  };
+  const auto faces = texturePlan(plan, frames);
+  ASSERT_EQ(faces.size(), 1u);
+  EXPECT_LT(ghostShare(faces.front()), 0.001);
+  TexturingOptions naive;
+  naive.reject_occluders = false;
+  const auto smeared = texturePlan(plan, frames, naive);
+  ASSERT_EQ(smeared.size(), 1u);
+  EXPECT_GT(ghostShare(smeared.front()), 0.05);
+}
