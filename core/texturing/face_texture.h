@@ -30,8 +30,8 @@ struct FaceTexture {
   double coverage = 0.0;
   double seen_area = 0.0;      ///< m²
   double textured_area = 0.0;  ///< m²
-  /// Photometric consistency: mean NCC (weighted by overlap) of the overlapping rectified
-  /// images after gain compensation, in [-1, 1]; NaN when no two images overlap.
+  /// Photometric consistency: mean NCC (weighted by overlap) of every two overlapping rectified
+  /// images over the texels both keep (occluders left out), in [-1, 1]; NaN when none overlap.
   double quality = 0.0;
   int quality_pairs = 0;  ///< image pairs that overlapped enough to count
   std::vector<int> frames;    ///< indices (into the frames given) of the images that were used

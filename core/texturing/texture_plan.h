@@ -42,7 +42,8 @@ struct TexturingOptions {
   /// Resolution of the pass that measures overlaps (gains, quality): coarse is enough for means.
   double overlap_metres_per_pixel = 0.01;
   int threads = 2;  ///< faces are textured in parallel
-  /// Called with the fraction of faces done; returning false cancels (faces done so far return).
+  /// Called (from the texturing threads, one call at a time) with the fraction of faces done;
+  /// returning false cancels (the faces done so far are returned).
   std::function<bool(double)> progress;
 };
 

@@ -8,7 +8,7 @@
 //    from where it belongs, median and 95th percentile, in texture pixels (2 mm).
 // Pose sources: ground truth, and ground truth with a slowly varying error of the size SLAM
 // leaves in the museum (docs/slam.md: 4.3 cm mean, 0.31 deg max heading error).
-// Run by hand:  build/default/tests/bench/bench_wall_texture [--out DIR] [--step M] [--world NAME]
+// Run by hand:  build/default/tests/bench/bench_wall_texture [--out DIR] [--step M] [--world NAME] [--faces]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -174,7 +174,7 @@ double percentile(std::vector<double> v, double q) {
 }
 
 void run(const std::string& name, const std::string& pose_source, const sim::World& world, double step,
-         const std::string& out_dir) {
+         const std::string& out_dir, bool per_face) {
   std::vector<SegmentRef> refs;
   const modeling::FloorPlan plan = truePlan(world, refs);
   const sim::StaticScene scene(world);
@@ -203,9 +203,18 @@ void run(const std::string& name, const std::string& pose_source, const sim::Wor
     if (f.seen_area > 0.5) min_cov = std::min(min_cov, f.coverage);
     if (f.quality_pairs > 0) quality += f.quality, ++quality_faces;
     const SegmentRef& r = refs[size_t(f.wall_id - 1)];
+    Placement face_placement;
     placePatches(f, sim::renderWallSegmentTexture(world, world.walls[size_t(r.wall)], r.segment,
                                                   sim::CameraRenderer::kTexturePixelsPerMetre),
-                 placement);
+                 face_placement);
+    if (per_face)
+      std::printf("  wall %2d %-5s %4zu images  coverage %6.2f %%  NCC %6.3f  patches %4zu/%-4d median %6.2f  p95 %6.2f\n",
+                  f.wall_id, texturing::faceSideName(f.side), f.frames.size(), 100.0 * f.coverage, f.quality,
+                  face_placement.displacement.size(), face_placement.tried, percentile(face_placement.displacement, 0.5),
+                  percentile(face_placement.displacement, 0.95));
+    placement.tried += face_placement.tried;
+    placement.displacement.insert(placement.displacement.end(), face_placement.displacement.begin(),
+                                  face_placement.displacement.end());
   }
   const auto& d = placement.displacement;
   const double within2 = d.empty() ? 0.0 : double(std::count_if(d.begin(), d.end(), [](double x) { return x <= 2.0; })) / double(d.size());
@@ -225,7 +234,10 @@ void run(const std::string& name, const std::string& pose_source, const sim::Wor
 int main(int argc, char** argv) {
   std::string out_dir, only;
   double step = 0.08;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  bool per_face = false;
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--faces")) per_face = true;
+  for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--out")) out_dir = argv[i + 1];
     if (!std::strcmp(argv[i], "--step")) step = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--world")) only = argv[i + 1];
@@ -240,7 +252,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s\n", world.error().message.c_str());
       return 1;
     }
-    for (const std::string source : {"ground truth", "SLAM-like"}) run(name, source, *world, step, out_dir);
+    for (const std::string source : {"ground truth", "SLAM-like"}) run(name, source, *world, step, out_dir, per_face);
   }
   return 0;
 }
