@@ -39,7 +39,7 @@ cicerone_core_module(modeling DEPENDS cicerone_geometry cicerone_slam PRIVATE nl
 cicerone_core_module(texturing DEPENDS cicerone_modeling cicerone_imaging cicerone_sensors cicerone_geometry
                      PRIVATE nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 # Results out of Cicerone: 3D models (assimp, VRML by hand), 2D plans and maps, graphs.
-cicerone_core_module(export DEPENDS cicerone_modeling cicerone_topology cicerone_slam cicerone_io
+cicerone_core_module(export DEPENDS cicerone_modeling cicerone_topology cicerone_slam cicerone_io cicerone_texturing
                      PRIVATE nlohmann_json::nlohmann_json assimp::assimp opencv_core opencv_imgproc opencv_imgcodecs)
 # The exhibition package's viewer: three.js from npm, bundled into one classic script at build
 # time (resources/exhibit); writeExhibitPackage copies it from here unless told another folder.

@@ -10,65 +10,11 @@
 #include "app/cli/session_results_cli.h"
 #include "core/export/model_export.h"
 #include "core/geometry/angle.h"
-#include "core/io/session_store.h"
-#include "core/texturing/frame_poses.h"
+#include "core/export/session_frames.h"
 #include "core/texturing/texture_files.h"
 #include "core/texturing/texture_plan.h"
 
 namespace cicerone::cli {
-namespace {
-
-struct FrameSelection {
-  double min_step = 0.1;  ///< m the camera moves between two images that are kept
-  double min_turn = 0.1;  ///< rad, or turns
-};
-
-/// The journal's camera images with the trajectory's pose at their time, one every min_step
-/// (or min_turn) of motion so that standing still does not pile up images.
-Result<std::vector<texturing::PosedFrame>> posedFrames(const std::string& path,
-                                                       const exporting::SessionResults& results,
-                                                       const FrameSelection& selection, int& images_in_journal) {
-  auto store = io::SessionStore::open(path, io::SessionStore::Mode::ReadOnly);
-  if (!store) return store.error();
-  std::vector<double> stamps;
-  std::vector<geometry::Pose2> poses;
-  for (const auto& p : results.trajectory) {
-    if (!stamps.empty() && p.timestamp <= stamps.back()) continue;
-    stamps.push_back(p.timestamp);
-    poses.push_back(p.pose);
-  }
-  std::vector<texturing::PosedFrame> out;
-  images_in_journal = 0;
-  for (std::int64_t after = 0;;) {
-    auto records = (*store)->readJournal(after, 2000);
-    if (!records) return records.error();
-    if (records->empty()) break;
-    for (const auto& r : *records) {
-      after = r.seq;
-      if (r.kind != io::MessageKind::CameraFrame) continue;
-      ++images_in_journal;
-      const auto pose = texturing::poseAtTime(stamps, poses, r.stamp);
-      if (!pose) continue;
-      if (!out.empty()) {
-        const auto& last = out.back().T_map_base;
-        if (last.distanceTo(*pose) < selection.min_step &&
-            std::abs(geometry::wrapAngle(pose->theta() - last.theta())) < selection.min_turn)
-          continue;
-      }
-      auto message = io::decodeMessage(r.kind, r.payload.data(), r.payload.size(), (*store)->where(r.seq));
-      if (!message) {
-        std::fprintf(stderr, "texture: %s (skipped)\n", message.error().message.c_str());
-        continue;
-      }
-      auto* frame = std::get_if<sensors::CameraFrame>(&*message);
-      if (!frame || !frame->image) continue;
-      out.push_back({std::move(*frame), *pose});
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 int runTexture(const QStringList& args) {
   QCommandLineParser parser;
@@ -108,11 +54,16 @@ int runTexture(const QStringList& args) {
   }
   int in_journal = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  auto frames = posedFrames(session, *results, {min_step, 0.1}, in_journal);
-  if (!frames) {
-    std::fprintf(stderr, "texture: %s\n", frames.error().message.c_str());
+  auto loaded = exporting::posedFramesFromSession(session, results->trajectory, {min_step, 0.1});
+  if (!loaded) {
+    std::fprintf(stderr, "texture: %s\n", loaded.error().message.c_str());
     return 1;
   }
+  in_journal = loaded->images_in_journal;
+  if (loaded->undecodable > 0)
+    std::fprintf(stderr, "texture: %s: %d camera images could not be decoded (skipped)\n", session.c_str(),
+                 loaded->undecodable);
+  const auto* frames = &loaded->frames;
   std::printf("images:           %zu of %d used (posed by the trajectory, one per %.2f m)\n", frames->size(),
               in_journal, min_step);
   texturing::TexturingOptions options;
