@@ -21,7 +21,8 @@ if(CICERONE_BUILD_GUI)
   add_library(cicerone_app STATIC main_window.cpp main_window.h session_controller.cpp
     session_controller.h node_dialog.cpp node_dialog.h topology_edit_command.h edit_list_command.h
     floor_plan_job.cpp floor_plan_job.h floor_plan_controller.cpp floor_plan_controller.h
-    plan_edit_command.h session_files.cpp session_files.h session_rebuild_job.cpp session_rebuild_job.h)
+    plan_edit_command.h session_files.cpp session_files.h session_rebuild_job.cpp session_rebuild_job.h
+    texture_job.cpp texture_job.h wall_texture_controller.cpp wall_texture_controller.h)
   target_link_libraries(cicerone_app PUBLIC cicerone_widgets cicerone_drivers cicerone_app_options
     PRIVATE cicerone_warnings)
 
@@ -34,6 +35,7 @@ if(CICERONE_BUILD_GUI)
             ${CMAKE_CURRENT_SOURCE_DIR}/node_dialog.cpp
             ${CMAKE_CURRENT_SOURCE_DIR}/floor_plan_job.cpp
             ${CMAKE_CURRENT_SOURCE_DIR}/floor_plan_controller.cpp ${CMAKE_CURRENT_SOURCE_DIR}/session_files.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/wall_texture_controller.cpp
             ${PROJECT_SOURCE_DIR}/widgets/floor_plan_item.cpp
             ${PROJECT_SOURCE_DIR}/widgets/wall_inspector.cpp
             ${PROJECT_SOURCE_DIR}/widgets/node_inspector.cpp ${PROJECT_SOURCE_DIR}/widgets/node_category_box.cpp

@@ -24,6 +24,7 @@
 #include "app/plan_edit_command.h"
 #include "app/session_controller.h"
 #include "app/session_files.h"
+#include "app/wall_texture_controller.h"
 #include "core/export/session_cache.h"
 #include "core/slam/slam_map_view.h"
 #include "core/geometry/angle.h"
@@ -348,7 +349,11 @@ void MainWindow::buildMenus() {
   connect(undo_stack_, &QUndoStack::indexChanged, files_, &SessionFiles::saveHistory);
   connect(files_, &SessionFiles::message, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
   connect(files_, &SessionFiles::resultsReady, this,
-          [this](const std::shared_ptr<const exporting::SessionResults>& r) { showResults(*r); });
+          [this](const std::shared_ptr<const exporting::SessionResults>& r) {
+            showResults(*r);
+            // A reviewed session with a plan shows its textured walls as soon as they are made.
+            if (!r->plan.walls.empty() && wall_texture_ && !wall_texture_->isRunning()) wall_texture_->start();
+          });
   connect(files_, &SessionFiles::newSessionRequested, this, [this](const QString& path) {
     if (openSimulator(last_world_, last_options_, path)) startSession();
   });
@@ -390,7 +395,26 @@ void MainWindow::buildMenus() {
   session->addActions({node_here_action_, node_there_action_, quit_guidance_action_});
   session->addAction(estop_action_);
 
-  floor_plan_->addActions(menuBar()->addMenu(tr("&Map")));
+  auto* map_menu = menuBar()->addMenu(tr("&Map"));
+  floor_plan_->addActions(map_menu);
+  map_menu->addSeparator();
+  wall_texture_ = new WallTextureController({map_canvas_, model_view_, statusBar()},
+                                            {[this] { return files_->sessionPathForTexturing(); },
+                                             [this] { return files_->resultsNow(); }},
+                                            this);
+  wall_texture_->addActions(map_menu);
+  // The guidance over: the plan is extracted (again) and its walls are textured, so that the
+  // tour ends with the textured model in the 3D view.
+  connect(session_.get(), &SessionController::guidanceEnded, this, [this] {
+    texture_after_plan_ = true;
+    if (!floor_plan_->extract() && !floor_plan_->isExtracting()) {
+      texture_after_plan_ = false;
+      wall_texture_->start();
+    }
+  });
+  connect(floor_plan_, &FloorPlanController::extractionFinished, this, [this] {
+    if (std::exchange(texture_after_plan_, false)) wall_texture_->start();
+  });
 
   view_menu_ = menuBar()->addMenu(tr("&View"));
   for (auto* d : findChildren<QDockWidget*>()) view_menu_->addAction(d->toggleViewAction());
@@ -416,6 +440,7 @@ void MainWindow::buildMenus() {
   r_nodes->setCheckable(true);
   connect(r_nodes, &QAction::toggled, map_canvas_, &widgets::MapCanvas::setRobotNodesVisible);
   layer(tr("Ground truth (simulator)"), widgets::MapCanvas::Layer::GroundTruth, true);
+  layer(tr("Missing wall texture"), widgets::MapCanvas::Layer::MissingTexture, true);
   // Odometry alone drifts: its points and path are for comparison, off unless asked for.
   layer(tr("Scan points by odometry"), widgets::MapCanvas::Layer::Points, false);
   layer(tr("Odometry trajectory"), widgets::MapCanvas::Layer::Trajectory, false);
@@ -563,6 +588,7 @@ void MainWindow::onSourceChanged() {
   topology_edits_.clear();
   node_inspector_->setMap(nullptr);
   floor_plan_->reset(session_->world());
+  if (wall_texture_) wall_texture_->reset();
   lidar_view_->resetTimeOrigin();
   camera_view_->resetTimeOrigin();
   time_origin_.reset();

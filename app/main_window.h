@@ -32,6 +32,7 @@ class WallInspector;
 namespace cicerone::app {
 
 class FloorPlanController;
+class WallTextureController;
 class SessionController;
 class SessionFiles;
 
@@ -113,6 +114,8 @@ class MainWindow : public QMainWindow {
   widgets::WallInspector* wall_inspector_ = nullptr;
   QDockWidget* wall_dock_ = nullptr;
   FloorPlanController* floor_plan_ = nullptr;  ///< the floor plan job, its edits and views
+  WallTextureController* wall_texture_ = nullptr;  ///< the camera textures on the walls
+  bool texture_after_plan_ = false;  ///< QUIT: extract the plan, then texture its walls
   SessionFiles* files_ = nullptr;              ///< New/Open/Save As, exports, layout in the session
   QString last_world_ = QStringLiteral("museum");  ///< for File > New session
   sim::SimulatorOptions last_options_;

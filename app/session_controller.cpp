@@ -218,6 +218,7 @@ void SessionController::requestNode(const pipeline::GuidanceWorker::Command& com
 
 void SessionController::quitGuidance() {
   if (engine_) engine_->quitGuidance();
+  emit guidanceEnded();
 }
 
 void SessionController::setReviewTopology(topology::HybridMap computed) {
@@ -296,6 +297,7 @@ void SessionController::pollFastPath() {
   if (simulator_ && scripted_curator_) {
     for (const auto& c : simulator_->takeCuratorCommands()) {
       app_cli::sayToEngine(c, *engine_);
+      if (c.kind == sim::CuratorCommand::Kind::Quit) emit guidanceEnded();
       if (!c.label.empty()) emit guidanceMessage(tr("The curator: a node for “%1”.").arg(QString::fromStdString(c.label)));
     }
   }

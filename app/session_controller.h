@@ -98,6 +98,8 @@ class SessionController : public QObject {
   void followStatusChanged(cicerone::people::FollowStatus status);
   /// The engine refused a guidance command, and why.
   void guidanceMessage(QString message);
+  /// QUIT: the guidance is over (pressed, or said by the scripted curator).
+  void guidanceEnded();
   /// The hybrid map changed by an edit (snapshots bring the robot's own changes).
   void topologyChanged(std::shared_ptr<const cicerone::topology::HybridMap> map);
   void sourceChanged();

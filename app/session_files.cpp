@@ -266,6 +266,11 @@ void SessionFiles::saveComputedPlan(const modeling::FloorPlan& plan) {
   });
 }
 
+QString SessionFiles::sessionPathForTexturing() const {
+  if (session_->recorder()) return QString::fromStdString(session_->recorder()->path());
+  return reviewed_ ? reviewed_path_ : QString();
+}
+
 exporting::SessionResults SessionFiles::currentResults() const {
   exporting::SessionResults now = results_();  // the map and plan with her edits, as shown
   if (!reviewed_) return now;
