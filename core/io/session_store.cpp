@@ -44,7 +44,12 @@ Status checkFile(const std::string& path) {
   // The page count in the header is valid when the "version valid for" number matches the
   // change counter; pages added since the last checkpoint live in the -wal file instead.
   const bool count_valid = bigEndian(&header[24], 4) == bigEndian(&header[92], 4);
-  if (count_valid && std::uint64_t(pages) * page_size > size) {
+  // A crash in the middle of a checkpoint leaves page 1 (with the new count) written and the
+  // file not yet grown; the -wal file still holds every page, and SQLite finishes the
+  // checkpoint when it opens the file. Only without a WAL is a short file truncated.
+  const auto wal_size = fs::file_size(path + "-wal", ec);
+  const bool wal_holds_pages = !ec && wal_size > 32;  // more than the WAL header
+  if (count_valid && !wal_holds_pages && std::uint64_t(pages) * page_size > size) {
     return Error{path + ": truncated: " + std::to_string(size) + " bytes of " +
                  std::to_string(std::uint64_t(pages) * page_size) + " (" + std::to_string(pages) +
                  " pages of " + std::to_string(page_size) + ")"};
