@@ -12,6 +12,7 @@
 
 #include "app/floor_plan_controller.h"
 #include "app/main_window.h"
+#include "app/wall_texture_controller.h"
 #include "app/session_files.h"
 #include "app/session_controller.h"
 #include "app/simulator_options_cli.h"
@@ -50,6 +51,9 @@ const QCommandLineOption kSessionOption(
     "rebuilt from the journal if a crash left the cache behind); a new name records the "
     "simulator session into it. Without it, sessions are recorded under the user's data folder.",
     "file");
+const QCommandLineOption kQuitTexturedOption(
+    "quit-when-textured", "Quit (after the screenshot) as soon as the walls are textured; "
+    "--quit-after still bounds the wait.");
 const QCommandLineOption kNoRecordOption("no-record", "Do not record the session to a file.");
 const QCommandLineOption kFollowOption("follow", "Engage FOLLOW as soon as the session starts.");
 const QCommandLineOption kScriptOption("scripted-curator",
@@ -64,7 +68,7 @@ void setUpParser(QCommandLineParser& parser) {
   parser.addVersionOption();
   app_cli::addSimulatorOptions(parser);
   parser.addOptions({kLogOption, kLangOption, kShotOption, kQuitOption, kFollowOption, kScriptOption,
-                     kPlanOption, kSessionOption, kNoRecordOption});
+                     kPlanOption, kSessionOption, kNoRecordOption, kQuitTexturedOption});
 }
 
 void setApplicationNames() {
@@ -152,6 +156,17 @@ int main(int argc, char** argv) {
   if (parser.isSet(kPlanOption)) {
     const int ms = int(parser.value(kPlanOption).toDouble() * 1000.0);
     QTimer::singleShot(ms, &window, [&window] { window.floorPlan()->extract(); });
+  }
+  {
+    const QString shot = parser.value(kShotOption);
+    const bool quit = parser.isSet(kQuitTexturedOption);
+    QObject::connect(window.wallTexture(), &cicerone::app::WallTextureController::texturingFinished, &window,
+                     [&window, shot, quit](int faces) {
+                       std::fprintf(stderr, "cicerone: walls textured: %d faces\n", faces);
+                       if (!quit) return;
+                       if (!shot.isEmpty()) window.grab().save(shot);
+                       window.close();
+                     });
   }
   if (parser.isSet(kQuitOption)) {
     const int ms = int(parser.value(kQuitOption).toDouble() * 1000.0);

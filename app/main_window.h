@@ -66,6 +66,7 @@ class MainWindow : public QMainWindow {
   widgets::NodeInspector* nodeInspector() const { return node_inspector_; }
   QUndoStack* undoStack() const { return undo_stack_; }
   FloorPlanController* floorPlan() const { return floor_plan_; }
+  WallTextureController* wallTexture() const { return wall_texture_; }
   SessionFiles* sessionFiles() const { return files_; }
   widgets::WallInspector* wallInspector() const { return wall_inspector_; }
 

@@ -153,3 +153,19 @@ set_tests_properties(cli.texture_session PROPERTIES FIXTURES_REQUIRED texture60_
 add_test(NAME cli.texture_missing_session
   COMMAND cicerone-cli texture --session /nonexistent/x.cicerone --out ${CICERONE_ARTIFACTS_DIR}/texture_none)
 set_tests_properties(cli.texture_missing_session PROPERTIES WILL_FAIL TRUE)
+
+# Textured walls in the window (#7): the 60 s museum session with its plan, reopened for review,
+# has its walls textured by the window's job (printed when done); its screenshot is kept.
+if(TARGET cicerone)
+  add_test(NAME app.texture_copy_session
+    COMMAND ${CMAKE_COMMAND} -E copy ${CICERONE_TEXTURE60} ${CICERONE_ARTIFACTS_DIR}/texture60_window.cicerone)
+  set_tests_properties(app.texture_copy_session PROPERTIES FIXTURES_REQUIRED texture60_plan
+    FIXTURES_SETUP texture60_window)
+  add_test(NAME app.texture_in_window
+    COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:cicerone>
+            --session-file ${CICERONE_ARTIFACTS_DIR}/texture60_window.cicerone --quit-when-textured
+            --quit-after 240 --screenshot ${CICERONE_ARTIFACTS_DIR}/texture_window.png)
+  set_tests_properties(app.texture_in_window PROPERTIES FIXTURES_REQUIRED texture60_window
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config"
+    PASS_REGULAR_EXPRESSION "walls textured: [1-9][0-9]* faces" TIMEOUT 300)
+endif()
