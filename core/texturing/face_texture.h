@@ -20,7 +20,10 @@ const char* faceSideName(FaceSide side);  ///< "left" / "right"
 struct FaceTexture {
   int wall_id = 0;
   FaceSide side = FaceSide::Right;
-  std::string method = "direct";  ///< how it was made; a later "mosaic" method is chosen by quality
+  /// How it was made: "direct" (where the poses say), "direct+aligned" (the images moved on the
+  /// face to agree with their neighbours, TexturingOptions::align_images); a later "mosaic"
+  /// method is chosen by quality.
+  std::string method = "direct";
   double metres_per_pixel_u = 0.002;  ///< along the wall (wall length / width exactly)
   double metres_per_pixel_v = 0.002;  ///< up the wall (wall height / height exactly)
   sensors::RgbImage image;            ///< untextured texels hold the plain wall colour
@@ -36,6 +39,11 @@ struct FaceTexture {
   int quality_pairs = 0;  ///< image pairs that overlapped enough to count
   std::vector<int> frames;    ///< indices (into the frames given) of the images that were used
   std::vector<double> gains;  ///< the exposure gain applied to each of them
+  /// Per image used, the refinement's displacement of its content on the face (m; u along the
+  /// columns, a -> b; v along the rows, downwards): the image was shifted by minus that.
+  /// Zero for the "direct" method.
+  std::vector<double> offset_u, offset_v;
+  int aligned_pairs = 0;  ///< image pairs whose measured shift the refinement used
 
   int width() const { return image.width; }
   int height() const { return image.height; }

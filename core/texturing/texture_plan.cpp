@@ -12,36 +12,14 @@
 #include "core/texturing/face_views.h"
 #include "core/texturing/gain_compensation.h"
 #include "core/texturing/occluder_rejection.h"
+#include "core/texturing/rectification.h"
+#include "core/texturing/view_alignment.h"
 
 namespace cicerone::texturing {
 namespace {
 
 constexpr std::uint8_t kPlainWall[3] = {219, 214, 201};  // the exporters' plain wall colour
 constexpr double kMinOverlapArea = 0.01;                  // m² two images must share to count
-
-cv::Mat cvRgb(const sensors::RgbImage& image) {
-  return cv::Mat(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.pixels.data()));
-}
-
-/// The homography of texel (j, i) of the view's rectangle (origin at j0, i0) to the image.
-cv::Mat roiHomography(const FaceView& v) {
-  Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
-  shift(0, 2) = v.j0;
-  shift(1, 2) = v.i0;
-  const Eigen::Matrix3d H = v.H * shift;
-  cv::Mat m(3, 3, CV_64F);
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m.at<double>(r, c) = H(r, c);
-  return m;
-}
-
-/// The view's image rectified onto its rectangle of the face's grid.
-cv::Mat rectify(const FaceView& v, const sensors::RgbImage& image) {
-  cv::Mat out;
-  cv::warpPerspective(cvRgb(image), out, roiHomography(v), cv::Size(v.j1 - v.j0, v.i1 - v.i0),
-                      cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT);
-  return out;
-}
 
 CoarseView coarseView(const FaceView& v, const WallFace& face, const sensors::RgbImage& image, double min_cos) {
   CoarseView c;
@@ -109,13 +87,15 @@ struct CoarsePass {
 
 /// Gains, occluders and quality from the overlaps of the views at the coarse resolution.
 CoarsePass measureOverlaps(const modeling::FloorPlan& plan, const WallFace& fine, const std::vector<FaceView>& views,
-                           const std::vector<PosedFrame>& frames, const TexturingOptions& options, FaceTexture& out) {
+                           const std::vector<Eigen::Vector2d>& offsets, const std::vector<PosedFrame>& frames,
+                           const TexturingOptions& options, FaceTexture& out) {
   CoarsePass pass{WallFace::make(plan.walls[size_t(fine.wall_index)], fine.wall_index, fine.side,
                                  options.overlap_metres_per_pixel),
                   {}, std::vector<int>(views.size(), -1), std::vector<double>(views.size(), 1.0)};
   for (size_t k = 0; k < views.size(); ++k) {
-    const auto v = viewOfFace(pass.face, plan, frames[size_t(views[k].frame)], views[k].frame, options);
+    auto v = viewOfFace(pass.face, plan, frames[size_t(views[k].frame)], views[k].frame, options);
     if (!v) continue;
+    shiftView(*v, pass.face, offsets[k]);
     pass.slot[k] = int(pass.views.size());
     pass.views.push_back(coarseView(*v, pass.face, *frames[size_t(v->frame)].frame.image, options.min_cos));
   }
@@ -162,13 +142,13 @@ CoarsePass measureOverlaps(const modeling::FloorPlan& plan, const WallFace& fine
 }
 
 FaceTexture blend(const modeling::FloorPlan& plan, const WallFace& face, const std::vector<FaceView>& views,
-                  const std::vector<PosedFrame>& frames, const TexturingOptions& options) {
-  FaceTexture out;
+                  const std::vector<Eigen::Vector2d>& offsets, const std::vector<PosedFrame>& frames,
+                  const TexturingOptions& options, FaceTexture out) {
   out.wall_id = face.wall_id;
   out.side = face.side;
   out.metres_per_pixel_u = face.su;
   out.metres_per_pixel_v = face.sv;
-  const CoarsePass coarse = measureOverlaps(plan, face, views, frames, options, out);
+  const CoarsePass coarse = measureOverlaps(plan, face, views, offsets, frames, options, out);
   const std::vector<double>& gains = coarse.gains;
   // Fine texel -> coarse texel, for the occluder masks.
   std::vector<int> coarse_col(size_t(face.width)), coarse_row(size_t(face.rows));
@@ -207,6 +187,8 @@ FaceTexture blend(const modeling::FloorPlan& plan, const WallFace& face, const s
       }
     }
     out.frames.push_back(v.frame);
+    out.offset_u.push_back(offsets[k].x());
+    out.offset_v.push_back(offsets[k].y());
   }
   out.gains = gains;
 
@@ -247,7 +229,18 @@ std::optional<FaceTexture> textureWallFace(const modeling::FloorPlan& plan, int 
   for (size_t k = 0; k < frames.size(); ++k)
     if (auto v = viewOfFace(face, plan, frames[k], int(k), options)) views.push_back(std::move(*v));
   if (views.empty()) return std::nullopt;
-  return blend(plan, face, views, frames, options);
+  FaceTexture out;
+  std::vector<Eigen::Vector2d> offsets(views.size(), Eigen::Vector2d::Zero());
+  if (options.align_images) {
+    const ViewAlignment alignment = alignViews(plan, face, views, frames, options);
+    if (alignment.moved_views > 0) {
+      offsets = alignment.offsets;
+      for (size_t k = 0; k < views.size(); ++k) shiftView(views[k], face, offsets[k]);
+      out.method = "direct+aligned";
+      out.aligned_pairs = alignment.measured_pairs;
+    }
+  }
+  return blend(plan, face, views, offsets, frames, options, std::move(out));
 }
 
 }  // namespace

@@ -41,6 +41,12 @@ struct TexturingOptions {
   double occluder_relative = 0.2;
   /// Resolution of the pass that measures overlaps (gains, quality): coarse is enough for means.
   double overlap_metres_per_pixel = 0.01;
+  /// Pose refinement on the wall: each image's displacement on the face is measured against its
+  /// overlapping neighbours (NCC of the high-passed rectified images, 1 cm then 4 mm grid,
+  /// sub-pixel) and solved jointly by least squares, a weak prior (5 cm) keeping each image
+  /// where its pose puts it; then the face is rectified again with the corrected homographies.
+  /// SLAM-sized pose error (4 cm) otherwise places the texture 20 px off at 2 mm/px.
+  bool align_images = true;
   int threads = 2;  ///< faces are textured in parallel
   /// Called (from the texturing threads, one call at a time) with the fraction of faces done;
   /// returning false cancels (the faces done so far are returned).

@@ -8,7 +8,10 @@
 //    from where it belongs, median and 95th percentile, in texture pixels (2 mm).
 // Pose sources: ground truth, and ground truth with a slowly varying error of the size SLAM
 // leaves in the museum (docs/slam.md: 4.3 cm mean, 0.31 deg max heading error).
+// Each is textured by the direct method alone and with the per-image refinement on the wall
+// (TexturingOptions::align_images).
 // Run by hand:  build/default/tests/bench/bench_wall_texture [--out DIR] [--step M] [--world NAME] [--faces]
+//                 [--poses gt|slam|both] [--align on|off|both]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -173,43 +176,62 @@ double percentile(std::vector<double> v, double q) {
   return v[size_t(q * double(v.size() - 1))];
 }
 
-void run(const std::string& name, const std::string& pose_source, const sim::World& world, double step,
-         const std::string& out_dir, bool per_face) {
+/// The drive's images, rendered once per world (at the true poses).
+struct Drive {
   std::vector<SegmentRef> refs;
-  const modeling::FloorPlan plan = truePlan(world, refs);
+  modeling::FloorPlan plan;
+  std::vector<geometry::Pose2> poses;
+  std::vector<texturing::PosedFrame> frames;
+};
+
+Drive renderDrive(const sim::World& world, double step) {
+  Drive d;
+  d.plan = truePlan(world, d.refs);
   const sim::StaticScene scene(world);
   sim::CameraRenderer renderer(world, scene, sim::CameraModel{});
-  const auto poses = drivePoses(plan, scene, step);
-  const auto used = pose_source == "ground truth" ? poses : withSlamError(poses, step, 0.043, 0.0035, 2.0, 7);
-  std::vector<texturing::PosedFrame> frames;
-  for (size_t k = 0; k < poses.size(); ++k) {
+  d.poses = drivePoses(d.plan, scene, step);
+  for (size_t k = 0; k < d.poses.size(); ++k) {
     texturing::PosedFrame f;
     f.frame.timestamp = 0.2 * double(k);
     f.frame.T_base_camera = renderer.baseToCamera();
-    f.frame.image = renderer.render(poses[k], {});
-    f.T_map_base = used[k];
-    frames.push_back(std::move(f));
+    f.frame.image = renderer.render(d.poses[k], {});
+    f.T_map_base = d.poses[k];
+    d.frames.push_back(std::move(f));
   }
+  return d;
+}
+
+void run(const std::string& name, const std::string& pose_source, bool align, const sim::World& world, Drive& drive,
+         double step, const std::string& out_dir, bool per_face) {
+  const auto& refs = drive.refs;
+  const auto& plan = drive.plan;
+  const auto used = pose_source == "ground truth" ? drive.poses : withSlamError(drive.poses, step, 0.043, 0.0035, 2.0, 7);
+  auto& frames = drive.frames;
+  for (size_t k = 0; k < frames.size(); ++k) frames[k].T_map_base = used[k];
+  texturing::TexturingOptions options;
+  options.align_images = align;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto faces = texturing::texturePlan(plan, frames);
+  const auto faces = texturing::texturePlan(plan, frames, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   double seen = 0.0, textured = 0.0, min_cov = 1.0, quality = 0.0;
-  int quality_faces = 0;
+  int quality_faces = 0, aligned_faces = 0;
   Placement placement;
   for (const auto& f : faces) {
     seen += f.seen_area;
     textured += f.textured_area;
     if (f.seen_area > 0.5) min_cov = std::min(min_cov, f.coverage);
     if (f.quality_pairs > 0) quality += f.quality, ++quality_faces;
+    aligned_faces += f.method == "direct+aligned";
     const SegmentRef& r = refs[size_t(f.wall_id - 1)];
     Placement face_placement;
     placePatches(f, sim::renderWallSegmentTexture(world, world.walls[size_t(r.wall)], r.segment,
                                                   sim::CameraRenderer::kTexturePixelsPerMetre),
                  face_placement);
     if (per_face)
-      std::printf("  wall %2d %-5s %4zu images  coverage %6.2f %%  NCC %6.3f  patches %4zu/%-4d median %6.2f  p95 %6.2f\n",
-                  f.wall_id, texturing::faceSideName(f.side), f.frames.size(), 100.0 * f.coverage, f.quality,
+      std::printf("  wall %2d %-5s %-14s %4zu images %5d pairs  coverage %6.2f %%  NCC %6.3f  patches %4zu/%-4d median %6.2f  p95 %6.2f\n",
+                  f.wall_id, texturing::faceSideName(f.side), f.method.c_str(), f.frames.size(), f.aligned_pairs,
+                  100.0 * f.coverage, f.quality,
                   face_placement.displacement.size(), face_placement.tried, percentile(face_placement.displacement, 0.5),
                   percentile(face_placement.displacement, 0.95));
     placement.tried += face_placement.tried;
@@ -218,13 +240,15 @@ void run(const std::string& name, const std::string& pose_source, const sim::Wor
   }
   const auto& d = placement.displacement;
   const double within2 = d.empty() ? 0.0 : double(std::count_if(d.begin(), d.end(), [](double x) { return x <= 2.0; })) / double(d.size());
-  std::printf("%-9s %-13s %6zu %5zu %8.1f %8.1f %7.2f %% %6.1f %% %7.3f %5d/%-5d %7.2f %7.2f %6.0f %% %7.1f\n",
-              name.c_str(), pose_source.c_str(), frames.size(), faces.size(), seen, textured,
+  std::printf("%-9s %-13s %-8s %6zu %5zu %7d %8.1f %8.1f %7.2f %% %6.1f %% %7.3f %5d/%-5d %7.2f %7.2f %6.0f %% %7.1f\n",
+              name.c_str(), pose_source.c_str(), align ? "aligned" : "direct", frames.size(), faces.size(),
+              aligned_faces, seen, textured,
               seen > 0 ? 100.0 * textured / seen : 0.0, 100.0 * min_cov, quality_faces ? quality / quality_faces : 0.0,
               int(d.size()), placement.tried, percentile(d, 0.5), percentile(d, 0.95), 100.0 * within2, seconds);
   std::fflush(stdout);
   if (!out_dir.empty()) {
-    const std::string dir = out_dir + "/" + name + (pose_source == "ground truth" ? "_gt" : "_slam");
+    const std::string dir =
+        out_dir + "/" + name + (pose_source == "ground truth" ? "_gt" : "_slam") + (align ? "_aligned" : "_direct");
     if (auto s = texturing::writeTextureSet(dir, faces, plan); !s) std::fprintf(stderr, "%s\n", s.error().message.c_str());
   }
 }
@@ -232,7 +256,7 @@ void run(const std::string& name, const std::string& pose_source, const sim::Wor
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out_dir, only;
+  std::string out_dir, only, poses = "both", align = "both";
   double step = 0.08;
   bool per_face = false;
   for (int i = 1; i < argc; ++i)
@@ -241,10 +265,12 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--out")) out_dir = argv[i + 1];
     if (!std::strcmp(argv[i], "--step")) step = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--world")) only = argv[i + 1];
+    if (!std::strcmp(argv[i], "--poses")) poses = argv[i + 1];  // gt | slam | both
+    if (!std::strcmp(argv[i], "--align")) align = argv[i + 1];  // on | off | both
   }
   std::printf("Wall texturing, direct method, 2 mm/px, images every %.2f m; placement in texture px (2 mm)\n", step);
-  std::printf("%-9s %-13s %6s %5s %8s %8s %9s %8s %7s %11s %7s %7s %8s %7s\n", "world", "poses", "images", "faces",
-              "seen m2", "tex m2", "coverage", "min face", "NCC", "patches", "median", "p95", "<= 2 px", "time s");
+  std::printf("%-9s %-13s %-8s %6s %5s %7s %8s %8s %9s %8s %7s %11s %7s %7s %8s %7s\n", "world", "poses", "method",
+              "images", "faces", "aligned", "seen m2", "tex m2", "coverage", "min face", "NCC", "patches", "median", "p95", "<= 2 px", "time s");
   for (const std::string name : {"museum", "corridor"}) {
     if (!only.empty() && only != name) continue;
     auto world = sim::loadWorld(std::string(CICERONE_SOURCE_DIR) + "/resources/worlds/" + name + ".json");
@@ -252,7 +278,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s\n", world.error().message.c_str());
       return 1;
     }
-    for (const std::string source : {"ground truth", "SLAM-like"}) run(name, source, *world, step, out_dir, per_face);
+    Drive drive = renderDrive(*world, step);
+    for (const std::string source : {"ground truth", "SLAM-like"}) {
+      if (poses != "both" && (poses == "gt") != (source == "ground truth")) continue;
+      for (const bool on : {false, true})
+        if (align == "both" || (align == "on") == on) run(name, source, on, *world, drive, step, out_dir, per_face);
+    }
   }
   return 0;
 }

@@ -1,0 +1,26 @@
+#pragma once
+// Internal to core/texturing: image offsets from pairwise measured shifts (least squares).
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace cicerone::texturing {
+
+/// Measured: the content of image b is displaced by `shift` relative to image a, i.e.
+/// offset_b - offset_a = shift, with standard deviation sigma.
+struct PairShift {
+  int a = 0, b = 0;
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+  double sigma = 1.0;
+  bool inlier = true;
+};
+
+/// Offsets minimising sum ((o_b - o_a - shift) / sigma)^2 + sum ((o_k - prior_k) / sigma_prior)^2.
+/// The prior keeps images with no measurement where they are and fixes the common position.
+/// Measurements whose residual exceeds `reject` (after a first solve) are marked outliers and
+/// the offsets solved again, until none is rejected (at most a few rounds).
+std::vector<Eigen::Vector2d> solveOffsets(int images, std::vector<PairShift>& shifts,
+                                          const std::vector<Eigen::Vector2d>& prior, double sigma_prior,
+                                          double reject);
+
+}  // namespace cicerone::texturing

@@ -1,0 +1,36 @@
+#pragma once
+// Internal to core/texturing: per-image refinement of the camera poses on the wall plane. With
+// SLAM-sized pose error (a few cm) the images of a face land a few cm apart; here each image's
+// displacement on the face is measured against its overlapping neighbours (NCC, coarse to
+// fine, sub-pixel) and all of them solved jointly by least squares, with a weak prior that
+// keeps every image near where its pose puts it (which fixes the common position: the plan
+// comes from the same map as the poses).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/modeling/floor_plan.h"
+#include "core/texturing/face_views.h"
+#include "core/texturing/texture_plan.h"
+
+namespace cicerone::texturing {
+
+/// The refinement of one face: per view, where its content is displaced on the face, in metres
+/// (x along the grid's columns, a -> b; y along its rows, downwards). Shifting the view by
+/// minus that puts it in place.
+struct ViewAlignment {
+  std::vector<Eigen::Vector2d> offsets;
+  int measured_pairs = 0;  ///< pairwise shifts kept in the final solve
+  int rejected_pairs = 0;  ///< measured, then rejected as inconsistent with the others
+  int moved_views = 0;     ///< views with at least one kept measurement
+};
+
+/// Measures and solves the views' displacements on `face` (the views' own grid).
+ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, const std::vector<FaceView>& views,
+                         const std::vector<PosedFrame>& frames, const TexturingOptions& options);
+
+/// The view's homography with its content moved by -offset (metres on the face): texel p then
+/// shows what the pose put at p + offset.
+void shiftView(FaceView& view, const WallFace& face, const Eigen::Vector2d& offset);
+
+}  // namespace cicerone::texturing
