@@ -16,6 +16,10 @@ constexpr double kFineSearch = 0.012;    // m either way around the coarse estim
 constexpr double kHighPassSigma = 0.02;  // m: takes away shading that differs per view, keeps texture
 constexpr double kMinContrast = 2.0;     // grey levels (std of the high-passed template): below, textureless
 constexpr double kMinPeak = 0.7;         // NCC
+/// A second peak this close to the best (NCC) beyond kPeakSeparation makes the shift ambiguous
+/// (tiles, a checkerboard, wood grain): no measurement.
+constexpr double kMinPeakMargin = 0.1;
+constexpr double kPeakSeparation = 0.02;  // m
 constexpr double kMinOverlap = 0.1;      // m² two views must share to be compared
 constexpr double kMinTemplate = 0.1;     // m, the template's smaller side
 constexpr int kGaps[] = {1, 2, 4, 8, 16};  // each view against these neighbours in order along the face
@@ -66,7 +70,7 @@ double parabola(double l, double c, double r) {
 /// of `guess`; nullopt when the overlap is too small or textureless, or the peak weak or at
 /// the window's edge.
 std::optional<Eigen::Vector2d> measureShift(const GridView& a, const GridView& b, const Eigen::Vector2d& guess,
-                                            int radius, int min_side) {
+                                            int radius, int min_side, int separation) {
   const cv::Rect r = a.rect & b.rect;
   if (r.area() == 0) return std::nullopt;
   const cv::Mat both = a.valid(r - a.rect.tl()) & b.valid(r - b.rect.tl());
@@ -86,6 +90,12 @@ std::optional<Eigen::Vector2d> measureShift(const GridView& a, const GridView& b
   cv::Point at;
   cv::minMaxLoc(score, nullptr, &peak, nullptr, &at);
   if (peak < kMinPeak || at.x == 0 || at.y == 0 || at.x == score.cols - 1 || at.y == score.rows - 1) return std::nullopt;
+  cv::Mat others = score.clone();
+  cv::rectangle(others, cv::Rect(at.x - separation, at.y - separation, 2 * separation + 1, 2 * separation + 1),
+                cv::Scalar(-1.0), cv::FILLED);
+  double second;
+  cv::minMaxLoc(others, nullptr, &second);
+  if (second > peak - kMinPeakMargin) return std::nullopt;
   const double dx = parabola(score.at<float>(at.y, at.x - 1), peak, score.at<float>(at.y, at.x + 1));
   const double dy = parabola(score.at<float>(at.y - 1, at.x), peak, score.at<float>(at.y + 1, at.x));
   return Eigen::Vector2d(g.x - radius + at.x + dx, g.y - radius + at.y + dy);
@@ -143,9 +153,10 @@ ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, 
     const auto grid = gridViews(plan, coarse, views, frames, options);
     const int radius = int(std::ceil(kCoarseSearch / coarse.su));
     const int min_side = int(std::ceil(kMinTemplate / coarse.su));
+    const int separation = int(std::ceil(kPeakSeparation / coarse.su));
     for (const auto& [a, b] : pairs) {
       if (!grid[size_t(a)] || !grid[size_t(b)]) continue;
-      if (auto s = measureShift(*grid[size_t(a)], *grid[size_t(b)], {0.0, 0.0}, radius, min_side))
+      if (auto s = measureShift(*grid[size_t(a)], *grid[size_t(b)], {0.0, 0.0}, radius, min_side, separation))
         coarse_shifts.push_back({a, b, s->cwiseProduct(coarse_texel), kSigmaTexels * coarse.su});
     }
   }
@@ -158,11 +169,12 @@ ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, 
     const auto grid = gridViews(plan, fine, views, frames, options);
     const int radius = std::max(2, int(std::ceil(kFineSearch / fine.su)));
     const int min_side = int(std::ceil(kMinTemplate / fine.su));
+    const int separation = radius;  // the coarse level chose the peak; here only its sub-texel place
     for (const auto& c : coarse_shifts) {
       if (!c.inlier) continue;
       const Eigen::Vector2d guess = (coarse_offsets[size_t(c.b)] - coarse_offsets[size_t(c.a)]).cwiseQuotient(fine_texel);
       std::optional<Eigen::Vector2d> s;
-      if (grid[size_t(c.a)] && grid[size_t(c.b)]) s = measureShift(*grid[size_t(c.a)], *grid[size_t(c.b)], guess, radius, min_side);
+      if (grid[size_t(c.a)] && grid[size_t(c.b)]) s = measureShift(*grid[size_t(c.a)], *grid[size_t(c.b)], guess, radius, min_side, separation);
       shifts.push_back(s ? PairShift{c.a, c.b, s->cwiseProduct(fine_texel), kSigmaTexels * fine.su} : c);
     }
   }

@@ -128,8 +128,24 @@ double parabola(double l, double c, double r) {
 
 struct Placement {
   std::vector<double> displacement;  // texels
+  std::vector<double> dx, dy;        // texels, signed
   int tried = 0;
 };
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+/// The displacements once the face's median displacement is taken away: how well the images
+/// agree with each other on the face, whatever single translation the whole face is off by.
+std::vector<double> relativeToFace(const Placement& p) {
+  const double mx = median(p.dx), my = median(p.dy);
+  std::vector<double> out;
+  for (size_t k = 0; k < p.dx.size(); ++k) out.push_back(std::hypot(p.dx[k] - mx, p.dy[k] - my));
+  return out;
+}
 
 /// Locates the face's fully textured patches in the ground truth of its segment.
 void placePatches(const texturing::FaceTexture& face, const sensors::RgbImage& truth_rgb, Placement& out) {
@@ -166,6 +182,8 @@ void placePatches(const texturing::FaceTexture& face, const sensors::RgbImage& t
       const double dx = at.x - kSearch + parabola(score.at<float>(at.y, at.x - 1), peak, score.at<float>(at.y, at.x + 1));
       const double dy = at.y - kSearch + parabola(score.at<float>(at.y - 1, at.x), peak, score.at<float>(at.y + 1, at.x));
       out.displacement.push_back(std::hypot(dx, dy));
+      out.dx.push_back(dx);
+      out.dy.push_back(dy);
     }
   }
 }
@@ -217,6 +235,7 @@ void run(const std::string& name, const std::string& pose_source, bool align, co
   double seen = 0.0, textured = 0.0, min_cov = 1.0, quality = 0.0;
   int quality_faces = 0, aligned_faces = 0;
   Placement placement;
+  std::vector<double> relative;
   for (const auto& f : faces) {
     seen += f.seen_area;
     textured += f.textured_area;
@@ -234,17 +253,20 @@ void run(const std::string& name, const std::string& pose_source, bool align, co
                   100.0 * f.coverage, f.quality,
                   face_placement.displacement.size(), face_placement.tried, percentile(face_placement.displacement, 0.5),
                   percentile(face_placement.displacement, 0.95));
+    const auto face_relative = relativeToFace(face_placement);
+    relative.insert(relative.end(), face_relative.begin(), face_relative.end());
     placement.tried += face_placement.tried;
     placement.displacement.insert(placement.displacement.end(), face_placement.displacement.begin(),
                                   face_placement.displacement.end());
   }
   const auto& d = placement.displacement;
   const double within2 = d.empty() ? 0.0 : double(std::count_if(d.begin(), d.end(), [](double x) { return x <= 2.0; })) / double(d.size());
-  std::printf("%-9s %-13s %-8s %6zu %5zu %7d %8.1f %8.1f %7.2f %% %6.1f %% %7.3f %5d/%-5d %7.2f %7.2f %6.0f %% %7.1f\n",
+  std::printf("%-9s %-13s %-8s %6zu %5zu %7d %8.1f %8.1f %7.2f %% %6.1f %% %7.3f %5d/%-5d %7.2f %7.2f %6.0f %% %7.1f %7.2f %7.2f\n",
               name.c_str(), pose_source.c_str(), align ? "aligned" : "direct", frames.size(), faces.size(),
               aligned_faces, seen, textured,
               seen > 0 ? 100.0 * textured / seen : 0.0, 100.0 * min_cov, quality_faces ? quality / quality_faces : 0.0,
-              int(d.size()), placement.tried, percentile(d, 0.5), percentile(d, 0.95), 100.0 * within2, seconds);
+              int(d.size()), placement.tried, percentile(d, 0.5), percentile(d, 0.95), 100.0 * within2, seconds,
+              percentile(relative, 0.5), percentile(relative, 0.95));
   std::fflush(stdout);
   if (!out_dir.empty()) {
     const std::string dir =
@@ -269,8 +291,8 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--align")) align = argv[i + 1];  // on | off | both
   }
   std::printf("Wall texturing, direct method, 2 mm/px, images every %.2f m; placement in texture px (2 mm)\n", step);
-  std::printf("%-9s %-13s %-8s %6s %5s %7s %8s %8s %9s %8s %7s %11s %7s %7s %8s %7s\n", "world", "poses", "method",
-              "images", "faces", "aligned", "seen m2", "tex m2", "coverage", "min face", "NCC", "patches", "median", "p95", "<= 2 px", "time s");
+  std::printf("%-9s %-13s %-8s %6s %5s %7s %8s %8s %9s %8s %7s %11s %7s %7s %8s %7s %7s %7s\n", "world", "poses", "method",
+              "images", "faces", "aligned", "seen m2", "tex m2", "coverage", "min face", "NCC", "patches", "median", "p95", "<= 2 px", "time s", "rel med", "rel p95");
   for (const std::string name : {"museum", "corridor"}) {
     if (!only.empty() && only != name) continue;
     auto world = sim::loadWorld(std::string(CICERONE_SOURCE_DIR) + "/resources/worlds/" + name + ".json");
