@@ -45,8 +45,10 @@ struct TexturingOptions {
   /// overlapping neighbours (NCC of the high-passed rectified images, 1 cm then 4 mm grid,
   /// sub-pixel) and solved jointly by least squares, a weak prior (5 cm) keeping each image
   /// where its pose puts it; then the face is rectified again with the corrected homographies.
-  /// SLAM-sized pose error (4 cm) otherwise places the texture 20 px off at 2 mm/px.
-  bool align_images = true;
+  /// With SLAM-sized pose error (4 cm) it makes the images agree (simulator: coverage 97 -> 99 %)
+  /// but cannot undo the poses' common error against the plan (median placement 17.9 -> 14.3 px at
+  /// 2 mm/px); with exact poses it costs a little (0.26 -> 0.31 px): off by default.
+  bool align_images = false;
   int threads = 2;  ///< faces are textured in parallel
   /// Called (from the texturing threads, one call at a time) with the fraction of faces done;
   /// returning false cancels (the faces done so far are returned).

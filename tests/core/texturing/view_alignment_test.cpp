@@ -74,11 +74,18 @@ Drive drive(const Pattern& pattern) {
   return d;
 }
 
+/// The refinement is off by default.
+TexturingOptions aligned() {
+  TexturingOptions o;
+  o.align_images = true;
+  return o;
+}
+
 }  // namespace
 
 TEST(ViewAlignment, RecoversKnownPoseOffsetsAndTheBlendMatchesTheWall) {
   const Drive d = drive(valueNoise);
-  const auto faces = texturePlan(planOf(d.walls), d.frames);
+  const auto faces = texturePlan(planOf(d.walls), d.frames, aligned());
   ASSERT_EQ(faces.size(), 1u);
   const FaceTexture& f = faces.front();
   EXPECT_EQ(f.method, "direct+aligned");
@@ -111,7 +118,7 @@ TEST(ViewAlignment, RecoversKnownPoseOffsetsAndTheBlendMatchesTheWall) {
 TEST(ViewAlignment, TexturelessWallMovesNoImage) {
   const auto plaster = [](double s, double z) { return 150.0 + 10.0 * z + 4.0 * s; };
   const Drive d = drive(plaster);
-  const auto faces = texturePlan(planOf(d.walls), d.frames);
+  const auto faces = texturePlan(planOf(d.walls), d.frames, aligned());
   ASSERT_EQ(faces.size(), 1u);
   const FaceTexture& f = faces.front();
   EXPECT_EQ(f.method, "direct");
@@ -126,7 +133,7 @@ TEST(ViewAlignment, TexturelessWallMovesNoImage) {
 TEST(ViewAlignment, ExactPosesStayPut) {
   Drive d = drive(valueNoise);
   for (size_t k = 0; k < d.frames.size(); ++k) d.frames[k].T_map_base = geometry::Pose2(1.5 + 0.4 * double(k), -1.5, kPi);
-  const auto faces = texturePlan(planOf(d.walls), d.frames);
+  const auto faces = texturePlan(planOf(d.walls), d.frames, aligned());
   ASSERT_EQ(faces.size(), 1u);
   const FaceTexture& f = faces.front();
   for (size_t k = 0; k < f.frames.size(); ++k) {
