@@ -14,6 +14,8 @@
 #include <vtkTexture.h>
 #include <vtkTransform.h>
 
+#include <map>
+
 #include "core/modeling/floor_plan.h"
 #include "core/sensors/camera_frame.h"
 #include "widgets/vtk_texture.h"
@@ -56,6 +58,14 @@ struct TexturedWallsLayer::Impl {
   vtkRenderer* renderer;
   vtkTransform* T_world_map;
   std::vector<vtkSmartPointer<vtkActor>> actors;
+  /// GPU textures by the image they were made from: a plan edit moves the quads, and scaling
+  /// every 2 mm face again on the GUI thread at each edit would take about a second.
+  /// (The image is held with its texture, so that its address is not reused while cached.)
+  struct Cached {
+    std::shared_ptr<const sensors::RgbImage> image;
+    vtkSmartPointer<vtkTexture> texture;
+  };
+  std::map<const sensors::RgbImage*, Cached> textures;
   bool visible = true;
 };
 
@@ -72,6 +82,7 @@ TexturedWallsLayer::~TexturedWallsLayer() {
 void TexturedWallsLayer::setFaces(const modeling::FloorPlan& plan, const std::vector<WallFaceImage>& faces) {
   for (auto& actor : impl_->actors) impl_->renderer->RemoveActor(actor);
   impl_->actors.clear();
+  std::map<const sensors::RgbImage*, Impl::Cached> kept;
   for (const auto& face : faces) {
     const modeling::Wall* wall = plan.findWall(face.wall_id);
     if (!wall || !face.image || face.image->width == 0 || face.image->height == 0) continue;
@@ -79,7 +90,10 @@ void TexturedWallsLayer::setFaces(const modeling::FloorPlan& plan, const std::ve
     mapper->SetInputData(faceQuad(*wall, face.left_face));
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
-    actor->SetTexture(makeVtkTexture(*face.image, kMaxTextureSide));
+    auto& cached = kept[face.image.get()];
+    if (const auto it = impl_->textures.find(face.image.get()); it != impl_->textures.end()) cached = it->second;
+    if (!cached.texture) cached = {face.image, makeVtkTexture(*face.image, kMaxTextureSide)};
+    actor->SetTexture(cached.texture);
     actor->SetUserTransform(impl_->T_world_map);
     actor->PickableOff();  // a click goes to the wall underneath
     auto* p = actor->GetProperty();
@@ -90,6 +104,7 @@ void TexturedWallsLayer::setFaces(const modeling::FloorPlan& plan, const std::ve
     impl_->renderer->AddActor(actor);
     impl_->actors.push_back(actor);
   }
+  impl_->textures = std::move(kept);  // those of faces no longer shown are let go
 }
 
 void TexturedWallsLayer::setVisible(bool visible) {
