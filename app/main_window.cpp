@@ -400,7 +400,14 @@ void MainWindow::buildMenus() {
   map_menu->addSeparator();
   wall_texture_ = new WallTextureController({map_canvas_, model_view_, statusBar()},
                                             {[this] { return files_->sessionPathForTexturing(); },
-                                             [this] { return files_->resultsNow(); }},
+                                             [this] { return floor_plan_->plan(); },
+                                             [this] {
+                                               // The reviewed session's trajectory, else live SLAM's.
+                                               if (const auto* r = files_->reviewed()) return r->trajectory;
+                                               const auto snap = session_->latestSnapshot();
+                                               return snap && snap->slam ? exporting::trajectoryFromSlam(*snap->slam)
+                                                                         : std::vector<exporting::TrajectoryPose>{};
+                                             }},
                                             this);
   wall_texture_->addActions(map_menu);
   // The guidance over: the plan is extracted (again) and its walls are textured, so that the

@@ -61,10 +61,9 @@ class SessionFiles : public QObject {
   const exporting::SessionResults* reviewed() const { return reviewed_ ? &*reviewed_ : nullptr; }
   QString reviewedPath() const { return reviewed_path_; }
   /// The session file whose camera images texture the walls (the one recorded, else the one
-  /// reviewed; empty if none) and its results as the curator sees them now. The journal is not
-  /// flushed: what it holds is at most a quarter of a second old.
+  /// reviewed; empty if none). The journal is not flushed: what it holds is at most a quarter
+  /// of a second old.
   QString sessionPathForTexturing() const;
-  exporting::SessionResults resultsNow() const { return currentResults(); }
   /// Writes the current results in one format ("glb", "obj", "ply", "ply-points", "x3d", "wrl").
   QString exportTo(const QString& format, const QString& path);
   QString exhibitTo(const QString& dir);

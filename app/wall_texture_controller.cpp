@@ -83,12 +83,12 @@ bool WallTextureController::start() {
                               "open a session first."), 10000);
     return false;
   }
-  exporting::SessionResults results = source_.results();
-  if (results.plan.walls.empty()) {
+  modeling::FloorPlan plan = source_.plan();
+  if (plan.walls.empty()) {
     v_.status->showMessage(tr("Extract the floor plan first: its walls are what is textured."), 10000);
     return false;
   }
-  if (!job_->start(path, std::move(results.plan), std::move(results.trajectory))) return false;
+  if (!job_->start(path, std::move(plan), source_.trajectory())) return false;
   showProgress(0);
   return true;
 }

@@ -4,7 +4,10 @@
 #include <functional>
 #include <memory>
 
+#include <vector>
+
 #include "core/export/session_results.h"
+#include "core/modeling/floor_plan.h"
 
 class QAction;
 class QMenu;
@@ -34,8 +37,9 @@ class WallTextureController : public QObject {
     QStatusBar* status = nullptr;
   };
   struct Source {
-    std::function<QString()> session_path;                 ///< empty: no session to read
-    std::function<exporting::SessionResults()> results;  ///< trajectory and plan, edits in
+    std::function<QString()> session_path;  ///< empty: no session to read
+    std::function<modeling::FloorPlan()> plan;  ///< as the curator sees it, her edits in
+    std::function<std::vector<exporting::TrajectoryPose>()> trajectory;  ///< poses the images
   };
   WallTextureController(Views views, Source source, QObject* parent);
   ~WallTextureController() override;

@@ -141,13 +141,19 @@ bool decodeViews(const std::vector<std::uint8_t>& bytes, const std::string& wher
 
 }  // namespace
 
-SessionResults resultsFromSlam(const slam::SlamMapView& slam) {
-  SessionResults results;
-  results.trajectory.reserve(slam.trajectory.size());
+std::vector<TrajectoryPose> trajectoryFromSlam(const slam::SlamMapView& slam) {
+  std::vector<TrajectoryPose> trajectory;
+  trajectory.reserve(slam.trajectory.size());
   for (std::size_t i = 0; i < slam.trajectory.size(); ++i) {
     const double t = i < slam.trajectory_stamps.size() ? slam.trajectory_stamps[i] : 0.0;
-    results.trajectory.push_back({t, slam.trajectory[i]});
+    trajectory.push_back({t, slam.trajectory[i]});
   }
+  return trajectory;
+}
+
+SessionResults resultsFromSlam(const slam::SlamMapView& slam) {
+  SessionResults results;
+  results.trajectory = trajectoryFromSlam(slam);
   // The composite holds the finished submaps; the others still carry their own pixels.
   std::vector<slam::SubmapImage> parts;
   double resolution = 0.05;

@@ -12,6 +12,8 @@ namespace cicerone::exporting {
 /// The results as the views saw them last, from live SLAM: the trajectory with its scan times
 /// and one occupancy image of every submap (finished or not).
 SessionResults resultsFromSlam(const slam::SlamMapView& slam);
+/// Only the optimised trajectory of resultsFromSlam (no occupancy image is composited).
+std::vector<TrajectoryPose> trajectoryFromSlam(const slam::SlamMapView& slam);
 
 /// Keeps the results in the session (tables `results`: trajectory, occupancy, plan, topology),
 /// marked with how much of the journal they cover, so that reopening shows them at once.
