@@ -14,6 +14,8 @@ constexpr double kTurnInPlace = 2.0;    // rad/s when turning around on the spot
 constexpr double kTurnFirst = 1.2;      // rad: a sharper turn is made standing before walking on
 constexpr double kStandingStep = 0.35;  // s to bring a foot beside the other
 constexpr double kArrived = 1e-3;       // m
+constexpr double kMinSwing = 0.1;       // m the body moves at least while a foot swings
+constexpr double kMaxReach = 0.45;      // m from her centre to a planted foot, at most
 
 double smooth(double x) { return x * x * (3.0 - 2.0 * x); }
 
@@ -122,7 +124,9 @@ void PersonWalker::move(double dt, bool blocked) {
   const int n = int(walk_.waypoints.size());
   const bool last = target_ + 1 >= n && !walk_.loop;
   double v_max = wp.speed;
-  if (wp.pause > 0.0 || last) v_max = std::min(v_max, std::sqrt(2.0 * kAccel * dist));
+  if (wp.pause > 0.0 || last || sharpTurnAt(target_)) {
+    v_max = std::min(v_max, std::sqrt(2.0 * kAccel * dist));
+  }
   speed_ = std::min(v_max, speed_ + kAccel * dt);
   if (std::abs(turn) > kTurnFirst) speed_ = std::max(0.0, speed_ - 2.0 * kAccel * dt);
   speed_ = std::max(speed_, 0.05);  // never stall short of the point
@@ -135,26 +139,56 @@ void PersonWalker::move(double dt, bool blocked) {
   }
 }
 
+bool PersonWalker::sharpTurnAt(int index) const {
+  // Nobody takes a right angle at walking speed: she slows down, turns on the spot, walks on.
+  const int n = int(walk_.waypoints.size());
+  const int next = index + 1 < n ? index + 1 : (walk_.loop ? 0 : -1);
+  if (next < 0 || next == index) return false;
+  const Eigen::Vector2d here = walk_.waypoints[size_t(index)].position;
+  const Eigen::Vector2d in = here - position_, out = walk_.waypoints[size_t(next)].position - here;
+  if (in.norm() < kArrived || out.norm() < kArrived) return false;
+  return std::abs(geometry::angleDiff(std::atan2(out.y(), out.x()), std::atan2(in.y(), in.x()))) >
+         kTurnFirst;
+}
+
 void PersonWalker::updateLegs(double dt) {
   const double speed = velocity_.norm();
-  const Eigen::Vector2d fwd = unit(heading_);
   if (speed > 0.05) {
-    const double step = body_.step_length * std::clamp(0.55 + 0.45 * speed, 0.6, 1.15);
-    phase_ += speed * dt / step;
+    // A foot-placement gait: the stance foot stays planted until the body is half a step past
+    // it, measured along the way the body goes now; the swing foot lands half a step ahead of
+    // where the body will be then. Being geometric rather than timed, it keeps both feet under
+    // her through turns, slow-downs and starts (a first step from standing is half a step).
+    const Eigen::Vector2d fwd = velocity_ / speed;
+    const Eigen::Vector2d left(-fwd.y(), fwd.x());
+    const double half_step = 0.5 * body_.step_length * std::clamp(0.55 + 0.45 * speed, 0.6, 1.15);
+    if (!striding_) {
+      striding_ = true;
+      swing_from_ = legs_[swing_];
+      swing_travel_ = 0.0;
+      swing_progress_ = 0.0;
+    }
+    swing_travel_ += speed * dt;
+    const Eigen::Vector2d& stance = legs_[1 - swing_];
+    const double to_go = std::max((stance - position_).dot(fwd) + half_step, kMinSwing - swing_travel_);
+    const bool overstretched = (stance - position_).norm() > kMaxReach;
     const double lateral = (swing_ == 0 ? 1.0 : -1.0) * body_.stance_half_width;
-    const Eigen::Vector2d left = unit(heading_ + 1.5707963267948966);
-    auto landing = [&](double phase) {
-      return position_ + fwd * ((1.0 - phase) * step + 0.5 * step) + lateral * left;
-    };
-    if (phase_ >= 1.0) {
-      legs_[swing_] = landing(1.0);
+    const Eigen::Vector2d landing = position_ + fwd * (std::max(to_go, 0.0) + half_step) + lateral * left;
+    if (to_go <= 0.0 || overstretched) {
+      legs_[swing_] = landing;
       swing_ = 1 - swing_;
       swing_from_ = legs_[swing_];
-      phase_ = std::min(phase_ - 1.0, 0.99);
-    } else {
-      legs_[swing_] = swing_from_ + (landing(phase_) - swing_from_) * smooth(phase_);
+      swing_travel_ = 0.0;
+      swing_progress_ = 0.0;
+      return;
     }
+    swing_progress_ = std::max(swing_progress_, swing_travel_ / (swing_travel_ + to_go));
+    legs_[swing_] = swing_from_ + (landing - swing_from_) * smooth(swing_progress_);
     return;
+  }
+  if (striding_) {
+    striding_ = false;
+    swing_from_ = legs_[swing_];
+    phase_ = 0.0;
   }
   // Standing: bring the swing foot beside the other, then the other if it is out of place.
   const Eigen::Vector2d home = neutralLeg(swing_);

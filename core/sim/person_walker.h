@@ -39,6 +39,8 @@ class PersonWalker {
   void detour(const std::vector<Eigen::Vector2d>& via);
 
   bool present() const { return present_; }
+  /// Standing at a waypoint for its pause.
+  bool pausing() const { return pause_left_ > 0.0; }
   /// The walk is over (for a loop: never).
   bool finished() const { return finished_; }
   const Eigen::Vector2d& position() const { return position_; }
@@ -55,6 +57,8 @@ class PersonWalker {
   void move(double dt, bool blocked);
   void updateLegs(double dt);
   Eigen::Vector2d neutralLeg(int leg) const;
+  /// The walk turns at waypoint `index` by more than she turns while walking.
+  bool sharpTurnAt(int index) const;
   const Waypoint& target() const { return walk_.waypoints[size_t(target_)]; }
 
   Walk walk_;
@@ -69,10 +73,13 @@ class PersonWalker {
   Eigen::Vector2d position_;
   Eigen::Vector2d velocity_ = Eigen::Vector2d::Zero();
   double heading_ = 0.0;
-  // Gait: legs_[0] left, legs_[1] right; swing_ is the moving one, phase_ in [0, 1).
+  // Gait: legs_[0] left, legs_[1] right; swing_ is the moving one.
   Eigen::Vector2d legs_[2];
   int swing_ = 0;
-  double phase_ = 0.0;
+  bool striding_ = false;        ///< walking (else standing, feet being brought together)
+  double swing_travel_ = 0.0;    ///< m the body moved since this swing began
+  double swing_progress_ = 0.0;  ///< of the walking swing, in [0, 1]
+  double phase_ = 0.0;           ///< of a standing step, in [0, 1]
   Eigen::Vector2d swing_from_;
   double now_ = 0.0;
   double wait_after_node_ = 0.0;

@@ -6,6 +6,7 @@
 #include "core/common/log.h"
 #include "core/sim/camera_renderer.h"
 #include "core/sim/diff_drive_base.h"
+#include "core/sim/giving_way.h"
 #include "core/sim/lidar_simulator.h"
 #include "core/sim/odometry_model.h"
 #include "core/sim/person_walker.h"
@@ -49,6 +50,7 @@ struct Person {
   PersonWalker walker;
   double blocked_for = 0.0;  ///< s the robot has stood in her way
   double turning_away = 0.0;  ///< s left to turn towards a detour before the robot blocks again
+  double stepping_aside = 0.0;  ///< s left on a side step for another person
 };
 
 constexpr double kPatience = 1.5;  // s a person waits for the robot before walking around it
@@ -170,10 +172,53 @@ struct Simulator::Impl {
     return true;
   }
 
+  /// Visitors give way to the people around them (giving_way.h); the curator, who keeps to
+  /// her tour, only waits for someone standing right in front of her.
+  bool waitsForPeople(Person& p, double dt) {
+    if (!p.walker.present() || p.walker.pausing()) return false;
+    std::vector<WalkerState> others;
+    for (const Person& q : people) {
+      if (&q == &p || !q.walker.present()) continue;
+      others.push_back({q.walker.position(), q.walker.velocity(), q.walker.body().body_radius});
+    }
+    const WalkerState me{p.walker.position(), p.walker.velocity(), p.walker.body().body_radius};
+    const Eigen::Vector2d facing(std::cos(p.walker.heading()), std::sin(p.walker.heading()));
+    const auto room = [&](const Eigen::Vector2d& at) { return scene.clearance(at, 1.0, kLegTop); };
+    p.stepping_aside = std::max(0.0, p.stepping_aside - dt);
+    if (p.curator) {
+      const auto in_front = std::find_if(others.begin(), others.end(), [&](const WalkerState& q) {
+        const Eigen::Vector2d d = q.position - me.position;
+        const double lateral = std::abs(facing.x() * d.y() - facing.y() * d.x());
+        return facing.dot(d) > 0.0 && d.norm() < me.body_radius + q.body_radius + 0.25 &&
+               lateral < me.body_radius + q.body_radius;
+      });
+      if (in_front == others.end()) return false;
+      // Someone standing in her way (waiting for her, with no room to step aside): she walks
+      // round them. Someone walking on: she waits a moment.
+      if (in_front->velocity.norm() < 0.15 && p.stepping_aside <= 0.0) {
+        const GivingWay g = giveWay(me, p.walker.heading(), {*in_front}, room);
+        if (g.kind == GivingWay::Kind::StepAside) {
+          p.walker.detour(g.via);
+          p.stepping_aside = 2.0;
+          return false;
+        }
+      }
+      return p.stepping_aside <= 0.0;
+    }
+    if (p.stepping_aside > 0.0) return false;
+    const GivingWay g = giveWay(me, p.walker.heading(), others, room);
+    if (g.kind == GivingWay::Kind::StepAside) {
+      p.walker.detour(g.via);
+      p.stepping_aside = 2.0;
+    }
+    return g.kind == GivingWay::Kind::Wait;
+  }
+
   void physics(double dt) {
     const double t_next = double(steps + 1) * dt;
     const Eigen::Vector2d robot = base.pose().translation();
     for (Person& p : people) {
+      const bool waits_for_people = waitsForPeople(p, dt);
       // People do not walk through the robot: one about to bump into it waits.
       const Eigen::Vector2d to_robot = robot - p.walker.position();
       const Eigen::Vector2d facing(std::cos(p.walker.heading()), std::sin(p.walker.heading()));
@@ -197,7 +242,8 @@ struct Simulator::Impl {
         if (walkAround(p, robot)) p.turning_away = 1.0;
         p.blocked_for = 0.0;
       }
-      p.walker.update(t_next, dt, blocked && (lagging || p.turning_away <= 0.0));
+      p.walker.update(t_next, dt,
+                      waits_for_people || (blocked && (lagging || p.turning_away <= 0.0)));
     }
 
     base.accelerate(dt);

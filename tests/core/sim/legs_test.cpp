@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/sim/person_walker.h"
 #include "sim_test_util.h"
 
 using namespace cicerone;
@@ -121,4 +122,102 @@ TEST(Legs, TourEndsAndCuratorStandsWithLegsTogether) {
   EXPECT_LE(sep, 0.31);
   // Facing her last walking direction (+y): legs side by side along x.
   EXPECT_LT(std::abs(p.left_leg.y() - p.right_leg.y()), 0.02);
+}
+
+TEST(Legs, AtASharpCornerBothFeetStayUnderHer) {
+  // West, then south at a right angle, without a pause: the turn the curator makes at every
+  // door. A foot planted along her old way must not stay behind while she walks the new one
+  // (a 0.7 m split that a leg tracker takes for two people).
+  World w = handBuiltWorld({straightWall("w", {30, -10}, {30, 10})}, {}, {8.0, 3.0});
+  Walk tour;
+  tour.name = "corner";
+  tour.waypoints = {{{4.0, 3.0}, 0.8, 0.0, {}}, {{4.0, -1.0}, 0.8, 0.0, {}}};
+  w.tours.push_back(tour);
+  Simulator sim(w, exactOptions());
+  double farthest_foot = 0.0, slowest_at_corner = 1e9;
+  for (int k = 0; k < 700; ++k) {
+    runFor(sim, 0.02);
+    const auto p = sim.groundTruth().people.front();
+    for (const Eigen::Vector2d& leg : {p.left_leg, p.right_leg}) {
+      farthest_foot = std::max(farthest_foot, (leg - p.position).norm());
+    }
+    if ((p.position - Eigen::Vector2d(4.0, 3.0)).norm() < 0.05) {
+      slowest_at_corner = std::min(slowest_at_corner, p.velocity.norm());
+    }
+  }
+  ASSERT_LT(sim.groundTruth().people.front().position.y(), 0.0);  // she went round the corner
+  RecordProperty("farthest_foot", std::to_string(farthest_foot));
+  EXPECT_LE(farthest_foot, 0.42);  // walking straight: half a step and half the stance, 0.33 m
+  EXPECT_LT(slowest_at_corner, 0.1);  // she stopped to turn
+}
+
+TEST(Legs, StopAndGoKeepsBothFeetUnderHer) {
+  // A curator leading the robot stops whenever it falls behind and walks on when it catches
+  // up: stops of 0.1-0.6 s, too short to bring the feet together, and slow steps in between.
+  Walk walk;
+  walk.name = "stop and go";
+  walk.waypoints = {{{0.0, 10.0}, 0.9, 0.0, {}}};
+  PersonWalker her(walk, {0.0, 0.0}, PersonBody{}, false);
+  double t = 0.0, farthest_foot = 0.0, split = 0.0;
+  for (int k = 0; k < 6000 && her.position().y() < 9.0; ++k) {
+    t += 0.01;
+    const int cycle = int(t / 0.8);
+    const bool blocked = std::fmod(t, 0.8) < 0.1 + 0.1 * (cycle % 5);  // 0.1-0.5 s of every 0.8 s
+    her.update(t, 0.01, blocked);
+    for (const Eigen::Vector2d& leg : {her.leftLeg(), her.rightLeg()}) {
+      farthest_foot = std::max(farthest_foot, (leg - her.position()).norm());
+    }
+    split = std::max(split, (her.leftLeg() - her.rightLeg()).norm());
+  }
+  EXPECT_GT(her.position().y(), 9.0);
+  EXPECT_LE(farthest_foot, 0.42);
+  EXPECT_LE(split, 0.70);  // a step at 0.9 m/s is 0.6 m
+}
+
+namespace {
+
+/// The closest two people's centres come over `seconds`, the curator walking `tour` and one
+/// visitor walking `walk` (the robot parked out of the way).
+double closestApproach(const Walk& tour, const Walk& walk, double seconds) {
+  World w = handBuiltWorld({straightWall("n", {-10, 3}, {30, 3}), straightWall("s", {-10, -3}, {30, -3})},
+                           geometry::Pose2(25.0, 2.4, 0.0), tour.waypoints.front().position);
+  w.tours.push_back(tour);
+  w.visitors.push_back(walk);
+  SimulatorOptions o = exactOptions();
+  o.visitors = true;
+  Simulator sim(w, o);
+  double closest = 1e9;
+  for (double t = 0.0; t < seconds; t += 0.05) {
+    runFor(sim, 0.05);
+    const auto people = sim.groundTruth().people;
+    if (people.size() == 2) closest = std::min(closest, (people[0].position - people[1].position).norm());
+  }
+  return closest;
+}
+
+Walk line(const std::string& name, Eigen::Vector2d a, Eigen::Vector2d b, double speed) {
+  Walk walk;
+  walk.name = name;
+  walk.waypoints = {{a, speed, 0.0, {}}, {b, speed, 0.0, {}}};
+  return walk;
+}
+
+}  // namespace
+
+TEST(Legs, AVisitorComingTheOtherWayPassesBesideHer) {
+  // The museum's room E: the curator walks west along y = 0, a visitor east along y = 0.2. Before
+  // visitors gave way, they walked through each other and the tracker swapped their identities.
+  const double closest = closestApproach(line("tour", {0, 0}, {12, 0}, 0.8),
+                                         line("visitor", {12, 0.2}, {0, 0.2}, 0.7), 20.0);
+  EXPECT_GT(closest, 0.6);
+}
+
+TEST(Legs, AVisitorCrossingHerWayWaitsForHer) {
+  // The visitor crosses her way from the south, timed (by its start) to meet her there.
+  for (const double delay : {2.6, 2.8, 3.0, 3.2, 3.4}) {
+    Walk crossing = line("visitor", {4.8, -2.5}, {4.8, 2.5}, 0.8);
+    crossing.start_delay = delay;
+    EXPECT_GT(closestApproach(line("tour", {0, 0}, {12, 0}, 0.8), crossing, 20.0), 0.6)
+        << "visitor starting at " << delay << " s";
+  }
 }

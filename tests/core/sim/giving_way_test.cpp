@@ -1,0 +1,85 @@
+#include "core/sim/giving_way.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace cicerone::sim;
+
+namespace {
+
+constexpr double kFree = 10.0;
+double openFloor(const Eigen::Vector2d&) { return kFree; }
+
+/// Distance from p to the line through a along direction u.
+double offLine(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& u) {
+  const Eigen::Vector2d d = p - a;
+  return std::abs(u.x() * d.y() - u.y() * d.x()) / u.norm();
+}
+
+}  // namespace
+
+TEST(GivingWay, SomeoneComingHeadOnIsPassedBeside) {
+  const WalkerState me{{0.0, 0.0}, {0.8, 0.0}, 0.2};
+  const WalkerState her{{2.5, 0.1}, {-0.8, 0.0}, 0.2};
+  const GivingWay g = giveWay(me, 0.0, {her}, openFloor);
+  ASSERT_EQ(g.kind, GivingWay::Kind::StepAside);
+  ASSERT_EQ(g.via.size(), 2u);
+  // Away from her side (she is 0.1 m to my left): to the right, a body and a gap off her line.
+  for (const Eigen::Vector2d& p : g.via) {
+    EXPECT_LT(p.y(), 0.0);
+    EXPECT_GE(offLine(p, her.position, her.velocity), 0.2 + 0.2 + 0.3);
+  }
+  // Past where she is now, going my way.
+  EXPECT_GT(g.via[1].x(), her.position.x());
+  EXPECT_GT(g.via[1].x(), g.via[0].x());
+}
+
+TEST(GivingWay, AWallOnTheNearSideSendsItToTheOtherSide) {
+  const WalkerState me{{0.0, 0.0}, {0.8, 0.0}, 0.2};
+  const WalkerState her{{2.5, 0.1}, {-0.8, 0.0}, 0.2};
+  // A wall along y = -0.5: the right-hand side has no room for a body.
+  const auto room = [](const Eigen::Vector2d& p) { return p.y() + 0.5; };
+  const GivingWay g = giveWay(me, 0.0, {her}, room);
+  ASSERT_EQ(g.kind, GivingWay::Kind::StepAside);
+  for (const Eigen::Vector2d& p : g.via) EXPECT_GT(p.y(), her.position.y() + 0.7);
+}
+
+TEST(GivingWay, NoRoomOnEitherSideMeansWaiting) {
+  const WalkerState me{{0.0, 0.0}, {0.8, 0.0}, 0.2};
+  const WalkerState her{{2.0, 0.0}, {-0.8, 0.0}, 0.2};
+  const auto corridor = [](const Eigen::Vector2d& p) { return 0.45 - std::abs(p.y()); };
+  EXPECT_EQ(giveWay(me, 0.0, {her}, corridor).kind, GivingWay::Kind::Wait);
+}
+
+TEST(GivingWay, SomeoneCrossingAheadIsWaitedFor) {
+  // She crosses my way from the right, 1.2 m ahead: we would meet there in about 1.5 s.
+  const WalkerState me{{0.0, 0.0}, {0.8, 0.0}, 0.2};
+  const WalkerState her{{1.2, -1.2}, {0.0, 0.8}, 0.2};
+  EXPECT_EQ(giveWay(me, 0.0, {her}, openFloor).kind, GivingWay::Kind::Wait);
+}
+
+TEST(GivingWay, SomeoneStandingInTheWayIsWalkedRound) {
+  const WalkerState me{{0.0, 0.0}, {0.8, 0.0}, 0.2};
+  const WalkerState her{{1.5, 0.0}, {0.0, 0.0}, 0.2};
+  const GivingWay g = giveWay(me, 0.0, {her}, openFloor);
+  ASSERT_EQ(g.kind, GivingWay::Kind::StepAside);
+  for (const Eigen::Vector2d& p : g.via) EXPECT_GE(std::abs(p.y()), 0.7);
+  EXPECT_GT(g.via[1].x(), her.position.x());
+}
+
+TEST(GivingWay, PeopleWhoPassWideOrWalkAwayAreLeftAlone) {
+  const WalkerState me{{0.0, 0.0}, {0.8, 0.0}, 0.2};
+  // Coming the other way 1.2 m to the side: we pass at 1.2 m.
+  EXPECT_EQ(giveWay(me, 0.0, {{{3.0, 1.2}, {-0.8, 0.0}, 0.2}}, openFloor).kind,
+            GivingWay::Kind::None);
+  // Behind me, walking away.
+  EXPECT_EQ(giveWay(me, 0.0, {{{-1.0, 0.0}, {-0.8, 0.0}, 0.2}}, openFloor).kind,
+            GivingWay::Kind::None);
+  // Ahead, walking away faster than I walk.
+  EXPECT_EQ(giveWay(me, 0.0, {{{1.0, 0.0}, {1.0, 0.0}, 0.2}}, openFloor).kind,
+            GivingWay::Kind::None);
+  // Far away.
+  EXPECT_EQ(giveWay(me, 0.0, {{{8.0, 0.0}, {-0.8, 0.0}, 0.2}}, openFloor).kind,
+            GivingWay::Kind::None);
+}
