@@ -17,7 +17,7 @@ Eigen::Vector2d perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }
 }  // namespace
 
 GivingWay giveWay(const WalkerState& me, double heading, const std::vector<WalkerState>& others,
-                  const std::function<double(const Eigen::Vector2d&)>& room) {
+                  const Walkable& walkable) {
   const Eigen::Vector2d h(std::cos(heading), std::sin(heading));
   // The most imminent conflict: the other whose closest approach comes first.
   const WalkerState* conflict = nullptr;
@@ -44,7 +44,7 @@ GivingWay giveWay(const WalkerState& me, double heading, const std::vector<Walke
   // Coming the other way (within 60 degrees of head-on); a crossing is waited for.
   const bool towards = q_speed > kMoving && q.velocity.dot(h) < -0.5 * q_speed;
   const bool standing_in_the_way = q_speed <= kMoving;
-  if (!towards && !standing_in_the_way) return {GivingWay::Kind::Wait, {}};
+  if (!towards && !standing_in_the_way) return {GivingWay::Kind::Wait, {}, q.position};
   // Step aside of q's line (for someone standing: of my own line through them).
   const Eigen::Vector2d line = towards ? Eigen::Vector2d(q.velocity / q_speed) : h;
   const Eigen::Vector2d n = perp(line);
@@ -59,16 +59,28 @@ GivingWay giveWay(const WalkerState& me, double heading, const std::vector<Walke
       if (shift <= 0.0) continue;
       const Eigen::Vector2d a = me.position + side * shift * n + 0.3 * h;
       const Eigen::Vector2d b = me.position + side * shift * n + past * h;
-      const double free = std::min(room(a), room(b));
-      if (free > me.body_radius + 0.12) {
-        best = {GivingWay::Kind::StepAside, {a, b}};
+      const double clear = me.body_radius + 0.12;
+      if (walkable(me.position, a, clear) && walkable(a, b, clear)) {
+        best = {GivingWay::Kind::StepAside, {a, b}, q.position};
         break;
       }
     }
     if (best.kind == GivingWay::Kind::StepAside) break;
   }
   if (best.kind == GivingWay::Kind::StepAside) return best;
-  return {GivingWay::Kind::Wait, {}};
+  return {GivingWay::Kind::Wait, {}, q.position};
+}
+
+std::vector<Eigen::Vector2d> backOff(const WalkerState& me, const Eigen::Vector2d& from,
+                                     double distance, const Walkable& walkable) {
+  const Eigen::Vector2d away = me.position - from;
+  const double base = away.norm() > 1e-6 ? std::atan2(away.y(), away.x()) : 0.0;
+  for (const double off : {0.0, 0.785, -0.785, 1.571, -1.571}) {
+    const Eigen::Vector2d to =
+        me.position + distance * Eigen::Vector2d(std::cos(base + off), std::sin(base + off));
+    if (walkable(me.position, to, me.body_radius + 0.12)) return {to};
+  }
+  return {};
 }
 
 }  // namespace cicerone::sim

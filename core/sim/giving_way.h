@@ -17,14 +17,22 @@ struct WalkerState {
 struct GivingWay {
   enum class Kind { None, Wait, StepAside } kind = Kind::None;
   std::vector<Eigen::Vector2d> via;  ///< StepAside: walk via these points, then on
+  Eigen::Vector2d from = Eigen::Vector2d::Zero();  ///< where the person given way to stands
 };
 
 /// How visitors give way: nobody walks through anybody. A visitor whose way would bring it
 /// closer than a passing distance to someone within the next seconds steps aside of that
 /// person's line when they come towards it or stand in its way, and waits when they cross or
-/// walk ahead of it. `room(p)` is the free distance from p to walls and obstacles; a side
-/// step needs room for the body and a little more.
+/// walk ahead of it. `walkable(a, b, r)` says whether a body of radius r can walk straight from
+/// a to b without touching walls or obstacles; a side step keeps a little more than the body.
+using Walkable = std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&, double)>;
 GivingWay giveWay(const WalkerState& me, double heading, const std::vector<WalkerState>& others,
-                  const std::function<double(const Eigen::Vector2d&)>& room);
+                  const Walkable& walkable);
+
+/// After waiting in vain (two people in a corner, each waiting for the other): a step of
+/// `distance` away from `from`, or as near to that as the walls allow (up to 90 degrees off);
+/// empty when there is no room at all.
+std::vector<Eigen::Vector2d> backOff(const WalkerState& me, const Eigen::Vector2d& from,
+                                     double distance, const Walkable& walkable);
 
 }  // namespace cicerone::sim

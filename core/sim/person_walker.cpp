@@ -47,9 +47,17 @@ Eigen::Vector2d PersonWalker::neutralLeg(int leg) const {
 
 void PersonWalker::detour(const std::vector<Eigen::Vector2d>& via) {
   if (walk_.waypoints.empty() || finished_) return;
-  const double speed = std::min(0.6, target().speed);
+  // A new detour replaces what is left of the last one, and detour points are walked once:
+  // they must not become part of a loop's route (a visitor would wander via every place it
+  // ever stepped aside).
   auto at = walk_.waypoints.begin() + target_;
-  for (auto it = via.rbegin(); it != via.rend(); ++it) at = walk_.waypoints.insert(at, {*it, speed, 0.0, {}});
+  at = walk_.waypoints.erase(at, at + detour_left_);
+  detour_left_ = 0;
+  const double speed = std::min(0.6, walk_.waypoints[size_t(target_)].speed);
+  for (auto it = via.rbegin(); it != via.rend(); ++it) {
+    at = walk_.waypoints.insert(at, {*it, speed, 0.0, {}});
+    ++detour_left_;
+  }
 }
 
 void PersonWalker::update(double t, double dt, bool blocked) {
@@ -90,6 +98,12 @@ void PersonWalker::move(double dt, bool blocked) {
   const Waypoint& wp = target();
   Eigen::Vector2d to = wp.position - position_;
   double dist = to.norm();
+  if (dist < kArrived && detour_left_ > 0) {
+    position_ = wp.position;
+    walk_.waypoints.erase(walk_.waypoints.begin() + target_);
+    --detour_left_;
+    return;
+  }
   if (dist < kArrived) {
     // Already here (e.g. a waypoint equal to the previous one): take its pause and go on.
     position_ = wp.position;

@@ -68,6 +68,7 @@ class PersonWalker {
   bool finished_ = false;
   bool started_ = false;
   int target_ = 0;  ///< waypoint walked towards
+  int detour_left_ = 0;  ///< detour points inserted at target_, not yet reached
   double pause_left_ = 0.0;
   double speed_ = 0.0;
   Eigen::Vector2d position_;

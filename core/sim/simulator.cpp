@@ -51,7 +51,10 @@ struct Person {
   double blocked_for = 0.0;  ///< s the robot has stood in her way
   double turning_away = 0.0;  ///< s left to turn towards a detour before the robot blocks again
   double stepping_aside = 0.0;  ///< s left on a side step for another person
+  double waiting_for_people = 0.0;  ///< s waited for someone in the way
 };
+
+constexpr double kPatienceWithPeople = 2.0;  // s before someone waiting in vain backs off
 
 constexpr double kPatience = 1.5;  // s a person waits for the robot before walking around it
 // m: a curator walks round a door frame when the robot is this close behind her (it follows
@@ -183,7 +186,13 @@ struct Simulator::Impl {
     }
     const WalkerState me{p.walker.position(), p.walker.velocity(), p.walker.body().body_radius};
     const Eigen::Vector2d facing(std::cos(p.walker.heading()), std::sin(p.walker.heading()));
-    const auto room = [&](const Eigen::Vector2d& at) { return scene.clearance(at, 1.0, kLegTop); };
+    const auto walkable = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clear) {
+      const int n = 1 + int((b - a).norm() / 0.05);
+      for (int i = 0; i <= n; ++i) {
+        if (scene.clearance(a + (b - a) * (double(i) / n), clear + 0.05, kLegTop) < clear) return false;
+      }
+      return true;
+    };
     p.stepping_aside = std::max(0.0, p.stepping_aside - dt);
     if (p.curator) {
       const auto in_front = std::find_if(others.begin(), others.end(), [&](const WalkerState& q) {
@@ -192,26 +201,53 @@ struct Simulator::Impl {
         return facing.dot(d) > 0.0 && d.norm() < me.body_radius + q.body_radius + 0.25 &&
                lateral < me.body_radius + q.body_radius;
       });
-      if (in_front == others.end()) return false;
+      if (in_front == others.end()) {
+        p.waiting_for_people = 0.0;
+        return false;
+      }
       // Someone standing in her way (waiting for her, with no room to step aside): she walks
       // round them. Someone walking on: she waits a moment.
       if (in_front->velocity.norm() < 0.15 && p.stepping_aside <= 0.0) {
-        const GivingWay g = giveWay(me, p.walker.heading(), {*in_front}, room);
+        const GivingWay g = giveWay(me, p.walker.heading(), {*in_front}, walkable);
         if (g.kind == GivingWay::Kind::StepAside) {
           p.walker.detour(g.via);
           p.stepping_aside = 2.0;
           return false;
         }
       }
-      return p.stepping_aside <= 0.0;
+      return p.stepping_aside <= 0.0 && !lostPatience(p, me, in_front->position, dt, walkable);
     }
     if (p.stepping_aside > 0.0) return false;
-    const GivingWay g = giveWay(me, p.walker.heading(), others, room);
+    // Visitors give way to the robot as to a person (and keep out of its way early, rather than
+    // brushing past it and waiting when it is already in front of them).
+    const geometry::Pose2& robot = base.pose();
+    others.push_back({robot.translation(),
+                      base.linear() * Eigen::Vector2d(std::cos(robot.theta()), std::sin(robot.theta())),
+                      options.robot.radius});
+    const GivingWay g = giveWay(me, p.walker.heading(), others, walkable);
     if (g.kind == GivingWay::Kind::StepAside) {
       p.walker.detour(g.via);
       p.stepping_aside = 2.0;
     }
-    return g.kind == GivingWay::Kind::Wait;
+    if (g.kind != GivingWay::Kind::Wait) {
+      p.waiting_for_people = 0.0;
+      return false;
+    }
+    return !lostPatience(p, me, g.from, dt, walkable);
+  }
+
+  /// Counts the wait; after kPatienceWithPeople the walker backs off from the person it waits
+  /// for (true: it does, so it walks now).
+  bool lostPatience(Person& p, const WalkerState& me, const Eigen::Vector2d& from, double dt,
+                    const Walkable& walkable) {
+    p.waiting_for_people += dt;
+    if (p.waiting_for_people < kPatienceWithPeople) return false;
+    p.waiting_for_people = 0.0;
+    const std::vector<Eigen::Vector2d> via = backOff(me, from, 0.7, walkable);
+    if (via.empty()) return false;
+    p.walker.detour(via);
+    p.stepping_aside = 2.0;
+    return true;
   }
 
   void physics(double dt) {

@@ -8,8 +8,18 @@ using namespace cicerone::sim;
 
 namespace {
 
-constexpr double kFree = 10.0;
-double openFloor(const Eigen::Vector2d&) { return kFree; }
+bool openFloor(const Eigen::Vector2d&, const Eigen::Vector2d&, double) { return true; }
+
+/// Walkable where room(p) (the free distance at p) leaves r all along the way.
+template <typename Room>
+Walkable walkableWhere(Room room) {
+  return [room](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r) {
+    for (int i = 0; i <= 20; ++i) {
+      if (room(a + (b - a) * (i / 20.0)) < r) return false;
+    }
+    return true;
+  };
+}
 
 /// Distance from p to the line through a along direction u.
 double offLine(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& u) {
@@ -40,7 +50,7 @@ TEST(GivingWay, AWallOnTheNearSideSendsItToTheOtherSide) {
   const WalkerState her{{2.5, 0.1}, {-0.8, 0.0}, 0.2};
   // A wall along y = -0.5: the right-hand side has no room for a body.
   const auto room = [](const Eigen::Vector2d& p) { return p.y() + 0.5; };
-  const GivingWay g = giveWay(me, 0.0, {her}, room);
+  const GivingWay g = giveWay(me, 0.0, {her}, walkableWhere(room));
   ASSERT_EQ(g.kind, GivingWay::Kind::StepAside);
   for (const Eigen::Vector2d& p : g.via) EXPECT_GT(p.y(), her.position.y() + 0.7);
 }
@@ -49,7 +59,7 @@ TEST(GivingWay, NoRoomOnEitherSideMeansWaiting) {
   const WalkerState me{{0.0, 0.0}, {0.8, 0.0}, 0.2};
   const WalkerState her{{2.0, 0.0}, {-0.8, 0.0}, 0.2};
   const auto corridor = [](const Eigen::Vector2d& p) { return 0.45 - std::abs(p.y()); };
-  EXPECT_EQ(giveWay(me, 0.0, {her}, corridor).kind, GivingWay::Kind::Wait);
+  EXPECT_EQ(giveWay(me, 0.0, {her}, walkableWhere(corridor)).kind, GivingWay::Kind::Wait);
 }
 
 TEST(GivingWay, SomeoneCrossingAheadIsWaitedFor) {
@@ -82,4 +92,33 @@ TEST(GivingWay, PeopleWhoPassWideOrWalkAwayAreLeftAlone) {
   // Far away.
   EXPECT_EQ(giveWay(me, 0.0, {{{8.0, 0.0}, {-0.8, 0.0}, 0.2}}, openFloor).kind,
             GivingWay::Kind::None);
+}
+
+TEST(GivingWay, NeverStepsThroughAWall) {
+  // Walking along a wall's end: the free side of her is beyond the wall, which is wide enough
+  // there but is reached only through the wall (y = 0.6 for x < 3).
+  const WalkerState me{{0.0, 0.0}, {0.8, 0.0}, 0.2};
+  const WalkerState her{{2.0, 0.0}, {0.0, 0.0}, 0.2};
+  const auto crosses_wall = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double) {
+    return !((a.y() - 0.6) * (b.y() - 0.6) < 0.0 && std::min(a.x(), b.x()) < 3.0);
+  };
+  const auto no_room_below = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r) {
+    return crosses_wall(a, b, r) && std::min(a.y(), b.y()) > -0.3;
+  };
+  EXPECT_EQ(giveWay(me, 0.0, {her}, no_room_below).kind, GivingWay::Kind::Wait);
+}
+
+TEST(GivingWay, BackingOffInACornerGoesWhereThereIsRoom) {
+  // Me in a corner (walls x = 0 and y = 6.5), her standing north-east of me: straight away from
+  // her is into the corner, so the step goes along the wall instead.
+  const WalkerState me{{0.33, 7.27}, {0.0, 0.0}, 0.2};
+  const Eigen::Vector2d her(0.6, 7.64);
+  const auto room = [](const Eigen::Vector2d& p) { return std::min(p.x(), p.y() - 6.5); };
+  const auto via = backOff(me, her, 0.7, walkableWhere(room));
+  ASSERT_EQ(via.size(), 1u);
+  EXPECT_GE(room(via[0]), 0.32);
+  EXPECT_GT((via[0] - her).norm(), (me.position - her).norm());
+  // Boxed in on every side: no step.
+  const auto box = [](const Eigen::Vector2d& p) { return 0.35 - (p - Eigen::Vector2d(0.33, 7.27)).norm(); };
+  EXPECT_TRUE(backOff(me, her, 0.7, walkableWhere(box)).empty());
 }

@@ -221,3 +221,28 @@ TEST(Legs, AVisitorCrossingHerWayWaitsForHer) {
         << "visitor starting at " << delay << " s";
   }
 }
+
+TEST(Legs, ADetourIsWalkedOnceNotAddedToTheLoop) {
+  Walk walk;
+  walk.name = "square";
+  walk.loop = true;
+  walk.waypoints = {{{4.0, 0.0}, 1.0, 0.0, {}}, {{4.0, 4.0}, 1.0, 0.0, {}},
+                    {{0.0, 4.0}, 1.0, 0.0, {}}, {{0.0, 0.0}, 1.0, 0.0, {}}};
+  PersonWalker visitor(walk, {0.0, 0.0}, PersonBody{}, false);
+  double t = 0.0, lowest_first_lap = 0.0, lowest_later = 0.0;
+  bool detoured = false;
+  for (int k = 0; k < 6000; ++k) {
+    t += 0.01;
+    if (!detoured && t > 1.0) {
+      // Stepping aside of someone, twice: the second replaces what is left of the first.
+      visitor.detour({{1.5, -0.6}, {2.5, -0.6}});
+      visitor.detour({{1.8, -0.8}, {2.8, -0.8}});
+      detoured = true;
+    }
+    visitor.update(t, 0.01);
+    double& lowest = t < 15.0 ? lowest_first_lap : lowest_later;
+    lowest = std::min(lowest, visitor.position().y());
+  }
+  EXPECT_NEAR(lowest_first_lap, -0.8, 0.02);  // the second detour, not the first
+  EXPECT_GT(lowest_later, -0.05);             // later laps keep to the square
+}

@@ -90,10 +90,14 @@ TEST(TourClearance, PeopleNeverEnterWallsWhileWalking) {
     runFor(sim, 0.1);
     for (const auto& p : sim.groundTruth().people) {
       for (const Eigen::Vector2d& leg : {p.left_leg, p.right_leg}) {
-        worst = std::min(worst, worldDistance(world, leg) - 0.07);
+        const double gap = worldDistance(world, leg) - 0.07;
+        EXPECT_GT(gap, 0.0) << "person " << p.id << " at (" << p.position.x() << ", "
+                            << p.position.y() << "), t = " << sim.time() << " s";
+        worst = std::min(worst, gap);
       }
     }
   }
-  EXPECT_TRUE(sim.tourFinished());
+  EXPECT_TRUE(sim.tourFinished()) << "the curator at (" << sim.groundTruth().people.front().position.x()
+                                 << ", " << sim.groundTruth().people.front().position.y() << ")";
   EXPECT_GT(worst, 0.0);
 }
