@@ -1,5 +1,7 @@
 #include "app/cli/ham_report.h"
 
+#include <cmath>
+
 #include <QJsonArray>
 #include <cstdio>
 
@@ -28,6 +30,7 @@ QJsonObject hamReportJson(const topology::SessionEvaluation& ev, const topology:
       o["look_around"] = QJsonObject{{"views", n.views}, {"images", n.images}};
     }
     if (n.turn) o["at_turn"] = true;
+    o["turn_deg"] = std::round(n.turned * 180.0 / M_PI * 10.0) / 10.0;
     nodes.append(o);
   }
   QJsonArray spacings;

@@ -101,6 +101,8 @@ void TrackingEvaluator::add(const PeopleFrame& frame, const sensors::LaserScan& 
     const double r = reported[b]->position_laser.norm();
     if (r >= options_.min_range && r <= options_.max_range) {
       ++fp_;
+      false_positives_.push_back({scan.timestamp, reported[b]->id,
+                                  T_laser_map.inverse() * reported[b]->position_laser});
     }
   }
 }

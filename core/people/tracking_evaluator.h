@@ -46,6 +46,14 @@ class TrackingEvaluator {
   int identitySwitchesOf(int true_id) const;
   double trackedDistanceOf(int true_id) const;
 
+  /// A reported person with nobody there, for telling what the tracker took for a person.
+  struct FalsePositive {
+    double timestamp;
+    int track_id;
+    Eigen::Vector2d position;  ///< map frame
+  };
+  const std::vector<FalsePositive>& falsePositiveList() const { return false_positives_; }
+
  private:
   struct PersonHistory {
     int last_track = 0;
@@ -57,6 +65,7 @@ class TrackingEvaluator {
   };
   TrackingEvaluatorOptions options_;
   long tp_ = 0, fp_ = 0, fn_ = 0;
+  std::vector<FalsePositive> false_positives_;
   double error_sum_ = 0.0, error_sq_sum_ = 0.0;
   int switches_ = 0;
   double tracked_distance_ = 0.0;

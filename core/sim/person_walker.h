@@ -41,6 +41,20 @@ class PersonWalker {
   bool present() const { return present_; }
   /// Standing at a waypoint for its pause.
   bool pausing() const { return pause_left_ > 0.0; }
+  /// Where she is going: towards the waypoint walked to now (a detour point included), else
+  /// her heading.
+  Eigen::Vector2d wayAhead() const {
+    if (!finished_ && !walk_.waypoints.empty()) {
+      const Eigen::Vector2d d = target().position - position_;
+      if (d.norm() > 1e-3) return d.normalized();
+    }
+    return {std::cos(heading_), std::sin(heading_)};
+  }
+  /// The walk's own waypoint walked towards, past any detour (none when the walk is over).
+  const Waypoint* walkingTo() const {
+    const size_t at = size_t(target_ + detour_left_);
+    return finished_ || at >= walk_.waypoints.size() ? nullptr : &walk_.waypoints[at];
+  }
   /// The walk is over (for a loop: never).
   bool finished() const { return finished_; }
   const Eigen::Vector2d& position() const { return position_; }

@@ -55,6 +55,7 @@ struct Person {
 };
 
 constexpr double kPatienceWithPeople = 2.0;  // s before someone waiting in vain backs off
+constexpr double kStrangersApart = 1.0;      // m: a visitor stops no nearer to someone standing
 
 constexpr double kPatience = 1.5;  // s a person waits for the robot before walking around it
 // m: a curator walks round a door frame when the robot is this close behind her (it follows
@@ -186,6 +187,10 @@ struct Simulator::Impl {
     }
     const WalkerState me{p.walker.position(), p.walker.velocity(), p.walker.body().body_radius};
     const Eigen::Vector2d facing(std::cos(p.walker.heading()), std::sin(p.walker.heading()));
+    // Side steps go along the way she is about to walk, not the way she faces (a visitor who
+    // stood looking at a painting turns to walk on).
+    const Eigen::Vector2d ahead = p.walker.wayAhead();
+    const double way = std::atan2(ahead.y(), ahead.x());
     const auto walkable = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clear) {
       const int n = 1 + int((b - a).norm() / 0.05);
       for (int i = 0; i <= n; ++i) {
@@ -208,7 +213,7 @@ struct Simulator::Impl {
       // Someone standing in her way (waiting for her, with no room to step aside): she walks
       // round them. Someone walking on: she waits a moment.
       if (in_front->velocity.norm() < 0.15 && p.stepping_aside <= 0.0) {
-        const GivingWay g = giveWay(me, p.walker.heading(), {*in_front}, walkable);
+        const GivingWay g = giveWay(me, way, {*in_front}, walkable);
         if (g.kind == GivingWay::Kind::StepAside) {
           p.walker.detour(g.via);
           p.stepping_aside = 2.0;
@@ -217,6 +222,16 @@ struct Simulator::Impl {
       }
       return p.stepping_aside <= 0.0 && !lostPatience(p, me, in_front->position, dt, walkable);
     }
+    // A visitor on its way to look at something waits a little way off while someone else
+    // stands there (people do not stop at arm's length of a stranger).
+    const Waypoint* next = p.walker.walkingTo();
+    if (next && next->pause > 0.0) {
+      const double to_stop = (next->position - me.position).norm();
+      const bool taken = std::any_of(others.begin(), others.end(), [&](const WalkerState& q) {
+        return (q.position - next->position).norm() < kStrangersApart;
+      });
+      if (taken && to_stop < kStrangersApart + 1.0 && to_stop > kStrangersApart * 0.5) return true;
+    }
     if (p.stepping_aside > 0.0) return false;
     // Visitors give way to the robot as to a person (and keep out of its way early, rather than
     // brushing past it and waiting when it is already in front of them).
@@ -224,7 +239,7 @@ struct Simulator::Impl {
     others.push_back({robot.translation(),
                       base.linear() * Eigen::Vector2d(std::cos(robot.theta()), std::sin(robot.theta())),
                       options.robot.radius});
-    const GivingWay g = giveWay(me, p.walker.heading(), others, walkable);
+    const GivingWay g = giveWay(me, way, others, walkable);
     if (g.kind == GivingWay::Kind::StepAside) {
       p.walker.detour(g.via);
       p.stepping_aside = 2.0;

@@ -102,7 +102,8 @@ SessionEvaluation SessionEvaluator::evaluate(const HybridMap& map) const {
     }
     r.position_error = r.estimate.distanceTo(r.truth);
     r.heading_error = std::abs(geometry::angleDiff(r.estimate.theta(), r.truth.theta()));
-    r.turn = turnAt(n->created) > rules_.turn_angle;
+    r.turned = turnAt(n->created);
+    r.turn = r.turned > rules_.turn_angle;
     if (n->type == NodeType::User) {
       ++ev.u_nodes;
       u_sum += r.position_error;

@@ -23,6 +23,7 @@ struct NodeResult {
   double position_error = 0.0;
   double heading_error = 0.0;  ///< rad, absolute
   bool turn = false;           ///< the true path turns by more than the rule's angle here
+  double turned = 0.0;         ///< rad the true path turns here (over the rule's window)
   int views = 0, images = 0;   ///< the look-around's stops and images at this node
 };
 

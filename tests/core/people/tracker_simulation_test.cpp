@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <map>
 
 #include "core/people/people_tracker.h"
 #include "core/people/tracking_evaluator.h"
@@ -60,6 +61,17 @@ void print(const char* name, const TrackingEvaluator& e) {
       "switches %d over %.1f m\n",
       name, e.precision(), e.recall(), e.truePositives(), e.falsePositives(), e.falseNegatives(),
       e.meanPositionError(), e.rmsPositionError(), e.identitySwitches(), e.trackedDistance());
+  // Where the false people were, one line per track (first sighting, count).
+  std::map<int, std::pair<TrackingEvaluator::FalsePositive, int>> by_track;
+  for (const auto& f : e.falsePositiveList()) {
+    auto [it, fresh] = by_track.try_emplace(f.track_id, f, 0);
+    ++it->second.second;
+  }
+  for (const auto& [id, first_count] : by_track) {
+    const auto& [f, count] = first_count;
+    std::printf("  false person: track %d at (%.2f, %.2f), t %.1f s, %d scans\n", id,
+                f.position.x(), f.position.y(), f.timestamp, count);
+  }
 }
 
 }  // namespace

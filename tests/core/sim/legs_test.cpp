@@ -246,3 +246,35 @@ TEST(Legs, ADetourIsWalkedOnceNotAddedToTheLoop) {
   EXPECT_NEAR(lowest_first_lap, -0.8, 0.02);  // the second detour, not the first
   EXPECT_GT(lowest_later, -0.05);             // later laps keep to the square
 }
+
+TEST(Legs, AVisitorWaitsItsTurnAtAPaintingSheStandsAt) {
+  // She stands 8 s at a painting; a visitor comes to look at the same place (0.3 m from her) and
+  // waits a little way off until she has gone, then takes its turn there.
+  Walk tour;
+  tour.name = "tour";
+  tour.waypoints = {{{5.0, 0.0}, 0.8, 8.0, {}}, {{0.0, 0.0}, 0.8, 0.0, {}}};
+  Walk visitor;
+  visitor.name = "visitor";
+  visitor.start_delay = 6.0;
+  visitor.waypoints = {{{9.0, -0.5}, 0.8, 0.0, {}}, {{5.2, -0.2}, 0.8, 4.0, {}}, {{9.0, -2.0}, 0.8, 0.0, {}}};
+  World w = handBuiltWorld({straightWall("n", {-10, 3}, {30, 3}), straightWall("s", {-10, -3}, {30, -3})},
+                           geometry::Pose2(25.0, 2.4, 0.0), {2.0, 0.0});
+  w.tours.push_back(tour);
+  w.visitors.push_back(visitor);
+  SimulatorOptions o = exactOptions();
+  o.visitors = true;
+  Simulator sim(w, o);
+  double closest = 1e9, nearest_to_the_painting = 1e9;
+  for (double t = 0.0; t < 40.0; t += 0.05) {
+    runFor(sim, 0.05);
+    const auto people = sim.groundTruth().people;
+    if (people.size() != 2) continue;
+    if (people[0].velocity.norm() < 0.05) {  // while she stands there
+      closest = std::min(closest, (people[0].position - people[1].position).norm());
+    }
+    nearest_to_the_painting =
+        std::min(nearest_to_the_painting, (people[1].position - Eigen::Vector2d(5.2, -0.2)).norm());
+  }
+  EXPECT_GT(closest, 0.9);
+  EXPECT_LT(nearest_to_the_painting, 0.01);  // its turn came
+}
