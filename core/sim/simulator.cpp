@@ -176,6 +176,26 @@ struct Simulator::Impl {
     return true;
   }
 
+  /// A body of radius `clear` walks straight from a to b without touching walls or obstacles.
+  bool walkableWay(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clear) const {
+    const int n = 1 + int((b - a).norm() / 0.05);
+    for (int i = 0; i <= n; ++i) {
+      if (scene.clearance(a + (b - a) * (double(i) / n), clear + 0.05, kLegTop) < clear) return false;
+    }
+    return true;
+  }
+
+  /// A person the robot blocks with no way round it (a doorway) steps back out of its way, so
+  /// that neither waits for the other for ever.
+  bool backAwayFrom(Person& p, const Eigen::Vector2d& robot) {
+    const WalkerState me{p.walker.position(), p.walker.velocity(), p.walker.body().body_radius};
+    const auto via = backOff(me, robot, 0.7, [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                                    double clear) { return walkableWay(a, b, clear); });
+    if (via.empty()) return false;
+    p.walker.detour(via);
+    return true;
+  }
+
   /// Visitors give way to the people around them (giving_way.h); the curator, who keeps to
   /// her tour, only waits for someone standing right in front of her.
   bool waitsForPeople(Person& p, double dt) {
@@ -191,12 +211,8 @@ struct Simulator::Impl {
     // stood looking at a painting turns to walk on).
     const Eigen::Vector2d ahead = p.walker.wayAhead();
     const double way = std::atan2(ahead.y(), ahead.x());
-    const auto walkable = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clear) {
-      const int n = 1 + int((b - a).norm() / 0.05);
-      for (int i = 0; i <= n; ++i) {
-        if (scene.clearance(a + (b - a) * (double(i) / n), clear + 0.05, kLegTop) < clear) return false;
-      }
-      return true;
+    const auto walkable = [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clear) {
+      return walkableWay(a, b, clear);
     };
     p.stepping_aside = std::max(0.0, p.stepping_aside - dt);
     if (p.curator) {
@@ -290,7 +306,11 @@ struct Simulator::Impl {
       p.turning_away = std::max(0.0, p.turning_away - dt);
       p.blocked_for = blocked && !lagging ? p.blocked_for + dt : 0.0;
       if (p.blocked_for > kPatience) {
-        if (walkAround(p, robot)) p.turning_away = 1.0;
+        if (walkAround(p, robot)) {
+          p.turning_away = 1.0;
+        } else if (!p.curator && backAwayFrom(p, robot)) {
+          p.turning_away = 1.5;
+        }
         p.blocked_for = 0.0;
       }
       p.walker.update(t_next, dt,

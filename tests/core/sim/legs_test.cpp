@@ -278,3 +278,28 @@ TEST(Legs, AVisitorWaitsItsTurnAtAPaintingSheStandsAt) {
   EXPECT_GT(closest, 0.9);
   EXPECT_LT(nearest_to_the_painting, 0.01);  // its turn came
 }
+
+TEST(Legs, AVisitorTheRobotBlocksInADoorwayStepsBackOutOfItsWay) {
+  // The robot stands in a 1.2 m doorway (wall y = 0, door x 0-1.2); a visitor walks through
+  // the door towards it. There is no way round it, so the visitor must not stand at its front
+  // for ever (the robot, stopped by the visitor in its safety radius, would wait as long).
+  World w = handBuiltWorld({straightWall("w", {-10, 0}, {0, 0}), straightWall("e", {1.2, 0}, {10, 0})},
+                           geometry::Pose2(0.6, 0.0, 1.5708), {-8.0, -5.0});
+  Walk visitor = line("visitor", {0.6, -3.0}, {0.6, 3.0}, 0.8);
+  visitor.loop = true;
+  w.visitors.push_back(visitor);
+  SimulatorOptions o = exactOptions();
+  o.visitors = true;
+  Simulator sim(w, o);
+  double near_for = 0.0, longest = 0.0;
+  for (double t = 0.0; t < 60.0; t += 0.05) {
+    runFor(sim, 0.05);
+    const auto truth = sim.groundTruth();
+    for (const auto& p : truth.people) {
+      if (p.is_curator) continue;
+      near_for = (p.position - truth.robot.translation()).norm() < 0.75 ? near_for + 0.05 : 0.0;
+      longest = std::max(longest, near_for);
+    }
+  }
+  EXPECT_LT(longest, 4.0);
+}
