@@ -4,10 +4,22 @@
 
 namespace cicerone::topology {
 
+void DumpRecorder::measurePath(const geometry::Pose2& pose) {
+  // The path is measured in steps of at least kPathStep: summed pose to pose, odometry's jitter
+  // while the robot turns on the spot (wheel slip moves its x, y by millimetres each message)
+  // would add up to metres of path it never drove, and R-nodes would be spaced by it.
+  constexpr double kPathStep = 0.02;  // m
+  if (!counted_from_) counted_from_ = pose.translation();
+  const double step = (pose.translation() - *counted_from_).norm();
+  if (step >= kPathStep) {
+    path_length_ += step;
+    counted_from_ = pose.translation();
+  }
+}
+
 std::optional<DumpPoint> DumpRecorder::offer(sensors::Timestamp t, const geometry::Pose2& pose,
                                             const Anchor& anchor) {
-  if (last_pose_) path_length_ += (pose.translation() - last_pose_->translation()).norm();
-  last_pose_ = pose;
+  measurePath(pose);
   if (!dumps_.empty()) {
     const DumpPoint& last = dumps_.back();
     const double travelled = path_length_ - last.path_length;
@@ -21,8 +33,7 @@ std::optional<DumpPoint> DumpRecorder::offer(sensors::Timestamp t, const geometr
 
 DumpPoint DumpRecorder::dumpNow(sensors::Timestamp t, const geometry::Pose2& pose,
                                   const Anchor& anchor) {
-  if (last_pose_) path_length_ += (pose.translation() - last_pose_->translation()).norm();
-  last_pose_ = pose;
+  measurePath(pose);
   DumpPoint d{int(dumps_.size()), t, pose, anchor, path_length_};
   dumps_.push_back(d);
   return d;

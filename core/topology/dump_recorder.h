@@ -42,7 +42,9 @@ class DumpRecorder {
  private:
   DumpOptions options_;
   std::vector<DumpPoint> dumps_;
-  std::optional<geometry::Pose2> last_pose_;  ///< of the last offer, for the path length
+  void measurePath(const geometry::Pose2& pose);
+
+  std::optional<Eigen::Vector2d> counted_from_;  ///< where the path length was last counted to
   double path_length_ = 0.0;
 };
 

@@ -68,6 +68,28 @@ TEST(DumpRecorder, DumpsEveryThirtyCentimetresAndTenDegrees) {
   EXPECT_EQ(at_corner, 8);
 }
 
+TEST(DumpRecorder, TurningOnTheSpotAddsNoPath) {
+  // A full turn in place with odometry's slip jitter (a few millimetres of x, y per message,
+  // as the simulator's and a real base's odometry give): summed message to message it made
+  // over a metre of path, and R-nodes were spaced by path the robot never drove.
+  DumpRecorder recorder;
+  std::uint32_t noise = 12345;
+  auto jitter = [&] {
+    noise = noise * 1664525u + 1013904223u;
+    return 0.004 * (double(noise >> 8) / double(1u << 24) - 0.5);
+  };
+  for (int k = 0; k <= 600; ++k) {
+    recorder.offer(0.02 * k, geometry::Pose2(1.0 + jitter(), 2.0 + jitter(), 6.2832 * k / 600.0));
+  }
+  ASSERT_FALSE(recorder.dumps().empty());
+  EXPECT_LT(recorder.dumps().back().path_length, 0.05);
+  // And a straight drive still measures its length.
+  for (int k = 1; k <= 300; ++k) recorder.offer(12.0 + 0.02 * k, geometry::Pose2(1.0 + 0.01 * k, 2.0, 0.0));
+  const DumpPoint& last = recorder.dumps().back();
+  EXPECT_GT(last.odometry_pose.x(), 3.5);
+  EXPECT_NEAR(last.path_length, last.odometry_pose.x() - 1.0, 0.03);
+}
+
 TEST(RNodePlanner, PartsKeepStretchesBetweenTwoAndThreeMetres) {
   EXPECT_EQ(partsFor(1.5), 1);   // too short for a node
   EXPECT_EQ(partsFor(2.5), 1);
