@@ -386,6 +386,8 @@ void Engine::quitGuidance() {
   said.kind = sensors::CuratorEvent::Kind::Quit;
   journalCuratorEvent(std::move(said));
   guidance_.quit();
+  // The guidance is over: the robot stops following her (and stands, not waiting for her).
+  tracking_.setFollow(false);
 }
 
 void Engine::setEmergencyStop(bool engaged) {

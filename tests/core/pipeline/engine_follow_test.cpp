@@ -99,3 +99,31 @@ TEST(EngineFollow, WatchdogStopsTheBaseWhenTheSourceGoesQuiet) {
   EXPECT_EQ(rec.last().linear, 0.0);
   engine.stop();
 }
+
+TEST(EngineFollow, QuitEndsTheGuidanceAndTheFollowing) {
+  // QUIT ends the curator's guidance: the robot stops following her and stands, instead of
+  // waiting for her (or driving after her) once the session is over.
+  pipeline::Engine engine;
+  Recorder rec;
+  engine.setCommandListener([&](const sensors::VelocityCommand& c) {
+    std::lock_guard l(rec.m);
+    rec.cmds.push_back(c);
+  });
+  engine.start();
+  engine.setFollow(true);
+  double t = 0.0;
+  auto step = [&] {
+    t += 0.1;
+    engine.push(sensors::Odometry{t, geometry::Pose2(), 0.0, 0.0});
+    engine.push(syntheticScan(walker(t, 0.8), 8.0, t));
+    engine.flush();
+  };
+  while (t < 3.0) step();
+  ASSERT_EQ(engine.followStatus().state, people::FollowState::Following);
+  ASSERT_GT(rec.last().linear, 0.2);
+  engine.quitGuidance();
+  for (int k = 0; k < 3; ++k) step();  // she walks on in front of it
+  EXPECT_EQ(engine.followStatus().state, people::FollowState::Off);
+  EXPECT_EQ(rec.last().linear, 0.0);
+  engine.stop();
+}
