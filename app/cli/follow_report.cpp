@@ -37,7 +37,8 @@ void FollowReport::add(const sensors::GroundTruth& truth, const people::FollowSt
   }
   if (frame && scan) evaluator_.add(*frame, *scan, truth);
   if (status.target_id != 0 && acquired_time_ < 0) acquired_time_ = t;
-  if (status.target_id != last_target_ && last_target_ != 0) ++target_changes_;
+  // A change to someone else (FOLLOW switched off, e.g. by QUIT, is no change of target).
+  if (status.target_id != 0 && status.target_id != last_target_ && last_target_ != 0) ++target_changes_;
   if (status.target_id != 0) last_target_ = status.target_id;
   if (!curator) return;
   if (last_curator_) curator_path_ += (curator->position - *last_curator_).norm();
