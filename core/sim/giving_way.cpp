@@ -51,7 +51,7 @@ GivingWay giveWay(const WalkerState& me, double heading, const std::vector<Walke
   const double offset = (me.position - q.position).dot(n);
   const double past = std::max(d.dot(h), 0.0) + 0.8;
   // As wide a berth as the room allows (a corridor leaves less), the near side first.
-  GivingWay best;
+  const double clear = me.body_radius + 0.12;
   for (const double gap : {kPassingGap, 0.25, 0.15}) {
     const double wanted = me.body_radius + q.body_radius + gap + 0.05;
     for (const double side : {offset >= 0.0 ? 1.0 : -1.0, offset >= 0.0 ? -1.0 : 1.0}) {
@@ -59,15 +59,11 @@ GivingWay giveWay(const WalkerState& me, double heading, const std::vector<Walke
       if (shift <= 0.0) continue;
       const Eigen::Vector2d a = me.position + side * shift * n + 0.3 * h;
       const Eigen::Vector2d b = me.position + side * shift * n + past * h;
-      const double clear = me.body_radius + 0.12;
       if (walkable(me.position, a, clear) && walkable(a, b, clear)) {
-        best = {GivingWay::Kind::StepAside, {a, b}, q.position};
-        break;
+        return {GivingWay::Kind::StepAside, {a, b}, q.position};
       }
     }
-    if (best.kind == GivingWay::Kind::StepAside) break;
   }
-  if (best.kind == GivingWay::Kind::StepAside) return best;
   return {GivingWay::Kind::Wait, {}, q.position};
 }
 

@@ -185,12 +185,27 @@ struct Simulator::Impl {
     return true;
   }
 
-  /// A person the robot blocks with no way round it (a doorway) steps back out of its way, so
-  /// that neither waits for the other for ever.
-  bool backAwayFrom(Person& p, const Eigen::Vector2d& robot) {
-    const WalkerState me{p.walker.position(), p.walker.velocity(), p.walker.body().body_radius};
-    const auto via = backOff(me, robot, 0.7, [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                                                    double clear) { return walkableWay(a, b, clear); });
+  Walkable walkable() const {
+    return [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clear) {
+      return walkableWay(a, b, clear);
+    };
+  }
+
+  static WalkerState stateOf(const PersonWalker& w) {
+    return {w.position(), w.velocity(), w.body().body_radius};
+  }
+
+  /// A side step round someone: walked via these points, with no new one for 2 s.
+  static void stepAside(Person& p, const std::vector<Eigen::Vector2d>& via) {
+    p.walker.detour(via);
+    p.stepping_aside = 2.0;
+  }
+
+  /// Steps 0.7 m back from `from` where the room allows (false: boxed in). For someone the robot
+  /// blocks with no way round it (a doorway), and someone waiting in vain for a person, so that
+  /// neither waits for the other for ever.
+  bool backAwayFrom(Person& p, const Eigen::Vector2d& from) {
+    const auto via = backOff(stateOf(p.walker), from, 0.7, walkable());
     if (via.empty()) return false;
     p.walker.detour(via);
     return true;
@@ -202,18 +217,14 @@ struct Simulator::Impl {
     if (!p.walker.present() || p.walker.pausing()) return false;
     std::vector<WalkerState> others;
     for (const Person& q : people) {
-      if (&q == &p || !q.walker.present()) continue;
-      others.push_back({q.walker.position(), q.walker.velocity(), q.walker.body().body_radius});
+      if (&q != &p && q.walker.present()) others.push_back(stateOf(q.walker));
     }
-    const WalkerState me{p.walker.position(), p.walker.velocity(), p.walker.body().body_radius};
+    const WalkerState me = stateOf(p.walker);
     const Eigen::Vector2d facing(std::cos(p.walker.heading()), std::sin(p.walker.heading()));
     // Side steps go along the way she is about to walk, not the way she faces (a visitor who
     // stood looking at a painting turns to walk on).
     const Eigen::Vector2d ahead = p.walker.wayAhead();
     const double way = std::atan2(ahead.y(), ahead.x());
-    const auto walkable = [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clear) {
-      return walkableWay(a, b, clear);
-    };
     p.stepping_aside = std::max(0.0, p.stepping_aside - dt);
     if (p.curator) {
       const auto in_front = std::find_if(others.begin(), others.end(), [&](const WalkerState& q) {
@@ -229,14 +240,13 @@ struct Simulator::Impl {
       // Someone standing in her way (waiting for her, with no room to step aside): she walks
       // round them. Someone walking on: she waits a moment.
       if (in_front->velocity.norm() < 0.15 && p.stepping_aside <= 0.0) {
-        const GivingWay g = giveWay(me, way, {*in_front}, walkable);
+        const GivingWay g = giveWay(me, way, {*in_front}, walkable());
         if (g.kind == GivingWay::Kind::StepAside) {
-          p.walker.detour(g.via);
-          p.stepping_aside = 2.0;
+          stepAside(p, g.via);
           return false;
         }
       }
-      return p.stepping_aside <= 0.0 && !lostPatience(p, me, in_front->position, dt, walkable);
+      return p.stepping_aside <= 0.0 && !lostPatience(p, in_front->position, dt);
     }
     // A visitor on its way to look at something waits a little way off while someone else
     // stands there (people do not stop at arm's length of a stranger).
@@ -255,28 +265,22 @@ struct Simulator::Impl {
     others.push_back({robot.translation(),
                       base.linear() * Eigen::Vector2d(std::cos(robot.theta()), std::sin(robot.theta())),
                       options.robot.radius});
-    const GivingWay g = giveWay(me, way, others, walkable);
-    if (g.kind == GivingWay::Kind::StepAside) {
-      p.walker.detour(g.via);
-      p.stepping_aside = 2.0;
-    }
+    const GivingWay g = giveWay(me, way, others, walkable());
+    if (g.kind == GivingWay::Kind::StepAside) stepAside(p, g.via);
     if (g.kind != GivingWay::Kind::Wait) {
       p.waiting_for_people = 0.0;
       return false;
     }
-    return !lostPatience(p, me, g.from, dt, walkable);
+    return !lostPatience(p, g.from, dt);
   }
 
   /// Counts the wait; after kPatienceWithPeople the walker backs off from the person it waits
   /// for (true: it does, so it walks now).
-  bool lostPatience(Person& p, const WalkerState& me, const Eigen::Vector2d& from, double dt,
-                    const Walkable& walkable) {
+  bool lostPatience(Person& p, const Eigen::Vector2d& from, double dt) {
     p.waiting_for_people += dt;
     if (p.waiting_for_people < kPatienceWithPeople) return false;
     p.waiting_for_people = 0.0;
-    const std::vector<Eigen::Vector2d> via = backOff(me, from, 0.7, walkable);
-    if (via.empty()) return false;
-    p.walker.detour(via);
+    if (!backAwayFrom(p, from)) return false;
     p.stepping_aside = 2.0;
     return true;
   }

@@ -14,6 +14,12 @@ namespace {
 struct Recorder {
   std::mutex m;
   std::vector<sensors::VelocityCommand> cmds;
+  void listenTo(pipeline::Engine& engine) {
+    engine.setCommandListener([this](const sensors::VelocityCommand& c) {
+      std::lock_guard l(m);
+      cmds.push_back(c);
+    });
+  }
   sensors::VelocityCommand last() {
     std::lock_guard l(m);
     return cmds.empty() ? sensors::VelocityCommand{} : cmds.back();
@@ -29,24 +35,24 @@ std::vector<Disc> walker(double t, double x0) {
   return {{{x + swing, 0.1}, 0.06}, {{x - swing, -0.1}, 0.06}};
 }
 
+/// One 0.1 s step of a standing robot: odometry, then a scan with the walker in it (or empty).
+void stepWith(pipeline::Engine& engine, double& t, bool person) {
+  t += 0.1;
+  engine.push(sensors::Odometry{t, geometry::Pose2(), 0.0, 0.0});
+  engine.push(syntheticScan(person ? walker(t, 0.8) : std::vector<Disc>{}, 8.0, t));
+  engine.flush();
+}
+
 }  // namespace
 
 TEST(EngineFollow, FollowsAWalkerThenStopsWithinAFewTenthsWhenSheIsLost) {
   pipeline::Engine engine;
   Recorder rec;
-  engine.setCommandListener([&](const sensors::VelocityCommand& c) {
-    std::lock_guard l(rec.m);
-    rec.cmds.push_back(c);
-  });
+  rec.listenTo(engine);
   engine.start();
   engine.setFollow(true);
   double t = 0.0;
-  auto step = [&](bool person) {
-    t += 0.1;
-    engine.push(sensors::Odometry{t, geometry::Pose2(), 0.0, 0.0});
-    engine.push(syntheticScan(person ? walker(t, 0.8) : std::vector<Disc>{}, 8.0, t));
-    engine.flush();
-  };
+  auto step = [&](bool person) { stepWith(engine, t, person); };
   while (t < 3.0) step(true);
   EXPECT_EQ(engine.followStatus().state, people::FollowState::Following);
   EXPECT_GT(rec.last().linear, 0.2);
@@ -81,19 +87,11 @@ TEST(EngineFollow, FollowsAWalkerThenStopsWithinAFewTenthsWhenSheIsLost) {
 TEST(EngineFollow, WatchdogStopsTheBaseWhenTheSourceGoesQuiet) {
   pipeline::Engine engine;
   Recorder rec;
-  engine.setCommandListener([&](const sensors::VelocityCommand& c) {
-    std::lock_guard l(rec.m);
-    rec.cmds.push_back(c);
-  });
+  rec.listenTo(engine);
   engine.start();
   engine.setFollow(true);
   double t = 0.0;
-  while (t < 3.0) {
-    t += 0.1;
-    engine.push(sensors::Odometry{t, geometry::Pose2(), 0.0, 0.0});
-    engine.push(syntheticScan(walker(t, 0.8), 8.0, t));
-    engine.flush();
-  }
+  while (t < 3.0) stepWith(engine, t, true);
   ASSERT_GT(rec.last().linear, 0.0);
   std::this_thread::sleep_for(std::chrono::milliseconds(800));  // the link is dead
   EXPECT_EQ(rec.last().linear, 0.0);
@@ -105,24 +103,15 @@ TEST(EngineFollow, QuitEndsTheGuidanceAndTheFollowing) {
   // waiting for her (or driving after her) once the session is over.
   pipeline::Engine engine;
   Recorder rec;
-  engine.setCommandListener([&](const sensors::VelocityCommand& c) {
-    std::lock_guard l(rec.m);
-    rec.cmds.push_back(c);
-  });
+  rec.listenTo(engine);
   engine.start();
   engine.setFollow(true);
   double t = 0.0;
-  auto step = [&] {
-    t += 0.1;
-    engine.push(sensors::Odometry{t, geometry::Pose2(), 0.0, 0.0});
-    engine.push(syntheticScan(walker(t, 0.8), 8.0, t));
-    engine.flush();
-  };
-  while (t < 3.0) step();
+  while (t < 3.0) stepWith(engine, t, true);
   ASSERT_EQ(engine.followStatus().state, people::FollowState::Following);
   ASSERT_GT(rec.last().linear, 0.2);
   engine.quitGuidance();
-  for (int k = 0; k < 3; ++k) step();  // she walks on in front of it
+  for (int k = 0; k < 3; ++k) stepWith(engine, t, true);  // she walks on in front of it
   EXPECT_EQ(engine.followStatus().state, people::FollowState::Off);
   EXPECT_EQ(rec.last().linear, 0.0);
   engine.stop();
