@@ -204,10 +204,12 @@ void FloorPlanController::edit(modeling::PlanEdit e) {
 
 void FloorPlanController::selectWall(int id) {
   if (!plan_.findWall(id)) id = 0;
+  const bool changed = id != selected_;
   selected_ = id;
   v_.canvas->floorPlanItem()->setSelectedWall(id);
   v_.model->setSelectedWall(id);
   v_.inspector->setWall(plan_.findWall(id));
+  if (changed) emit wallSelected(id);
 }
 
 void FloorPlanController::refresh() {
@@ -216,12 +218,14 @@ void FloorPlanController::refresh() {
   plan_ = has_plan_ ? modeling::applyEdits(computed_, edits_) : modeling::FloorPlan{};
   v_.canvas->floorPlanItem()->setPlan(plan_);
   v_.model->setFloorPlan(plan_);
+  const int was_selected = selected_;
   if (!plan_.findWall(selected_)) selected_ = 0;
   v_.canvas->floorPlanItem()->setSelectedWall(selected_);
   v_.model->setSelectedWall(selected_);
   v_.inspector->setWall(plan_.findWall(selected_));
   last_refresh_ms_ = t.nsecsElapsed() / 1e6;
   emit planChanged();
+  if (selected_ != was_selected) emit wallSelected(selected_);
 }
 
 QString FloorPlanController::describeEdit(const modeling::PlanEdit& e) const {

@@ -79,6 +79,8 @@ class FloorPlanController : public QObject {
 
  signals:
   void planChanged();
+  /// The selected wall changed (0: none).
+  void wallSelected(int id);
   void extractionFinished(int walls);
 
  private:

@@ -41,6 +41,7 @@
 #include "widgets/teleop_pad.h"
 #include "widgets/topology_item.h"
 #include "widgets/wall_inspector.h"
+#include "widgets/wall_mosaic_panel.h"
 
 namespace cicerone::app {
 
@@ -126,9 +127,12 @@ void MainWindow::buildDocks() {
   node_dock_ = dock(tr("Node"), "dock.node", node_inspector_, Qt::RightDockWidgetArea);
   wall_inspector_ = new widgets::WallInspector;
   wall_dock_ = dock(tr("Wall"), "dock.wall", wall_inspector_, Qt::RightDockWidgetArea);
+  wall_mosaic_ = new widgets::WallMosaicPanel;
+  mosaic_dock_ = dock(tr("Wall mosaic"), "dock.mosaic", wall_mosaic_, Qt::RightDockWidgetArea);
   splitDockWidget(lidar, camera, Qt::Vertical);
   tabifyDockWidget(camera, node_dock_);
   tabifyDockWidget(node_dock_, wall_dock_);
+  tabifyDockWidget(wall_dock_, mosaic_dock_);
   camera->raise();
   splitDockWidget(model, pad, Qt::Vertical);
   resizeDocks({model, lidar}, {420, 460}, Qt::Horizontal);
@@ -387,6 +391,7 @@ void MainWindow::buildMenus() {
   connect(wall_inspector_, &widgets::WallInspector::heightEdited, wall_dock_, &QWidget::raise);
   connect(map_canvas_->floorPlanItem(), &widgets::FloorPlanItem::wallSelected, wall_dock_, &QWidget::raise);
   connect(model_view_, &widgets::ModelView::wallPicked, wall_dock_, &QWidget::raise);
+  connect(floor_plan_, &FloorPlanController::wallSelected, wall_mosaic_, &widgets::WallMosaicPanel::setWall);
 
   auto* session = menuBar()->addMenu(tr("&Session"));
   session->addActions({start_action_, pause_action_, step_action_, stop_action_});
@@ -398,7 +403,7 @@ void MainWindow::buildMenus() {
   auto* map_menu = menuBar()->addMenu(tr("&Map"));
   floor_plan_->addActions(map_menu);
   map_menu->addSeparator();
-  wall_texture_ = new WallTextureController({map_canvas_, model_view_, statusBar()},
+  wall_texture_ = new WallTextureController({map_canvas_, model_view_, statusBar(), wall_mosaic_},
                                             {[this] { return files_->sessionPathForTexturing(); },
                                              [this] { return floor_plan_->plan(); },
                                              [this] {

@@ -27,6 +27,7 @@ class NodeInspector;
 class StatusField;
 class TeleopPad;
 class WallInspector;
+class WallMosaicPanel;
 }  // namespace cicerone::widgets
 
 namespace cicerone::app {
@@ -69,6 +70,7 @@ class MainWindow : public QMainWindow {
   WallTextureController* wallTexture() const { return wall_texture_; }
   SessionFiles* sessionFiles() const { return files_; }
   widgets::WallInspector* wallInspector() const { return wall_inspector_; }
+  widgets::WallMosaicPanel* wallMosaic() const { return wall_mosaic_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -114,6 +116,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* node_dock_ = nullptr;
   widgets::WallInspector* wall_inspector_ = nullptr;
   QDockWidget* wall_dock_ = nullptr;
+  widgets::WallMosaicPanel* wall_mosaic_ = nullptr;
+  QDockWidget* mosaic_dock_ = nullptr;
   FloorPlanController* floor_plan_ = nullptr;  ///< the floor plan job, its edits and views
   WallTextureController* wall_texture_ = nullptr;  ///< the camera textures on the walls
   bool texture_after_plan_ = false;  ///< QUIT: extract the plan, then texture its walls

@@ -10,6 +10,7 @@
 #include "core/geometry/segment.h"
 #include "widgets/map_canvas.h"
 #include "widgets/model_view.h"
+#include "widgets/wall_mosaic_panel.h"
 #include "widgets/textured_walls_layer.h"
 
 namespace cicerone::app {
@@ -73,6 +74,7 @@ void WallTextureController::reset() {
   last_.reset();
   v_.model->setWallTextures({});
   v_.canvas->setMissingTexture({});
+  if (v_.mosaic) v_.mosaic->setTextures(nullptr);
 }
 
 bool WallTextureController::start() {
@@ -115,6 +117,7 @@ void WallTextureController::onFinished(const std::shared_ptr<const TexturedWalls
     textured += f.textured_area;
   }
   v_.model->setWallTextures(faces);
+  if (v_.mosaic) v_.mosaic->setTextures(std::shared_ptr<const std::vector<texturing::FaceTexture>>(walls, &walls->faces));
   std::vector<geometry::Segment2> missing;
   for (const auto& r : walls->untextured) missing.push_back({r.from, r.to});
   v_.canvas->setMissingTexture(missing);

@@ -18,6 +18,7 @@ class QToolButton;
 namespace cicerone::widgets {
 class MapCanvas;
 class ModelView;
+class WallMosaicPanel;
 }  // namespace cicerone::widgets
 
 namespace cicerone::app {
@@ -35,6 +36,7 @@ class WallTextureController : public QObject {
     widgets::MapCanvas* canvas = nullptr;
     widgets::ModelView* model = nullptr;
     QStatusBar* status = nullptr;
+    widgets::WallMosaicPanel* mosaic = nullptr;  ///< optional
   };
   struct Source {
     std::function<QString()> session_path;  ///< empty: no session to read

@@ -13,6 +13,31 @@ enum class FaceSide { Left, Right };
 
 const char* faceSideName(FaceSide side);  ///< "left" / "right"
 
+/// A point on a face, in metres: u along the wall from end a, v down from the top of the wall
+/// (the texture's column and row directions).
+struct FacePoint {
+  double u = 0.0, v = 0.0;
+};
+
+/// Where one image lies on the face: the part of the face inside its frustum (a convex polygon;
+/// walls of the plan in front of it are not cut out), after the refinement's shift.
+struct ImageOutline {
+  int frame = 0;  ///< index into the frames given
+  std::vector<FacePoint> polygon;
+};
+
+/// A vertical line of an image found where one of the face's ends (a corner or the end of the
+/// wall in the plan) should appear, and where that line lands on the face. Its distance from
+/// the end (u = 0 or u = length) is the texture's placement error there, measured from the
+/// images alone: what a curator sees as a painted corner off the model's corner.
+struct CornerLine {
+  int frame = 0;
+  int end = 0;             ///< 0: end a (u = 0), 1: end b (u = length)
+  double u = 0.0;          ///< m along the face where the line lands
+  double predicted_px = 0.0;  ///< the end's image column from the pose
+  double detected_px = 0.0;   ///< the line's image column
+};
+
 /// One rectified wall face. The grid follows exporting::WallTexture: column 0 at end a, the last
 /// column at end b, row 0 at the top of the wall (v = 1), the last row at the floor (v = 0); it
 /// is the face as seen from the right-hand side of a -> b, so a left face reads mirrored, like
@@ -44,8 +69,13 @@ struct FaceTexture {
   /// Zero for the "direct" method.
   std::vector<double> offset_u, offset_v;
   int aligned_pairs = 0;  ///< image pairs whose measured shift the refinement used
+  std::vector<ImageOutline> outlines;  ///< per image used, in the order of `frames`
+  std::vector<CornerLine> corner_lines;
+  int corner_sightings = 0;  ///< images that see one of the face's ends (with a line or not)
 
   int width() const { return image.width; }
+  /// u of end a (0) or end b (the face's length).
+  double endU(int end) const { return end == 0 ? 0.0 : image.width * metres_per_pixel_u; }
   int height() const { return image.height; }
   bool texturedAt(int x, int y) const { return textured[std::size_t(y) * std::size_t(image.width) + std::size_t(x)] != 0; }
 };

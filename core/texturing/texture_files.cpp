@@ -75,6 +75,9 @@ Status writeTextureSet(const std::string& dir, const std::vector<FaceTexture>& f
     const auto [gmin, gmax] = f.gains.empty() ? std::pair{1.0, 1.0}
                                               : std::pair{*std::min_element(f.gains.begin(), f.gains.end()),
                                                           *std::max_element(f.gains.begin(), f.gains.end())};
+    nlohmann::json corners = nlohmann::json::array();
+    for (const auto& c : f.corner_lines)
+      corners.push_back({{"image", c.frame}, {"end", c.end == 0 ? "a" : "b"}, {"offset_m", c.u - f.endU(c.end)}});
     summary["faces"].push_back({{"wall", f.wall_id},
                                 {"side", faceSideName(f.side)},
                                 {"file", file},
@@ -89,7 +92,9 @@ Status writeTextureSet(const std::string& dir, const std::vector<FaceTexture>& f
                                 {"textured_area_m2", f.textured_area},
                                 {"images", f.frames.size()},
                                 {"gain_min", gmin},
-                                {"gain_max", gmax}});
+                                {"gain_max", gmax},
+                                {"corner_sightings", f.corner_sightings},
+                                {"corner_lines", corners}});
     seen += f.seen_area;
     textured += f.textured_area;
   }

@@ -9,6 +9,8 @@
 #include <opencv2/imgproc.hpp>
 #include <thread>
 
+#include "core/texturing/face_corner_lines.h"
+#include "core/texturing/face_outline.h"
 #include "core/texturing/face_views.h"
 #include "core/texturing/gain_compensation.h"
 #include "core/texturing/occluder_rejection.h"
@@ -187,6 +189,7 @@ FaceTexture blend(const modeling::FloorPlan& plan, const WallFace& face, const s
       }
     }
     out.frames.push_back(v.frame);
+    out.outlines.push_back({v.frame, outlineOnFace(v, face)});
     out.offset_u.push_back(offsets[k].x());
     out.offset_v.push_back(offsets[k].y());
   }
@@ -239,6 +242,11 @@ std::optional<FaceTexture> textureWallFace(const modeling::FloorPlan& plan, int 
       out.method = "direct+aligned";
       out.aligned_pairs = alignment.measured_pairs;
     }
+  }
+  if (options.find_corner_lines) {
+    FaceCornerLines corners = findCornerLines(views, face, frames, options.corner_tolerance_px);
+    out.corner_lines = std::move(corners.lines);
+    out.corner_sightings = corners.sightings;
   }
   return blend(plan, face, views, offsets, frames, options, std::move(out));
 }

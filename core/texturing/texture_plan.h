@@ -49,6 +49,11 @@ struct TexturingOptions {
   /// but cannot undo the poses' common error against the plan (median placement 17.9 -> 14.3 px at
   /// 2 mm/px); with exact poses it costs a little (0.26 -> 0.31 px): off by default.
   bool align_images = false;
+  /// The face's ends looked for in the images that see them (FaceTexture::corner_lines): the
+  /// vertical line nearest where the pose puts an end, within this many pixels (15 px is 6 cm
+  /// at 2 m with f = 500, over the 4 cm SLAM leaves).
+  bool find_corner_lines = true;
+  double corner_tolerance_px = 15.0;
   int threads = 2;  ///< faces are textured in parallel
   /// Called (from the texturing threads, one call at a time) with the fraction of faces done;
   /// returning false cancels (the faces done so far are returned).

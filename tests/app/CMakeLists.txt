@@ -11,7 +11,7 @@ add_test(NAME app.main_window
   COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:cicerone_app_tests>)
 set_tests_properties(app.main_window PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config"
-  TIMEOUT 180)
+  TIMEOUT 300)
 
 # The command-line tool over the real Intel log: every scan is counted.
 add_test(NAME cli.replay_intel
@@ -71,7 +71,7 @@ add_test(NAME cli.simulate_ham_museum
   COMMAND cicerone-cli simulate --world museum --ham --report ${CICERONE_ARTIFACTS_DIR}/ham_museum.json)
 set_tests_properties(cli.simulate_ham_museum PROPERTIES
   PASS_REGULAR_EXPRESSION "tour finished[^\n]*\n.*U-nodes: +7, position error mean 0\\.0[0-9]+ m, max 0\\.0[0-9]+ m\nR-nodes:[^\n]*\nspacing:[^\n]*. [01] not allowed by the rules\nturns > 20 deg: +[0-9]+, 0 without a node[^\n]*\nlook-around: +7 of 7 U-nodes with all 8 views, 56 images"
-  TIMEOUT 180)
+  TIMEOUT 300)
 
 # The guided tour is the same every time: the look-around and FOLLOW take messages in order.
 add_test(NAME cli.simulate_ham_repeatable

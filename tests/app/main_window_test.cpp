@@ -30,6 +30,13 @@
 #include "app/floor_plan_controller.h"
 #include "widgets/floor_plan_item.h"
 #include "widgets/wall_inspector.h"
+#include "widgets/wall_mosaic_panel.h"
+#include "widgets/wall_mosaic_view.h"
+#include "app/texture_job.h"
+#include "app/wall_texture_controller.h"
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDockWidget>
 
 using namespace cicerone;
 
@@ -45,6 +52,7 @@ class MainWindowTest : public QObject {
   void floorPlanFromTheMenuEditedIn2DFollowedIn3D();
   void italianTranslationIsSelectable();
   void aRecordedSessionReopensWithItsMapAndUndoHistory();
+  void texturedWallShowsInTheMosaicPanel();
 };
 
 namespace {
@@ -588,6 +596,88 @@ void MainWindowTest::aRecordedSessionReopensWithItsMapAndUndoHistory() {
   }
   QVERIFY(!w.sessionFiles()->openSession(bad));
   QVERIFY(w.sessionFiles()->reviewed());  // the open session stays
+}
+
+// A short recorded tour, its plan and textures: selecting the best textured wall shows that
+// face in the mosaic panel, textured where the texturing says and marked where it is not.
+void MainWindowTest::texturedWallShowsInTheMosaicPanel() {
+  const QString path = QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_mosaic.cicerone");
+  for (const char* suffix : {"", "-wal", "-shm"}) QFile::remove(path + suffix);
+  app::MainWindow w;
+  w.resize(1600, 1000);
+  w.show();
+  w.activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(&w));
+  QVERIFY(w.openSimulator("museum", testOptions(), path));
+  w.setSpeed(4.0);
+  w.startSession();
+  w.setFollowEngaged(true);
+  QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Following; }, 8000));
+  QTest::qWait(9000);
+  w.session().setPaused(true);
+  QSignalSpy planned(w.floorPlan(), &app::FloorPlanController::extractionFinished);
+  QVERIFY(w.floorPlan()->extract());
+  QVERIFY(planned.wait(30000));
+  QSignalSpy textured(w.wallTexture(), &app::WallTextureController::texturingFinished);
+  QVERIFY(w.wallTexture()->start());
+  QVERIFY(textured.wait(120000));
+  const app::TexturedWalls* walls = w.wallTexture()->last();
+  QVERIFY(walls && !walls->faces.empty());
+  const texturing::FaceTexture* best = &walls->faces.front();
+  for (const auto& f : walls->faces)
+    if (f.textured_area > best->textured_area) best = &f;
+
+  w.floorPlan()->selectWall(best->wall_id);
+  widgets::WallMosaicPanel* panel = w.wallMosaic();
+  QCOMPARE(panel->wall(), best->wall_id);
+  auto* side = panel->findChild<QComboBox*>("mosaicSide");
+  side->setCurrentIndex(side->findData(int(best->side)));
+  QCOMPARE(panel->face(), best);
+  QVERIFY2(panel->summary().startsWith(QStringLiteral("Wall %1").arg(best->wall_id)), qPrintable(panel->summary()));
+  qInfo("%s", qPrintable(panel->summary()));
+  qobject_cast<QDockWidget*>(panel->parentWidget())->raise();
+  QTest::qWait(200);
+  w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_mosaic.png"));
+
+  // Without the overlays, every drawn pixel of the face shows what the face has there: the
+  // mean colour of the texels under it where they are textured, orange where the camera saw the
+  // wall but gave no texture, grey where it never saw it.
+  panel->findChild<QCheckBox*>("mosaicOutlines")->setChecked(false);
+  panel->findChild<QCheckBox*>("mosaicCorners")->setChecked(false);
+  widgets::WallMosaicView* view = panel->view();
+  const QImage image = view->grab().toImage();
+  const double su = best->metres_per_pixel_u, sv = best->metres_per_pixel_v;
+  const double length = best->width() * su, height = best->height() * sv;
+  const QRectF face = QRectF(view->toWidget(0.0, 0.0), view->toWidget(length, height)).normalized().adjusted(2, 2, -2, -2);
+  QVERIFY(face.width() > 100);
+  int all = 0, agree = 0, textured_px = 0;
+  for (int y = int(face.top()); y < int(face.bottom()); y += 3)
+    for (int x = int(face.left()); x < int(face.right()); x += 3) {
+      const auto p0 = view->toFace(QPointF(x, y)), p1 = view->toFace(QPointF(x + 1, y + 1));
+      const int j0 = std::clamp(int(std::min(p0.u, p1.u) / su), 0, best->width() - 1);
+      const int j1 = std::clamp(int(std::max(p0.u, p1.u) / su), j0 + 1, best->width());
+      const int i0 = std::clamp(int(p0.v / sv), 0, best->height() - 1), i1 = std::clamp(int(p1.v / sv), i0 + 1, best->height());
+      double r = 0, g = 0, b = 0, n = 0;
+      int textured_texels = 0;
+      for (int i = i0; i < i1; ++i)
+        for (int j = j0; j < j1; ++j) {
+          const std::uint8_t* c = best->image.row(i) + 3 * j;
+          QColor mark = best->seen[size_t(i) * size_t(best->width()) + size_t(j)]
+                            ? widgets::WallMosaicView::kUntexturedColour : widgets::WallMosaicView::kUnseenColour;
+          const bool has = best->texturedAt(j, i);
+          textured_texels += has;
+          r += has ? c[0] : mark.red(), g += has ? c[1] : mark.green(), b += has ? c[2] : mark.blue(), n += 1;
+        }
+      const QColor drawn = image.pixelColor(x, y);
+      ++all;
+      textured_px += 2 * textured_texels > int(n);
+      agree += std::abs(drawn.red() - r / n) + std::abs(drawn.green() - g / n) + std::abs(drawn.blue() - b / n) < 60;
+    }
+  qInfo("face %d %s: %.1f of %.1f m2 textured; %d of %d drawn pixels agree with the texels under them (%d textured)",
+        best->wall_id, texturing::faceSideName(best->side), best->textured_area, length * height, agree, all,
+        textured_px);
+  QVERIFY(textured_px > all / 2);
+  QVERIFY(agree >= 0.95 * all);
 }
 
 int main(int argc, char** argv) {

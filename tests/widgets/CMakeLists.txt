@@ -34,6 +34,7 @@ cicerone_widget_test(widget_topology_item TopologyItemTest)
 cicerone_widget_test(widget_floor_plan_item FloorPlanItemTest)
 cicerone_widget_test(widget_plan_model_view PlanModelViewTest)
 cicerone_widget_test(widget_textured_walls TexturedWallsTest)
+cicerone_widget_test(widget_wall_mosaic_panel WallMosaicPanelTest)
 
 # ---- no_qt5_in_binaries ---------------------------------------------------------------------
 # Fails if `ldd` of any listed binary names a Qt5 library (Debian builds VTK's Qt module,
