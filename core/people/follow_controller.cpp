@@ -79,7 +79,7 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
     // The way ahead: a corridor as wide as the robot plus a margin. She herself is not in the
     // way: the distance control keeps the robot off her.
     if (p.x() > 0.0 && std::abs(p.y()) < options_.robot_radius + 0.08 &&
-        !(target && (p - target_base).norm() < 0.35))
+        !(target && (p - target_base).norm() < options_.her_radius))
       free_ahead = std::min(free_ahead, p.x() - options_.robot_radius);
   };
   for (size_t i = 0; i < scan.ranges.size(); ++i)
@@ -140,9 +140,18 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
   if (intruder) {
     // Stopped; it may turn on the spot (a round base sweeps nothing new) away from what is
     // ahead, so that a door jamb it came too near ends up beside it and it can crawl past.
+    // When what came too near is she (she turned back and walks past the robot), it turns
+    // towards her instead, as fast as it may: she must not leave the laser's view beside it.
     sensors::VelocityCommand cmd = stop(t, FollowState::ObstacleStop);
-    if (options_.turn_away_when_blocked)
+    const bool is_her = (*intruder - her).norm() < options_.her_radius;
+    if (is_her)
+      cmd.angular = std::clamp(options_.bearing_gain * status_.bearing, -options_.max_angular, options_.max_angular);
+    else if (options_.turn_away_when_blocked)
       cmd.angular = intruder->y() > 0.0 ? -options_.wait_turn_rate : options_.wait_turn_rate;
+    last_seen_ = target->last_seen;
+    last_position_ = target->position;
+    last_velocity_ = target->velocity;
+    has_last_ = true;
     return cmd;
   }
   const bool crawling = clearance < options_.safety_radius;
@@ -213,7 +222,7 @@ bool FollowController::wayIsFree(const Eigen::Vector2d& to, const Eigen::Vector2
     // now counts, so near a door frame it keeps to her trail instead of cutting the corner.
     const double along = p.dot(u);
     if (along <= -0.1 || along >= d + options_.robot_radius) continue;
-    if ((p - her).norm() < 0.35) continue;  // her own legs: the robot stops short of her anyway
+    if ((p - her).norm() < options_.her_radius) continue;  // her own legs: the robot stops short of her anyway
     if (std::abs(u.x() * p.y() - u.y() * p.x()) < half_width) return false;
   }
   return true;
@@ -232,7 +241,7 @@ std::optional<double> FollowController::freeHeading(double bearing, double lengt
     const Eigen::Vector2d u(std::cos(phi), std::sin(phi));
     const Eigen::Vector2d end = length * u;
     for (const Eigen::Vector2d& p : obstacles_) {
-      if ((p - her).norm() < 0.35) continue;  // her own legs
+      if ((p - her).norm() < options_.her_radius) continue;  // her own legs
       const double along = p.dot(u);
       if (along <= 0.02) continue;
       if ((along < length && std::abs(u.x() * p.y() - u.y() * p.x()) < half) ||

@@ -31,6 +31,8 @@ struct FollowOptions {
   double crawl_speed = 0.1;     ///< m/s past something beside it inside the safety radius
   /// Stopped by something ahead in the safety radius: turn on the spot away from it (slowly).
   bool turn_away_when_blocked = true;
+  /// m: a return this near her tracked centre is one of her legs (she is what came too near).
+  double her_radius = 0.35;
   double slow_margin = 0.35;   ///< m of free way ahead, beyond the footprint, at which v = 0
   double slow_gain = 1.0;      ///< (m/s) per m of free way beyond slow_margin
   double lookahead = 0.6;      ///< m: the robot steers to her trail this far ahead
@@ -56,7 +58,8 @@ struct FollowOptions {
   double wait_turn_rate = 0.4;  ///< rad/s, slow: someone may be standing beside the robot
   double wait_turn_gain = 1.0;  ///< (rad/s) per rad of her predicted bearing
   double wait_aligned = 0.2;  ///< rad: she is predicted this close to straight ahead: stop turning
-  double wait_predict = 1.0;  ///< s her last velocity is carried forward (she walked on)
+  /// s her last velocity is carried forward (she walked on), as PeopleTrackerOptions::reid_predict
+  double wait_predict = 3.0;
   // ...and before turning, creep forward along her trail (space she walked through, seen free)
   // towards where she was last seen: the robot looks round the door frame she turned behind.
   bool creep_while_waiting = true;

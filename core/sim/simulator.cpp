@@ -157,16 +157,20 @@ struct Simulator::Impl {
     const double body = p.walker.body().body_radius;
     double best = -1.0;
     std::vector<Eigen::Vector2d> via;
-    // As wide a berth as the room allows, but wide enough not to brush the robot.
+    // As wide a berth as the room allows, but wide enough not to brush the robot: first a step
+    // to the side where she stands (not a diagonal that cuts in towards the robot), then past
+    // it. Between her and a wall she leaves a little less room than she gives the robot.
+    const double before = std::min(-0.2, (p.walker.position() - robot).dot(h));
     for (double extra : {0.45, 0.3, 0.2, 0.12}) {
       const double side = options.robot.radius + body + extra;
       for (double s : {1.0, -1.0}) {
-        const Eigen::Vector2d a = robot + s * side * n - 0.2 * h, b = robot + s * side * n + 0.8 * h;
-        const double room =
-            std::min(scene.clearance(a, 1.0, kLegTop), scene.clearance(b, 1.0, kLegTop));
-        if (room > body + 0.12 && room > best) {  // her legs reach out a little beyond her body
+        const Eigen::Vector2d line = robot + s * side * n;
+        const Eigen::Vector2d step = line + before * h, a = line - 0.2 * h, b = line + 0.8 * h;
+        const double room = std::min({scene.clearance(step, 1.0, kLegTop), scene.clearance(a, 1.0, kLegTop),
+                                      scene.clearance(b, 1.0, kLegTop)});
+        if (room > body + 0.08 && room > best) {
           best = room;
-          via = {a, b};
+          via = {step, a, b};
         }
       }
       if (!via.empty()) break;

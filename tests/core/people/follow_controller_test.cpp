@@ -89,6 +89,21 @@ TEST(FollowController, StopsForAnObstacleInTheSafetyRadius) {
   EXPECT_EQ(f.status().state, FollowState::ObstacleStop);
 }
 
+// She turned back and walks past the robot on its right, so close that her legs are in the
+// safety radius: it stays put, but turns towards her (not away, as from a post), so that she
+// does not leave the laser's view beside it.
+TEST(FollowController, TurnsTowardsHerWhenSheIsWhatCameTooNear) {
+  FollowController f;
+  f.selectTarget(1);
+  const Eigen::Vector2d her(0.3, -0.25);
+  const auto cmd = f.update(frameWith(0.0, her),
+                            syntheticScan({{{her.x(), her.y() - 0.1}, 0.06}, {{her.x(), her.y() + 0.1}, 0.06}}, 20.0), {});
+  EXPECT_EQ(cmd.linear, 0.0);
+  EXPECT_EQ(f.status().state, FollowState::ObstacleStop);
+  EXPECT_LT(cmd.angular, -f.options().wait_turn_rate);  // to the right, faster than away from a post
+  EXPECT_GE(cmd.angular, -f.options().max_angular - 1e-9);
+}
+
 TEST(FollowController, SlowsForWhatIsAhead) {
   FollowController f;
   f.selectTarget(1);
