@@ -57,6 +57,71 @@ FloorPlan transformPlan(const FloorPlan& plan, const geometry::Pose2& T) {
   return out;
 }
 
+namespace {
+
+/// Recovery of the true walls and spurious plan walls (the wall figures of PlanEvaluation).
+void scoreWalls(const FloorPlan& plan, const std::vector<geometry::Segment2>& truth, const EvaluationOptions& options,
+                const ObservedTest& observed, PlanEvaluation& e) {
+  std::vector<geometry::Segment2> plan_segments;
+  for (const auto& w : plan.walls) plan_segments.push_back({w.a, w.b});
+
+  // Recovery of each true wall longer than the minimum.
+  double total = 0.0, recovered = 0.0, total_seen = 0.0, recovered_seen = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const double length = truth[i].length();
+    if (length <= options.min_wall_length) continue;
+    const Eigen::Vector2d u = unit(truth[i].a, truth[i].b);
+    const int steps = std::max(1, int(std::round(length / options.step)));
+    int hit = 0, seen = 0, seen_hit = 0;
+    for (int k = 0; k < steps; ++k) {
+      const Eigen::Vector2d p = truth[i].a + u * (length * (k + 0.5) / steps);
+      const bool ok = explained(p, u, plan_segments, options);
+      hit += ok;
+      if (observed && observed(p)) {
+        ++seen;
+        seen_hit += ok;
+      }
+    }
+    PlanEvaluation::Recovery r{int(i), length, double(hit) / steps};
+    if (observed) {
+      r.observed_length = length * seen / steps;
+      r.observed_fraction = seen > 0 ? double(seen_hit) / seen : 1.0;
+      if (r.observed_length > options.min_wall_length) {
+        e.worst_observed_recovery = std::min(e.worst_observed_recovery, r.observed_fraction);
+        total_seen += r.observed_length;
+        recovered_seen += r.observed_fraction * r.observed_length;
+      }
+    }
+    e.recovery.push_back(r);
+    e.worst_recovery = std::min(e.worst_recovery, r.fraction);
+    total += length;
+    recovered += r.fraction * length;
+  }
+  e.total_recovery = total > 0 ? recovered / total : 1.0;
+  e.total_observed_recovery = total_seen > 0 ? recovered_seen / total_seen : 1.0;
+
+  // Spurious stretches of plan walls.
+  for (const auto& w : plan.walls) {
+    const double length = w.length();
+    const Eigen::Vector2d u = w.direction();
+    const int steps = std::max(1, int(std::round(length / options.step)));
+    double run = 0.0, longest = 0.0;
+    for (int k = 0; k < steps; ++k) {
+      const Eigen::Vector2d p = w.a + u * (length * (k + 0.5) / steps);
+      if (explained(p, u, truth, options)) {
+        run = 0.0;
+        continue;
+      }
+      run += length / steps;
+      e.spurious_length += length / steps;
+      longest = std::max(longest, run);
+    }
+    if (longest > options.min_wall_length) e.spurious_walls.push_back(w.id);
+  }
+}
+
+}  // namespace
+
 PlanEvaluation evaluatePlan(const FloorPlan& plan, const std::vector<geometry::Segment2>& truth,
                             const EvaluationOptions& options, const ObservedTest& observed) {
   PlanEvaluation e;
@@ -118,67 +183,24 @@ PlanEvaluation evaluatePlan(const FloorPlan& plan, const std::vector<geometry::S
     e.aligned_p95_vertex_error = quantile(aligned, 0.95);
   }
 
-  std::vector<geometry::Segment2> plan_segments;
-  for (const auto& w : plan.walls) plan_segments.push_back({w.a, w.b});
-
-  // Recovery of each true wall longer than the minimum.
-  double total = 0.0, recovered = 0.0, total_seen = 0.0, recovered_seen = 0.0;
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    const double length = truth[i].length();
-    if (length <= options.min_wall_length) continue;
-    const Eigen::Vector2d u = unit(truth[i].a, truth[i].b);
-    const int steps = std::max(1, int(std::round(length / options.step)));
-    int hit = 0, seen = 0, seen_hit = 0;
-    for (int k = 0; k < steps; ++k) {
-      const Eigen::Vector2d p = truth[i].a + u * (length * (k + 0.5) / steps);
-      const bool ok = explained(p, u, plan_segments, options);
-      hit += ok;
-      if (observed && observed(p)) {
-        ++seen;
-        seen_hit += ok;
-      }
-    }
-    PlanEvaluation::Recovery r{int(i), length, double(hit) / steps};
-    if (observed) {
-      r.observed_length = length * seen / steps;
-      r.observed_fraction = seen > 0 ? double(seen_hit) / seen : 1.0;
-      if (r.observed_length > options.min_wall_length) {
-        e.worst_observed_recovery = std::min(e.worst_observed_recovery, r.observed_fraction);
-        total_seen += r.observed_length;
-        recovered_seen += r.observed_fraction * r.observed_length;
-      }
-    }
-    e.recovery.push_back(r);
-    e.worst_recovery = std::min(e.worst_recovery, r.fraction);
-    total += length;
-    recovered += r.fraction * length;
-  }
-  e.total_recovery = total > 0 ? recovered / total : 1.0;
-  e.total_observed_recovery = total_seen > 0 ? recovered_seen / total_seen : 1.0;
-
-  // Spurious stretches of plan walls.
-  for (const auto& w : plan.walls) {
-    const double length = w.length();
-    const Eigen::Vector2d u = w.direction();
-    const int steps = std::max(1, int(std::round(length / options.step)));
-    double run = 0.0, longest = 0.0;
-    for (int k = 0; k < steps; ++k) {
-      const Eigen::Vector2d p = w.a + u * (length * (k + 0.5) / steps);
-      if (explained(p, u, truth, options)) {
-        run = 0.0;
-        continue;
-      }
-      run += length / steps;
-      e.spurious_length += length / steps;
-      longest = std::max(longest, run);
-    }
-    if (longest > options.min_wall_length) e.spurious_walls.push_back(w.id);
+  scoreWalls(plan, truth, options, observed, e);
+  e.aligned_worst_recovery = e.worst_recovery;
+  e.aligned_total_recovery = e.total_recovery;
+  e.aligned_spurious_walls = e.spurious_walls.size();
+  e.aligned_spurious_length = e.spurious_length;
+  if (pairs.size() >= 2) {
+    PlanEvaluation aligned;
+    scoreWalls(transformPlan(plan, e.best_alignment), truth, options, observed, aligned);
+    e.aligned_worst_recovery = aligned.worst_recovery;
+    e.aligned_total_recovery = aligned.total_recovery;
+    e.aligned_spurious_walls = aligned.spurious_walls.size();
+    e.aligned_spurious_length = aligned.spurious_length;
   }
   return e;
 }
 
 std::string PlanEvaluation::toString() const {
-  char text[768];
+  char text[1024];
   std::snprintf(
       text, sizeof text,
       "corners and ends: %zu of %d true vertices matched (%d missed), error median %.3f m, "
@@ -186,12 +208,14 @@ std::string PlanEvaluation::toString() const {
       "  after the best rigid fit (%.3f m, %.3f m, %.2f deg): median %.3f m, p95 %.3f m\n"
       "walls recovered: worst %.1f %%, all %.1f %% of the length of %zu true walls > 0.5 m\n"
       "  of the observed parts: worst %.1f %%, all %.1f %%\n"
-      "spurious walls (> 0.5 m unexplained): %zu; unexplained length %.2f m\n",
+      "spurious walls (> 0.5 m unexplained): %zu; unexplained length %.2f m\n"
+      "  after the best rigid fit: walls recovered worst %.1f %%, all %.1f %%; spurious %zu, %.2f m\n",
       vertex_errors.size(), true_vertices, missed_vertices, median_vertex_error, p95_vertex_error,
       best_alignment.x(), best_alignment.y(), best_alignment.theta() * 180.0 / 3.141592653589793,
       aligned_median_vertex_error, aligned_p95_vertex_error, 100 * worst_recovery,
       100 * total_recovery, recovery.size(), 100 * worst_observed_recovery,
-      100 * total_observed_recovery, spurious_walls.size(), spurious_length);
+      100 * total_observed_recovery, spurious_walls.size(), spurious_length, 100 * aligned_worst_recovery,
+      100 * aligned_total_recovery, aligned_spurious_walls, aligned_spurious_length);
   return text;
 }
 

@@ -52,6 +52,11 @@ struct PlanEvaluation {
   /// Plan walls with a stretch longer than min_wall_length that no true wall explains.
   std::vector<int> spurious_walls;
   double spurious_length = 0.0;  ///< m, all unexplained plan wall length
+  /// The wall figures again with the plan moved by best_alignment.
+  double aligned_worst_recovery = 1.0;
+  double aligned_total_recovery = 1.0;
+  std::size_t aligned_spurious_walls = 0;
+  double aligned_spurious_length = 0.0;
 
   std::string toString() const;
 };

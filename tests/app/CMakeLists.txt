@@ -169,3 +169,18 @@ if(TARGET cicerone)
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config"
     PASS_REGULAR_EXPRESSION "walls textured: [1-9][0-9]* faces" TIMEOUT 300)
 endif()
+
+# The survey tour goes through every room and along the corridor's east end: the whole museum's
+# plan, scored against the world's walls (docs/floorplan.md). The wall figures after the best
+# rigid fit leave out where SLAM put the map frame (its heading).
+add_test(NAME cli.floorplan_museum_survey
+  COMMAND cicerone-cli floorplan --sim museum --tour survey --out ${CICERONE_ARTIFACTS_DIR}/survey_plan.json)
+set_tests_properties(cli.floorplan_museum_survey PROPERTIES
+  PASS_REGULAR_EXPRESSION "tour finished.*p95 0\\.0[0-9][0-9] m\n.*after the best rigid fit: walls recovered worst (9[5-9]|100)\\.[0-9] %, all (9[5-9]|100)\\.[0-9] %; spurious 0,"
+  TIMEOUT 120)
+# The corridor tour: she turns back at the corridor's east end and walks past the robot.
+add_test(NAME cli.simulate_follow_museum_corridor
+  COMMAND cicerone-cli simulate --world museum --tour corridor --follow
+          --report ${CICERONE_ARTIFACTS_DIR}/follow_museum_corridor.json)
+set_tests_properties(cli.simulate_follow_museum_corridor PROPERTIES
+  PASS_REGULAR_EXPRESSION "tour finished.*collisions 0\n.*curator switches 0 " TIMEOUT 120)

@@ -70,6 +70,21 @@ TEST(PlanEvaluator, TheBestRigidFitUndoesATurnedMapFrame) {
   EXPECT_NEAR(e.best_alignment.theta(), -0.01745, 1e-9);
 }
 
+// A perfect plan in a map frame turned by 3 degrees: at 4 m from the origin its walls are
+// 0.2 m off the truth, partly unrecovered and spurious; once fitted, all recovered, none spurious.
+TEST(PlanEvaluator, WallFiguresAreAlsoGivenAfterTheBestRigidFit) {
+  FloorPlan truth_plan;
+  truth_plan.walls = {fixtures::wall(1, 0, 0, 4, 0), fixtures::wall(2, 4, 0, 4, 4),
+                      fixtures::wall(3, 4, 4, 0, 4), fixtures::wall(4, 0, 4, 0, 0)};
+  const PlanEvaluation e = evaluatePlan(transformPlan(truth_plan, geometry::Pose2(0.0, 0.0, 0.0524)), square());
+  EXPECT_LT(e.worst_recovery, 0.9);
+  EXPECT_GT(e.spurious_walls.size(), 0u);
+  EXPECT_NEAR(e.aligned_worst_recovery, 1.0, 1e-9);
+  EXPECT_NEAR(e.aligned_total_recovery, 1.0, 1e-9);
+  EXPECT_EQ(e.aligned_spurious_walls, 0u);
+  EXPECT_NEAR(e.aligned_spurious_length, 0.0, 1e-9);
+}
+
 TEST(PlanEvaluator, TransformPlanMovesIntoTheWorldFrame) {
   FloorPlan plan;
   plan.walls = {fixtures::wall(1, 0, 0, 1, 0)};
