@@ -1,8 +1,11 @@
 #include "app/cli/follow_report.h"
 
+#include <QJsonArray>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <tuple>
 
 namespace cicerone::cli {
 
@@ -102,6 +105,22 @@ QJsonObject FollowReport::toJson(double wall_seconds, bool tour_finished) const 
   det["mean_position_error"] = evaluator_.meanPositionError();
   det["identity_switches"] = evaluator_.identitySwitches();
   det["switches_per_100m"] = evaluator_.switchesPer100m();
+  // Where the false people were: per track, how many scans and around where (map frame).
+  std::map<int, std::tuple<int, Eigen::Vector2d, double, double>> false_tracks;
+  for (const auto& f : evaluator_.falsePositiveList()) {
+    auto& [n, sum, from, to] =
+        false_tracks.try_emplace(f.track_id, 0, Eigen::Vector2d::Zero(), f.timestamp, f.timestamp).first->second;
+    ++n;
+    sum += f.position;
+    to = f.timestamp;
+  }
+  QJsonArray false_people;
+  for (const auto& [id, v] : false_tracks) {
+    const auto& [n, sum, from, to] = v;
+    false_people.append(QJsonObject{{"track", id}, {"scans", n}, {"x", sum.x() / n}, {"y", sum.y() / n},
+                                    {"from_s", from}, {"to_s", to}});
+  }
+  det["false_people"] = false_people;
   o["detection"] = det;
   o["final_state"] = QString::fromUtf8(people::followStateName(last_status_.state));
   return o;

@@ -58,8 +58,7 @@ struct FollowOptions {
   double wait_turn_rate = 0.4;  ///< rad/s, slow: someone may be standing beside the robot
   double wait_turn_gain = 1.0;  ///< (rad/s) per rad of her predicted bearing
   double wait_aligned = 0.2;  ///< rad: she is predicted this close to straight ahead: stop turning
-  /// s her last velocity is carried forward (she walked on), as PeopleTrackerOptions::reid_predict
-  double wait_predict = 3.0;
+  double wait_predict = 1.0;  ///< s her last velocity is carried forward (she walked on)
   // ...and before turning, creep forward along her trail (space she walked through, seen free)
   // towards where she was last seen: the robot looks round the door frame she turned behind.
   bool creep_while_waiting = true;

@@ -109,11 +109,8 @@ double PeopleTracker::reidDistance(const Eigen::Vector2d& p, const Eigen::Vector
   const Eigen::Vector2d predicted = position + velocity * std::min(unseen, options_.reid_predict);
   const double radius =
       std::min(options_.reid_radius + options_.reid_growth * unseen, options_.reid_max_radius);
-  // Anywhere between where she was last seen and where she was heading: she may have walked
-  // on, or stopped on the way (to wait for the robot).
-  const Eigen::Vector2d way = predicted - position;
-  const double along = way.squaredNorm() > 1e-12 ? std::clamp((p - position).dot(way) / way.squaredNorm(), 0.0, 1.0) : 0.0;
-  return (p - (position + along * way)).norm() / radius;
+  // Where she was last seen counts as much as where she was heading: she may have stopped.
+  return std::min((p - predicted).norm(), (p - position).norm()) / radius;
 }
 
 bool PeopleTracker::wasThereBefore(const Track& tr, double since, const Eigen::Vector2d& her,

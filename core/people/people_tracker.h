@@ -55,10 +55,7 @@ struct PeopleTrackerOptions {
   double reid_radius = 0.5;       ///< m around her predicted position, at once
   double reid_growth = 0.5;       ///< m per s unseen that the region grows
   double reid_max_radius = 1.2;   ///< m
-  /// s her last velocity is carried on: she may be anywhere between her last sighting and
-  /// there (plus the radius). 3 s: a curator who walked past the robot in a corridor is still
-  /// on that line when it has turned round (180° at 60°/s).
-  double reid_predict = 3.0;
+  double reid_predict = 1.0;      ///< s her last velocity is carried on
   /// Scans that must see a candidate before it takes a lost identity without walking first
   /// (she may stand and wait for the robot).
   int reacquire_hits = 3;

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/pose3.h"
 #include "core/sim/camera_renderer.h"
 #include "core/sim/static_scene.h"
 #include "core/sim/texture.h"
@@ -219,6 +220,22 @@ Drive renderDrive(const sim::World& world, double step) {
   return d;
 }
 
+/// Where the face's end should land on the face (m along it) in an image taken at `truth` and
+/// textured at `believed`: the end's true pixel (at the camera's height) cast back through the
+/// believed pose onto the wall's plane. The corner lines measure exactly this from the image.
+double expectedCornerU(const modeling::Wall& wall, int end, const sensors::CameraFrame& frame,
+                       const geometry::Pose2& truth, const geometry::Pose2& believed) {
+  const Eigen::Isometry3d T_true = geometry::liftToPose3(truth) * frame.T_base_camera;
+  const Eigen::Isometry3d T_bel = geometry::liftToPose3(believed) * frame.T_base_camera;
+  const Eigen::Vector2d e = end == 0 ? wall.a : wall.b;
+  const Eigen::Vector3d P(e.x(), e.y(), T_true.translation().z());
+  const Eigen::Vector3d ray_camera = T_true.inverse() * P;  // the pixel's ray, in the camera frame
+  const Eigen::Vector3d ray = T_bel.linear() * ray_camera, c = T_bel.translation();
+  const Eigen::Vector2d d = wall.direction(), n(-d.y(), d.x());
+  const double t = n.dot(wall.a - c.head<2>()) / n.dot(ray.head<2>());
+  return (c.head<2>() + t * ray.head<2>() - wall.a).dot(d);
+}
+
 void run(const std::string& name, const std::string& pose_source, bool align, const sim::World& world, Drive& drive,
          double step, const std::string& out_dir, bool per_face) {
   const auto& refs = drive.refs;
@@ -259,6 +276,19 @@ void run(const std::string& name, const std::string& pose_source, bool align, co
     placement.displacement.insert(placement.displacement.end(), face_placement.displacement.begin(),
                                   face_placement.displacement.end());
   }
+  // The corner lines found in the images against where the pose error put the face's ends.
+  std::vector<double> corner_offset, corner_error;
+  int sightings = 0;
+  for (const auto& f : faces) {
+    sightings += f.corner_sightings;
+    const modeling::Wall* wall = plan.findWall(f.wall_id);
+    for (const auto& c : f.corner_lines) {
+      corner_offset.push_back(std::abs(c.u - f.endU(c.end)));
+      const double expected = expectedCornerU(*wall, c.end, frames[size_t(c.frame)].frame, drive.poses[size_t(c.frame)],
+                                              used[size_t(c.frame)]);
+      corner_error.push_back(std::abs(c.u - expected));
+    }
+  }
   const auto& d = placement.displacement;
   const double within2 = d.empty() ? 0.0 : double(std::count_if(d.begin(), d.end(), [](double x) { return x <= 2.0; })) / double(d.size());
   std::printf("%-9s %-13s %-8s %6zu %5zu %7d %8.1f %8.1f %7.2f %% %6.1f %% %7.3f %5d/%-5d %7.2f %7.2f %6.0f %% %7.1f %7.2f %7.2f\n",
@@ -267,6 +297,10 @@ void run(const std::string& name, const std::string& pose_source, bool align, co
               seen > 0 ? 100.0 * textured / seen : 0.0, 100.0 * min_cov, quality_faces ? quality / quality_faces : 0.0,
               int(d.size()), placement.tried, percentile(d, 0.5), percentile(d, 0.95), 100.0 * within2, seconds,
               percentile(relative, 0.5), percentile(relative, 0.95));
+  std::printf("          corner lines: %zu in %d sightings; |offset from the plan's end| median %.1f mm, p95 %.1f mm; "
+              "|line - where the pose error put the end| median %.1f mm, p95 %.1f mm\n",
+              corner_offset.size(), sightings, 1e3 * percentile(corner_offset, 0.5), 1e3 * percentile(corner_offset, 0.95),
+              1e3 * percentile(corner_error, 0.5), 1e3 * percentile(corner_error, 0.95));
   std::fflush(stdout);
   if (!out_dir.empty()) {
     const std::string dir =

@@ -73,27 +73,3 @@ TEST(Reidentification, AHeldIdentityOutlastsTheReidentificationTime) {
       EXPECT_NE(again, id) << "without the hold she is forgotten after reid_time";
   }
 }
-
-// She turned back at the end of a corridor and walked past the robot, out of the laser's view;
-// the robot turned round after her (3 s at 60°/s). She walked on along her line and stopped to
-// wait for it, 2.4 m from where she vanished: anywhere on that line, she is herself. Beside it,
-// as far from her last place, someone standing is not her.
-TEST(Reidentification, SheIsFoundAgainOnTheLineSheWalkedAway) {
-  for (const double beside : {0.0, 1.6}) {
-    PeopleTracker tracker;
-    double t = 0.0;
-    double y = -1.2;
-    for (; t < 1.5; t += 0.1, y += 0.08) tracker.update(syntheticScan(legsAt(2.5, y), 5.0, t), {});
-    const int id = idNear(tracker.frame(), 2.5, y - 0.08);
-    ASSERT_GT(id, 0);
-    for (; t < 5.0; t += 0.1) tracker.update(syntheticScan({}, 5.0, t), {});
-    const double x_again = 2.5 - beside, y_again = y + 2.4;
-    int again = 0;
-    for (int k = 0; k < 8 && !again; ++k, t += 0.1)
-      again = idNear(tracker.update(syntheticScan(legsAt(x_again, y_again), 5.0, t), {}), x_again, y_again);
-    if (beside == 0.0)
-      EXPECT_EQ(again, id);
-    else
-      EXPECT_NE(again, id) << "1.6 m off her line";
-  }
-}
