@@ -56,7 +56,7 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
     for (int c = 0; c < int(candidates_odom_.size()); ++c) {
       if (owner_[size_t(c)] >= 0) continue;
       if (static_[size_t(c)]) continue;
-      if (confirmed_pass && predatesHerThere(tr, c, t)) continue;
+      if (confirmed_pass && (predatesHerThere(tr, c, t) || heldBeforeSheCouldArrive(tr, c))) continue;
       const double d = (candidates_odom_[size_t(c)] - p).norm();
       if (d < gate) pairs.push_back({k, c, d});
     }
@@ -135,6 +135,14 @@ bool PeopleTracker::predatesHerThere(const Track& tr, int c, double t) const {
   return veto;
 }
 
+bool PeopleTracker::heldBeforeSheCouldArrive(const Track& tr, int c) const {
+  const double d = (candidates_odom_[size_t(c)] - tr.seen_position).norm();
+  if (d <= options_.reid_not_there_before) return false;  // where she was: she may have stood still
+  // Walking at the fastest a person walks, from where and when she was last seen.
+  const double earliest = tr.last_seen + d / options_.max_speed;
+  return candidate_since_[size_t(c)] < earliest - options_.arrival_slack;
+}
+
 int PeopleTracker::reidentify(const Track& tr, double t) {
   const Eigen::Vector2d p = tr.kf.position();
   double best = 1.0;
@@ -171,6 +179,7 @@ int PeopleTracker::reidentify(const Track& tr, double t) {
 
 void PeopleTracker::confirm(Track& tr, double t) {
   if (tr.id > 0) return;
+  if ((T_laser_odom_ * tr.kf.position()).norm() > options_.max_birth_range) return;
   // A candidate standing on static clutter is dropped (a person standing there is found again
   // when she walks away).
   // (All of its legs: a walker's planted foot may stand long enough to look static.)

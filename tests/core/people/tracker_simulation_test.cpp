@@ -80,9 +80,8 @@ TEST(TrackerSimulation, StandingRobotInTheEntranceHall) {
   const auto e = run(museum(), {1.5, 7.5, 0.0}, 120.0);
   print("entrance", e);
   EXPECT_GE(e.precision(), 0.95);
-  // Below the targets (0.90, 0.10 m): the curator starts 0.75 m from the laser, standing, and is
-  // found only once she walks; see docs/people.md.
-  EXPECT_GE(e.recall(), 0.75);
+  // The recall target (0.90) is met since people are born only within 6 m (session 7: 0.909).
+  EXPECT_GE(e.recall(), 0.90);
   // Since the simulated gait keeps both feet under her (session 6), recall here rose from 0.80
   // to 0.90 and the error from 0.126 to 0.159 m: more standing people are tracked, and a
   // standing person's track sits on one leg. NOT the target (0.10 m); asserted at what is met.
@@ -94,15 +93,15 @@ TEST(TrackerSimulation, StandingRobotAmongChairsAndTheEasel) {
   const auto c = run(museum(), {14.0, 3.0, 0.0}, 150.0);
   print("room c", c);
   EXPECT_GE(c.precision(), 0.95);
-  // Not yet the target: most people seen from here are glimpses through a door 5–6 m away,
-  // shorter than the motion confirmation (see docs/people.md).
-  EXPECT_GE(c.recall(), 0.35);
+  // Not yet the target (0.90): most people seen from here are glimpses through a door 5–6 m
+  // away, shorter than the motion confirmation (see docs/people.md). Asserted at what is met.
+  EXPECT_GE(c.recall(), 0.70);
   const auto a = run(museum(), {6.5, 3.0, 3.14159}, 150.0);
   print("room a", a);
-  // NOT the target (0.95) since session 6: 0.944, 7 of the 8 false people one track that
-  // stays on the door jamb (2.7, 6.55) for 0.7 s after the curator walks out of the room.
-  EXPECT_GE(a.precision(), 0.94);
-  EXPECT_GE(a.recall(), 0.55);  // not yet the target, as above
+  // The target again since session 7 (0.987): no one is born beyond 6 m, where the door
+  // jamb's and the chairs' legs passed for people.
+  EXPECT_GE(a.precision(), 0.95);
+  EXPECT_GE(a.recall(), 0.75);  // not yet the target (0.90), as above
 }
 
 TEST(TrackerSimulation, MovingRobotCompensatesEgoMotion) {
