@@ -56,7 +56,7 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
     for (int c = 0; c < int(candidates_odom_.size()); ++c) {
       if (owner_[size_t(c)] >= 0) continue;
       if (static_[size_t(c)]) continue;
-      if (confirmed_pass && (predatesHerThere(tr, c, t) || heldBeforeSheCouldArrive(tr, c))) continue;
+      if (confirmed_pass && predatesHerThere(tr, c, t)) continue;
       const double d = (candidates_odom_[size_t(c)] - p).norm();
       if (d < gate) pairs.push_back({k, c, d});
     }
@@ -133,14 +133,6 @@ bool PeopleTracker::predatesHerThere(const Track& tr, int c, double t) const {
   if (at == tr.path.end()) return false;
   const bool veto = (at->second - candidates_odom_[size_t(c)]).norm() > options_.elsewhere;
   return veto;
-}
-
-bool PeopleTracker::heldBeforeSheCouldArrive(const Track& tr, int c) const {
-  const double d = (candidates_odom_[size_t(c)] - tr.seen_position).norm();
-  if (d <= options_.reid_not_there_before) return false;  // where she was: she may have stood still
-  // Walking at the fastest a person walks, from where and when she was last seen.
-  const double earliest = tr.last_seen + d / options_.max_speed;
-  return candidate_since_[size_t(c)] < earliest - options_.arrival_slack;
 }
 
 int PeopleTracker::reidentify(const Track& tr, double t) {

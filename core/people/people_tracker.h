@@ -75,11 +75,6 @@ struct PeopleTrackerOptions {
   /// have crossed the place a moment before hers: hence the long streak and the wide margin.)
   double older_than_her = 2.0;
   double elsewhere = 1.0;  ///< m from the return's place that makes her "elsewhere" then
-  /// A confirmed person unseen for a while is not found again on a leg-shaped return whose
-  /// place was returning before she could have walked there from her last sighting at
-  /// max_speed (minus this slack, s): a chair that came into view through a door just as a
-  /// visitor behind it left the view is the chair (it was there first).
-  double arrival_slack = 0.3;
   double path_step = 0.25;    ///< s between remembered positions of a track
   double path_memory = 15.0;  ///< s of them kept
   /// Correct odometry's heading by aligning consecutive scans (wheel slip while turning).
@@ -149,9 +144,6 @@ class PeopleTracker {
   /// True when candidate c's place began returning while `track` was elsewhere (see
   /// older_than_her).
   bool predatesHerThere(const Track& track, int c, double t) const;
-  /// True when candidate c's place began returning before the (coasting) track could have
-  /// walked there from where it was last seen (see arrival_slack).
-  bool heldBeforeSheCouldArrive(const Track& track, int c) const;
   bool leftAPlaceEmpty(const Track& track) const;
   /// The identity a newly confirmed track takes over (0: none), removed from the lost list or
   /// from the coasting track that held it.

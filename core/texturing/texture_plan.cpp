@@ -235,7 +235,11 @@ std::optional<FaceTexture> textureWallFace(const modeling::FloorPlan& plan, int 
   FaceTexture out;
   std::vector<Eigen::Vector2d> offsets(views.size(), Eigen::Vector2d::Zero());
   if (options.align_images) {
-    const ViewAlignment alignment = alignViews(plan, face, views, frames, options);
+    // The corner lines of the views as the poses put them: where each image lies along the wall.
+    std::vector<CornerLine> anchors;
+    if (options.find_corner_lines && options.anchor_corners)
+      anchors = findCornerLines(views, face, frames, options.corner_tolerance_px).lines;
+    const ViewAlignment alignment = alignViews(plan, face, views, frames, options, anchors);
     if (alignment.moved_views > 0) {
       offsets = alignment.offsets;
       for (size_t k = 0; k < views.size(); ++k) shiftView(views[k], face, offsets[k]);

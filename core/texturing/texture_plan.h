@@ -54,6 +54,9 @@ struct TexturingOptions {
   /// at 2 m with f = 500, over the 4 cm SLAM leaves).
   bool find_corner_lines = true;
   double corner_tolerance_px = 15.0;
+  /// With align_images: the corner lines anchor the images that see a face end to the plan
+  /// (sigma 3 mm along the wall), and through their overlaps the images linked to them.
+  bool anchor_corners = true;
   int threads = 2;  ///< faces are textured in parallel
   /// Called (from the texturing threads, one call at a time) with the fraction of faces done;
   /// returning false cancels (the faces done so far are returned).

@@ -26,6 +26,7 @@ constexpr int kGaps[] = {1, 2, 4, 8, 16};  // each view against these neighbours
 constexpr double kSigmaTexels = 0.3;     // a measurement's standard deviation, in its grid's texels
 constexpr double kRejectTexels = 1.0;    // residual beyond which a measurement is an outlier
 constexpr double kPriorSigma = 0.05;     // m: the pose's own error, weak next to the measurements
+constexpr double kAnchorSigma = 0.003;   // m: a corner line's place along the wall (bench: 1 mm median)
 
 /// A view rectified onto a grid, high-passed (normalised convolution, so the image border makes
 /// no edge), zero where the view does not reach.
@@ -119,11 +120,32 @@ void shiftView(FaceView& view, const WallFace& face, const Eigen::Vector2d& offs
 }
 
 ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, const std::vector<FaceView>& views,
-                         const std::vector<PosedFrame>& frames, const TexturingOptions& options) {
+                         const std::vector<PosedFrame>& frames, const TexturingOptions& options,
+                         const std::vector<CornerLine>& anchors) {
   const int n = int(views.size());
   ViewAlignment out;
   out.offsets.assign(size_t(n), Eigen::Vector2d::Zero());
   if (n < 2) return out;
+  // The plan is one more node, held at zero; each corner line measures its view against it.
+  const int plan_node = n;
+  std::vector<PairShift> anchor_shifts;
+  if (anchors.size() >= 2) {
+    for (const auto& c : anchors)
+      for (int k = 0; k < n; ++k)
+        if (views[size_t(k)].frame == c.frame) {
+          const double end_u = c.end == 0 ? 0.0 : face.length;
+          // A line found d beyond the end: the view's content lies d along; its offset is -d
+          // (the offsets' sign, as the pairwise shifts measure them: see shiftView).
+          anchor_shifts.push_back({plan_node, k, {end_u - c.u, 0.0}, kAnchorSigma, true, true});
+        }
+  }
+  auto solve = [&](std::vector<PairShift> measured, double reject) {
+    measured.insert(measured.end(), anchor_shifts.begin(), anchor_shifts.end());
+    std::vector<Eigen::Vector2d> offsets = solveOffsets(n + 1, measured, std::vector<Eigen::Vector2d>(size_t(n + 1), Eigen::Vector2d::Zero()),
+                                                        kPriorSigma, reject, plan_node);
+    offsets.pop_back();
+    return std::pair{offsets, measured};
+  };
   const modeling::Wall& wall = plan.walls[size_t(face.wall_index)];
   const WallFace coarse = WallFace::make(wall, face.wall_index, face.side, options.overlap_metres_per_pixel);
   const WallFace fine = WallFace::make(wall, face.wall_index, face.side,
@@ -144,10 +166,9 @@ ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, 
       const cv::Rect r = cv::Rect(a.j0, a.i0, a.j1 - a.j0, a.i1 - a.i0) & cv::Rect(b.j0, b.i0, b.j1 - b.j0, b.i1 - b.i0);
       if (r.area() >= min_overlap) pairs.emplace_back(order[size_t(p)], order[size_t(p + gap)]);
     }
-  if (pairs.empty()) return out;
+  if (pairs.empty() && anchor_shifts.empty()) return out;
 
   // Coarse: the whole pose error's range on the overlap grid.
-  const std::vector<Eigen::Vector2d> zero(size_t(n), Eigen::Vector2d::Zero());
   std::vector<PairShift> coarse_shifts;
   {
     const auto grid = gridViews(plan, coarse, views, frames, options);
@@ -160,8 +181,9 @@ ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, 
         coarse_shifts.push_back({a, b, s->cwiseProduct(coarse_texel), kSigmaTexels * coarse.su});
     }
   }
-  if (coarse_shifts.empty()) return out;
-  const auto coarse_offsets = solveOffsets(n, coarse_shifts, zero, kPriorSigma, kRejectTexels * coarse.su);
+  if (coarse_shifts.empty() && anchor_shifts.empty()) return out;
+  const auto [coarse_offsets, coarse_solved] = solve(coarse_shifts, kRejectTexels * coarse.su);
+  for (size_t i = 0; i < coarse_shifts.size(); ++i) coarse_shifts[i].inlier = coarse_solved[i].inlier;
 
   // Fine: around the coarse solution; a pair the fine level cannot measure keeps its coarse shift.
   std::vector<PairShift> shifts;
@@ -178,13 +200,15 @@ ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, 
       shifts.push_back(s ? PairShift{c.a, c.b, s->cwiseProduct(fine_texel), kSigmaTexels * fine.su} : c);
     }
   }
-  out.offsets = solveOffsets(n, shifts, zero, kPriorSigma, kRejectTexels * fine.su);
-  std::vector<bool> moved(size_t(n), false);
-  for (const auto& s : shifts) {
+  auto [offsets, solved] = solve(shifts, kRejectTexels * fine.su);
+  out.offsets = std::move(offsets);
+  std::vector<bool> moved(size_t(n + 1), false);
+  for (const auto& s : solved) {
     if (!s.inlier) continue;
-    ++out.measured_pairs;
+    if (s.a == plan_node) ++out.anchors; else ++out.measured_pairs;
     moved[size_t(s.a)] = moved[size_t(s.b)] = true;
   }
+  moved.pop_back();
   out.rejected_pairs = int(coarse_shifts.size()) - out.measured_pairs;
   out.moved_views = int(std::count(moved.begin(), moved.end(), true));
   return out;

@@ -23,11 +23,16 @@ struct ViewAlignment {
   int measured_pairs = 0;  ///< pairwise shifts kept in the final solve
   int rejected_pairs = 0;  ///< measured, then rejected as inconsistent with the others
   int moved_views = 0;     ///< views with at least one kept measurement
+  int anchors = 0;         ///< corner-line anchors kept in the final solve
 };
 
-/// Measures and solves the views' displacements on `face` (the views' own grid).
+/// Measures and solves the views' displacements on `face` (the views' own grid). `anchors`:
+/// the corner lines found in the (unshifted) views, each saying where its image lies along the
+/// wall relative to the plan's end (used when there are at least two; a wrong one is rejected
+/// like any measurement that disagrees with the rest).
 ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, const std::vector<FaceView>& views,
-                         const std::vector<PosedFrame>& frames, const TexturingOptions& options);
+                         const std::vector<PosedFrame>& frames, const TexturingOptions& options,
+                         const std::vector<CornerLine>& anchors = {});
 
 /// The view's homography with its content moved by -offset (metres on the face): texel p then
 /// shows what the pose put at p + offset.

@@ -141,3 +141,38 @@ TEST(ViewAlignment, ExactPosesStayPut) {
     EXPECT_NEAR(f.offset_v[k] / f.metres_per_pixel_v, 0.0, 0.1) << "image " << f.frames[k];
   }
 }
+
+// Every pose 3 cm too far along the wall, the same for all: the images agree with each other,
+// so their overlaps cannot tell; the corner that the first images see can. With the corner
+// lines as anchors every image moves back by the 3 cm (to a texel), and the painted corner lands
+// on the plan's end; without them they stay where the poses put them.
+TEST(ViewAlignment, CornerLinesAnchorTheImagesToThePlansEnd) {
+  const std::vector<PatternedWall> walls = {{wall(4, {0.0, 0.0}, {5.0, 0.0}, kWallHeight), valueNoise},
+                                            {wall(5, {0.0, -3.0}, {0.0, 0.0}, kWallHeight), [](double, double) { return 250.0; }}};
+  std::vector<PosedFrame> frames;
+  for (int k = 0; k < 5; ++k) {
+    const double x = 0.5 + 0.4 * k;
+    PosedFrame f = render(walls, {x, -1.5, kPi});
+    f.T_map_base = geometry::Pose2(x + 0.03, -1.5, kPi);
+    frames.push_back(std::move(f));
+  }
+  for (const bool anchored : {true, false}) {
+    TexturingOptions o = aligned();
+    o.anchor_corners = anchored;
+    const auto face = textureFace(planOf(walls), 4, FaceSide::Right, frames, o);
+    ASSERT_TRUE(face);
+    ASSERT_EQ(face->method, "direct+aligned");
+    for (size_t k = 0; k < face->frames.size(); ++k) {
+      if (anchored)
+        EXPECT_NEAR(face->offset_u[k], -0.03, face->metres_per_pixel_u) << "image " << face->frames[k];
+      else
+        EXPECT_NEAR(face->offset_u[k], 0.0, 0.005) << "image " << face->frames[k];
+    }
+    ASSERT_FALSE(face->corner_lines.empty());
+    for (const auto& c : face->corner_lines)
+      if (anchored)
+        EXPECT_NEAR(c.u - face->endU(c.end), 0.0, 0.004) << "image " << c.frame;
+      else
+        EXPECT_NEAR(std::abs(c.u - face->endU(c.end)), 0.03, 0.004) << "image " << c.frame;
+  }
+}
