@@ -71,6 +71,12 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
     views = std::exchange(pending_views_, {});
   }
   if (looking) session_.setLookingAround(*looking);
+  // R-nodes made below judge the path's turns on this scan's SLAM trajectory (valid during
+  // this call only).
+  session_.setTrajectory([slam](int key) -> std::optional<geometry::Pose2> {
+    if (!slam || key < 0 || key >= int(slam->trajectory.size())) return std::nullopt;
+    return slam->trajectory[size_t(key)];
+  });
   for (auto& [id, v] : views) changed_ |= session_.map().setViews(id, std::move(v));
   session_.onPose(scan.timestamp, odometry_pose, anchor);
   std::vector<std::string> refused;
@@ -105,6 +111,7 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
     else if (c.where != Where::AtMapPoint) new_user_nodes_.push_back(id);  // the robot is there
     changed_ = true;
   }
+  session_.setTrajectory({});  // `slam` is this scan's only
   if (quit) {
     session_.quit();
     changed_ = true;

@@ -17,6 +17,9 @@ struct DumpPoint {
   geometry::Pose2 odometry_pose;  ///< as measured
   Anchor anchor;                  ///< the robot's pose on the SLAM trajectory then
   double path_length = 0.0;       ///< m travelled since the session started, up to here
+  /// The pose on the SLAM trajectory (anchor resolved), filled in when R-nodes are planned:
+  /// turns are judged on it, since odometry's heading slips in turns.
+  std::optional<geometry::Pose2> map_pose;
 };
 
 struct DumpOptions {

@@ -31,7 +31,8 @@ int GuidedSession::createUserNode(sensors::Timestamp t, const geometry::Pose2& o
   // R-nodes on the path since the previous U-node (none before the first one).
   if (last_node_dump_ >= 0) {
     const auto& all = recorder_.dumps();
-    const std::vector<DumpPoint> path(all.begin() + last_node_dump_, all.begin() + here.index + 1);
+    std::vector<DumpPoint> path(all.begin() + last_node_dump_, all.begin() + here.index + 1);
+    if (pose_at_) resolveMapPoses(path, pose_at_);
     for (int k : placeRobotNodes(path, r_options_)) {
       Node r;
       r.type = NodeType::Robot;

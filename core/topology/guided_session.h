@@ -22,6 +22,10 @@ class GuidedSession {
   /// trajectory: dumps are taken from here.
   void onPose(sensors::Timestamp t, const geometry::Pose2& odometry_pose, const Anchor& anchor = {});
 
+  /// The SLAM trajectory, by anchor key, for placing R-nodes: turns are judged on it (empty:
+  /// on odometry). Called when a U-node is made.
+  void setTrajectory(HybridMap::PoseAt pose_at) { pose_at_ = std::move(pose_at); }
+
   /// A U-node at the curator's position, seen from the robot (base frame, m). Returns its id.
   int createNodeHere(sensors::Timestamp t, const Eigen::Vector2d& curator_in_base,
                      const std::string& label, NodeCategory category, const std::string& notes = {});
@@ -53,6 +57,7 @@ class GuidedSession {
   sensors::Timestamp last_time_ = 0.0;
   int last_node_dump_ = -1;  ///< dump index of the newest U-node (-1: none yet)
   int r_nodes_made_ = 0;
+  HybridMap::PoseAt pose_at_;
 };
 
 }  // namespace cicerone::topology

@@ -19,8 +19,8 @@ double turnAcross(const std::vector<DumpPoint>& path, int i, double window) {
     ++after;
   // Sum the small steps, so that a turn of more than 180° in the window is not folded back.
   double turned = 0.0;
-  for (int k = before; k < after; ++k)
-    turned += geometry::wrapAngle(path[k + 1].odometry_pose.theta() - path[k].odometry_pose.theta());
+  auto heading = [&](int k) { return path[k].map_pose ? path[k].map_pose->theta() : path[k].odometry_pose.theta(); };
+  for (int k = before; k < after; ++k) turned += geometry::wrapAngle(heading(k + 1) - heading(k));
   return std::abs(turned);
 }
 
@@ -32,6 +32,30 @@ int nearestByLength(const std::vector<DumpPoint>& path, int lo, int hi, double l
 }
 
 }  // namespace
+
+void resolveMapPoses(std::vector<DumpPoint>& path, const std::function<std::optional<geometry::Pose2>(int key)>& pose_at) {
+  std::vector<std::optional<geometry::Pose2>> resolved(path.size());
+  for (size_t k = 0; k < path.size(); ++k)
+    if (path[k].anchor.key >= 0)
+      if (const auto key_pose = pose_at(path[k].anchor.key)) resolved[k] = *key_pose * path[k].anchor.relative;
+  int last = -1;
+  for (size_t k = 0; k < path.size(); ++k)
+    if (resolved[k]) last = int(k);
+  if (last < 0) return;  // no SLAM yet: odometry it is
+  // Each unresolved dump from its nearest resolved neighbour, by odometry's relative motion.
+  for (size_t k = 0; k < path.size(); ++k) {
+    if (resolved[k]) {
+      path[k].map_pose = resolved[k];
+      continue;
+    }
+    int from = -1;
+    for (int d = 1; from < 0 && (int(k) - d >= 0 || k + size_t(d) < path.size()); ++d) {
+      if (int(k) - d >= 0 && resolved[k - size_t(d)]) from = int(k) - d;
+      else if (k + size_t(d) < path.size() && resolved[k + size_t(d)]) from = int(k) + d;
+    }
+    path[k].map_pose = *resolved[size_t(from)] * (path[size_t(from)].odometry_pose.inverse() * path[k].odometry_pose);
+  }
+}
 
 int partsFor(double length, const RNodeOptions& o) {
   if (length < o.min_spacing) return 1;

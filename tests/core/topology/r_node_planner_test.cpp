@@ -133,3 +133,43 @@ TEST(RNodePlanner, ShortPathGetsNoNode) {
   const auto path = drive({{0, 0}, {1.5, 0}});
   EXPECT_TRUE(placeRobotNodes(path).empty());
 }
+
+// Odometry's heading slips in a bend: it says the path turned 24° where the SLAM trajectory
+// says 16°. On the map poses there is no turn node; on odometry there would be one.
+TEST(RNodePlanner, TurnsAreJudgedOnTheSlamTrajectoryWhenThereIsOne) {
+  // A straight 4 m drive east; odometry's heading creeps up by 24° over the middle metre, the
+  // trajectory's by 16°. Each dump hangs on its own trajectory key, relative pose identity.
+  std::vector<DumpPoint> path;
+  std::vector<geometry::Pose2> trajectory;
+  for (int k = 0; k <= 40; ++k) {
+    const double x = 0.1 * k;
+    const double bend = std::clamp((x - 1.5) / 1.0, 0.0, 1.0);
+    DumpPoint d;
+    d.index = k;
+    d.timestamp = 0.1 * k;
+    d.path_length = x;
+    d.odometry_pose = geometry::Pose2(x, 0.0, bend * 24.0 * M_PI / 180.0);
+    d.anchor.key = k;
+    trajectory.emplace_back(x, 0.0, bend * 16.0 * M_PI / 180.0);
+    path.push_back(d);
+  }
+  EXPECT_EQ(findTurns(path).size(), 1u) << "odometry's 24 degrees";
+  // The newest dumps are not on the published trajectory yet: they follow odometry from the
+  // last one that is.
+  resolveMapPoses(path, [&](int key) -> std::optional<geometry::Pose2> {
+    if (key > 35) return std::nullopt;
+    return trajectory[size_t(key)];
+  });
+  for (const auto& d : path) ASSERT_TRUE(d.map_pose);
+  EXPECT_NEAR(path[38].map_pose->theta(), 16.0 * M_PI / 180.0, 1e-9);
+  // Odometry's 0.3 m from dump 35 to 38 (straight east, while its heading already read 24°)
+  // seen from the trajectory's pose at 35 (16°): 8° right of east.
+  EXPECT_NEAR(path[38].map_pose->x(), 3.5 + 0.3 * std::cos(8.0 * M_PI / 180.0), 1e-9);
+  EXPECT_NEAR(path[38].map_pose->y(), -0.3 * std::sin(8.0 * M_PI / 180.0), 1e-9);
+  EXPECT_TRUE(findTurns(path).empty()) << "the trajectory's 16 degrees";
+  // Without any trajectory (no SLAM yet) nothing changes.
+  std::vector<DumpPoint> plain = path;
+  for (auto& d : plain) d.map_pose.reset();
+  resolveMapPoses(plain, [](int) -> std::optional<geometry::Pose2> { return std::nullopt; });
+  for (const auto& d : plain) EXPECT_FALSE(d.map_pose);
+}
