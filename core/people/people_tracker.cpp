@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 namespace cicerone::people {
@@ -41,6 +42,13 @@ double PeopleTracker::gateOf(const Track& track) const {
   return std::min(options_.gate + 1.5 * std::sqrt(std::max(largest, 0.0)), options_.max_gate);
 }
 
+namespace {
+constexpr int kNewcomerHits = 2;  // scans that give a new track a velocity
+/// s two tracks must both have been seen for to be two people (one scan may see both
+/// when her legs move from an overshooting filter to a new track).
+constexpr double kSeenTogether = 0.15;
+}  // namespace
+
 void PeopleTracker::associate(bool confirmed_pass, double t) {
   std::vector<Pairing> pairs;
   // Static clutter is nobody's leg: a person walking past a chair must not carry its leg away.
@@ -48,6 +56,17 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
   static_.assign(candidates_odom_.size(), false);
   for (size_t c = 0; c < candidates_odom_.size(); ++c)
     static_[c] = owner_[c] < 0 && clutter_.isStatic(candidates_odom_[c], t);
+  // Confirmed people choose first, but not a leg that a newcomer (a walker not yet confirmed,
+  // seen in a few scans and on the move: not a chair) is nearer to: a visitor walking between the robot
+  // and the curator, hiding her, must not lend her track his legs.
+  std::vector<double> newcomer(candidates_odom_.size(), std::numeric_limits<double>::infinity());
+  if (confirmed_pass)
+    for (const Track& tr : tracks_)
+      if (tr.id == 0 && tr.hits >= kNewcomerHits && tr.kf.velocity().norm() >= options_.min_speed)
+        for (size_t c = 0; c < candidates_odom_.size(); ++c) {
+          const double d = (candidates_odom_[c] - tr.kf.position()).norm();
+          if (d < gateOf(tr)) newcomer[c] = std::min(newcomer[c], d);
+        }
   for (int k = 0; k < int(tracks_.size()); ++k) {
     const Track& tr = tracks_[size_t(k)];
     if ((tr.id > 0) != confirmed_pass) continue;
@@ -58,6 +77,7 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
       if (static_[size_t(c)]) continue;
       if (confirmed_pass && predatesHerThere(tr, c, t)) continue;
       const double d = (candidates_odom_[size_t(c)] - p).norm();
+      if (confirmed_pass && newcomer[size_t(c)] < d) continue;
       if (d < gate) pairs.push_back({k, c, d});
     }
   }
@@ -142,6 +162,7 @@ int PeopleTracker::reidentify(const Track& tr, double t) {
   for (int k = 0; k < int(lost_.size()); ++k) {
     const LostPerson& l = lost_[size_t(k)];
     if (wasThereBefore(tr, l.last_seen, l.position, t)) continue;
+    if (l.last_seen > tr.born + kSeenTogether) continue;  // seen at the same time as this track: not her
     const double d = reidDistance(p, l.position, l.velocity, l.last_seen, t);
     if (d < best) best = d, best_lost = k, best_track = -1;
   }
@@ -151,6 +172,7 @@ int PeopleTracker::reidentify(const Track& tr, double t) {
     const Track& o = tracks_[size_t(k)];
     if (o.id == 0 || o.seen || &o == &tr) continue;
     if (wasThereBefore(tr, o.last_seen, o.seen_position, t)) continue;
+    if (o.last_seen > tr.born + kSeenTogether) continue;  // both seen together: two people
     const double d = reidDistance(p, o.seen_position, o.seen_velocity, o.last_seen, t);
     if (d < best) best = d, best_track = k, best_lost = -1;
   }

@@ -64,9 +64,9 @@ struct FaceTexture {
   int quality_pairs = 0;  ///< image pairs that overlapped enough to count
   std::vector<int> frames;    ///< indices (into the frames given) of the images that were used
   std::vector<double> gains;  ///< the exposure gain applied to each of them
-  /// Per image used, the refinement's displacement of its content on the face (m; u along the
-  /// columns, a -> b; v along the rows, downwards): the image was shifted by minus that.
-  /// Zero for the "direct" method.
+  /// Per image used, the refinement's correction on the face (m; u along the columns, a -> b;
+  /// v along the rows, downwards): its content was moved by that, which is minus the
+  /// displacement its pose gave it. Zero for the "direct" method.
   std::vector<double> offset_u, offset_v;
   int aligned_pairs = 0;  ///< image pairs whose measured shift the refinement used
   std::vector<ImageOutline> outlines;  ///< per image used, in the order of `frames`

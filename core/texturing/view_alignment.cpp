@@ -134,8 +134,8 @@ ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, 
       for (int k = 0; k < n; ++k)
         if (views[size_t(k)].frame == c.frame) {
           const double end_u = c.end == 0 ? 0.0 : face.length;
-          // A line found d beyond the end: the view's content lies d along; its offset is -d
-          // (the offsets' sign, as the pairwise shifts measure them: see shiftView).
+          // A line found d beyond the end: the view's content is displaced by d, and its
+          // correction is -d (see shiftView).
           anchor_shifts.push_back({plan_node, k, {end_u - c.u, 0.0}, kAnchorSigma, true, true});
         }
   }

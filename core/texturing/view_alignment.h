@@ -15,9 +15,9 @@
 
 namespace cicerone::texturing {
 
-/// The refinement of one face: per view, where its content is displaced on the face, in metres
-/// (x along the grid's columns, a -> b; y along its rows, downwards). Shifting the view by
-/// minus that puts it in place.
+/// The refinement of one face: per view, the correction of its content on the face, in metres
+/// (x along the grid's columns, a -> b; y along its rows, downwards): minus the displacement
+/// its pose gave it. shiftView(view, offset) puts it in place.
 struct ViewAlignment {
   std::vector<Eigen::Vector2d> offsets;
   int measured_pairs = 0;  ///< pairwise shifts kept in the final solve
@@ -34,8 +34,8 @@ ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, 
                          const std::vector<PosedFrame>& frames, const TexturingOptions& options,
                          const std::vector<CornerLine>& anchors = {});
 
-/// The view's homography with its content moved by -offset (metres on the face): texel p then
-/// shows what the pose put at p + offset.
+/// The view's homography with its content moved by `offset` (metres on the face): texel p then
+/// shows what the pose put at p - offset.
 void shiftView(FaceView& view, const WallFace& face, const Eigen::Vector2d& offset);
 
 }  // namespace cicerone::texturing

@@ -92,7 +92,8 @@ TEST(ViewAlignment, RecoversKnownPoseOffsetsAndTheBlendMatchesTheWall) {
   ASSERT_EQ(f.frames.size(), d.pose_error.size());
   ASSERT_EQ(f.offset_u.size(), f.frames.size());
   EXPECT_GE(f.aligned_pairs, 5);
-  // A pose too far along +x shows the wall's content displaced by -error on the face.
+  // A pose too far along +x displaces the wall's content by +error on the face; the
+  // refinement's correction is -error.
   for (size_t k = 0; k < f.frames.size(); ++k) {
     const double truth = -d.pose_error[size_t(f.frames[k])];
     EXPECT_NEAR(f.offset_u[k] / f.metres_per_pixel_u, truth / f.metres_per_pixel_u, 0.3) << "image " << f.frames[k];
