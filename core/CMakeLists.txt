@@ -28,7 +28,7 @@ cicerone_core_module(io DEPENDS cicerone_sensors PRIVATE ZLIB::ZLIB BZip2::BZip2
 cicerone_core_module(sim DEPENDS cicerone_sensors PRIVATE nlohmann_json::nlohmann_json)
 cicerone_core_module(people DEPENDS cicerone_sensors)
 # Image registration and mosaics (#7): Harris + NCC and SIFT/AKAZE/ORB, homographies out as Eigen.
-cicerone_core_module(imaging DEPENDS cicerone_common cicerone_geometry PRIVATE opencv_core opencv_imgproc
+cicerone_core_module(imaging DEPENDS cicerone_common cicerone_geometry cicerone_sensors PRIVATE opencv_core opencv_imgproc
                      opencv_imgcodecs opencv_features2d opencv_calib3d)
 cicerone_core_module(slam DEPENDS cicerone_sensors cicerone_io PRIVATE Ceres::ceres)
 cicerone_core_module(topology DEPENDS cicerone_geometry cicerone_sensors PRIVATE nlohmann_json::nlohmann_json)

@@ -125,6 +125,11 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
     return wait(t, target, T_base_odom);
   }
   wait_since_ = -1.0;
+  // Seen: where and how she walked, for the wait if she is lost later (stopped for her or not).
+  last_seen_ = target->last_seen;
+  last_position_ = target->position;
+  last_velocity_ = target->velocity;
+  has_last_ = true;
   status_.turning_to_last_seen = false;
   status_.creeping_along_trail = false;
   const Eigen::Vector2d her = T_base_odom * target->position;
@@ -148,10 +153,6 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
       cmd.angular = std::clamp(options_.bearing_gain * status_.bearing, -options_.max_angular, options_.max_angular);
     else if (options_.turn_away_when_blocked)
       cmd.angular = intruder->y() > 0.0 ? -options_.wait_turn_rate : options_.wait_turn_rate;
-    last_seen_ = target->last_seen;
-    last_position_ = target->position;
-    last_velocity_ = target->velocity;
-    has_last_ = true;
     return cmd;
   }
   const bool crawling = clearance < options_.safety_radius;
@@ -198,10 +199,6 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
       std::clamp(options_.bearing_gain * err, -options_.max_angular, options_.max_angular);
   status_.state = FollowState::Following;
   loss_time_ = -1.0;
-  last_seen_ = target->last_seen;
-  last_position_ = target->position;
-  last_velocity_ = target->velocity;
-  has_last_ = true;
   return {t, v, w};
 }
 

@@ -62,11 +62,13 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
   std::vector<double> newcomer(candidates_odom_.size(), std::numeric_limits<double>::infinity());
   if (confirmed_pass)
     for (const Track& tr : tracks_)
-      if (tr.id == 0 && tr.hits >= kNewcomerHits && tr.kf.velocity().norm() >= options_.min_speed)
+      if (tr.id == 0 && tr.hits >= kNewcomerHits && tr.kf.velocity().norm() >= options_.min_speed) {
+        const double gate = gateOf(tr);
         for (size_t c = 0; c < candidates_odom_.size(); ++c) {
           const double d = (candidates_odom_[c] - tr.kf.position()).norm();
-          if (d < gateOf(tr)) newcomer[c] = std::min(newcomer[c], d);
+          if (d < gate) newcomer[c] = std::min(newcomer[c], d);
         }
+      }
   for (int k = 0; k < int(tracks_.size()); ++k) {
     const Track& tr = tracks_[size_t(k)];
     if ((tr.id > 0) != confirmed_pass) continue;

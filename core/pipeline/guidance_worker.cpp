@@ -1,6 +1,18 @@
 #include "core/pipeline/guidance_worker.h"
 
 namespace cicerone::pipeline {
+namespace {
+
+/// The SLAM trajectory by anchor key (nothing for keys it does not have yet). Valid while
+/// `slam` is.
+topology::HybridMap::PoseAt trajectoryOf(const slam::SlamMapView* slam) {
+  return [slam](int key) -> std::optional<geometry::Pose2> {
+    if (!slam || key < 0 || key >= int(slam->trajectory.size())) return std::nullopt;
+    return slam->trajectory[size_t(key)];
+  };
+}
+
+}  // namespace
 
 void GuidanceWorker::request(Command command) {
   std::lock_guard lock(mutex_);
@@ -71,20 +83,15 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
     views = std::exchange(pending_views_, {});
   }
   if (looking) session_.setLookingAround(*looking);
-  // R-nodes made below judge the path's turns on this scan's SLAM trajectory (valid during
-  // this call only).
-  session_.setTrajectory([slam](int key) -> std::optional<geometry::Pose2> {
-    if (!slam || key < 0 || key >= int(slam->trajectory.size())) return std::nullopt;
-    return slam->trajectory[size_t(key)];
-  });
   for (auto& [id, v] : views) changed_ |= session_.map().setViews(id, std::move(v));
   session_.onPose(scan.timestamp, odometry_pose, anchor);
+  const auto trajectory = trajectoryOf(slam);  // the R-nodes judge the path's turns on it
   std::vector<std::string> refused;
   for (const Command& c : commands) {
     int id = 0;
     switch (c.where) {
       case Where::There:
-        id = session_.createNodeThere(scan.timestamp, c.label, c.category, c.notes);
+        id = session_.createNodeThere(scan.timestamp, c.label, c.category, c.notes, trajectory);
         break;
       case Where::Here: {
         const people::TrackedPerson* person = people ? people->find(target_id) : nullptr;
@@ -94,7 +101,7 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
         }
         // The tracker works in the laser frame; the node's offset is in the base frame.
         const Eigen::Vector2d in_base = scan.T_base_laser * person->position_laser;
-        id = session_.createNodeHere(scan.timestamp, in_base, c.label, c.category, c.notes);
+        id = session_.createNodeHere(scan.timestamp, in_base, c.label, c.category, c.notes, trajectory);
         break;
       }
       case Where::AtMapPoint: {
@@ -103,7 +110,7 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
           continue;
         }
         const Eigen::Vector2d in_base = slam->current_pose.inverse() * c.map_point;
-        id = session_.createNodeHere(scan.timestamp, in_base, c.label, c.category, c.notes);
+        id = session_.createNodeHere(scan.timestamp, in_base, c.label, c.category, c.notes, trajectory);
         break;
       }
     }
@@ -111,7 +118,6 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
     else if (c.where != Where::AtMapPoint) new_user_nodes_.push_back(id);  // the robot is there
     changed_ = true;
   }
-  session_.setTrajectory({});  // `slam` is this scan's only
   if (quit) {
     session_.quit();
     changed_ = true;
@@ -133,10 +139,7 @@ void GuidanceWorker::publish(const slam::SlamMapView* slam) {
   changed_ = false;
   published_trajectory_size_ = trajectory_size;
   auto map = std::make_shared<topology::HybridMap>(session_.map());
-  map->updatePoses([slam](int key) -> std::optional<geometry::Pose2> {
-    if (!slam || key < 0 || key >= int(slam->trajectory.size())) return std::nullopt;
-    return slam->trajectory[size_t(key)];
-  });
+  map->updatePoses(trajectoryOf(slam));
   std::lock_guard lock(mutex_);
   computed_ = std::move(map);
   applyEditsLocked();

@@ -3,10 +3,8 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <opencv2/imgproc.hpp>
 
-#include "core/imaging/vertical_lines.h"
+#include "core/imaging/gray_from_rgb.h"
 
 namespace cicerone::texturing {
 namespace {
@@ -14,23 +12,11 @@ namespace {
 constexpr double kMinDepth = 0.05;   // m, as in face_views.cpp
 constexpr double kBorderPx = 4.0;    // an end nearer the image border than this is not looked for
 
-imaging::GrayImage grey(const sensors::RgbImage& rgb) {
-  imaging::GrayImage g;
-  g.width = rgb.width;
-  g.height = rgb.height;
-  g.pixels.resize(size_t(rgb.width) * size_t(rgb.height));
-  const cv::Mat in(rgb.height, rgb.width, CV_8UC3, const_cast<std::uint8_t*>(rgb.pixels.data()));
-  cv::Mat out(rgb.height, rgb.width, CV_8UC1, g.pixels.data());
-  cv::cvtColor(in, out, cv::COLOR_RGB2GRAY);
-  return g;
-}
-
 }  // namespace
 
 FaceCornerLines findCornerLines(const std::vector<FaceView>& views, const WallFace& face,
-                                const std::vector<PosedFrame>& frames, double tolerance_px) {
+                                const std::vector<PosedFrame>& frames, double tolerance_px, LinesOfFrame& lines_of) {
   FaceCornerLines out;
-  std::map<int, std::vector<imaging::VerticalLine>> lines_of;  // per frame, found once
   for (const FaceView& v : views) {
     const double eye_row = std::clamp((face.height - v.camera.centre.z()) / face.sv - 0.5, 0.0, face.rows - 1.0);
     for (int end = 0; end < 2; ++end) {
@@ -44,7 +30,7 @@ FaceCornerLines findCornerLines(const std::vector<FaceView>& views, const WallFa
       ++out.sightings;
       auto found = lines_of.find(v.frame);
       if (found == lines_of.end())
-        found = lines_of.emplace(v.frame, imaging::findVerticalLines(grey(*frames[size_t(v.frame)].frame.image))).first;
+        found = lines_of.emplace(v.frame, imaging::findVerticalLines(imaging::grayFromRgb(*frames[size_t(v.frame)].frame.image))).first;
       const imaging::VerticalLine* best = nullptr;
       for (const auto& l : found->second)
         if (std::abs(l.x - x) <= tolerance_px && (!best || std::abs(l.x - x) < std::abs(best->x - x))) best = &l;

@@ -233,12 +233,13 @@ std::optional<FaceTexture> textureWallFace(const modeling::FloorPlan& plan, int 
     if (auto v = viewOfFace(face, plan, frames[k], int(k), options)) views.push_back(std::move(*v));
   if (views.empty()) return std::nullopt;
   FaceTexture out;
+  LinesOfFrame lines_of;  // each image's vertical lines, for both corner searches
   std::vector<Eigen::Vector2d> offsets(views.size(), Eigen::Vector2d::Zero());
   if (options.align_images) {
     // The corner lines of the views as the poses put them: where each image lies along the wall.
     std::vector<CornerLine> anchors;
     if (options.find_corner_lines && options.anchor_corners)
-      anchors = findCornerLines(views, face, frames, options.corner_tolerance_px).lines;
+      anchors = findCornerLines(views, face, frames, options.corner_tolerance_px, lines_of).lines;
     const ViewAlignment alignment = alignViews(plan, face, views, frames, options, anchors);
     if (alignment.moved_views > 0) {
       offsets = alignment.offsets;
@@ -248,7 +249,8 @@ std::optional<FaceTexture> textureWallFace(const modeling::FloorPlan& plan, int 
     }
   }
   if (options.find_corner_lines) {
-    FaceCornerLines corners = findCornerLines(views, face, frames, options.corner_tolerance_px);
+    // The same images' lines, now with the views where the refinement put them.
+    FaceCornerLines corners = findCornerLines(views, face, frames, options.corner_tolerance_px, lines_of);
     out.corner_lines = std::move(corners.lines);
     out.corner_sightings = corners.sightings;
   }

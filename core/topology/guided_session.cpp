@@ -13,26 +13,27 @@ void GuidedSession::onPose(sensors::Timestamp t, const geometry::Pose2& odometry
 
 int GuidedSession::createNodeHere(sensors::Timestamp t, const Eigen::Vector2d& curator_in_base,
                                   const std::string& label, NodeCategory category,
-                                  const std::string& notes) {
+                                  const std::string& notes, const HybridMap::PoseAt& trajectory) {
   return createUserNode(t, geometry::Pose2(curator_in_base.x(), curator_in_base.y(), 0.0), label,
-                        category, notes);
+                        category, notes, trajectory);
 }
 
 int GuidedSession::createNodeThere(sensors::Timestamp t, const std::string& label,
-                                   NodeCategory category, const std::string& notes) {
-  return createUserNode(t, geometry::Pose2(), label, category, notes);
+                                   NodeCategory category, const std::string& notes,
+                                   const HybridMap::PoseAt& trajectory) {
+  return createUserNode(t, geometry::Pose2(), label, category, notes, trajectory);
 }
 
 int GuidedSession::createUserNode(sensors::Timestamp t, const geometry::Pose2& offset,
                                   const std::string& label, NodeCategory category,
-                                  const std::string& notes) {
+                                  const std::string& notes, const HybridMap::PoseAt& trajectory) {
   if (!active_ || !last_pose_) return 0;
   const DumpPoint here = recorder_.dumpNow(t, *last_pose_, last_anchor_);
   // R-nodes on the path since the previous U-node (none before the first one).
   if (last_node_dump_ >= 0) {
     const auto& all = recorder_.dumps();
     std::vector<DumpPoint> path(all.begin() + last_node_dump_, all.begin() + here.index + 1);
-    if (pose_at_) resolveMapPoses(path, pose_at_);
+    if (trajectory) resolveMapPoses(path, trajectory);
     for (int k : placeRobotNodes(path, r_options_)) {
       Node r;
       r.type = NodeType::Robot;

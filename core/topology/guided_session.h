@@ -22,16 +22,15 @@ class GuidedSession {
   /// trajectory: dumps are taken from here.
   void onPose(sensors::Timestamp t, const geometry::Pose2& odometry_pose, const Anchor& anchor = {});
 
-  /// The SLAM trajectory, by anchor key, for placing R-nodes: turns are judged on it (empty:
-  /// on odometry). Called when a U-node is made.
-  void setTrajectory(HybridMap::PoseAt pose_at) { pose_at_ = std::move(pose_at); }
-
   /// A U-node at the curator's position, seen from the robot (base frame, m). Returns its id.
+  /// `trajectory` (the SLAM trajectory by anchor key; empty: none yet) is where the R-nodes
+  /// placed on the path since the previous node judge its turns; without it, odometry.
   int createNodeHere(sensors::Timestamp t, const Eigen::Vector2d& curator_in_base,
-                     const std::string& label, NodeCategory category, const std::string& notes = {});
+                     const std::string& label, NodeCategory category, const std::string& notes = {},
+                     const HybridMap::PoseAt& trajectory = {});
   /// A U-node at the robot's own position. Returns its id.
   int createNodeThere(sensors::Timestamp t, const std::string& label, NodeCategory category,
-                      const std::string& notes = {});
+                      const std::string& notes = {}, const HybridMap::PoseAt& trajectory = {});
   /// Ends the guidance: no more dumps or nodes (the map stays for review).
   void quit() { active_ = false; }
   /// While the robot looks around at a node it is not on its way: no dumps (a turn in place
@@ -45,7 +44,7 @@ class GuidedSession {
 
  private:
   int createUserNode(sensors::Timestamp t, const geometry::Pose2& offset, const std::string& label,
-                     NodeCategory category, const std::string& notes);
+                     NodeCategory category, const std::string& notes, const HybridMap::PoseAt& trajectory);
 
   DumpRecorder recorder_;
   RNodeOptions r_options_;
@@ -57,7 +56,6 @@ class GuidedSession {
   sensors::Timestamp last_time_ = 0.0;
   int last_node_dump_ = -1;  ///< dump index of the newest U-node (-1: none yet)
   int r_nodes_made_ = 0;
-  HybridMap::PoseAt pose_at_;
 };
 
 }  // namespace cicerone::topology

@@ -73,6 +73,14 @@ sim::SimulatorOptions testOptions() {
   return o;
 }
 
+/// Runs the simulator at `speed` with FOLLOW on, until the robot follows the curator.
+bool startFollowing(app::MainWindow& w, double speed) {
+  w.setSpeed(speed);
+  w.startSession();
+  w.setFollowEngaged(true);
+  return waitFor([&] { return w.session().followStatus().state == people::FollowState::Following; }, 8000);
+}
+
 }  // namespace
 
 void MainWindowTest::allViewsShowTheSimulator() {
@@ -237,10 +245,7 @@ void MainWindowTest::guidedTourLeavesLabelledNodesOnTheMap() {
   QVERIFY(QTest::qWaitForWindowActive(&w));
   sim::SimulatorOptions options = testOptions();
   QVERIFY(w.openSimulator("museum", options));
-  w.setSpeed(2.0);
-  w.startSession();
-  w.setFollowEngaged(true);
-  QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Following; }, 8000));
+  QVERIFY(startFollowing(w, 2.0));
   QTest::qWait(1500);
   const auto at_here = w.session().latestSnapshot();
   w.createNode(true, "Entrance hall", topology::NodeCategory::Room, "where the tour starts");
@@ -274,10 +279,7 @@ void MainWindowTest::curatorCorrectsNodesAndUndoes() {
   w.activateWindow();
   QVERIFY(QTest::qWaitForWindowActive(&w));
   QVERIFY(w.openSimulator("museum", testOptions()));
-  w.setSpeed(2.0);
-  w.startSession();
-  w.setFollowEngaged(true);
-  QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Following; }, 8000));
+  QVERIFY(startFollowing(w, 2.0));
   QTest::qWait(1500);
   auto shown = [&] { return w.session().topology(); };
   auto views_of = [&](const std::string& label) -> std::shared_ptr<const topology::NodeViews> {
@@ -370,10 +372,7 @@ void MainWindowTest::floorPlanFromTheMenuEditedIn2DFollowedIn3D() {
   w.activateWindow();
   QVERIFY(QTest::qWaitForWindowActive(&w));
   QVERIFY(w.openSimulator("museum", testOptions()));
-  w.setSpeed(4.0);
-  w.startSession();
-  w.setFollowEngaged(true);
-  QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Following; }, 8000));
+  QVERIFY(startFollowing(w, 4.0));
   // The robot follows the curator out of the entrance hall for a while.
   QTest::qWait(9000);
   w.session().setPaused(true);
@@ -527,10 +526,7 @@ void MainWindowTest::aRecordedSessionReopensWithItsMapAndUndoHistory() {
     w.activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(&w));
     QVERIFY(w.openSimulator("museum", testOptions(), path));
-    w.setSpeed(2.0);
-    w.startSession();
-    w.setFollowEngaged(true);
-    QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Following; }, 8000));
+    QVERIFY(startFollowing(w, 2.0));
     QTest::qWait(1000);
     w.createNode(false, "Entrance", topology::NodeCategory::Room);
     auto shown = [&] { return w.session().topology(); };
@@ -609,10 +605,7 @@ void MainWindowTest::texturedWallShowsInTheMosaicPanel() {
   w.activateWindow();
   QVERIFY(QTest::qWaitForWindowActive(&w));
   QVERIFY(w.openSimulator("museum", testOptions(), path));
-  w.setSpeed(4.0);
-  w.startSession();
-  w.setFollowEngaged(true);
-  QVERIFY(waitFor([&] { return w.session().followStatus().state == people::FollowState::Following; }, 8000));
+  QVERIFY(startFollowing(w, 4.0));
   QTest::qWait(9000);
   w.session().setPaused(true);
   QSignalSpy planned(w.floorPlan(), &app::FloorPlanController::extractionFinished);

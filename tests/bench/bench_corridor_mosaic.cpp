@@ -15,6 +15,7 @@
 
 #include "core/geometry/pose3.h"
 #include "core/imaging/corner_projection.h"
+#include "core/imaging/gray_from_rgb.h"
 #include "core/imaging/harris_ncc_matcher.h"
 #include "core/imaging/image_mosaic.h"
 #include "core/imaging/sequence_registration.h"
@@ -36,16 +37,6 @@ struct Frame {
   double fx = 0.0;
   Eigen::Isometry3d T_map_camera = Eigen::Isometry3d::Identity();  // from the true pose
 };
-
-imaging::GrayImage toGray(const sensors::RgbImage& rgb) {
-  imaging::GrayImage g{rgb.width, rgb.height, {}};
-  g.pixels.resize(std::size_t(rgb.width) * std::size_t(rgb.height));
-  for (std::size_t i = 0; i < g.pixels.size(); ++i) {
-    const std::uint8_t* p = &rgb.pixels[3 * i];
-    g.pixels[i] = std::uint8_t((299 * p[0] + 587 * p[1] + 114 * p[2] + 500) / 1000);
-  }
-  return g;
-}
 
 // The robot's distance to the wall on its right: the lidar's beams within 2° of -90°.
 double rightWallDistance(const sensors::LaserScan& scan) {
@@ -89,7 +80,7 @@ std::vector<Frame> driveAlongTheCorridor(double& wallDistance, double& simSecond
       } else if (const auto* f = std::get_if<sensors::CameraFrame>(&m)) {
         if (!f->image || !haveOdometry) continue;
         Frame frame;
-        frame.gray = toGray(*f->image);
+        frame.gray = imaging::grayFromRgb(*f->image);
         frame.rgb = {f->image->width, f->image->height, f->image->pixels};
         frame.odometryTravel =
             travelled + odometry.linear_velocity * (f->timestamp - odometry.timestamp);

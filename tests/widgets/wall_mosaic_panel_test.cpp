@@ -76,7 +76,8 @@ void moveTo(QWidget* w, QPointF at) {
 class WallMosaicPanelTest : public QObject {
   Q_OBJECT
 
-  std::unique_ptr<WallMosaicPanel> shown() {
+  /// The panel on screen with wall 7's faces (and wall 8's left face), showing wall 7's `side`.
+  std::unique_ptr<WallMosaicPanel> shown(FaceSide side = FaceSide::Right) {
     auto panel = std::make_unique<WallMosaicPanel>();
     panel->resize(900, 560);
     panel->setTextures(std::make_shared<std::vector<FaceTexture>>(
@@ -84,15 +85,15 @@ class WallMosaicPanelTest : public QObject {
     panel->show();
     panel->activateWindow();
     [&] { QVERIFY(QTest::qWaitForWindowExposed(panel.get())); }();
+    panel->setWall(7);
+    panel->setSide(side);
+    QCoreApplication::processEvents();
     return panel;
   }
 
  private slots:
   void drawsTheTextureAndWhatIsMissing() {
     auto panel = shown();
-    panel->setWall(7);
-    panel->setSide(FaceSide::Right);
-    QCoreApplication::processEvents();
     WallMosaicView* view = panel->view();
     const QImage image = view->grab().toImage();
     QVERIFY(near(pixel(image, view->toWidget(0.5, 0.3)), kRed));
@@ -105,9 +106,6 @@ class WallMosaicPanelTest : public QObject {
 
   void drawsOutlinesAndCornerLinesWhereTheFaceSays() {
     auto panel = shown();
-    panel->setWall(7);
-    panel->setSide(FaceSide::Right);
-    QCoreApplication::processEvents();
     WallMosaicView* view = panel->view();
     QImage image = view->grab().toImage();
     QVERIFY(colourNear(image, view->toWidget(0.6, 0.1), WallMosaicView::outlineColour(0)));
@@ -122,10 +120,7 @@ class WallMosaicPanelTest : public QObject {
   }
 
   void leftFaceIsShownAsSeenFromItsSide() {
-    auto panel = shown();
-    panel->setWall(7);
-    panel->setSide(FaceSide::Left);
-    QCoreApplication::processEvents();
+    auto panel = shown(FaceSide::Left);
     WallMosaicView* view = panel->view();
     const QImage image = view->grab().toImage();
     const QPointF red = view->toWidget(0.5, 0.3);
@@ -139,8 +134,6 @@ class WallMosaicPanelTest : public QObject {
 
   void summaryTellsWhatWasDone() {
     auto panel = shown();
-    panel->setWall(7);
-    panel->setSide(FaceSide::Right);
     const QString s = panel->summary();
     QVERIFY2(s.contains("Wall 7, right face: direct, 1 image"), qPrintable(s));
     QVERIFY2(s.contains("87.5 % of the 1.8 m² seen textured"), qPrintable(s));
@@ -160,9 +153,6 @@ class WallMosaicPanelTest : public QObject {
 
   void hoverNamesThePlaceAndTheImages() {
     auto panel = shown();
-    panel->setWall(7);
-    panel->setSide(FaceSide::Right);
-    QCoreApplication::processEvents();
     WallMosaicView* view = panel->view();
     moveTo(view, view->toWidget(0.5, 0.5));
     const QString inside = panel->findChild<QLabel*>("mosaicHover")->text();
@@ -174,8 +164,6 @@ class WallMosaicPanelTest : public QObject {
 
   void wheelZoomsAroundTheCursor() {
     auto panel = shown();
-    panel->setWall(7);
-    QCoreApplication::processEvents();
     WallMosaicView* view = panel->view();
     const QPointF at = view->toWidget(0.8, 0.4);
     QWheelEvent wheel(at, view->mapToGlobal(at), {}, {0, 240}, Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase,

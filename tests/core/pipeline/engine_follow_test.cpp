@@ -43,17 +43,23 @@ void stepWith(pipeline::Engine& engine, double& t, bool person) {
   engine.flush();
 }
 
+/// Starts the engine with FOLLOW on and the walker in front for 3 s; returns the time.
+double startFollowingAWalker(pipeline::Engine& engine) {
+  engine.start();
+  engine.setFollow(true);
+  double t = 0.0;
+  while (t < 3.0) stepWith(engine, t, true);
+  return t;
+}
+
 }  // namespace
 
 TEST(EngineFollow, FollowsAWalkerThenStopsWithinAFewTenthsWhenSheIsLost) {
   pipeline::Engine engine;
   Recorder rec;
   rec.listenTo(engine);
-  engine.start();
-  engine.setFollow(true);
-  double t = 0.0;
+  double t = startFollowingAWalker(engine);
   auto step = [&](bool person) { stepWith(engine, t, person); };
-  while (t < 3.0) step(true);
   EXPECT_EQ(engine.followStatus().state, people::FollowState::Following);
   EXPECT_GT(rec.last().linear, 0.2);
   ASSERT_GT(engine.followStatus().target_id, 0);
@@ -88,10 +94,7 @@ TEST(EngineFollow, WatchdogStopsTheBaseWhenTheSourceGoesQuiet) {
   pipeline::Engine engine;
   Recorder rec;
   rec.listenTo(engine);
-  engine.start();
-  engine.setFollow(true);
-  double t = 0.0;
-  while (t < 3.0) stepWith(engine, t, true);
+  startFollowingAWalker(engine);
   ASSERT_GT(rec.last().linear, 0.0);
   std::this_thread::sleep_for(std::chrono::milliseconds(800));  // the link is dead
   EXPECT_EQ(rec.last().linear, 0.0);
@@ -104,10 +107,7 @@ TEST(EngineFollow, QuitEndsTheGuidanceAndTheFollowing) {
   pipeline::Engine engine;
   Recorder rec;
   rec.listenTo(engine);
-  engine.start();
-  engine.setFollow(true);
-  double t = 0.0;
-  while (t < 3.0) stepWith(engine, t, true);
+  double t = startFollowingAWalker(engine);
   ASSERT_EQ(engine.followStatus().state, people::FollowState::Following);
   ASSERT_GT(rec.last().linear, 0.2);
   engine.quitGuidance();

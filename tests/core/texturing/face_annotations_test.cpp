@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "core/texturing/texture_plan.h"
 #include "tests/core/texturing/synthetic_walls.h"
@@ -35,14 +36,22 @@ std::vector<PatternedWall> corner(double grey_along, double grey_across) {
           {wall(2, {0.0, 2.0}, {0.0, -2.0}, kHeight), [=](double, double) { return grey_across; }}};
 }
 
+/// The left face of the long wall, textured from one image the robot took at x (heading +x,
+/// the camera looking at the wall 2 m away), posed as if it had been at `believed_x`.
+std::optional<FaceTexture> faceSeenFrom(const std::vector<PatternedWall>& walls, double x, double believed_x,
+                                        int subsamples = 4) {
+  PosedFrame frame = render(walls, geometry::Pose2(x, 0.0, 0.0), 1.0, subsamples);
+  frame.T_map_base = geometry::Pose2(believed_x, 0.0, 0.0);
+  return textureFace(planOf(walls), 1, FaceSide::Left, {frame});
+}
+
 }  // namespace
 
 // The side camera 2 m from the wall (f = 500, 640 x 480, 1.2 m up) covers 2 * 320 / 500 * 2 m
 // along it and 2 * 240 / 500 * 2 m up, centred where it looks.
 TEST(FaceAnnotations, ImageOutlineIsTheFrustumOnTheWall) {
   const auto walls = corner(120.0, 200.0);
-  const PosedFrame frame = render(walls, geometry::Pose2(3.0, 0.0, 0.0), 1.0, 1);
-  const auto face = textureFace(planOf(walls), 1, FaceSide::Left, {frame});
+  const auto face = faceSeenFrom(walls, 3.0, 3.0, 1);
   ASSERT_TRUE(face);
   ASSERT_EQ(face->outlines.size(), 1u);
   EXPECT_EQ(face->outlines[0].frame, 0);
@@ -55,8 +64,7 @@ TEST(FaceAnnotations, ImageOutlineIsTheFrustumOnTheWall) {
 
 TEST(FaceAnnotations, OutlineStopsAtTheEndOfTheWall) {
   const auto walls = corner(120.0, 200.0);
-  const PosedFrame frame = render(walls, geometry::Pose2(0.5, 0.0, 0.0), 1.0, 1);
-  const auto face = textureFace(planOf(walls), 1, FaceSide::Left, {frame});
+  const auto face = faceSeenFrom(walls, 0.5, 0.5, 1);
   ASSERT_TRUE(face);
   const Box b = bounds(face->outlines.at(0).polygon);
   EXPECT_NEAR(b.u0, 0.0, 1e-9);
@@ -66,8 +74,7 @@ TEST(FaceAnnotations, OutlineStopsAtTheEndOfTheWall) {
 // The corner is 1 m behind the camera along the wall: column 319.5 + 500 * 1 / 2 = 569.5.
 TEST(FaceAnnotations, CornerLineLandsOnTheFaceEndWithTheTruePose) {
   const auto walls = corner(120.0, 200.0);
-  const PosedFrame frame = render(walls, geometry::Pose2(1.0, 0.0, 0.0));
-  const auto face = textureFace(planOf(walls), 1, FaceSide::Left, {frame});
+  const auto face = faceSeenFrom(walls, 1.0, 1.0);
   ASSERT_TRUE(face);
   EXPECT_EQ(face->corner_sightings, 1);
   ASSERT_EQ(face->corner_lines.size(), 1u);
@@ -82,9 +89,7 @@ TEST(FaceAnnotations, CornerLineLandsOnTheFaceEndWithTheTruePose) {
 // the wall: the painted corner lands 3 cm into the face, which is the pose error there.
 TEST(FaceAnnotations, CornerLineMeasuresThePoseErrorAlongTheWall) {
   const auto walls = corner(120.0, 200.0);
-  PosedFrame frame = render(walls, geometry::Pose2(1.0, 0.0, 0.0));
-  frame.T_map_base = geometry::Pose2(1.03, 0.0, 0.0);
-  const auto face = textureFace(planOf(walls), 1, FaceSide::Left, {frame});
+  const auto face = faceSeenFrom(walls, 1.0, 1.03);
   ASSERT_TRUE(face);
   ASSERT_EQ(face->corner_lines.size(), 1u);
   EXPECT_NEAR(face->corner_lines[0].predicted_px, 319.5 + 500.0 * 1.03 / 2.0, 1e-6);
@@ -93,8 +98,7 @@ TEST(FaceAnnotations, CornerLineMeasuresThePoseErrorAlongTheWall) {
 
 TEST(FaceAnnotations, CornerWithoutAnEdgeIsSightedButHasNoLine) {
   const auto walls = corner(150.0, 150.0);
-  const PosedFrame frame = render(walls, geometry::Pose2(1.0, 0.0, 0.0), 1.0, 1);
-  const auto face = textureFace(planOf(walls), 1, FaceSide::Left, {frame});
+  const auto face = faceSeenFrom(walls, 1.0, 1.0, 1);
   ASSERT_TRUE(face);
   EXPECT_EQ(face->corner_sightings, 1);
   EXPECT_TRUE(face->corner_lines.empty());
@@ -102,8 +106,7 @@ TEST(FaceAnnotations, CornerWithoutAnEdgeIsSightedButHasNoLine) {
 
 TEST(FaceAnnotations, ImageAwayFromTheEndsSightsNoCorner) {
   const auto walls = corner(120.0, 200.0);
-  const PosedFrame frame = render(walls, geometry::Pose2(3.0, 0.0, 0.0), 1.0, 1);
-  const auto face = textureFace(planOf(walls), 1, FaceSide::Left, {frame});
+  const auto face = faceSeenFrom(walls, 3.0, 3.0, 1);
   ASSERT_TRUE(face);
   EXPECT_EQ(face->corner_sightings, 0);
   EXPECT_TRUE(face->corner_lines.empty());
