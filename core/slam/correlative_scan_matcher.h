@@ -1,5 +1,6 @@
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "core/slam/scan_match.h"
@@ -10,7 +11,8 @@ namespace cicerone::slam {
 /// Exhaustive correlative search in a small window around a predicted pose (Olson 2009): every
 /// rotation step and every cell offset is scored by the mean grid probability at the points,
 /// weighted towards the prediction. Coarse-to-fine in angle: first a step of a few cells at the
-/// farthest point, then one-cell steps around the best coarse angle.
+/// farthest point, then one-cell steps around the best coarse angle. The best angle is then
+/// refined between its two neighbours by a parabola through their scores.
 class CorrelativeScanMatcher {
  public:
   explicit CorrelativeScanMatcher(const CorrelativeMatcherOptions& options);
@@ -21,10 +23,12 @@ class CorrelativeScanMatcher {
                   const ProbabilityGrid& grid, const std::vector<float>& weights = {}) const;
 
  private:
-  /// Best offset over all angles in `angles` (relative to initial).
+  /// Best offset over all angles in `angles` (relative to initial); appends each angle's best
+  /// score to `scores` as (angle, score).
   void search(const geometry::Pose2& initial, const std::vector<Eigen::Vector2f>& points,
               const ProbabilityGrid& grid, const std::vector<float>& weights,
-              const std::vector<double>& angles, ScanMatch& best) const;
+              const std::vector<double>& angles, ScanMatch& best,
+              std::vector<std::pair<double, double>>& scores) const;
 
   CorrelativeMatcherOptions options_;
 };

@@ -72,7 +72,10 @@ struct CeresMatcherOptions {
   /// uniform weight of 10 did as well there but cost Intel 0.0195 m and ACES 0.0419 m.
   double degenerate_translation_weight = 10.0;
   double degenerate_ratio = 0.1;
-  double rotation_weight = 4.0;      ///< pull towards the correlative estimate
+  /// Pull towards the correlative estimate's heading (which is interpolated between its angle
+  /// steps, so that it does not keep the odometry's heading error). Weaker than about 4, the
+  /// one-scan first submap's sampling pattern wins again (SlamStraightStart).
+  double rotation_weight = 4.0;
   int max_iterations = 20;
   /// A never-seen cell counts as the freest cell seen in the grid, and at least this. Then the
   /// unseen side of a wall seen from one side only is as unattractive as its free side, so the

@@ -64,6 +64,27 @@ TEST(ScanMatcher, CorrelativeThenCeresRecoverKnownOffset) {
   EXPECT_GT(scoreScan(f.grid(), fine, f.points), scoreScan(f.grid(), initial, f.points));
 }
 
+// The search angles are a lattice through the prediction, one step apart. Without refinement
+// the heading found depends on where that lattice falls: a prediction a fraction of a step off
+// comes back a fraction of a step off (the odometry's heading error is kept). Interpolated
+// between its neighbours, the best angle hardly depends on the prediction.
+TEST(ScanMatcher, CorrelativeHeadingDoesNotDependOnWhereItsAngleStepsFall) {
+  Fixture f;
+  const double step = angularSearchStep(f.grid().resolution(), f.points);
+  CorrelativeScanMatcher correlative(CorrelativeMatcherOptions{});
+  double lowest = 1.0, highest = -1.0;
+  for (double fraction : {-0.4, -0.2, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}) {
+    const Pose2 initial(f.truth.x(), f.truth.y(), f.truth.theta() + fraction * step);
+    const ScanMatch m = correlative.match(initial, f.points, f.grid());
+    const double error = geometry::angleDiff(m.pose.theta(), f.truth.theta()) / step;
+    EXPECT_LT(std::abs(error), 0.5) << "prediction " << fraction << " steps off";
+    lowest = std::min(lowest, error);
+    highest = std::max(highest, error);
+  }
+  EXPECT_LT(highest - lowest, 0.4) << "headings found, in steps of " << step << " rad: " << lowest
+                                   << " to " << highest;
+}
+
 TEST(ScanMatcher, CeresAloneConvergesFromASmallOffset) {
   Fixture f;
   const Pose2 initial(f.truth.x() - 0.03, f.truth.y() + 0.02, f.truth.theta() - 0.01);
