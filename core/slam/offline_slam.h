@@ -42,7 +42,13 @@ OfflineSlamResult runOfflineSlam(const std::vector<sensors::Message>& messages,
                                  const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 /// Re-inserts every node's scan at its global pose into one grid: the final map.
-ProbabilityGrid renderMap(const PoseGraph& graph, const GridOptions& options);
+ProbabilityGrid renderMap(const PoseGraph& graph, const GridOptions& options,
+                          const geometry::Pose2& T_out_map = {});
+
+/// Where the first node's scan fits best in the finished `map` (its pose in the map frame); its
+/// optimised pose when the fit moves it implausibly far (more than 0.15 m or 1.1°).
+geometry::Pose2 reanchorOnFirstNode(const PoseGraph& graph, const ProbabilityGrid& map,
+                                    const SlamOptions& options);
 
 /// "timestamp x y theta" per line, timestamps with 6 decimals.
 Status writeTrajectory(const std::vector<TrajectoryPose>& trajectory, const std::string& path);

@@ -9,6 +9,7 @@
 #include "core/geometry/segment.h"
 #include "core/slam/live_slam.h"
 #include "core/slam/map_compositor.h"
+#include "core/slam/offline_slam.h"
 #include "core/sim/simulator.h"
 
 using namespace cicerone;
@@ -36,7 +37,10 @@ double distanceToWalls(const sim::World& world, const Eigen::Vector2d& p) {
 //   was built from odometry poses, whose heading wanders 0.5 deg per scan in this simulator).
 // - Translation: along the corridor's axis only the far end wall and the door jambs constrain
 //   the pose, each seen in 5 cm cells, so about half a cell of offset (2.5 cm along, 2 cm
-//   across) is fixed in the first metre and kept. Mean 5 cm, max 8 cm.
+//   across) is fixed in the first metre and kept. Mean 5 cm, max 8 cm. Every wall of the museum
+//   lies on a cell edge of the first submap, the worst case (docs/slam.md, session 8).
+// - Offline, the map frame is re-anchored on the first scan (0.015 m mean): at most 0.6 times
+//   the live error.
 // - Walls: 90 %. The rest are real returns that are not walls (obstacles, people who stood
 //   still) and the cells at the far end seen at grazing angles.
 void driveTheCorridorAndCompareWithTheTruth(const sim::LidarModel& lidar) {
@@ -52,7 +56,8 @@ void driveTheCorridorAndCompareWithTheTruth(const sim::LidarModel& lidar) {
   // Along the corridor, turn round in place, and back.
   const std::vector<Leg> legs{{1.0, 0.0, 0.0}, {24.0, 0.4, 0.0}, {4.5, 0.0, 0.7}, {24.0, 0.4, 0.0}};
   const geometry::Pose2 start = world->robot_start;
-  std::vector<sensors::Message> out;
+  std::vector<sensors::Message> out, scans_recorded;
+  std::vector<geometry::Pose2> truth_at_scan;
   double t_end = 0.0;
   double sum_error = 0.0, max_error = 0.0, max_heading_error = 0.0, farthest = 0.0;
   int scans = 0;
@@ -66,6 +71,8 @@ void driveTheCorridorAndCompareWithTheTruth(const sim::LidarModel& lidar) {
         const auto* scan = std::get_if<sensors::LaserScan>(&m);
         if (!scan) continue;
         slam.addScan(*scan);
+        scans_recorded.push_back(*scan);
+        truth_at_scan.push_back(start.between(simulator.groundTruth().robot));
         if (scans++ % 10 != 0) continue;
         slam.publishPending();  // views are throttled in wall time, and this runs far faster
         const auto view = slam.view();
@@ -115,6 +122,20 @@ void driveTheCorridorAndCompareWithTheTruth(const sim::LidarModel& lidar) {
   std::printf("museum corridor, %s (%.1f m out and back): mean error %.3f m, max %.3f m, heading max %.2f deg, %d of %d wall "
               "cells on true walls\n", lidar.name.c_str(), farthest, mean_error, max_error, geometry::radToDeg(max_heading_error),
               on_wall, walls);
+
+  // Offline over the same scans: the map frame is re-anchored on the first scan matched
+  // against the finished map, which undoes the half cell the young first submap fixed.
+  const auto offline = slam::runOfflineSlam(scans_recorded, slam::SlamOptions{});
+  ASSERT_EQ(offline.trajectory.size(), truth_at_scan.size());
+  double offline_sum = 0.0, offline_max = 0.0;
+  for (size_t i = 0; i < truth_at_scan.size(); ++i) {
+    const double e = offline.trajectory[i].pose.distanceTo(truth_at_scan[i]);
+    offline_sum += e;
+    offline_max = std::max(offline_max, e);
+  }
+  const double offline_mean = offline_sum / double(truth_at_scan.size());
+  std::printf("  offline, re-anchored on the first scan: mean error %.3f m, max %.3f m\n", offline_mean, offline_max);
+  EXPECT_LT(offline_mean, 0.6 * mean_error) << "offline mean trajectory error";
 }
 
 TEST(MuseumSlam, TrajectoryAndWallsMatchTheSimulatorsTruth) {
