@@ -32,6 +32,8 @@ std::string OfflineSlamReport::toString() const {
     << ", too close " << local.input.too_close << ", NaN " << local.input.not_a_number << '\n'
     << "bad scans: empty " << local.empty_scans << ", timestamp backwards " << local.time_backwards
     << ", odometry jumps " << local.odometry_jumps << '\n'
+    << "map frame re-anchored on the first scan by " << 1e3 * reanchor.x() << ", "
+    << 1e3 * reanchor.y() << " mm, " << reanchor.theta() * 180.0 / M_PI << " deg\n"
     << "log: " << log_seconds << " s, wall: " << wall_seconds << " s, real-time factor "
     << realTimeFactor() << ", local SLAM " << (scans ? 1e3 * local_seconds / double(scans) : 0.0)
     << " ms/scan\n";
@@ -75,8 +77,8 @@ OfflineSlamResult runOfflineSlam(const std::vector<sensors::Message>& messages,
   // walls around it were placed by the scans matched against the young first submap, which can
   // all lean the same way (docs/slam.md, session 8: 0.2° and half a cell in the museum). The
   // first scan, matched against the finished map, says where the start really lies in it.
-  const geometry::Pose2 T_fixed_map =
-      reanchorOnFirstNode(graph, renderMap(graph, options.grid), options).inverse();
+  result.report.reanchor = reanchorOnFirstNode(graph, renderMap(graph, options.grid), options);
+  const geometry::Pose2 T_fixed_map = result.report.reanchor.inverse();
   for (std::size_t k = 0; k < result.trajectory.size(); ++k) {
     const int n = anchor[k];
     result.trajectory[k].pose =

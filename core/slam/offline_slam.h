@@ -24,6 +24,9 @@ struct OfflineSlamReport {
   double log_seconds = 0.0;   ///< last minus first scan time
   double wall_seconds = 0.0;
   double local_seconds = 0.0; ///< time spent in local SLAM (matching and insertion)
+  /// The first node's pose in the optimised map, where its scan fits best: the map frame was
+  /// moved by its inverse (identity when the fit was implausible or there was no node).
+  geometry::Pose2 reanchor;
   double realTimeFactor() const { return wall_seconds > 0 ? log_seconds / wall_seconds : 0.0; }
   std::string toString() const;
 };
