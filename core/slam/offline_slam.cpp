@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/geometry/angle.h"
 #include "core/slam/ceres_scan_matcher.h"
 #include "core/slam/range_data_inserter.h"
 #include "core/slam/scan_filter.h"
@@ -33,7 +34,7 @@ std::string OfflineSlamReport::toString() const {
     << "bad scans: empty " << local.empty_scans << ", timestamp backwards " << local.time_backwards
     << ", odometry jumps " << local.odometry_jumps << '\n'
     << "map frame re-anchored on the first scan by " << 1e3 * reanchor.x() << ", "
-    << 1e3 * reanchor.y() << " mm, " << reanchor.theta() * 180.0 / M_PI << " deg\n"
+    << 1e3 * reanchor.y() << " mm, " << geometry::radToDeg(reanchor.theta()) << " deg\n"
     << "log: " << log_seconds << " s, wall: " << wall_seconds << " s, real-time factor "
     << realTimeFactor() << ", local SLAM " << (scans ? 1e3 * local_seconds / double(scans) : 0.0)
     << " ms/scan\n";
