@@ -1,5 +1,7 @@
 #include "core/slam/ceres_scan_matcher.h"
 
+#include "core/slam/scan_geometry.h"
+
 #include <ceres/ceres.h>
 #include <ceres/cubic_interpolation.h>
 
@@ -140,7 +142,13 @@ geometry::Pose2 CeresScanMatcher::match(const geometry::Pose2& prior,
                             std::max(options_.unknown_probability, grid.lowestProbability())),
       int(points.size()));
   problem.AddResidualBlock(occupied, nullptr, pose);
-  const Eigen::Matrix2d sqrt_weight = translationPriorWeight(*occupied, pose);
+  const Eigen::Matrix2d sqrt_weight =
+      options_.geometric_degeneracy
+          ? degeneracyAwareWeight(
+                rotateMatrix(translationInformation(points, weights), initial.theta()),
+                options_.translation_weight, options_.degenerate_translation_weight,
+                options_.degenerate_ratio)
+          : translationPriorWeight(*occupied, pose);
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TranslationDeltaCost, 2, 3>(
                                new TranslationDeltaCost{sqrt_weight, prior.x(), prior.y()}),
                            nullptr, pose);

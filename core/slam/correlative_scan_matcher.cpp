@@ -1,5 +1,7 @@
 #include "core/slam/correlative_scan_matcher.h"
 
+#include "core/slam/scan_geometry.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -24,18 +26,23 @@ ScanMatch CorrelativeScanMatcher::match(const geometry::Pose2& initial,
   if (w.size() != points.size()) w.assign(points.size(), 1.0f);
   const double fine = angularSearchStep(grid.resolution(), points);
   const double coarse = kCoarseFactor * fine;
+  // In the grid frame: the prediction's heading turns the scan's shape.
+  const Eigen::Matrix2d penalty = degeneracyAwareWeight(
+      rotateMatrix(translationInformation(points, w), initial.theta()),
+      options_.translation_delta_cost_weight, options_.degenerate_translation_delta_cost_weight,
+      options_.degenerate_ratio);
   std::vector<double> angles;
   std::vector<std::pair<double, double>> scores;
   const int n_coarse = int(std::ceil(options_.angular_window / coarse));
   for (int k = -n_coarse; k <= n_coarse; ++k) angles.push_back(k * coarse);
-  search(initial, points, grid, w, angles, best, scores);
+  search(initial, points, grid, w, penalty, angles, best, scores);
   if (best.score <= 0.0) return best;
   const double coarse_best = geometry::angleDiff(best.pose.theta(), initial.theta());
   angles.clear();
   for (int k = -kCoarseFactor + 1; k < kCoarseFactor; ++k) {
     if (k != 0) angles.push_back(coarse_best + k * fine);
   }
-  search(initial, points, grid, w, angles, best, scores);
+  search(initial, points, grid, w, penalty, angles, best, scores);
   // The angles are a lattice of one fine step around the prediction: where the score is flat
   // within a step the best angle stays at the prediction and keeps the odometry's heading error,
   // which the refinement's rotation prior would then hold. The parabola's vertex does not.
@@ -58,6 +65,7 @@ ScanMatch CorrelativeScanMatcher::match(const geometry::Pose2& initial,
 void CorrelativeScanMatcher::search(const geometry::Pose2& initial,
                                     const std::vector<Eigen::Vector2f>& points,
                                     const ProbabilityGrid& grid, const std::vector<float>& weights,
+                                    const Eigen::Matrix2d& penalty,
                                     const std::vector<double>& angles, ScanMatch& best,
                                     std::vector<std::pair<double, double>>& scores) const {
   const double res = grid.resolution();
@@ -88,9 +96,8 @@ void CorrelativeScanMatcher::search(const geometry::Pose2& initial,
                                    ? grid.probabilityAtOr(y * w + x, unknown)
                                    : unknown);
         }
-        const double d2 = (dx * dx + dy * dy) * res * res;
-        const double score = sum / weight_sum *
-                             std::exp(-(options_.translation_delta_cost_weight * d2 + angle_cost));
+        const Eigen::Vector2d d(dx * res, dy * res);
+        const double score = sum / weight_sum * std::exp(-(d.dot(penalty * d) + angle_cost));
         angle_best = std::max(angle_best, score);
         if (score > best.score) {
           best.score = score;

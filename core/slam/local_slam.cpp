@@ -43,6 +43,30 @@ bool LocalSlam::motionFilterAccepts(sensors::Timestamp time, const geometry::Pos
          std::abs(geometry::angleDiff(pose.theta(), last_insert_pose_.theta())) > o.max_angle;
 }
 
+void LocalSlam::ignoreLegs(const sensors::LaserScan& scan, const std::vector<int>& return_beams,
+                           const ProbabilityGrid* grid, const geometry::Pose2& predicted,
+                           std::vector<float>& weights) {
+  leg_detector_.detect(scan, legs_);
+  if (legs_.empty()) return;
+  leg_beams_.assign(scan.ranges.size(), 0);
+  const int n = int(scan.ranges.size());
+  for (const auto& leg : legs_) {
+    // A leg-shaped object the submap already holds as occupied stands still (a post, a table
+    // leg): it stays matched. A walking leg rarely hits the same cell twice.
+    if (grid) {
+      const Eigen::Vector2d at = predicted * (scan.T_base_laser * leg.position);
+      if (grid->probabilityOr(grid->cellIndex(at), 0.5f) >= 0.65f) continue;
+    }
+    // The edge beams of a leg graze it and land anywhere between it and the wall behind.
+    for (int b = std::max(0, leg.first_beam - 1); b <= std::min(n - 1, leg.last_beam + 1); ++b) {
+      leg_beams_[size_t(b)] = 1;
+    }
+  }
+  for (size_t i = 0; i < weights.size(); ++i) {
+    if (leg_beams_[size_t(return_beams[i])]) weights[i] = 0.0f;
+  }
+}
+
 LocalSlamResult LocalSlam::addScan(const sensors::LaserScan& scan) {
   ++stats_.scans;
   LocalSlamResult result;
@@ -50,7 +74,8 @@ LocalSlamResult LocalSlam::addScan(const sensors::LaserScan& scan) {
   const bool backwards = last_time_ && scan.timestamp < *last_time_;
   if (backwards) ++stats_.time_backwards;
 
-  RangeData data = filterScan(scan, options_.filter, stats_.input);
+  std::vector<int> return_beams;
+  RangeData data = filterScan(scan, options_.filter, stats_.input, &return_beams);
   // The weights come from the beam-order spacing of all returns, before any thinning.
   std::vector<float> weights = samplingWeights(data.returns, options_.filter.sampling_spacing);
   {
@@ -74,6 +99,9 @@ LocalSlamResult LocalSlam::addScan(const sensors::LaserScan& scan) {
   auto grid_submap = submaps_.matchingSubmap();
   if (grid_submap && grid_submap->numRangeData() < options_.submaps.min_range_data_for_matching) {
     grid_submap = nullptr;
+  }
+  if (options_.filter.ignore_legs_in_matching) {
+    ignoreLegs(scan, return_beams, grid_submap ? &grid_submap->grid() : nullptr, predicted, weights);
   }
   const bool enough_points = int(data.returns.size()) >= options_.filter.min_points;
   if (!enough_points) ++stats_.empty_scans;

@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/people/leg_detector.h"
 #include "core/sensors/laser_scan.h"
 #include "core/slam/active_submaps.h"
 #include "core/slam/ceres_scan_matcher.h"
@@ -51,11 +52,19 @@ class LocalSlam {
   /// The odometry prediction; `suspect` is set when the odometry step is implausible.
   geometry::Pose2 predict(const sensors::LaserScan& scan, bool& suspect);
   bool motionFilterAccepts(sensors::Timestamp time, const geometry::Pose2& pose) const;
+  /// Zero matching weight for the returns of leg-shaped intervals (and one beam either side)
+  /// that `grid` (if any) does not hold as occupied at the predicted pose.
+  void ignoreLegs(const sensors::LaserScan& scan, const std::vector<int>& return_beams,
+                  const ProbabilityGrid* grid, const geometry::Pose2& predicted,
+                  std::vector<float>& weights);
 
   SlamOptions options_;
   ActiveSubmaps submaps_;
   CorrelativeScanMatcher correlative_;
   CeresScanMatcher ceres_;
+  people::LegDetector leg_detector_;
+  std::vector<people::LegCandidate> legs_;  ///< reused
+  std::vector<char> leg_beams_;             ///< reused
   LocalSlamStats stats_;
   std::optional<sensors::Timestamp> last_time_;
   std::optional<geometry::Pose2> last_odometry_;

@@ -9,8 +9,9 @@
 namespace cicerone::slam {
 
 RangeData filterScan(const sensors::LaserScan& scan, const ScanFilterOptions& options,
-                     ScanInputStats& stats) {
+                     ScanInputStats& stats, std::vector<int>* return_beams) {
   RangeData out;
+  if (return_beams) return_beams->clear();
   out.origin = scan.T_base_laser.translation().cast<float>();
   const float min_range = std::max(scan.range_min, options.min_range);
   const float max_range = std::min(scan.range_max, options.max_range);
@@ -40,6 +41,7 @@ RangeData filterScan(const sensors::LaserScan& scan, const ScanFilterOptions& op
     } else {
       ++stats.returns;
       out.returns.push_back((scan.T_base_laser * (double(r) * dir)).cast<float>());
+      if (return_beams) return_beams->push_back(int(i));
     }
   }
   return out;

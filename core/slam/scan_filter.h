@@ -20,9 +20,9 @@ struct ScanInputStats {
 };
 
 /// Turns a scan into range data in the robot base frame (through T_base_laser) and counts
-/// what was wrong with it.
+/// what was wrong with it. `return_beams`, if given, gets each return's beam index.
 RangeData filterScan(const sensors::LaserScan& scan, const ScanFilterOptions& options,
-                     ScanInputStats& stats);
+                     ScanInputStats& stats, std::vector<int>* return_beams = nullptr);
 
 /// Keeps the first point in each square voxel of side `size` (so the result depends only on
 /// the input order, not on hashing).

@@ -16,6 +16,7 @@ void visitOptions(Options& o, Visit&& kv) {
   kv("filter.miss_ray_length", o.filter.miss_ray_length);
   kv("filter.min_points", o.filter.min_points);
   kv("filter.sampling_spacing", o.filter.sampling_spacing);
+  kv("filter.ignore_legs_in_matching", o.filter.ignore_legs_in_matching);
   kv("grid.resolution", o.grid.resolution);
   kv("grid.hit_probability", o.grid.hit_probability);
   kv("grid.miss_probability", o.grid.miss_probability);
@@ -29,11 +30,15 @@ void visitOptions(Options& o, Visit&& kv) {
   kv("correlative.angular_window", o.correlative.angular_window);
   kv("correlative.translation_delta_cost_weight", o.correlative.translation_delta_cost_weight);
   kv("correlative.rotation_delta_cost_weight", o.correlative.rotation_delta_cost_weight);
+  kv("correlative.degenerate_translation_delta_cost_weight",
+     o.correlative.degenerate_translation_delta_cost_weight);
+  kv("correlative.degenerate_ratio", o.correlative.degenerate_ratio);
   kv("correlative.unknown_probability", o.correlative.unknown_probability);
   kv("ceres.occupied_space_weight", o.ceres.occupied_space_weight);
   kv("ceres.translation_weight", o.ceres.translation_weight);
   kv("ceres.degenerate_translation_weight", o.ceres.degenerate_translation_weight);
   kv("ceres.degenerate_ratio", o.ceres.degenerate_ratio);
+  kv("ceres.geometric_degeneracy", o.ceres.geometric_degeneracy);
   kv("ceres.rotation_weight", o.ceres.rotation_weight);
   kv("ceres.max_iterations", o.ceres.max_iterations);
   kv("ceres.unknown_probability", o.ceres.unknown_probability);

@@ -17,6 +17,12 @@ struct ScanFilterOptions {
   /// m; in scan matching a return whose nearer neighbour (in beam order) is d > this away
   /// weighs sampling_spacing / d (0: all weigh 1). See samplingWeights() in scan_filter.h.
   float sampling_spacing = 0.1f;
+  /// Returns of leg-shaped scan intervals (people::LegDetector) that the submap does not hold
+  /// as occupied count nothing in matching. A person walking ahead is the strongest feature of
+  /// a corridor scan, and she moves: matched against where the submap saw her legs, the robot
+  /// lagged 4 cm behind her in 2 m (corridor world). Off by default: it cost the museum HAM
+  /// tour's live U-nodes 0.039 -> 0.082 m mean error (docs/slam.md, session 9).
+  bool ignore_legs_in_matching = false;
 };
 
 /// Log-odds occupancy update (probabilities are converted to log-odds internally).
@@ -54,6 +60,11 @@ struct CorrelativeMatcherOptions {
   /// (strong enough that along a featureless corridor the odometry decides)
   double translation_delta_cost_weight = 10.0;
   double rotation_delta_cost_weight = 1e-1;
+  /// ... and along a direction the scan's shape hardly constrains (a corridor's axis), up to
+  /// this: below degenerate_ratio of the best direction's information (translationInformation
+  /// in scan_geometry.h) the weight grows linearly towards it. 0: off.
+  double degenerate_translation_delta_cost_weight = 100.0;
+  double degenerate_ratio = 0.1;
   /// What a never-seen cell counts as. Neutral (0.5) ranks it between seen-free and seen-
   /// occupied: a young submap, or the unexplored end of a corridor, then neither repels nor
   /// attracts the points. (Loop closure, which needs real overlap, counts unknown as free.)
@@ -72,6 +83,12 @@ struct CeresMatcherOptions {
   /// uniform weight of 10 did as well there but cost Intel 0.0195 m and ACES 0.0419 m.
   double degenerate_translation_weight = 10.0;
   double degenerate_ratio = 0.1;
+  /// Where the information comes from: the scan's shape (surface normals, translationInformation
+  /// in scan_geometry.h), or else the grid's gradients at the points. On a wall sampled sparsely
+  /// at a grazing angle the gradients of isolated hit cells point along the wall, so a corridor
+  /// seemed constrained along its axis by them. Off by default: alone it did not help the
+  /// logs, and with the legs matched the corridor is not degenerate (docs/slam.md, session 9).
+  bool geometric_degeneracy = false;
   /// Pull towards the correlative estimate's heading (which is interpolated between its angle
   /// steps, so that it does not keep the odometry's heading error). Weaker than about 4, the
   /// one-scan first submap's sampling pattern wins again (SlamStraightStart).
