@@ -43,27 +43,40 @@ bool LocalSlam::motionFilterAccepts(sensors::Timestamp time, const geometry::Pos
          std::abs(geometry::angleDiff(pose.theta(), last_insert_pose_.theta())) > o.max_angle;
 }
 
-void LocalSlam::ignoreLegs(const sensors::LaserScan& scan, const std::vector<int>& return_beams,
-                           const ProbabilityGrid* grid, const geometry::Pose2& predicted,
-                           std::vector<float>& weights) {
+void LocalSlam::ignoreLegs(const sensors::LaserScan& scan, const RangeData& data,
+                           const std::vector<int>& return_beams, const ProbabilityGrid* grid,
+                           const geometry::Pose2& predicted, std::vector<float>& weights) {
   leg_detector_.detect(scan, legs_);
   if (legs_.empty()) return;
-  leg_beams_.assign(scan.ranges.size(), 0);
+  // Which candidate each beam belongs to; the edge beams of a leg graze it and land anywhere
+  // between it and the wall behind, so one beam either side counts too.
+  leg_beams_.assign(scan.ranges.size(), -1);
   const int n = int(scan.ranges.size());
-  for (const auto& leg : legs_) {
-    // A leg-shaped object the submap already holds as occupied stands still (a post, a table
-    // leg): it stays matched. A walking leg rarely hits the same cell twice.
-    if (grid) {
-      const Eigen::Vector2d at = predicted * (scan.T_base_laser * leg.position);
-      if (grid->probabilityOr(grid->cellIndex(at), 0.5f) >= 0.65f) continue;
-    }
-    // The edge beams of a leg graze it and land anywhere between it and the wall behind.
+  for (size_t k = 0; k < legs_.size(); ++k) {
+    const auto& leg = legs_[k];
     for (int b = std::max(0, leg.first_beam - 1); b <= std::min(n - 1, leg.last_beam + 1); ++b) {
-      leg_beams_[size_t(b)] = 1;
+      leg_beams_[size_t(b)] = int(k);
     }
   }
-  for (size_t i = 0; i < weights.size(); ++i) {
-    if (leg_beams_[size_t(return_beams[i])]) weights[i] = 0.0f;
+  // A leg-shaped object whose returns the submap already holds as occupied stands still (a
+  // post, the end of a wall seen end-on): it stays matched. A walking leg rarely hits the same
+  // cells twice.
+  std::vector<double> sum(legs_.size(), 0.0);
+  std::vector<int> count(legs_.size(), 0);
+  if (grid) {
+    for (size_t i = 0; i < data.returns.size(); ++i) {
+      const int k = leg_beams_[size_t(return_beams[i])];
+      if (k < 0) continue;
+      const Eigen::Vector2d at = predicted * data.returns[i].cast<double>();
+      sum[size_t(k)] += grid->probabilityOr(grid->cellIndex(at), 0.5f);
+      ++count[size_t(k)];
+    }
+  }
+  for (size_t i = 0; i < data.returns.size(); ++i) {
+    const int k = leg_beams_[size_t(return_beams[i])];
+    if (k < 0) continue;
+    const bool mapped = count[size_t(k)] > 0 && sum[size_t(k)] / count[size_t(k)] >= 0.6;
+    if (!mapped) weights[i] = 0.0f;
   }
 }
 
@@ -84,12 +97,16 @@ LocalSlamResult LocalSlam::addScan(const sensors::LaserScan& scan) {
     std::vector<float> kept_weights;
     points.reserve(kept.size());
     kept_weights.reserve(kept.size());
+    std::vector<int> kept_beams;
+    kept_beams.reserve(kept.size());
     for (size_t i : kept) {
       points.push_back(data.returns[i]);
       kept_weights.push_back(weights[i]);
+      kept_beams.push_back(return_beams[i]);
     }
     data.returns = std::move(points);
     weights = std::move(kept_weights);
+    return_beams = std::move(kept_beams);
   }
   bool suspect = false;
   geometry::Pose2 predicted = predict(scan, suspect);
@@ -101,7 +118,8 @@ LocalSlamResult LocalSlam::addScan(const sensors::LaserScan& scan) {
     grid_submap = nullptr;
   }
   if (options_.filter.ignore_legs_in_matching) {
-    ignoreLegs(scan, return_beams, grid_submap ? &grid_submap->grid() : nullptr, predicted, weights);
+    ignoreLegs(scan, data, return_beams, grid_submap ? &grid_submap->grid() : nullptr, predicted,
+               weights);
   }
   const bool enough_points = int(data.returns.size()) >= options_.filter.min_points;
   if (!enough_points) ++stats_.empty_scans;

@@ -53,10 +53,11 @@ class LocalSlam {
   geometry::Pose2 predict(const sensors::LaserScan& scan, bool& suspect);
   bool motionFilterAccepts(sensors::Timestamp time, const geometry::Pose2& pose) const;
   /// Zero matching weight for the returns of leg-shaped intervals (and one beam either side)
-  /// that `grid` (if any) does not hold as occupied at the predicted pose.
-  void ignoreLegs(const sensors::LaserScan& scan, const std::vector<int>& return_beams,
-                  const ProbabilityGrid* grid, const geometry::Pose2& predicted,
-                  std::vector<float>& weights);
+  /// that `grid` (if any) does not hold as occupied at the predicted pose. `return_beams`:
+  /// the beam of each of data.returns.
+  void ignoreLegs(const sensors::LaserScan& scan, const RangeData& data,
+                  const std::vector<int>& return_beams, const ProbabilityGrid* grid,
+                  const geometry::Pose2& predicted, std::vector<float>& weights);
 
   SlamOptions options_;
   ActiveSubmaps submaps_;
@@ -64,7 +65,7 @@ class LocalSlam {
   CeresScanMatcher ceres_;
   people::LegDetector leg_detector_;
   std::vector<people::LegCandidate> legs_;  ///< reused
-  std::vector<char> leg_beams_;             ///< reused
+  std::vector<int> leg_beams_;              ///< reused: candidate of each beam, or -1
   LocalSlamStats stats_;
   std::optional<sensors::Timestamp> last_time_;
   std::optional<geometry::Pose2> last_odometry_;

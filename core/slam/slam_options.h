@@ -20,9 +20,9 @@ struct ScanFilterOptions {
   /// Returns of leg-shaped scan intervals (people::LegDetector) that the submap does not hold
   /// as occupied count nothing in matching. A person walking ahead is the strongest feature of
   /// a corridor scan, and she moves: matched against where the submap saw her legs, the robot
-  /// lagged 4 cm behind her in 2 m (corridor world). Off by default: it cost the museum HAM
-  /// tour's live U-nodes 0.039 -> 0.082 m mean error (docs/slam.md, session 9).
-  bool ignore_legs_in_matching = false;
+  /// lagged 4 cm behind her in 2 m (corridor world, docs/slam.md session 9). They are still
+  /// inserted (later beams clear them), and a leg-shaped object already mapped stays matched.
+  bool ignore_legs_in_matching = true;
 };
 
 /// Log-odds occupancy update (probabilities are converted to log-odds internally).
@@ -86,9 +86,8 @@ struct CeresMatcherOptions {
   /// Where the information comes from: the scan's shape (surface normals, translationInformation
   /// in scan_geometry.h), or else the grid's gradients at the points. On a wall sampled sparsely
   /// at a grazing angle the gradients of isolated hit cells point along the wall, so a corridor
-  /// seemed constrained along its axis by them. Off by default: alone it did not help the
-  /// logs, and with the legs matched the corridor is not degenerate (docs/slam.md, session 9).
-  bool geometric_degeneracy = false;
+  /// seemed constrained along its axis by them (and by the legs of a person walking ahead).
+  bool geometric_degeneracy = true;
   /// Pull towards the correlative estimate's heading (which is interpolated between its angle
   /// steps, so that it does not keep the odometry's heading error). Weaker than about 4, the
   /// one-scan first submap's sampling pattern wins again (SlamStraightStart).

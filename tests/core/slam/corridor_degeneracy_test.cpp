@@ -125,10 +125,7 @@ TEST(CorridorDegeneracy, WeightGrowsOnlyAlongTheWeakDirection) {
 }
 
 TEST(CorridorDegeneracy, APersonWalkingAheadDoesNotPullTheRobotBack) {
-  SlamOptions options;
-  options.filter.ignore_legs_in_matching = true;
-  options.ceres.geometric_degeneracy = true;
-  const double lag = lagBehindWalkingPerson(options);
+  const double lag = lagBehindWalkingPerson(SlamOptions{});
   EXPECT_LT(std::abs(lag), 0.03) << lag;
   // What the legs and the gradient-based degeneracy test did before.
   SlamOptions before;
