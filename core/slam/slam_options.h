@@ -87,7 +87,9 @@ struct CeresMatcherOptions {
   /// in scan_geometry.h), or else the grid's gradients at the points. On a wall sampled sparsely
   /// at a grazing angle the gradients of isolated hit cells point along the wall, so a corridor
   /// seemed constrained along its axis by them (and by the legs of a person walking ahead).
-  bool geometric_degeneracy = true;
+  /// Off by default: it also misses what a doorway's jambs tell along a corridor, and a
+  /// Hokuyo-class lidar in the museum corridor lagged 0.079 m instead of 0.035 m with it.
+  bool geometric_degeneracy = false;
   /// Pull towards the correlative estimate's heading (which is interpolated between its angle
   /// steps, so that it does not keep the odometry's heading error). Weaker than about 4, the
   /// one-scan first submap's sampling pattern wins again (SlamStraightStart).
