@@ -10,7 +10,6 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
 
 namespace cicerone::slam {
 namespace {
@@ -105,16 +104,8 @@ Eigen::Matrix2d CeresScanMatcher::translationPriorWeight(const ceres::CostFuncti
   const Eigen::Matrix3d H = J.transpose() * J;
   Eigen::Matrix2d Ht = H.topLeftCorner<2, 2>();
   if (H(2, 2) > 1e-12) Ht -= H.topRightCorner<2, 1>() * H.bottomLeftCorner<1, 2>() / H(2, 2);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(Ht);
-  const double best = std::max(eig.eigenvalues()(1), 1e-12);
-  Eigen::Matrix2d w = Eigen::Matrix2d::Zero();
-  for (int i = 0; i < 2; ++i) {
-    const double ratio = eig.eigenvalues()(i) / best / options_.degenerate_ratio;
-    const double degenerate = 1.0 - std::clamp(ratio, 0.0, 1.0);
-    const double weight = base + (options_.degenerate_translation_weight - base) * degenerate;
-    w += weight * eig.eigenvectors().col(i) * eig.eigenvectors().col(i).transpose();
-  }
-  return w;
+  return degeneracyAwareWeight(Ht, base, options_.degenerate_translation_weight,
+                               options_.degenerate_ratio);
 }
 
 geometry::Pose2 CeresScanMatcher::match(const geometry::Pose2& prior,

@@ -24,8 +24,7 @@ class CorrelativeScanMatcher {
 
  private:
   /// Best offset over all angles in `angles` (relative to initial), each offset d scaled by
-  /// exp(-d^T penalty d); appends each angle's best
-  /// score to `scores` as (angle, score).
+  /// exp(-d^T penalty d); appends each angle's best score to `scores` as (angle, score).
   void search(const geometry::Pose2& initial, const std::vector<Eigen::Vector2f>& points,
               const ProbabilityGrid& grid, const std::vector<float>& weights,
               const Eigen::Matrix2d& penalty, const std::vector<double>& angles, ScanMatch& best,

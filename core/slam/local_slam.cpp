@@ -44,7 +44,7 @@ bool LocalSlam::motionFilterAccepts(sensors::Timestamp time, const geometry::Pos
 }
 
 void LocalSlam::ignoreLegs(const sensors::LaserScan& scan, const RangeData& data,
-                           const std::vector<int>& return_beams, const ProbabilityGrid* grid,
+                           const std::vector<int>& return_beams, const ProbabilityGrid& grid,
                            const geometry::Pose2& predicted, std::vector<float>& weights) {
   leg_detector_.detect(scan, legs_);
   if (legs_.empty()) return;
@@ -63,14 +63,12 @@ void LocalSlam::ignoreLegs(const sensors::LaserScan& scan, const RangeData& data
   // cells twice.
   std::vector<double> sum(legs_.size(), 0.0);
   std::vector<int> count(legs_.size(), 0);
-  if (grid) {
-    for (size_t i = 0; i < data.returns.size(); ++i) {
-      const int k = leg_beams_[size_t(return_beams[i])];
-      if (k < 0) continue;
-      const Eigen::Vector2d at = predicted * data.returns[i].cast<double>();
-      sum[size_t(k)] += grid->probabilityOr(grid->cellIndex(at), 0.5f);
-      ++count[size_t(k)];
-    }
+  for (size_t i = 0; i < data.returns.size(); ++i) {
+    const int k = leg_beams_[size_t(return_beams[i])];
+    if (k < 0) continue;
+    const Eigen::Vector2d at = predicted * data.returns[i].cast<double>();
+    sum[size_t(k)] += grid.probabilityOr(grid.cellIndex(at), 0.5f);
+    ++count[size_t(k)];
   }
   for (size_t i = 0; i < data.returns.size(); ++i) {
     const int k = leg_beams_[size_t(return_beams[i])];
@@ -117,9 +115,9 @@ LocalSlamResult LocalSlam::addScan(const sensors::LaserScan& scan) {
   if (grid_submap && grid_submap->numRangeData() < options_.submaps.min_range_data_for_matching) {
     grid_submap = nullptr;
   }
-  if (options_.filter.ignore_legs_in_matching) {
-    ignoreLegs(scan, data, return_beams, grid_submap ? &grid_submap->grid() : nullptr, predicted,
-               weights);
+  // Only a scan that is matched needs its legs found.
+  if (grid_submap && options_.filter.ignore_legs_in_matching) {
+    ignoreLegs(scan, data, return_beams, grid_submap->grid(), predicted, weights);
   }
   const bool enough_points = int(data.returns.size()) >= options_.filter.min_points;
   if (!enough_points) ++stats_.empty_scans;

@@ -53,10 +53,10 @@ class LocalSlam {
   geometry::Pose2 predict(const sensors::LaserScan& scan, bool& suspect);
   bool motionFilterAccepts(sensors::Timestamp time, const geometry::Pose2& pose) const;
   /// Zero matching weight for the returns of leg-shaped intervals (and one beam either side)
-  /// that `grid` (if any) does not hold as occupied at the predicted pose. `return_beams`:
-  /// the beam of each of data.returns.
+  /// that `grid` does not hold as occupied at the predicted pose. `return_beams`: the beam of
+  /// each of data.returns.
   void ignoreLegs(const sensors::LaserScan& scan, const RangeData& data,
-                  const std::vector<int>& return_beams, const ProbabilityGrid* grid,
+                  const std::vector<int>& return_beams, const ProbabilityGrid& grid,
                   const geometry::Pose2& predicted, std::vector<float>& weights);
 
   SlamOptions options_;

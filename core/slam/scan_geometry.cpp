@@ -32,8 +32,8 @@ Eigen::Matrix2d degeneracyAwareWeight(const Eigen::Matrix2d& information, double
                                       double degenerate, double ratio) {
   if (degenerate <= base || ratio <= 0.0) return base * Eigen::Matrix2d::Identity();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(information);
-  const double best = eig.eigenvalues()(1);
-  if (!(best > 1e-12)) return base * Eigen::Matrix2d::Identity();
+  // No information at all: every direction is degenerate.
+  const double best = std::max(eig.eigenvalues()(1), 1e-12);
   Eigen::Matrix2d w = Eigen::Matrix2d::Zero();
   for (int i = 0; i < 2; ++i) {
     const double share = std::clamp(eig.eigenvalues()(i) / best / ratio, 0.0, 1.0);

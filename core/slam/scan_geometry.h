@@ -15,7 +15,8 @@ Eigen::Matrix2d translationInformation(const std::vector<Eigen::Vector2f>& point
                                        const std::vector<float>& weights);
 
 /// A 2x2 weight that is `base` along well-constrained directions and grows linearly towards
-/// `degenerate` along a direction whose information is below `ratio` times the best one's.
+/// `degenerate` along a direction whose information is below `ratio` times the best one's
+/// (everywhere when there is no information at all).
 Eigen::Matrix2d degeneracyAwareWeight(const Eigen::Matrix2d& information, double base,
                                       double degenerate, double ratio);
 

@@ -118,6 +118,9 @@ TEST(CorridorDegeneracy, WeightGrowsOnlyAlongTheWeakDirection) {
   // Off: base everywhere.
   EXPECT_TRUE(degeneracyAwareWeight(Eigen::Vector2d(0.0, 5.0).asDiagonal(), 3.0, 0.0, 0.1)
                   .isApprox(3.0 * Eigen::Matrix2d::Identity()));
+  // No information at all: degenerate everywhere.
+  EXPECT_TRUE(degeneracyAwareWeight(Eigen::Matrix2d::Zero(), 3.0, 10.0, 0.1)
+                  .isApprox(10.0 * Eigen::Matrix2d::Identity()));
   // Turned 90 degrees, the weak direction is y.
   const Eigen::Matrix2d turned = rotateMatrix(axis, std::numbers::pi / 2);
   EXPECT_NEAR(turned(1, 1), 10.0, 1e-9);
