@@ -104,6 +104,9 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow() {
   qApp->removeEventFilter(this);
+  // The undo stack is a child, deleted after session_ is gone; clearing itself it would emit
+  // indexChanged and SessionFiles would write an empty history through the freed session.
+  disconnect(undo_stack_, nullptr, files_, nullptr);
   session_->close();
 }
 
