@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 
 #include "core/geometry/segment.h"
+#include "core/modeling/grid_visibility.h"
 
 namespace cicerone::modeling {
 namespace {
@@ -18,12 +20,17 @@ struct Move {
 
 Eigen::Vector2d& endOf(WallCandidate& w, int e) { return e == 0 ? w.a : w.b; }
 
-}  // namespace
+/// Whether an end of wall `wall` (0: a, 1: b) may move to `to`, `move` metres away.
+using EndMoveAllowed =
+    std::function<bool(std::size_t wall, int end, const Eigen::Vector2d& to, double move)>;
 
-void joinCorners(std::vector<WallCandidate>& walls, const CornerOptions& options) {
+/// Collects every L and T move of at most max_move that `allowed` accepts, and makes them from
+/// the smallest up, each end at most once.
+void joinEnds(std::vector<WallCandidate>& walls, double min_angle, double max_move,
+              const EndMoveAllowed& allowed) {
   const std::size_t n = walls.size();
   std::vector<Move> moves;
-  const double sin_min = std::sin(options.min_angle);
+  const double sin_min = std::sin(min_angle);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
@@ -41,8 +48,8 @@ void joinCorners(std::vector<WallCandidate>& walls, const CornerOptions& options
       const int ei = t < 0.5 * li ? 0 : 1, ej = u < 0.5 * lj ? 0 : 1;
       const double move_i = ei == 0 ? std::abs(t) : std::abs(t - li);
       const double move_j = ej == 0 ? std::abs(u) : std::abs(u - lj);
-      if (move_i > options.max_extension) continue;
-      if (move_j <= options.max_extension) {
+      if (move_i > max_move || !allowed(i, ei, x, move_i)) continue;
+      if (move_j <= max_move && allowed(j, ej, x, move_j)) {
         if (i < j) moves.push_back({move_i + move_j, i, j, ei, ej, x});  // each L once
       } else if (u > 0.0 && u < lj) {
         moves.push_back({move_i, i, j, ei, -1, x});
@@ -65,6 +72,39 @@ void joinCorners(std::vector<WallCandidate>& walls, const CornerOptions& options
     moved[ki] = true;
     endOf(walls[m.i], m.end_i) = m.to;
   }
+}
+
+}  // namespace
+
+void joinCorners(std::vector<WallCandidate>& walls, const CornerOptions& options) {
+  joinEnds(walls, options.min_angle, options.max_extension,
+           [](std::size_t, int, const Eigen::Vector2d&, double) { return true; });
+}
+
+void joinHiddenJunctions(std::vector<WallCandidate>& walls, const slam::ProbabilityGrid& grid,
+                         const CornerOptions& options, double min_seen_free,
+                         double corner_tolerance) {
+  const std::size_t n = walls.size();
+  if (options.max_unseen_extension <= options.max_extension) return;
+  // Ends already at a corner or on another wall stay where the first pass put them.
+  std::vector<bool> loose(2 * n, true);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const geometry::Segment2 sj{walls[j].a, walls[j].b};
+      if (sj.distanceTo(walls[i].a) <= corner_tolerance) loose[2 * i] = false;
+      if (sj.distanceTo(walls[i].b) <= corner_tolerance) loose[2 * i + 1] = false;
+    }
+  joinEnds(walls, options.min_angle, options.max_unseen_extension,
+           [&](std::size_t w, int e, const Eigen::Vector2d& to, double move) {
+             if (!loose[2 * w + std::size_t(e)]) return false;
+             const Eigen::Vector2d end = e == 0 ? walls[w].a : walls[w].b;
+             const Eigen::Vector2d other = e == 0 ? walls[w].b : walls[w].a;
+             const bool outward = (to - end).dot(end - other) > 0.0;
+             if (!outward) return move <= options.max_extension;
+             return move <= options.max_extension ||
+                    seenFreeFraction(grid, end, to) < min_seen_free;
+           });
 }
 
 std::size_t dropSmallGroups(std::vector<WallCandidate>& walls, double min_extent,

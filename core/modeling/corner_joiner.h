@@ -4,6 +4,7 @@
 
 #include "core/modeling/extraction_options.h"
 #include "core/modeling/wall_builder.h"
+#include "core/slam/probability_grid.h"
 
 namespace cicerone::modeling {
 
@@ -13,6 +14,15 @@ namespace cicerone::modeling {
 /// moves onto it (a T). The smallest moves are made first, each end moves at most once. Walls
 /// keep their lines: an end only slides along its own wall.
 void joinCorners(std::vector<WallCandidate>& walls, const CornerOptions& options);
+
+/// The second pass, after furniture is gone: an end not yet at a corner may also move up to
+/// max_unseen_extension outwards onto another wall's line (an L or a T) when the grid never saw
+/// the stretch it crosses as free (less than `min_seen_free` of it): the hidden last part of a
+/// wall, as where a room wall meets the corridor wall behind it. A stretch seen through is a
+/// passage and stays open.
+void joinHiddenJunctions(std::vector<WallCandidate>& walls, const slam::ProbabilityGrid& grid,
+                         const CornerOptions& options, double min_seen_free,
+                         double corner_tolerance);
 
 /// Drops groups of walls joined at their ends (within topology.corner_tolerance) whose bounding
 /// box has a diagonal shorter than `min_extent`: furniture, not the building. A wall of such a

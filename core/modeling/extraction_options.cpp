@@ -44,6 +44,7 @@ std::map<std::string, Field> fields(ExtractionOptions& o) {
       {"walls.height", &o.walls.height},
       {"corners.max_extension", &o.corners.max_extension},
       {"corners.min_angle", &o.corners.min_angle},
+      {"corners.max_unseen_extension", &o.corners.max_unseen_extension},
       {"topology.corner_tolerance", &o.topology.corner_tolerance},
       {"topology.max_opening_width", &o.topology.max_opening_width},
       {"topology.collinear_angle", &o.topology.collinear_angle},

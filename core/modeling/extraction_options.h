@@ -69,6 +69,10 @@ struct WallOptions {
 struct CornerOptions {
   double max_extension = 0.35;  ///< m an end may move
   double min_angle = 0.52;      ///< rad (30 degrees) between the walls
+  /// Given a grid, a loose end may move this far outwards onto another wall where the stretch
+  /// was never seen free (joinHiddenJunctions). Narrower than a door (walls.close_gap): a wider
+  /// unseen gap may be a door the robot never looked through.
+  double max_unseen_extension = 0.65;  ///< m
 };
 
 struct ExtractionOptions {

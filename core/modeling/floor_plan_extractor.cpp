@@ -71,6 +71,9 @@ FloorPlan extractFloorPlan(const std::vector<MapScan>& scans, const slam::Probab
   joinCorners(candidates, options.corners);
   r.candidates = candidates.size();
   r.furniture = dropSmallGroups(candidates, options.walls.min_group_extent, options.topology);
+  if (grid)
+    joinHiddenJunctions(candidates, *grid, options.corners, options.walls.min_seen_free,
+                        options.topology.corner_tolerance);
 
   // Ids in a fixed order (by the lower-left end), so that the same input always numbers alike.
   for (auto& c : candidates)

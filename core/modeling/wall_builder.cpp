@@ -3,20 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/modeling/grid_visibility.h"
+
 namespace cicerone::modeling {
 namespace {
-
-/// The fraction of the line from p to q that the grid has seen as free: the beams went through.
-double seenFree(const slam::ProbabilityGrid& grid, const Eigen::Vector2d& p,
-                const Eigen::Vector2d& q) {
-  const int steps = std::max(1, int(std::ceil((q - p).norm() / grid.resolution())));
-  int free = 0;
-  for (int k = 0; k <= steps; ++k) {
-    const Eigen::Array2i c = grid.cellIndex(p + (q - p) * (double(k) / steps));
-    if (grid.isKnown(c) && grid.probability(c) < 0.5f) ++free;
-  }
-  return double(free) / double(steps + 1);
-}
 
 struct Projected {
   double s;
@@ -91,8 +81,8 @@ std::vector<WallCandidate> buildWalls(const std::vector<LineCluster>& lines,
       const double gap = projected[k].s - projected[k - 1].s;
       if (gap < options.close_gap) continue;
       const bool seen_through =
-          !grid || seenFree(*grid, fit.pointAt(projected[k - 1].s), fit.pointAt(projected[k].s)) >=
-                       options.min_seen_free;
+          !grid || seenFreeFraction(*grid, fit.pointAt(projected[k - 1].s),
+                                    fit.pointAt(projected[k].s)) >= options.min_seen_free;
       if (!seen_through) continue;
       emit(k - 1);
       first = k;

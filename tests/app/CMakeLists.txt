@@ -178,6 +178,16 @@ add_test(NAME cli.floorplan_museum_survey
 set_tests_properties(cli.floorplan_museum_survey PROPERTIES
   PASS_REGULAR_EXPRESSION "tour finished.*p95 0\\.0[0-9][0-9] m\n.*after the best rigid fit: walls recovered worst (9[5-9]|100)\\.[0-9] %, all (9[5-9]|100)\\.[0-9] %; spurious 0,"
   TIMEOUT 120)
+# The corner targets of issue #6 (median <= 0.05 m, p95 <= 0.15 m) on the tours that see the
+# T junctions of the room walls only from one side (museum corridor) and the corridor world's
+# one-way walk (the curator's legs ahead of the robot all the way).
+add_test(NAME cli.floorplan_museum_corridor
+  COMMAND cicerone-cli floorplan --sim museum --tour corridor --out ${CICERONE_ARTIFACTS_DIR}/corridor_plan.json)
+add_test(NAME cli.floorplan_corridor_one_way
+  COMMAND cicerone-cli floorplan --sim corridor --tour one_way --out ${CICERONE_ARTIFACTS_DIR}/one_way_plan.json)
+set_tests_properties(cli.floorplan_museum_corridor cli.floorplan_corridor_one_way PROPERTIES
+  PASS_REGULAR_EXPRESSION "tour finished.*error median 0\\.0[0-4][0-9] m, p95 0\\.(0[0-9][0-9]|1[0-4][0-9]) m\n.*spurious walls \\(> 0\\.5 m unexplained\\): 0;"
+  TIMEOUT 120)
 # The corridor tour: she turns back at the corridor's east end and walks past the robot.
 add_test(NAME cli.simulate_follow_museum_corridor
   COMMAND cicerone-cli simulate --world museum --tour corridor --follow
