@@ -12,7 +12,7 @@ add_executable(cicerone-cli cli/cli_main.cpp cli/commands.h cli/replay_command.c
   cli/floorplan_command.cpp cli/plan_image.cpp cli/plan_image.h
   cli/follow_report.h cli/ham_report.cpp cli/ham_report.h cli/session_command.cpp cli/input_messages.cpp cli/input_messages.h
   cli/export_command.cpp cli/mosaic_command.cpp cli/session_results_cli.cpp cli/session_results_cli.h
-  cli/texture_command.cpp)
+  cli/texture_command.cpp cli/completion_report.cpp cli/completion_report.h)
 # QtGui only for QImage (PNG maps); the command-line tool opens no window.
 target_link_libraries(cicerone-cli PRIVATE cicerone_drivers cicerone_app_options Qt6::Gui
   cicerone_warnings)

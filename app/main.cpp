@@ -56,6 +56,9 @@ const QCommandLineOption kQuitTexturedOption(
     "--quit-after still bounds the wait.");
 const QCommandLineOption kNoRecordOption("no-record", "Do not record the session to a file.");
 const QCommandLineOption kFollowOption("follow", "Engage FOLLOW as soon as the session starts.");
+const QCommandLineOption kCompleteOption("complete-after-quit",
+                                         "When the guidance ends (QUIT), start map completion, as "
+                                         "Session → Complete map does.");
 const QCommandLineOption kScriptOption("scripted-curator",
                                        "Simulator: the curator's tour commands (nodes with labels, "
                                        "QUIT) are carried out as if she pressed the buttons; implies --follow.");
@@ -68,7 +71,7 @@ void setUpParser(QCommandLineParser& parser) {
   parser.addVersionOption();
   app_cli::addSimulatorOptions(parser);
   parser.addOptions({kLogOption, kLangOption, kShotOption, kQuitOption, kFollowOption, kScriptOption,
-                     kPlanOption, kSessionOption, kNoRecordOption, kQuitTexturedOption});
+                     kPlanOption, kSessionOption, kNoRecordOption, kQuitTexturedOption, kCompleteOption});
 }
 
 void setApplicationNames() {
@@ -153,6 +156,7 @@ int main(int argc, char** argv) {
   if (opened && parser.isSet(kScriptOption)) window.session().setScriptedCurator(true);
   if (opened && (parser.isSet(kFollowOption) || parser.isSet(kScriptOption))) window.setFollowEngaged(true);
 
+  window.setCompleteAfterQuit(parser.isSet(kCompleteOption));
   if (parser.isSet(kPlanOption)) {
     const int ms = int(parser.value(kPlanOption).toDouble() * 1000.0);
     QTimer::singleShot(ms, &window, [&window] { window.floorPlan()->extract(); });

@@ -221,6 +221,14 @@ void SessionController::quitGuidance() {
   emit guidanceEnded();
 }
 
+void SessionController::startCompletion() {
+  if (engine_) engine_->startCompletion();
+}
+
+void SessionController::stopCompletion() {
+  if (engine_) engine_->stopCompletion();
+}
+
 void SessionController::setReviewTopology(topology::HybridMap computed) {
   review_computed_ = std::make_shared<const topology::HybridMap>(std::move(computed));
   review_shown_ = std::make_shared<const topology::HybridMap>(topology::withEdits(*review_computed_, review_edits_));

@@ -72,6 +72,9 @@ class SessionController : public QObject {
   void requestNode(const pipeline::GuidanceWorker::Command& command);
   /// QUIT: the guidance ends, the map stays.
   void quitGuidance();
+  /// Map completion (after QUIT): the robot revisits the R-nodes for their 8 views.
+  void startCompletion();
+  void stopCompletion();
   /// The simulated curator's tour commands (nodes with labels, QUIT) are carried out as if she
   /// pressed the buttons: a guided session without a person at the laptop (demonstrations).
   void setScriptedCurator(bool on) { scripted_curator_ = on; }

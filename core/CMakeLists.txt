@@ -31,7 +31,7 @@ cicerone_core_module(people DEPENDS cicerone_sensors)
 cicerone_core_module(imaging DEPENDS cicerone_common cicerone_geometry cicerone_sensors PRIVATE opencv_core opencv_imgproc
                      opencv_imgcodecs opencv_features2d opencv_calib3d)
 cicerone_core_module(slam DEPENDS cicerone_sensors cicerone_io cicerone_people PRIVATE Ceres::ceres)
-cicerone_core_module(topology DEPENDS cicerone_geometry cicerone_sensors PRIVATE nlohmann_json::nlohmann_json)
+cicerone_core_module(topology DEPENDS cicerone_geometry cicerone_sensors cicerone_slam PRIVATE nlohmann_json::nlohmann_json)
 cicerone_core_module(pipeline DEPENDS cicerone_sensors cicerone_io cicerone_people cicerone_slam cicerone_topology cicerone_export)
 cicerone_core_module(modeling DEPENDS cicerone_geometry cicerone_slam PRIVATE nlohmann_json::nlohmann_json)
 # Wall textures (#7), the direct method: images rectified onto the plan's wall faces through the

@@ -29,6 +29,11 @@ QJsonObject hamReportJson(const topology::SessionEvaluation& ev, const topology:
       o["made"] = n.at_curator ? "here" : "there";
       o["look_around"] = QJsonObject{{"views", n.views}, {"images", n.images}};
     }
+    if (n.revisited) {  // map completion came back to this R-node
+      o["revisited"] = *n.revisited;
+      o["return_error"] = round4(n.return_error);
+      o["look_around"] = QJsonObject{{"views", n.views}, {"images", n.images}};
+    }
     if (n.turn) o["at_turn"] = true;
     o["turn_deg"] = std::round(n.turned * 180.0 / M_PI * 10.0) / 10.0;
     nodes.append(o);

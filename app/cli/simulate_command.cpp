@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "app/cli/follow_report.h"
+#include "app/cli/completion_report.h"
 #include "app/cli/ham_report.h"
 
 #include "app/cli/commands.h"
@@ -24,6 +25,9 @@ namespace {
 
 /// s a scripted curator stands after asking for a node: the look-around takes about 12 s.
 constexpr double kCuratorWaitsForLookAround = 15.0;
+/// s of simulated time the completion drive may take before it is stopped (a 30-node museum
+/// tour needs about 10 minutes: 60 m at 0.3 m/s and a 15 s look-around per node).
+constexpr double kCompletionTimeLimit = 1800.0;
 
 /// --session: the simulated session recorded as it runs, its results cached every few seconds.
 class SessionSaving {
@@ -113,7 +117,7 @@ void writeTraceRow(std::FILE* trace, const sensors::GroundTruth& truth, const pe
 int runFollowTour(sim::World world, sim::SimulatorOptions options, double duration,
                   const QString& report_path, double follow_distance,
                   const QString& record_path, bool ham, const QString& session_path, bool journal_progress,
-                  const QString& trace_path) {
+                  const QString& trace_path, bool complete) {
   // --record: the tour as a CARMEN log (FLASER + ODOM) and the people's true legs beside it.
   std::FILE* log = nullptr;
   std::FILE* truth_csv = nullptr;
@@ -160,6 +164,7 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
   });
   const std::string world_name = world.name;
   FollowReport report(world, options.robot.radius);
+  CompletionReport completion_report(world, options.robot.radius);
   // SLAM's map frame is the robot's start pose: the report aligns with that known pose only.
   topology::SessionEvaluator session_truth(world.robot_start);
   int commands_said = 0;
@@ -169,7 +174,9 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<sensors::Message> out;
   double finished_at = -1.0;
-  while (simulator.time() < duration) {
+  bool completing = false;  // the FOLLOW report ends with the tour
+  // One simulator step through the engine, in lock-step; the step's ground truth, if any.
+  auto step = [&]() -> std::optional<sensors::GroundTruth> {
     {
       std::lock_guard lock(command_mutex);
       if (command) simulator.setCommand(*command);
@@ -220,7 +227,7 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
         std::printf("t=%7.2f s  guidance: %s\n", simulator.time(), message.c_str());
       if (truth) session_truth.add(*truth);
     }
-    if (truth) {
+    if (truth && !completing) {
       const auto frame = engine.latestPeople();
       const auto scan = engine.latestScan();
       const bool same_time = frame && scan && std::abs(frame->timestamp - truth->timestamp) < 1e-6;
@@ -230,11 +237,32 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
                                same_time ? scan.get() : nullptr);
     }
     session.maybeSave(engine);
+    return truth;
+  };
+  while (simulator.time() < duration) {
+    step();
     if (simulator.tourFinished() && finished_at < 0) finished_at = simulator.time();
     if (finished_at >= 0 && simulator.time() > finished_at + 5.0) break;  // she has arrived
   }
   if (ham) engine.quitGuidance();  // a tour without QUIT ends the guidance when she is done
+  // --complete: the robot drives back to its R-nodes alone for their 8 views.
+  if (complete) {
+    engine.flush();
+    step();  // the QUIT reaches the guidance on a scan
+    engine.startCompletion();
+    completing = true;
+    const double until = simulator.time() + kCompletionTimeLimit;
+    while (simulator.time() < until) {
+      const auto truth = step();
+      if (truth) completion_report.add(*truth);
+      if (!engine.completionStatus().active()) break;
+    }
+    if (engine.completionStatus().active()) engine.stopCompletion();
+    // The last look-around's views reach the map on the next scans.
+    for (const double end = simulator.time() + 1.0; simulator.time() < end;) step();
+  }
   engine.flush();
+  const auto completion_status = engine.completionStatus();
   const auto topology = engine.topology();
   session.finish(engine);
   engine.stop();
@@ -249,6 +277,7 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
     const QJsonObject ham_json = hamReportJson(evaluation, topology::RNodeOptions{});
     for (auto it = ham_json.begin(); it != ham_json.end(); ++it) json[it.key()] = it.value();
     json["curator_commands"] = commands_said;
+    if (complete) json["completion"] = completion_report.toJson(completion_status, evaluation);
   }
   std::printf("world:            %s, tour %s\n", world_name.c_str(),
               options.tour.empty() ? "(first)" : options.tour.c_str());
@@ -256,6 +285,7 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
               finished_at >= 0 ? "tour finished" : "tour NOT finished", wall);
   std::printf("%s", report.summary().c_str());
   if (ham) std::printf("curator commands: %d\n%s", commands_said, hamSummary(evaluation).c_str());
+  if (complete) std::printf("%s", completion_report.summary(completion_status, evaluation).c_str());
   if (!report_path.isEmpty()) {
     QFile f(report_path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
@@ -281,6 +311,8 @@ int runSimulate(const QStringList& args) {
   parser.addOption({"ham", "A guided session: FOLLOW her tour and carry out the commands its "
                     "script gives (nodes HERE/THERE with labels, QUIT); the report holds every "
                     "node against the truth. Implies --follow."});
+  parser.addOption({"complete", "With --ham: after the tour, the robot drives back to every "
+                    "R-node by itself (map completion) and takes its 8 views there."});
   parser.addOption({"report", "With --follow: write the tour's report (JSON) to this file.", "file"});
   parser.addOption({"record", "With --follow: also write the tour as a CARMEN log (FLASER, ODOM) "
                     "with the people's true positions in FILE.truth.csv.", "file"});
@@ -336,7 +368,8 @@ int runSimulate(const QStringList& args) {
     const double limit = parser.isSet("duration") ? duration : 1800.0;
     return runFollowTour(std::move(world.value()), o, limit, parser.value("report"),
                          parser.value("distance").toDouble(), parser.value("record"), ham,
-                         parser.value("session"), parser.isSet("journal-progress"), parser.value("trace"));
+                         parser.value("session"), parser.isSet("journal-progress"), parser.value("trace"),
+                         ham && parser.isSet("complete"));
   }
   pipeline::EngineOptions engine_options;
   engine_options.mapping_overflow = pipeline::OverflowPolicy::Block;

@@ -213,7 +213,7 @@ bool decode(ByteReader& r, sensors::GroundTruth& g) {
 bool decode(ByteReader& r, sensors::CuratorEvent& e) {
   e.timestamp = r.get<double>();
   const int kind = r.get<std::int32_t>();
-  if (kind < 0 || kind > int(sensors::CuratorEvent::Kind::ReleaseEmergencyStop)) return false;
+  if (kind < 0 || kind > int(sensors::CuratorEvent::Kind::StopCompletion)) return false;
   e.kind = sensors::CuratorEvent::Kind(kind);
   e.label = r.getString();
   e.category = r.getString();

@@ -1,9 +1,11 @@
 #include "core/pipeline/engine.h"
 
+#include "core/modeling/live_map_scans.h"
 #include "core/slam/live_slam.h"
 #include "core/common/thread_role.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace cicerone::pipeline {
 
@@ -176,10 +178,12 @@ void Engine::mappingLoop() {
         // The guidance hangs its nodes on the trajectory SLAM has just extended.
         const auto anchor = slam_->latestAnchor();
         const auto view = slam_->view();
+        updateMapFromOdom(*s, s->has_odometry_pose ? s->odometry_pose : odometry_pose, view.get());
         const auto people = tracking_.latestFrame();
         guidance_.onScan(*s, s->has_odometry_pose ? s->odometry_pose : odometry_pose,
                          topology::Anchor{anchor.node, anchor.relative}, view.get(), people.get(),
                          tracking_.followStatus().target_id);
+        if (completion_requested_.exchange(false) && view) planCompletionNow(*view, s->timestamp);
         if (options_.look_around)
           if (auto ids = guidance_.takeNewUserNodes(); !ids.empty()) {
             // Started by the control thread at its first message after this scan, so that a
@@ -190,6 +194,23 @@ void Engine::mappingLoop() {
       }
     mapping_queue_.done();
   }
+}
+
+void Engine::updateMapFromOdom(const sensors::LaserScan& scan, const geometry::Pose2& odom,
+                               const slam::SlamMapView* view) {
+  // The published view lags the newest scans (it is throttled): its newest trajectory pose is
+  // matched with the odometry of the scan it was made from.
+  recent_odometry_.emplace_back(scan.timestamp, odom);
+  if (recent_odometry_.size() > 1000) recent_odometry_.pop_front();
+  if (!view || view->trajectory.empty() || view->trajectory_stamps.size() != view->trajectory.size()) return;
+  const double stamp = view->trajectory_stamps.back();
+  for (auto it = recent_odometry_.rbegin(); it != recent_odometry_.rend(); ++it)
+    if (it->first == stamp) {
+      std::lock_guard lock(control_mutex_);
+      map_from_odom_ = view->trajectory.back() * it->second.inverse();
+      has_map_from_odom_ = true;
+      return;
+    }
 }
 
 void Engine::trackingLoop() {
@@ -220,6 +241,7 @@ void Engine::trackingLoop() {
             using T = std::decay_t<decltype(v)>;
             if constexpr (std::is_same_v<T, sensors::LaserScan>) {
               if (v.has_odometry_pose) control_odometry_ = v.odometry_pose;  // CARMEN logs
+              control_scan_ = std::shared_ptr<const sensors::LaserScan>(*item, &v);
               if (look_around_.active()) look_around_.onScan(std::shared_ptr<const sensors::LaserScan>(*item, &v));
             } else if constexpr (std::is_same_v<T, sensors::CameraFrame>) {
               if (look_around_.active()) look_around_.onImage(std::shared_ptr<const sensors::CameraFrame>(*item, &v));
@@ -240,15 +262,20 @@ void Engine::control(double t) {
                      std::chrono::duration<double>(options_.teleop_timeout_seconds);
   sensors::VelocityCommand cmd;
   sensors::VelocityCommand look;
+  const bool driving_by_hand = fresh && (teleop_linear_ != 0.0 || teleop_angular_ != 0.0);
   if (emergency_stop_) {
     look_around_.abort();  // the views taken so far stay with the node
     lookAroundCommand(t, look);
+    if (completion_.active()) endCompletion(CompletionStatus::Phase::Stopped, "emergency stop");
     cmd = governor_.stopNow(t);
-  } else if (fresh && (teleop_linear_ != 0.0 || teleop_angular_ != 0.0) && look_around_.active()) {
+  } else if (driving_by_hand && (look_around_.active() || completion_.active())) {
     look_around_.abort();  // she drives by hand: that wins
     lookAroundCommand(t, look);
+    if (completion_.active()) endCompletion(CompletionStatus::Phase::Stopped, "the curator drove the robot");
     cmd = governor_.update({t, teleop_linear_, teleop_angular_}, t);
   } else if (lookAroundCommand(t, look)) {
+    cmd = governor_.update(look, t);
+  } else if (completionCommand(t, look)) {
     cmd = governor_.update(look, t);
   } else if (const auto follow = tracking_.followRequest()) {
     // FOLLOW drives; the governor still applies the limits and never lets it reverse.
@@ -294,9 +321,16 @@ bool Engine::lookAroundCommand(double t, sensors::VelocityCommand& want) {
     want = look_around_.update(t, control_odometry_);
   }
   if (auto done = look_around_.takeFinished()) {
+    const bool complete = done->second.complete;
     guidance_.attachViews(done->first, std::move(done->second));
     guidance_.setLookingAround(false);
     reacquire_until_ = t + kReacquireSeconds;
+    if (look_around_for_completion_ == done->first && completion_.active()) {
+      if (complete) ++completion_.visited;
+      else ++completion_.skipped;  // cut short (something held the base): not done
+      look_around_for_completion_.reset();
+      nextCompletionStop(t);
+    }
   }
   // Her identity is held until FOLLOW sees her again, or for kReacquireSeconds after the turn.
   if (held_target_ != 0 && !look_around_.active()) {
@@ -308,6 +342,107 @@ bool Engine::lookAroundCommand(double t, sensors::VelocityCommand& want) {
     }
   }
   return look_around_.active();
+}
+
+void Engine::startCompletion() {
+  sensors::CuratorEvent said;
+  said.kind = sensors::CuratorEvent::Kind::CompleteMap;
+  journalCuratorEvent(std::move(said));
+  if (!guidance_ended_) return guidance_.addMessage("map completion comes after QUIT: end the guidance first");
+  if (!slam_) return guidance_.addMessage("map completion needs the SLAM map");
+  tracking_.setFollow(false);
+  std::lock_guard lock(control_mutex_);
+  if (look_around_for_completion_) look_around_.abort();
+  look_around_for_completion_.reset();
+  route_driver_.cancel();
+  completion_ = {};
+  completion_.phase = CompletionStatus::Phase::Planning;
+  completion_requested_ = true;  // planned on the mapping thread, at its next scan
+}
+
+void Engine::planCompletionNow(const slam::SlamMapView& slam, double t) {
+  // The live map as one grid and A* through it: tens of milliseconds, on the mapping thread.
+  const slam::ProbabilityGrid grid = modeling::gridFromSlamView(slam);
+  topology::CompletionPlan plan =
+      planCompletion(*guidance_.view(), slam.trajectory, &grid, options_.completion);
+  std::lock_guard lock(control_mutex_);
+  if (completion_.phase != CompletionStatus::Phase::Planning) return;  // stopped meanwhile
+  completion_plan_ = std::move(plan);
+  completion_.stops = int(completion_plan_.stops.size());
+  completion_.planned_length = completion_plan_.length;
+  for (const auto& stop : completion_plan_.stops) completion_.off_grid += stop.on_grid ? 0 : 1;
+  nextCompletionStop(t);
+}
+
+void Engine::stopCompletion() {
+  sensors::CuratorEvent said;
+  said.kind = sensors::CuratorEvent::Kind::StopCompletion;
+  journalCuratorEvent(std::move(said));
+  std::lock_guard lock(control_mutex_);
+  if (!completion_.active()) return;
+  if (look_around_for_completion_) look_around_.abort();
+  endCompletion(CompletionStatus::Phase::Stopped, "stopped by the curator");
+}
+
+CompletionStatus Engine::completionStatus() const {
+  std::lock_guard lock(control_mutex_);
+  return completion_;
+}
+
+void Engine::endCompletion(CompletionStatus::Phase phase, std::string message) {
+  route_driver_.cancel();
+  look_around_for_completion_.reset();
+  completion_.phase = phase;
+  completion_.message = std::move(message);
+  completion_.stop = 0;
+  completion_.node_id = 0;
+}
+
+void Engine::nextCompletionStop(double t) {
+  const std::size_t next = std::size_t(completion_.stop);  // the 1-based current is the 0-based next
+  if (next >= completion_plan_.stops.size()) {
+    char text[96];
+    std::snprintf(text, sizeof text, "%d of %d R-nodes revisited, %d skipped", completion_.visited,
+                  completion_.stops, completion_.skipped);
+    return endCompletion(CompletionStatus::Phase::Done, text);
+  }
+  completion_.stop = int(next) + 1;
+  completion_.node_id = completion_plan_.stops[next].node_id;
+  completion_.phase = CompletionStatus::Phase::Driving;
+  route_driver_.start((map_from_odom_ * control_odometry_).translation(),
+                      completion_plan_.stops[next].route, t);
+}
+
+bool Engine::completionCommand(double t, sensors::VelocityCommand& want) {
+  if (!completion_.active() || look_around_for_completion_) return false;
+  if (!has_map_from_odom_ || completion_.phase == CompletionStatus::Phase::Planning) {
+    want = {t, 0.0, 0.0};
+    return true;
+  }
+  const geometry::Pose2 map_pose = map_from_odom_ * control_odometry_;
+  want = route_driver_.update(t, map_pose, control_scan_.get());
+  switch (route_driver_.state()) {
+    case topology::DriveState::Arrived: {
+      // It looks around where it stands, and the node hangs on that pose from the next scan.
+      const int node = completion_.node_id;
+      guidance_.reanchor(node);
+      held_target_ = 0;
+      look_around_.start(node, t, control_odometry_);
+      guidance_.setLookingAround(true);
+      look_around_for_completion_ = node;
+      completion_.phase = CompletionStatus::Phase::LookingAround;
+      want = {t, 0.0, 0.0};
+      break;
+    }
+    case topology::DriveState::GaveUp:
+      ++completion_.skipped;
+      nextCompletionStop(t);
+      want = {t, 0.0, 0.0};
+      break;
+    case topology::DriveState::Blocked: completion_.phase = CompletionStatus::Phase::Blocked; break;
+    default: completion_.phase = CompletionStatus::Phase::Driving; break;
+  }
+  return true;
 }
 
 void Engine::setTeleop(double linear, double angular) {
@@ -335,6 +470,8 @@ void Engine::applyCuratorEvent(const sensors::CuratorEvent& event) {
     case Kind::Quit: quitGuidance(); return;
     case Kind::EmergencyStop: setEmergencyStop(true); return;
     case Kind::ReleaseEmergencyStop: setEmergencyStop(false); return;
+    case Kind::CompleteMap: startCompletion(); return;
+    case Kind::StopCompletion: stopCompletion(); return;
     case Kind::NodeHere:
     case Kind::NodeThere:
     case Kind::NodeAtMapPoint: break;
@@ -386,6 +523,7 @@ void Engine::quitGuidance() {
   said.kind = sensors::CuratorEvent::Kind::Quit;
   journalCuratorEvent(std::move(said));
   guidance_.quit();
+  guidance_ended_ = true;
   // The guidance is over: the robot stops following her (and stands, not waiting for her).
   tracking_.setFollow(false);
 }
@@ -465,6 +603,7 @@ void Engine::publish() {
   {
     std::lock_guard lock(control_mutex_);
     snap->command = last_command_;
+    snap->completion = completion_;
   }
   snap->people = tracking_.latestFrame();
   snap->follow = tracking_.followStatus();

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -16,10 +17,13 @@
 #include "core/pipeline/snapshot.h"
 #include "core/pipeline/guidance_worker.h"
 #include "core/pipeline/tracking_worker.h"
+#include "core/topology/completion_planner.h"
 #include "core/topology/look_around.h"
+#include "core/topology/route_driver.h"
 
 namespace cicerone::slam {
 class LiveSlam;
+struct SlamMapView;
 }
 
 namespace cicerone::pipeline {
@@ -46,6 +50,9 @@ struct EngineOptions {
   /// At each new U-node (HERE or THERE) the robot turns in place and takes 8 views.
   bool look_around = true;
   topology::LookAroundOptions look_around_options;
+  /// Map completion: the routes back to the R-nodes and how the robot drives them.
+  topology::CompletionOptions completion;
+  topology::RouteDriverOptions route_driver;
 };
 
 /// The core engine: receives every message from a data source, runs the workers (tracking and
@@ -102,6 +109,14 @@ class Engine {
   /// Why commands were refused since the last call.
   std::vector<std::string> takeGuidanceMessages() { return guidance_.takeMessages(); }
 
+  /// Map completion (after QUIT): plans the way back to every R-node without its 8 views and
+  /// drives it, looking around at each; each R-node then hangs on where the robot arrived.
+  /// FOLLOW goes off. Refused (a guidance message) while the guidance runs or without SLAM.
+  void startCompletion();
+  /// Ends the completion where the robot is (the views taken so far stay).
+  void stopCompletion();
+  CompletionStatus completionStatus() const;
+
   SnapshotPtr latestSnapshot() const;
   /// The newest scan as soon as it arrives (for the live lidar view, faster than snapshots).
   std::shared_ptr<const sensors::LaserScan> latestScan() const;
@@ -118,6 +133,16 @@ class Engine {
   /// command, and does what is due when it is over. False when it is not under way.
   bool lookAroundCommand(double t, sensors::VelocityCommand& want);
   void startLookAround(int node_id, double t);
+  /// The completion drive (control thread, under control_mutex_): false when not under way.
+  bool completionCommand(double t, sensors::VelocityCommand& want);
+  /// Drives to the next stop of the plan, or ends the completion after the last.
+  void nextCompletionStop(double t);
+  void endCompletion(CompletionStatus::Phase phase, std::string message);
+  /// T_map_odom from the newest SLAM view (mapping thread).
+  void updateMapFromOdom(const sensors::LaserScan& scan, const geometry::Pose2& odom,
+                         const slam::SlamMapView* view);
+  /// The plan from the live map (mapping thread); handed to the control thread.
+  void planCompletionNow(const slam::SlamMapView& slam, double t);
   bool accept(const sensors::Message& m);
   /// Journals what the curator said, stamped with the source time.
   void journalCuratorEvent(sensors::CuratorEvent event);
@@ -132,6 +157,7 @@ class Engine {
   mutable std::mutex mapping_mutex_;
   OdometryMapBuilder odometry_map_;
   std::unique_ptr<slam::LiveSlam> slam_;  ///< fed by the mapping thread; its view() is thread-safe
+  std::deque<std::pair<double, geometry::Pose2>> recent_odometry_;  ///< mapping thread: scan time, odometry
 
   // Latest sensor data, for snapshots.
   mutable std::mutex latest_mutex_;
@@ -164,7 +190,19 @@ class Engine {
   double reacquire_until_ = 0.0;
   /// A new U-node's id and its scan's time, from the mapping thread.
   std::optional<std::pair<int, double>> pending_look_around_;
+  std::optional<int> look_around_for_completion_;  ///< the R-node the running look-around is for
   bool command_sent_once_ = false;
+  // Map completion (control thread, under control_mutex_).
+  topology::CompletionPlan completion_plan_;
+  CompletionStatus completion_;
+  topology::RouteDriver route_driver_;
+  /// T_map_odom from the newest scan SLAM placed (mapping thread writes it): the robot's map
+  /// pose is this times its odometry pose, at the control rate.
+  geometry::Pose2 map_from_odom_;
+  bool has_map_from_odom_ = false;
+  std::shared_ptr<const sensors::LaserScan> control_scan_;  ///< the newest scan, for obstacles
+  std::atomic<bool> guidance_ended_{false};
+  std::atomic<bool> completion_requested_{false};
   CommandListener command_listener_;
 
   std::mutex listener_mutex_;

@@ -31,6 +31,16 @@ void GuidanceWorker::attachViews(int node_id, topology::NodeViews views) {
   pending_views_.emplace_back(node_id, std::make_shared<const topology::NodeViews>(std::move(views)));
 }
 
+void GuidanceWorker::reanchor(int node_id) {
+  std::lock_guard lock(mutex_);
+  pending_reanchors_.push_back(node_id);
+}
+
+void GuidanceWorker::addMessage(std::string message) {
+  std::lock_guard lock(mutex_);
+  messages_.push_back(std::move(message));
+}
+
 void GuidanceWorker::quit() {
   std::lock_guard lock(mutex_);
   quit_requested_ = true;
@@ -75,15 +85,18 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
   bool quit = false;
   std::optional<bool> looking;
   std::vector<std::pair<int, std::shared_ptr<const topology::NodeViews>>> views;
+  std::vector<int> reanchors;
   {
     std::lock_guard lock(mutex_);
     commands = std::exchange(pending_, {});
     quit = std::exchange(quit_requested_, false);
     looking = std::exchange(looking_around_, std::nullopt);
     views = std::exchange(pending_views_, {});
+    reanchors = std::exchange(pending_reanchors_, {});
   }
   if (looking) session_.setLookingAround(*looking);
   for (auto& [id, v] : views) changed_ |= session_.map().setViews(id, std::move(v));
+  for (int id : reanchors) changed_ |= session_.map().reanchorRobotNode(id, anchor, scan.timestamp);
   session_.onPose(scan.timestamp, odometry_pose, anchor);
   const auto trajectory = trajectoryOf(slam);  // the R-nodes judge the path's turns on it
   std::vector<std::string> refused;

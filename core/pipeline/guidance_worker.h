@@ -48,6 +48,10 @@ class GuidanceWorker {
   void setLookingAround(bool looking);
   /// The look-around's views for a node; shown from the next scan on. Any thread.
   void attachViews(int node_id, topology::NodeViews views);
+  /// Map completion reached an R-node: it hangs on the robot's pose at the next scan. Any thread.
+  void reanchor(int node_id);
+  /// A message for the curator (a refused command and why). Any thread.
+  void addMessage(std::string message);
 
   /// The computed map with the curator's edits, poses from the latest optimised trajectory.
   std::shared_ptr<const topology::HybridMap> view() const;
@@ -67,6 +71,7 @@ class GuidanceWorker {
   bool quit_requested_ = false;
   std::optional<bool> looking_around_;  ///< a change for the session, not yet applied
   std::vector<std::pair<int, std::shared_ptr<const topology::NodeViews>>> pending_views_;
+  std::vector<int> pending_reanchors_;
   std::vector<int> new_user_nodes_;  // mapping thread only
   topology::GuidedSession session_;  // mapping thread only
   std::shared_ptr<const topology::HybridMap> computed_ = std::make_shared<topology::HybridMap>();

@@ -11,6 +11,7 @@
 #include "core/people/follow_state.h"
 #include "core/people/people_frame.h"
 #include "core/pipeline/chunked_log.h"
+#include "core/pipeline/completion_status.h"
 #include "core/sensors/message.h"
 #include "core/sensors/velocity_command.h"
 
@@ -65,6 +66,7 @@ struct Snapshot {
   std::shared_ptr<const topology::HybridMap> topology; ///< the guided session's nodes
   sensors::VelocityCommand command;                    ///< last command sent to the base
   std::shared_ptr<const people::PeopleFrame> people;   ///< legs and people of the newest scan
+  CompletionStatus completion;                         ///< map completion, when under way
   people::FollowStatus follow;                         ///< what FOLLOW is doing
   EngineStats stats;
 };

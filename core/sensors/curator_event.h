@@ -19,6 +19,8 @@ struct CuratorEvent {
     Quit,              ///< QUIT: the guidance ends
     EmergencyStop,
     ReleaseEmergencyStop,
+    CompleteMap,       ///< revisit the R-nodes for their 8 views (after QUIT)
+    StopCompletion,
   };
   Timestamp timestamp = 0.0;  ///< source time when she said it
   Kind kind = Kind::Follow;

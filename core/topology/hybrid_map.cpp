@@ -115,6 +115,15 @@ bool HybridMap::setViews(int id, std::shared_ptr<const NodeViews> views) {
   return true;
 }
 
+bool HybridMap::reanchorRobotNode(int id, const Anchor& anchor, sensors::Timestamp t) {
+  Node* n = findMutable(id);
+  if (!n || n->type != NodeType::Robot) return false;
+  n->anchor = anchor;
+  n->offset = geometry::Pose2();
+  n->revisited = t;
+  return true;
+}
+
 const Node* HybridMap::find(int id) const {
   for (const Node& n : nodes_)
     if (n.id == id) return &n;

@@ -41,6 +41,10 @@ class HybridMap {
   bool addEdge(int from, int to);
   /// The robot's look-around at a node (its local map).
   bool setViews(int id, std::shared_ptr<const NodeViews> views);
+  /// Map completion: the robot came back to an R-node and took its look-around where it
+  /// stands, so the node hangs on that pose from now on (`anchor`, at source time `t`). False
+  /// for an unknown id or a U-node: the curator's places are never moved by the robot.
+  bool reanchorRobotNode(int id, const Anchor& anchor, sensors::Timestamp t);
 
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<Edge>& edges() const { return edges_; }

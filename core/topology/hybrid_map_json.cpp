@@ -32,6 +32,7 @@ Node nodeFromJson(const json::Fields& item, bool& has_views) {
   n.category = *category;
   n.notes = item.string("notes");
   n.created = item.number("created");
+  if (item.hasValue("revisited")) n.revisited = item.number("revisited");
   n.pose = poseFromJson(item.object("pose"));
   const json::Fields anchor = item.object("anchor");
   n.anchor.key = anchor.integer("key", -1, kMaxId);
@@ -57,6 +58,7 @@ std::string hybridMapToJson(const HybridMap& map) {
          {"category", nodeCategoryName(n.category)},
          {"notes", n.notes},
          {"created", n.created},
+         {"revisited", n.revisited ? Json(*n.revisited) : Json()},
          {"pose", poseToJson(n.pose)},
          {"anchor", {{"key", n.anchor.key}, {"relative", poseToJson(n.anchor.relative)}}},
          {"offset", poseToJson(n.offset)},

@@ -11,7 +11,7 @@ namespace cicerone::topology {
 /// hybrid-map JSON: {"format": "cicerone-hybrid-map", "version": 1, "frame": "map", "units": "m",
 ///  "next_id", "last_node",
 ///  "nodes": [{"id", "type": "user"|"robot", "label", "category", "notes", "created",
-///             "pose": {"x", "y", "theta"}, "anchor": {"key", "relative": pose}, "offset": pose,
+///             "revisited" (map completion's visit, source time) or null, "pose": {"x", "y", "theta"}, "anchor": {"key", "relative": pose}, "offset": pose,
 ///             "corrected_pose": pose or null, "has_views"}],
 ///  "edges": [{"from", "to", "relative": pose, "added_by_curator"}]}
 /// Numbers at full precision: the session store caches the map in it and reads it back exactly.

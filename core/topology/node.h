@@ -37,6 +37,9 @@ struct Node {
   NodeCategory category = NodeCategory::Other;
   std::string notes;
   sensors::Timestamp created = 0.0;  ///< source time when it was made
+  /// Map completion brought the robot back to this R-node at this source time and it took its
+  /// look-around there: the anchor is the robot's pose then, not at `created`.
+  std::optional<sensors::Timestamp> revisited;
 
   Anchor anchor;  ///< the robot's pose when and where the node was made
   /// Where the node is relative to the robot at anchor_time (identity: at the robot; for

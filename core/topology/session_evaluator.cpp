@@ -81,13 +81,16 @@ SessionEvaluation SessionEvaluator::evaluate(const HybridMap& map) const {
 
   double u_sum = 0.0, r_sum = 0.0;
   for (const Node* n : nodes) {
-    const auto robot = robotAt(n->created);
+    const auto robot = robotAt(n->revisited.value_or(n->created));
     if (!robot) continue;
     NodeResult r;
     r.id = n->id;
     r.type = n->type;
     r.label = n->label;
     r.created = n->created;
+    r.revisited = n->revisited;
+    if (n->revisited)
+      if (const auto made = robotAt(n->created)) r.return_error = made->distanceTo(*robot);
     if (n->views) {
       r.views = int(n->views->views.size());
       r.images = n->views->images();

@@ -25,6 +25,10 @@ struct NodeResult {
   bool turn = false;           ///< the true path turns by more than the rule's angle here
   double turned = 0.0;         ///< rad the true path turns here (over the rule's window)
   int views = 0, images = 0;   ///< the look-around's stops and images at this node
+  /// Map completion came back to it (source time); the truth is the robot's pose then.
+  std::optional<double> revisited;
+  /// How far from where the node was made the robot truly stood when it came back (m).
+  double return_error = 0.0;
 };
 
 /// A stretch of path between two consecutive nodes (robot's true path length between them).

@@ -2,6 +2,10 @@
 // robot was on the SLAM map, R-nodes along the way, QUIT ends it.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <mutex>
+#include <thread>
+
 #include "core/pipeline/engine.h"
 #include "core/pipeline/guidance_worker.h"
 #include "core/topology/hybrid_map.h"
@@ -91,5 +95,74 @@ TEST(EngineGuidance, NodesLandWhereTheRobotWasOnTheMap) {
       << "corner at " << corner->pose.x() << ", " << corner->pose.y() << " key " << corner->anchor.key
       << " expected " << expected.x() << ", " << expected.y();
   EXPECT_EQ(engine.latestSnapshot()->topology, map);
+  engine.stop();
+}
+
+TEST(EngineGuidance, MapCompletionComesAfterQuitDrivesAloneAndStopsForTheEmergencyStop) {
+  pipeline::EngineOptions options;
+  options.slam_enabled = true;
+  options.look_around = false;
+  pipeline::Engine engine(options);
+  std::mutex mutex;
+  std::vector<sensors::VelocityCommand> commands;
+  engine.setCommandListener([&](const sensors::VelocityCommand& c) {
+    std::lock_guard lock(mutex);
+    commands.push_back(c);
+  });
+  engine.start();
+  Drive drive{engine};
+  drive.scans(5);
+  engine.requestNode(there("start"));
+  drive.scans(130);
+  engine.requestNode(there("corner"));  // R-nodes are placed on the 3 m between the two
+  drive.scans(20);
+  engine.startCompletion();
+  drive.scans(2);
+  auto messages = engine.takeGuidanceMessages();
+  ASSERT_EQ(messages.size(), 1u);
+  EXPECT_NE(messages[0].find("after QUIT"), std::string::npos);
+  EXPECT_EQ(engine.completionStatus().phase, pipeline::CompletionStatus::Phase::Off);
+
+  engine.quitGuidance();
+  drive.scans(40);
+  engine.startCompletion();
+  EXPECT_EQ(engine.completionStatus().phase, pipeline::CompletionStatus::Phase::Planning);
+  // Planned at the next scan, on the mapping thread; the control thread drives it after.
+  drive.scans(1);
+  for (int k = 0; k < 200 && engine.completionStatus().phase == pipeline::CompletionStatus::Phase::Planning; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  drive.scans(10);
+  auto status = engine.completionStatus();
+  int r_nodes = 0;
+  for (const auto& n : engine.topology()->nodes()) r_nodes += n.type == topology::NodeType::Robot;
+  ASSERT_GT(r_nodes, 0);
+  EXPECT_EQ(status.stops, r_nodes) << "every R-node, none of the two U-nodes";
+  EXPECT_TRUE(status.phase == pipeline::CompletionStatus::Phase::Driving ||
+              status.phase == pipeline::CompletionStatus::Phase::Blocked);
+  EXPECT_GT(status.planned_length, 1.0);
+  {
+    std::lock_guard lock(mutex);
+    bool moved = false;
+    for (const auto& c : commands) moved |= c.linear != 0.0 || c.angular != 0.0;
+    EXPECT_TRUE(moved) << "it drives by itself; " << commands.size() << " commands, phase "
+                       << pipeline::completionPhaseName(status.phase) << ", stop " << status.stop;
+    for (const auto& c : commands) EXPECT_GE(c.linear, 0.0) << "and never backwards";
+  }
+  // The emergency stop ends it: the base stands, and the curator starts it again if she wants.
+  engine.setEmergencyStop(true);
+  drive.scans(3);
+  status = engine.completionStatus();
+  EXPECT_EQ(status.phase, pipeline::CompletionStatus::Phase::Stopped);
+  EXPECT_EQ(status.message, "emergency stop");
+  {
+    std::lock_guard lock(mutex);
+    ASSERT_FALSE(commands.empty());
+    EXPECT_EQ(commands.back().linear, 0.0);
+    EXPECT_EQ(commands.back().angular, 0.0);
+  }
+  engine.setEmergencyStop(false);
+  drive.scans(3);
+  EXPECT_EQ(engine.completionStatus().phase, pipeline::CompletionStatus::Phase::Stopped)
+      << "released, it does not drive off by itself";
   engine.stop();
 }
