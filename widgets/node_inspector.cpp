@@ -173,6 +173,9 @@ void NodeInspector::showViews(const topology::Node& n) {
     views_caption_->setText(n.type == topology::NodeType::User
                                 ? tr("The robot looks around here: 8 views, every 45°.")
                                 : tr("An R-node has only the robot's front view."));
+  } else if (n.type == topology::NodeType::Robot && !n.views->complete && n.views->views.size() == 1) {
+    views_caption_->setText(images ? tr("The front view from the robot's path (Session → Complete map takes all 8).")
+                                   : tr("The front view from the robot's path, without an image."));
   } else {
     views_caption_->setText(tr("Look-around: %1 of 8 views, %2 with an image%3")
                                 .arg(n.views->views.size())

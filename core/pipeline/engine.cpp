@@ -180,9 +180,15 @@ void Engine::mappingLoop() {
         const auto view = slam_->view();
         updateMapFromOdom(*s, s->has_odometry_pose ? s->odometry_pose : odometry_pose, view.get());
         const auto people = tracking_.latestFrame();
+        std::shared_ptr<const sensors::CameraFrame> camera;
+        {
+          std::lock_guard lock(latest_mutex_);
+          camera = latest_camera_;
+        }
         guidance_.onScan(*s, s->has_odometry_pose ? s->odometry_pose : odometry_pose,
                          topology::Anchor{anchor.node, anchor.relative}, view.get(), people.get(),
-                         tracking_.followStatus().target_id);
+                         tracking_.followStatus().target_id,
+                         std::shared_ptr<const sensors::LaserScan>(*item, s), std::move(camera));
         if (completion_requested_.exchange(false) && view) planCompletionNow(*view, s->timestamp);
         if (options_.look_around)
           if (auto ids = guidance_.takeNewUserNodes(); !ids.empty()) {

@@ -80,7 +80,9 @@ void GuidanceWorker::applyEditsLocked() {
 
 void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose2& odometry_pose,
                             const topology::Anchor& anchor, const slam::SlamMapView* slam,
-                            const people::PeopleFrame* people, int target_id) {
+                            const people::PeopleFrame* people, int target_id,
+                            std::shared_ptr<const sensors::LaserScan> kept_scan,
+                            std::shared_ptr<const sensors::CameraFrame> front_image) {
   std::vector<Command> commands;
   bool quit = false;
   std::optional<bool> looking;
@@ -97,7 +99,7 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
   if (looking) session_.setLookingAround(*looking);
   for (auto& [id, v] : views) changed_ |= session_.map().setViews(id, std::move(v));
   for (int id : reanchors) changed_ |= session_.map().reanchorRobotNode(id, anchor, scan.timestamp);
-  session_.onPose(scan.timestamp, odometry_pose, anchor);
+  session_.onPose(scan.timestamp, odometry_pose, anchor, std::move(kept_scan), std::move(front_image));
   const auto trajectory = trajectoryOf(slam);  // the R-nodes judge the path's turns on it
   std::vector<std::string> refused;
   for (const Command& c : commands) {

@@ -34,9 +34,13 @@ class GuidanceWorker {
 
   /// The mapping thread, after SLAM has taken the scan. `people` and `target_id` give the
   /// curator's position for CREATE-A-NODE-HERE.
+  /// `kept_scan` (the same scan, shared) and `front_image` (the camera's newest) are what a
+  /// dump taken at this scan keeps.
   void onScan(const sensors::LaserScan& scan, const geometry::Pose2& odometry_pose,
               const topology::Anchor& anchor, const slam::SlamMapView* slam,
-              const people::PeopleFrame* people, int target_id);
+              const people::PeopleFrame* people, int target_id,
+              std::shared_ptr<const sensors::LaserScan> kept_scan = nullptr,
+              std::shared_ptr<const sensors::CameraFrame> front_image = nullptr);
 
   /// The curator's corrections, all of them in order (the undo stack's current list; any
   /// thread). The view shows them at once, and after every later update of the map.

@@ -18,7 +18,9 @@ void DumpRecorder::measurePath(const geometry::Pose2& pose) {
 }
 
 std::optional<DumpPoint> DumpRecorder::offer(sensors::Timestamp t, const geometry::Pose2& pose,
-                                            const Anchor& anchor) {
+                                             const Anchor& anchor,
+                                             std::shared_ptr<const sensors::LaserScan> scan,
+                                             std::shared_ptr<const sensors::CameraFrame> image) {
   measurePath(pose);
   if (!dumps_.empty()) {
     const DumpPoint& last = dumps_.back();
@@ -26,17 +28,25 @@ std::optional<DumpPoint> DumpRecorder::offer(sensors::Timestamp t, const geometr
     const double turned = std::abs(geometry::wrapAngle(pose.theta() - last.odometry_pose.theta()));
     if (travelled < options_.min_distance && turned < options_.min_turn) return std::nullopt;
   }
-  DumpPoint d{int(dumps_.size()), t, pose, anchor, path_length_};
+  DumpPoint d{int(dumps_.size()), t, pose, anchor, path_length_, std::nullopt, std::move(scan),
+              std::move(image)};
   dumps_.push_back(d);
   return d;
 }
 
 DumpPoint DumpRecorder::dumpNow(sensors::Timestamp t, const geometry::Pose2& pose,
-                                  const Anchor& anchor) {
+                                const Anchor& anchor,
+                                std::shared_ptr<const sensors::LaserScan> scan,
+                                std::shared_ptr<const sensors::CameraFrame> image) {
   measurePath(pose);
-  DumpPoint d{int(dumps_.size()), t, pose, anchor, path_length_};
+  DumpPoint d{int(dumps_.size()), t, pose, anchor, path_length_, std::nullopt, std::move(scan),
+              std::move(image)};
   dumps_.push_back(d);
   return d;
+}
+
+void DumpRecorder::releaseImages(int index) {
+  for (int k = 0; k < index && k < int(dumps_.size()); ++k) dumps_[std::size_t(k)].image.reset();
 }
 
 }  // namespace cicerone::topology

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -20,6 +21,11 @@ struct DumpPoint {
   /// The pose on the SLAM trajectory (anchor resolved), filled in when R-nodes are planned:
   /// turns are judged on it, since odometry's heading slips in turns.
   std::optional<geometry::Pose2> map_pose;
+  /// The data kept here: the scan and the front camera image of that moment (null when there
+  /// was none). The image goes (releaseImages) once the R-nodes of its stretch are placed,
+  /// unless a node stands here; the session journal keeps every image anyway.
+  std::shared_ptr<const sensors::LaserScan> scan;
+  std::shared_ptr<const sensors::CameraFrame> image;
 };
 
 struct DumpOptions {
@@ -34,11 +40,18 @@ class DumpRecorder {
 
   /// Offers the robot's pose at a time; returns the new dump point when one is due.
   std::optional<DumpPoint> offer(sensors::Timestamp t, const geometry::Pose2& odometry_pose,
-                                 const Anchor& anchor = {});
+                                 const Anchor& anchor = {},
+                                 std::shared_ptr<const sensors::LaserScan> scan = nullptr,
+                                 std::shared_ptr<const sensors::CameraFrame> image = nullptr);
 
   /// A dump now, whatever the motion since the last one (a node is being made here).
   DumpPoint dumpNow(sensors::Timestamp t, const geometry::Pose2& odometry_pose,
-                    const Anchor& anchor = {});
+                    const Anchor& anchor = {},
+                    std::shared_ptr<const sensors::LaserScan> scan = nullptr,
+                    std::shared_ptr<const sensors::CameraFrame> image = nullptr);
+  /// Drops the images of the dumps before `index` (a 640 x 480 image is 0.9 MB, and a tour
+  /// dumps every 0.3 m); the nodes placed on them hold their own.
+  void releaseImages(int index);
 
   const std::vector<DumpPoint>& dumps() const { return dumps_; }
 

@@ -3,12 +3,15 @@
 namespace cicerone::topology {
 
 void GuidedSession::onPose(sensors::Timestamp t, const geometry::Pose2& odometry_pose,
-                           const Anchor& anchor) {
+                           const Anchor& anchor, std::shared_ptr<const sensors::LaserScan> scan,
+                           std::shared_ptr<const sensors::CameraFrame> image) {
   if (!active_) return;
   last_pose_ = odometry_pose;
   last_anchor_ = anchor;
   last_time_ = t;
-  if (!looking_around_) recorder_.offer(t, odometry_pose, anchor);
+  last_scan_ = scan;
+  last_image_ = image;
+  if (!looking_around_) recorder_.offer(t, odometry_pose, anchor, std::move(scan), std::move(image));
 }
 
 int GuidedSession::createNodeHere(sensors::Timestamp t, const Eigen::Vector2d& curator_in_base,
@@ -28,7 +31,7 @@ int GuidedSession::createUserNode(sensors::Timestamp t, const geometry::Pose2& o
                                   const std::string& label, NodeCategory category,
                                   const std::string& notes, const HybridMap::PoseAt& trajectory) {
   if (!active_ || !last_pose_) return 0;
-  const DumpPoint here = recorder_.dumpNow(t, *last_pose_, last_anchor_);
+  const DumpPoint here = recorder_.dumpNow(t, *last_pose_, last_anchor_, last_scan_, last_image_);
   // R-nodes on the path since the previous U-node (none before the first one).
   if (last_node_dump_ >= 0) {
     const auto& all = recorder_.dumps();
@@ -40,9 +43,14 @@ int GuidedSession::createUserNode(sensors::Timestamp t, const geometry::Pose2& o
       r.label = "R" + std::to_string(++r_nodes_made_);
       r.created = path[k].timestamp;
       r.anchor = path[k].anchor;
+      // Its local map until completion revisits it: the dump's front image and scan.
+      auto front = std::make_shared<NodeViews>();
+      front->views.push_back({0.0, geometry::Pose2(), path[k].image, path[k].scan});
+      r.views = std::move(front);
       map_.addNode(r);
     }
   }
+  recorder_.releaseImages(here.index);  // what no node holds (the journal has every image)
   Node u;
   u.type = NodeType::User;
   u.label = label;

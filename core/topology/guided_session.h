@@ -20,7 +20,10 @@ class GuidedSession {
 
   /// The robot's odometry pose at a time (every scan), and where it hangs on the SLAM
   /// trajectory: dumps are taken from here.
-  void onPose(sensors::Timestamp t, const geometry::Pose2& odometry_pose, const Anchor& anchor = {});
+  /// `scan` and `image` (the front camera's newest) are what a dump taken now keeps.
+  void onPose(sensors::Timestamp t, const geometry::Pose2& odometry_pose, const Anchor& anchor = {},
+              std::shared_ptr<const sensors::LaserScan> scan = nullptr,
+              std::shared_ptr<const sensors::CameraFrame> image = nullptr);
 
   /// A U-node at the curator's position, seen from the robot (base frame, m). Returns its id.
   /// `trajectory` (the SLAM trajectory by anchor key; empty: none yet) is where the R-nodes
@@ -53,6 +56,8 @@ class GuidedSession {
   bool looking_around_ = false;
   std::optional<geometry::Pose2> last_pose_;
   Anchor last_anchor_;
+  std::shared_ptr<const sensors::LaserScan> last_scan_;
+  std::shared_ptr<const sensors::CameraFrame> last_image_;
   sensors::Timestamp last_time_ = 0.0;
   int last_node_dump_ = -1;  ///< dump index of the newest U-node (-1: none yet)
   int r_nodes_made_ = 0;

@@ -121,3 +121,47 @@ TEST(GuidedSession, UserNodesBringRobotNodesAlongThePath) {
   session.quit();
   EXPECT_EQ(session.createNodeThere(t + 1, "late", NodeCategory::Other), 0);
 }
+
+TEST(GuidedSession, DumpsKeepTheFrontImageAndScanAndRNodesTakeTheirs) {
+  GuidedSession session;
+  std::vector<geometry::Pose2> trajectory;
+  double t = 0.0;
+  // Each pose with its own scan and image, stamped with its time, so that we can tell them apart.
+  auto pose = [&](geometry::Pose2 p) {
+    trajectory.push_back(p);
+    auto scan = std::make_shared<sensors::LaserScan>();
+    scan->timestamp = t;
+    auto image = std::make_shared<sensors::CameraFrame>();
+    image->timestamp = t;
+    session.onPose(t, p, Anchor{int(trajectory.size()) - 1, {}}, scan, image);
+    t += 0.1;
+  };
+  pose(geometry::Pose2(0, 0, 0));
+  session.createNodeThere(t, "start", NodeCategory::Room);
+  for (double x = 0.05; x <= 8.0 + 1e-9; x += 0.05) pose(geometry::Pose2(x, 0, 0));
+  session.createNodeThere(t, "end", NodeCategory::Room);
+  const auto& dumps = session.dumps();
+  ASSERT_GT(dumps.size(), 20u) << "every 0.3 m";
+  for (const auto& d : dumps) {
+    ASSERT_TRUE(d.scan);
+    // The scan of that moment (a node's own dump, made between scans, keeps the newest one).
+    EXPECT_LE(d.scan->timestamp, d.timestamp + 1e-9);
+    EXPECT_GT(d.scan->timestamp, d.timestamp - 0.1 - 1e-9);
+  }
+  int r_nodes = 0;
+  for (const auto& n : session.map().nodes()) {
+    if (n.type != NodeType::Robot) continue;
+    ++r_nodes;
+    ASSERT_TRUE(n.views);
+    ASSERT_EQ(n.views->views.size(), 1u) << "its front view until completion revisits it";
+    EXPECT_FALSE(n.views->complete);
+    ASSERT_TRUE(n.views->views[0].image);
+    EXPECT_LE(n.views->views[0].image->timestamp, n.created + 1e-9) << "the image of the dump it stands on";
+    EXPECT_GT(n.views->views[0].image->timestamp, n.created - 0.1 - 1e-9);
+  }
+  EXPECT_GE(r_nodes, 2);
+  // The images no node holds are gone from the dumps (memory); the nodes keep theirs.
+  int kept = 0;
+  for (const auto& d : dumps) kept += d.image != nullptr;
+  EXPECT_LE(kept, 1) << "only the newest dump, where the next stretch starts";
+}
