@@ -28,8 +28,11 @@ std::vector<WallCandidate> tJunction(double short_by) {
 /// A 5 cm grid over the scene: every cell on the walls occupied, the rest unknown.
 slam::ProbabilityGrid gridOf(const std::vector<WallCandidate>& walls) {
   slam::ProbabilityGrid grid(0.05, {5, -1.5});
-  grid.growToInclude({-1, -4});
-  grid.growToInclude({11, 1});
+  for (const auto& w : walls)  // a metre round every wall: every cell written is inside
+    for (const Eigen::Vector2d& p : {w.a, w.b}) {
+      grid.growToInclude(p - Eigen::Vector2d(1, 1));
+      grid.growToInclude(p + Eigen::Vector2d(1, 1));
+    }
   grid.beginUpdate();
   for (const auto& w : walls)
     for (double s = 0; s <= 1.0; s += 0.005)
