@@ -20,7 +20,7 @@ target_link_libraries(cicerone-cli PRIVATE cicerone_drivers cicerone_app_options
 if(CICERONE_BUILD_GUI)
   add_library(cicerone_app STATIC main_window.cpp main_window.h session_controller.cpp
     session_controller.h node_dialog.cpp node_dialog.h topology_edit_command.h edit_list_command.h
-    floor_plan_job.cpp floor_plan_job.h floor_plan_controller.cpp floor_plan_controller.h
+    floor_plan_job.cpp floor_plan_job.h completion_controller.cpp completion_controller.h floor_plan_controller.cpp floor_plan_controller.h
     plan_edit_command.h session_files.cpp session_files.h session_rebuild_job.cpp session_rebuild_job.h
     texture_job.cpp texture_job.h wall_texture_controller.cpp wall_texture_controller.h)
   target_link_libraries(cicerone_app PUBLIC cicerone_widgets cicerone_drivers cicerone_app_options

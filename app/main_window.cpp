@@ -1,5 +1,7 @@
 #include "app/main_window.h"
 
+#include "app/completion_controller.h"
+
 #include <QAction>
 #include <algorithm>
 #include <QApplication>
@@ -15,7 +17,6 @@
 #include <QSignalBlocker>
 #include <QStatusBar>
 #include <QToolBar>
-#include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
 
@@ -207,19 +208,15 @@ void MainWindow::buildActions() {
     statusBar()->showMessage(tr("Guidance ended. The map and its nodes stay for review."), 8000);
   });
 
-  complete_action_ = new QAction(tr("Complete map"), this);
-  complete_action_->setCheckable(true);
-  complete_action_->setEnabled(false);  // after QUIT
-  complete_action_->setToolTip(tr("Map completion, after QUIT: the robot drives back to each "
-                                  "R-node by itself and takes its 8 views there. Click again to stop."));
-  connect(complete_action_, &QAction::triggered, this, [this](bool on) {
-    if (on) {
-      setFollowEngaged(false);
-      session_->startCompletion();
-      statusBar()->showMessage(tr("Map completion: the robot revisits the R-nodes."), 8000);
-    } else {
-      session_->stopCompletion();
-    }
+  completion_ = new CompletionController(session_.get(), this);
+  connect(completion_, &CompletionController::starting, this, [this] {
+    setFollowEngaged(false);
+    statusBar()->showMessage(tr("Map completion: the robot revisits the R-nodes."), 8000);
+  });
+  connect(completion_, &CompletionController::progress, this, &MainWindow::setStateLabel);
+  connect(completion_, &CompletionController::ended, this, [this](const QString& message) {
+    statusBar()->showMessage(message, 15000);
+    showFollowStatus(session_->followStatus());
   });
 
   fit_action_ = new QAction(tr("&Fit map"), this);
@@ -314,38 +311,18 @@ void MainWindow::takeOverFromFollow() {
   statusBar()->showMessage(tr("Driving by hand: FOLLOW is off."), 5000);
 }
 
-void MainWindow::showCompletionStatus(const pipeline::CompletionStatus& st) {
-  if (st.active()) {
-    completion_shown_ = true;
-    QString phase;
-    switch (st.phase) {
-      case pipeline::CompletionStatus::Phase::Planning: phase = tr("planning"); break;
-      case pipeline::CompletionStatus::Phase::Blocked: phase = tr("blocked, waiting"); break;
-      case pipeline::CompletionStatus::Phase::LookingAround: phase = tr("looking around"); break;
-      default: phase = tr("driving"); break;
-    }
-    follow_state_label_->setText(st.node_id ? tr("R-node %1 (%2/%3) · %4").arg(st.node_id).arg(st.stop).arg(st.stops).arg(phase)
-                                            : tr("completion · %1").arg(phase));
-    follow_state_label_->setStyleSheet(QStringLiteral(
-        "QLabel { background: %1; color: black; padding: 2px 8px; border-radius: 3px; }")
-                                           .arg(st.phase == pipeline::CompletionStatus::Phase::Blocked ? "#ffa060" : "#c9b6ff"));
-    return;
-  }
-  if (!std::exchange(completion_shown_, false)) return;
-  statusBar()->showMessage(tr("Map completion %1: %2")
-                               .arg(QString::fromUtf8(pipeline::completionPhaseName(st.phase)),
-                                    QString::fromStdString(st.message)),
-                           15000);
-  {
-    QSignalBlocker block(complete_action_);
-    complete_action_->setChecked(false);
-  }
-  showFollowStatus(session_->followStatus());
+void MainWindow::setCompleteAfterQuit(bool on) { completion_->setStartAfterQuit(on); }
+
+void MainWindow::setStateLabel(const QString& text, const QString& colour) {
+  follow_state_label_->setText(text);
+  follow_state_label_->setStyleSheet(
+      QStringLiteral("QLabel { background: %1; color: black; padding: 2px 8px; border-radius: 3px; }")
+          .arg(colour));
 }
 
 void MainWindow::showFollowStatus(const people::FollowStatus& st) {
   lidar_view_->setFollowStatus(st);
-  if (completion_shown_) return;  // the label tells the completion's progress meanwhile
+  if (completion_ && completion_->showing()) return;  // the label tells the completion's progress meanwhile
   QString text;
   QString colour;
   switch (st.state) {
@@ -374,10 +351,7 @@ void MainWindow::showFollowStatus(const people::FollowStatus& st) {
       colour = "#ff8080";
       break;
   }
-  follow_state_label_->setText(text);
-  follow_state_label_->setStyleSheet(
-      QStringLiteral("QLabel { background: %1; color: black; padding: 2px 8px; border-radius: 3px; }")
-          .arg(colour));
+  setStateLabel(text, colour);
   // The button shows whether FOLLOW is engaged, whoever engaged it (a click on a person does).
   const bool engaged = st.state != people::FollowState::Off;
   if (follow_action_->isChecked() != engaged) {
@@ -446,7 +420,7 @@ void MainWindow::buildMenus() {
   session->addActions({start_action_, pause_action_, step_action_, stop_action_});
   session->addSeparator();
   session->addAction(follow_action_);
-  session->addActions({node_here_action_, node_there_action_, quit_guidance_action_, complete_action_});
+  session->addActions({node_here_action_, node_there_action_, quit_guidance_action_, completion_->action()});
   session->addAction(estop_action_);
 
   auto* map_menu = menuBar()->addMenu(tr("&Map"));
@@ -467,11 +441,7 @@ void MainWindow::buildMenus() {
   // The guidance over: the plan is extracted (again) and its walls are textured, so that the
   // tour ends with the textured model in the 3D view.
   connect(session_.get(), &SessionController::guidanceEnded, this, [this] {
-    complete_action_->setEnabled(true);
-    if (complete_after_quit_)
-      QTimer::singleShot(1000, this, [this] {
-        if (!complete_action_->isChecked()) complete_action_->trigger();
-      });
+    completion_->guidanceEnded();
     texture_after_plan_ = true;
     if (!floor_plan_->extract() && !floor_plan_->isExtracting()) {
       texture_after_plan_ = false;
@@ -568,7 +538,7 @@ void MainWindow::buildToolbars() {
   safety->addAction(node_here_action_);
   safety->addAction(node_there_action_);
   safety->addAction(quit_guidance_action_);
-  safety->addAction(complete_action_);
+  safety->addAction(completion_->action());
   safety->addSeparator();
   estop_button_ = new QToolButton(safety);
   estop_button_->setDefaultAction(estop_action_);
@@ -678,7 +648,7 @@ void MainWindow::onSourceChanged() {
 void MainWindow::onSnapshot(const pipeline::SnapshotPtr& snap) {
   if (!snap) return;
   map_canvas_->showSnapshot(*snap);
-  showCompletionStatus(snap->completion);
+  completion_->show(snap->completion);
   floor_plan_->setSnapshot(snap);
   node_inspector_->setMap(snap->topology);
   camera_view_->setFrame(snap->camera);

@@ -39,6 +39,8 @@ class SessionFiles;
 
 /// The main window: the map in the middle, lidar, camera, 3D model and drive pad as docks,
 /// the session toolbar with the always-visible emergency stop, and the status bar.
+class CompletionController;
+
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
@@ -57,7 +59,7 @@ class MainWindow : public QMainWindow {
   /// FOLLOW on or off, as the toolbar button does.
   void setFollowEngaged(bool engaged);
   /// Map completion starts by itself when the guidance ends (scripts, demonstrations).
-  void setCompleteAfterQuit(bool on) { complete_after_quit_ = on; }
+  void setCompleteAfterQuit(bool on);
   /// CREATE-A-NODE-HERE (at the followed curator) or -THERE (at the robot), without a dialog.
   void createNode(bool here, const QString& label, topology::NodeCategory category,
                   const QString& notes = {});
@@ -96,9 +98,8 @@ class MainWindow : public QMainWindow {
   void toggleEmergencyStop(bool engaged);
   void setFollow(bool engaged);
   void showFollowStatus(const people::FollowStatus& status);
-
-  /// Map completion's progress in the state label while it runs; its outcome when it ends.
-  void showCompletionStatus(const pipeline::CompletionStatus& status);
+  /// The state label in the toolbar: FOLLOW's state, or map completion's while it runs.
+  void setStateLabel(const QString& text, const QString& colour);
   /// The curator takes over with the pad or the keys: FOLLOW lets go.
   void takeOverFromFollow();
   /// Asks for label, category and notes, then requests the node.
@@ -142,9 +143,7 @@ class MainWindow : public QMainWindow {
   QAction* node_here_action_ = nullptr;
   QAction* node_there_action_ = nullptr;
   QAction* quit_guidance_action_ = nullptr;
-  QAction* complete_action_ = nullptr;
-  bool completion_shown_ = false;
-  bool complete_after_quit_ = false;
+  CompletionController* completion_ = nullptr;
   QLabel* follow_state_label_ = nullptr;
   QComboBox* speed_box_ = nullptr;
   QToolButton* estop_button_ = nullptr;
