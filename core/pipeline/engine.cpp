@@ -71,7 +71,10 @@ void Engine::stop() {
 void Engine::flush() {
   mapping_queue_.waitUntilDrained();
   tracking_queue_.waitUntilDrained();
-  if (slam_) slam_->publishPending();
+  {
+    std::lock_guard work(mapping_work_mutex_);
+    pollMap(true);
+  }
   publish();
 }
 
@@ -158,8 +161,11 @@ void Engine::mappingLoop() {
     auto item = mapping_queue_.pop(100ms);
     if (!item) {
       if (!running_) break;
+      std::lock_guard work(mapping_work_mutex_);
+      pollMap(false);  // a replay that ended, a robot standing still: nothing else would
       continue;
     }
+    std::lock_guard work(mapping_work_mutex_);
     geometry::Pose2 odometry_pose;
     {
       std::lock_guard lock(mapping_mutex_);
@@ -197,9 +203,19 @@ void Engine::mappingLoop() {
             std::lock_guard lock(control_mutex_);
             pending_look_around_ = std::make_pair(ids.back(), s->timestamp);
           }
+        pollMap(false);
       }
     mapping_queue_.done();
   }
+}
+
+void Engine::pollMap(bool wait) {
+  if (!slam_) return;
+  if (auto priors = guidance_.takeAnchorPriors()) slam_->setPriors(std::move(*priors));
+  if (wait) slam_->settle();
+  else slam_->poll();
+  const auto view = slam_->view();
+  guidance_.refresh(view.get());
 }
 
 void Engine::updateMapFromOdom(const sensors::LaserScan& scan, const geometry::Pose2& odom,

@@ -125,6 +125,9 @@ class Engine {
  private:
   using Item = std::shared_ptr<const sensors::Message>;
   void mappingLoop();
+  /// The curator's moved nodes to the pose graph, and what finished in the background to the
+  /// views; the mapping thread (or flush()) under mapping_work_mutex_.
+  void pollMap(bool wait);
   void trackingLoop();
   void publisherLoop();
   void publish();
@@ -158,6 +161,9 @@ class Engine {
   OdometryMapBuilder odometry_map_;
   std::unique_ptr<slam::LiveSlam> slam_;  ///< fed by the mapping thread; its view() is thread-safe
   std::deque<std::pair<double, geometry::Pose2>> recent_odometry_;  ///< mapping thread: scan time, odometry
+  /// Held by the mapping thread while it works on an item, and by flush() while it settles
+  /// the map: the guidance and SLAM's priors have one user at a time.
+  std::mutex mapping_work_mutex_;
 
   // Latest sensor data, for snapshots.
   mutable std::mutex latest_mutex_;

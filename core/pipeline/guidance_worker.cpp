@@ -64,7 +64,22 @@ std::shared_ptr<const topology::HybridMap> GuidanceWorker::computedView() const 
 void GuidanceWorker::setEdits(std::vector<topology::TopologyEdit> edits) {
   std::lock_guard lock(mutex_);
   edits_ = std::move(edits);
+  priors_changed_ = true;
   applyEditsLocked();
+}
+
+std::optional<std::vector<slam::PosePrior>> GuidanceWorker::takeAnchorPriors() {
+  std::lock_guard lock(mutex_);
+  if (!std::exchange(priors_changed_, false)) return std::nullopt;
+  std::vector<slam::PosePrior> priors;
+  for (const auto& n : view_->nodes()) {
+    if (!n.corrected_pose || n.anchor.key < 0) continue;
+    // node = key · relative · offset, so the key's pose that puts the node where she said is
+    // corrected · (relative · offset)⁻¹.
+    const geometry::Pose2 key_pose = *n.corrected_pose * (n.anchor.relative * n.offset).inverse();
+    priors.push_back({n.anchor.key, key_pose.translation()});
+  }
+  return priors;
 }
 
 void GuidanceWorker::applyEditsLocked() {
@@ -145,14 +160,18 @@ void GuidanceWorker::onScan(const sensors::LaserScan& scan, const geometry::Pose
 }
 
 void GuidanceWorker::publish(const slam::SlamMapView* slam) {
-  // Poses change when nodes are added and whenever the trajectory is re-optimised.
+  // Poses change when nodes are added and whenever the trajectory is re-optimised (a new
+  // SLAM view: at most a few a second).
   const std::size_t trajectory_size = slam ? slam->trajectory.size() : 0;
-  if (!changed_ && trajectory_size == published_trajectory_size_) return;
+  const std::uint64_t slam_version = slam ? slam->version : 0;
+  if (!changed_ && trajectory_size == published_trajectory_size_ && slam_version == published_slam_version_)
+    return;
   // A node made on a scan newer than the SLAM view has no pose there yet: wait for the view.
   for (const auto& n : session_.map().nodes())
     if (!n.corrected_pose && n.anchor.key >= int(trajectory_size)) return;
   changed_ = false;
   published_trajectory_size_ = trajectory_size;
+  published_slam_version_ = slam_version;
   auto map = std::make_shared<topology::HybridMap>(session_.map());
   map->updatePoses(trajectoryOf(slam));
   std::lock_guard lock(mutex_);

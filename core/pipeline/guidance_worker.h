@@ -8,6 +8,7 @@
 
 #include "core/people/people_frame.h"
 #include "core/sensors/laser_scan.h"
+#include "core/slam/pose_prior.h"
 #include "core/slam/slam_map_view.h"
 #include "core/topology/guided_session.h"
 #include "core/topology/topology_edit.h"
@@ -46,6 +47,14 @@ class GuidanceWorker {
   /// thread). The view shows them at once, and after every later update of the map.
   void setEdits(std::vector<topology::TopologyEdit> edits);
 
+  /// Where the SLAM nodes that moved nodes hang on must be for the nodes to stand where she put
+  /// them (priors for the pose graph, so that the map around a moved node follows it); only
+  /// when the edits changed since the last call. Any thread.
+  std::optional<std::vector<slam::PosePrior>> takeAnchorPriors();
+  /// Takes poses from a re-optimised trajectory when no scan brings one (the mapping thread,
+  /// idle).
+  void refresh(const slam::SlamMapView* slam) { publish(slam); }
+
   /// U-nodes made since the last call (the engine looks around at each), mapping thread.
   std::vector<int> takeNewUserNodes();
   /// The look-around at a node is under way (no dumps meanwhile) or over; any thread.
@@ -81,7 +90,9 @@ class GuidanceWorker {
   std::shared_ptr<const topology::HybridMap> computed_ = std::make_shared<topology::HybridMap>();
   std::vector<topology::TopologyEdit> edits_;
   std::shared_ptr<const topology::HybridMap> view_ = std::make_shared<topology::HybridMap>();
+  bool priors_changed_ = false;
   std::size_t published_trajectory_size_ = 0;
+  std::uint64_t published_slam_version_ = 0;
   bool changed_ = false;
 };
 

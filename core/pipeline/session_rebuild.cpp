@@ -1,5 +1,6 @@
 #include "core/pipeline/session_rebuild.h"
 
+#include "core/export/curator_edits.h"
 #include "core/export/session_cache.h"
 #include "core/slam/slam_map_view.h"
 
@@ -43,6 +44,15 @@ Result<RebuiltSession> rebuildFromJournal(const io::SessionStore& store, const R
       out.cancelled = true;
       break;
     }
+  }
+  // The nodes she moved hold the SLAM nodes they hang on where she put them, as they did live,
+  // so that the rebuilt map bends to her corrections too.
+  if (auto stored = store.editHistory(exporting::kUndoLayer); !stored.ok()) {
+    out.issues.push_back(stored.error().message);
+  } else if (auto history = exporting::decodeHistory(*stored, store.path()); !history.ok()) {
+    out.issues.push_back(history.error().message);
+  } else {
+    engine.setTopologyEdits(exporting::topologyEditsInForce(*history));
   }
   engine.flush();
   const SnapshotPtr snapshot = engine.latestSnapshot();

@@ -47,6 +47,26 @@ LiveSlam::TrajectoryAnchor LiveSlam::latestAnchor() {
   return anchor_;
 }
 
+void LiveSlam::setPriors(std::vector<PosePrior> priors) {
+  std::lock_guard lock(state_mutex_);
+  graph_.setPriors(std::move(priors));
+  graph_.poll();
+}
+
+void LiveSlam::poll() {
+  std::lock_guard lock(state_mutex_);
+  if (graph_.poll()) dirty_ = true;
+  const bool new_composite = compositor_.latest() != published_composite_;
+  const bool composite_due =
+      composite_outdated_ && Clock::now() - last_composite_request_ >= std::chrono::seconds(1);
+  if (dirty_ || new_composite || composite_due) publish(true);
+}
+
+void LiveSlam::settle() {
+  std::lock_guard lock(state_mutex_);
+  if (graph_.settle() || dirty_) publish(true);
+}
+
 void LiveSlam::publishPending() {
   std::lock_guard lock(state_mutex_);
   if (dirty_) publish(true);
@@ -64,6 +84,8 @@ void LiveSlam::publish(bool force) {
 
   auto view = std::make_shared<SlamMapView>();
   view->composite = compositor_.latest();
+  published_composite_ = view->composite;
+  view->version = ++published_versions_;
   const std::size_t in_composite = view->composite ? view->composite->submaps : 0;
   const auto& submap_poses = graph_.submapGlobalPoses();
   std::vector<SubmapImage> finished;
@@ -122,7 +144,9 @@ void LiveSlam::requestComposite(std::vector<SubmapImage>& finished,
     moved = poses[i].distanceTo(composited_poses_[i]) > options_.grid.resolution ||
             std::abs(geometry::angleDiff(poses[i].theta(), composited_poses_[i].theta())) > 0.003;
   const auto now = Clock::now();
+  composite_outdated_ = moved;
   if (!moved || now - last_composite_request_ < std::chrono::seconds(1)) return;
+  composite_outdated_ = false;
   last_composite_request_ = now;
   composited_submaps_ = finished.size();
   composited_poses_.assign(poses.begin(), poses.begin() + std::ptrdiff_t(finished.size()));

@@ -35,6 +35,14 @@ class LiveSlam {
   };
   TrajectoryAnchor latestAnchor();
 
+  /// The curator's corrections as node positions (see PoseGraph::setPriors); mapping thread.
+  void setPriors(std::vector<PosePrior> priors);
+  /// Applies what background work finished without a scan to carry it (the optimisation for
+  /// new priors, a composite of moved submaps) and publishes; never waits. Mapping thread.
+  void poll();
+  /// Waits for the optimisation new priors asked for, and publishes.
+  void settle();
+
  private:
   void publish(bool force);
   void requestComposite(std::vector<SubmapImage>& finished,
@@ -58,6 +66,9 @@ class LiveSlam {
   MapCompositor compositor_;
   std::size_t composited_submaps_ = 0;            ///< finished submaps in the last request
   std::vector<geometry::Pose2> composited_poses_; ///< their poses then
+  std::uint64_t published_versions_ = 0;
+  bool composite_outdated_ = false;  ///< submaps moved, the request held back by the rate limit
+  std::shared_ptr<const CompositeImage> published_composite_;
   std::chrono::steady_clock::time_point last_composite_request_;
 
   mutable std::mutex view_mutex_;

@@ -211,13 +211,15 @@ void PoseGraph::launchOptimization(int max_iterations) {
   auto submaps = submap_poses_;
   auto nodes = node_poses_;
   auto constraints = constraints_;
+  auto priors = priors_;
   const OptimizationOptions opt = options_.optimization;
   const LoopClosureOptions lc = options_.loop_closure;
   pool_.schedule([this, submaps = std::move(submaps), nodes = std::move(nodes),
-                  constraints = std::move(constraints), opt, lc, max_iterations]() mutable {
+                  constraints = std::move(constraints), priors = std::move(priors), opt, lc,
+                  max_iterations]() mutable {
     const auto start = std::chrono::steady_clock::now();
     OptimizationResult r;
-    r.summary = optimizePoseGraph(submaps, nodes, constraints, opt, lc, max_iterations);
+    r.summary = optimizePoseGraph(submaps, nodes, constraints, opt, lc, max_iterations, priors);
     r.submaps = std::move(submaps);
     r.nodes = std::move(nodes);
     r.active.reserve(constraints.size());
@@ -257,11 +259,45 @@ void PoseGraph::finish() {
   collectFoundConstraints();
   const auto start = std::chrono::steady_clock::now();
   optimizePoseGraph(submap_poses_, node_poses_, constraints_, options_.optimization,
-                    options_.loop_closure, options_.optimization.final_max_iterations);
+                    options_.loop_closure, options_.optimization.final_max_iterations, priors_);
   ++optimizations_;
+  priors_changed_ = prior_result_pending_ = false;
   std::lock_guard lock(results_mutex_);
   optimization_seconds_ +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void PoseGraph::setPriors(std::vector<PosePrior> priors) {
+  std::erase_if(priors, [this](const PosePrior& p) { return p.node < 0 || p.node >= int(nodes_.size()); });
+  priors_ = std::move(priors);
+  priors_changed_ = true;
+}
+
+bool PoseGraph::poll() {
+  bool applied = false;
+  if (prior_result_pending_ && !optimizing_) {
+    applyOptimizationResult();
+    prior_result_pending_ = false;
+    applied = true;
+  }
+  if (priors_changed_ && !optimizing_ && !nodes_.empty()) {
+    applyOptimizationResult();
+    collectFoundConstraints();
+    // A correction may bend the map far from where it was: run it to convergence.
+    launchOptimization(options_.optimization.final_max_iterations);
+    priors_changed_ = false;
+    prior_result_pending_ = true;
+  }
+  return applied;
+}
+
+bool PoseGraph::settle() {
+  if (!priors_changed_ && !prior_result_pending_) return false;
+  pool_.waitIdle();
+  poll();
+  pool_.waitIdle();
+  poll();
+  return true;
 }
 
 PoseGraphStats PoseGraph::stats() const {

@@ -42,6 +42,18 @@ class PoseGraph {
   /// Waits for all background work and runs the final optimisation.
   void finish();
 
+  /// The curator's corrections: nodes held where she put them from now on, in every later
+  /// optimisation. A change launches an optimisation of its own (poll() applies it), since a
+  /// robot standing still adds no nodes that would.
+  void setPriors(std::vector<PosePrior> priors);
+  const std::vector<PosePrior>& priors() const { return priors_; }
+  /// Launches the optimisation a change of priors asks for, and applies it once it is done;
+  /// true when poses changed. Never waits.
+  bool poll();
+  /// The same, waiting for it: for lock-step runs and for a session rebuilt from its journal.
+  /// False when there was nothing to wait for.
+  bool settle();
+
   std::size_t numNodes() const { return nodes_.size(); }
   const geometry::Pose2& nodeGlobalPose(int node) const { return node_poses_[size_t(node)]; }
   const geometry::Pose2& nodeLocalPose(int node) const { return nodes_[size_t(node)].local_pose; }
@@ -94,6 +106,9 @@ class PoseGraph {
   std::vector<geometry::Pose2> node_poses_;    ///< global
   std::vector<geometry::Pose2> submap_poses_;  ///< global
   std::vector<Constraint> constraints_;
+  std::vector<PosePrior> priors_;
+  bool priors_changed_ = false;        ///< not yet in a launched optimisation
+  bool prior_result_pending_ = false;  ///< launched for new priors, not yet applied
   std::size_t searches_ = 0, optimizations_ = 0;
   int last_optimization_nodes_ = 0;  ///< graph size at the last optimisation point
 

@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -23,6 +24,18 @@ struct RelativePoseCost {
   double x, y, theta, translation_sigma, rotation_sigma;
 };
 
+/// r = (a point fixed in a pose's frame, in the map frame - where the curator put it) / sigma.
+struct PositionPriorCost {
+  template <typename T>
+  bool operator()(const T* pose, T* residual) const {
+    const T c = ceres::cos(pose[2]), s = ceres::sin(pose[2]);
+    residual[0] = (pose[0] + c * px - s * py - x) / sigma;
+    residual[1] = (pose[1] + s * px + c * py - y) / sigma;
+    return true;
+  }
+  double px, py, x, y, sigma;
+};
+
 }  // namespace
 
 double constraintSigmas(const geometry::Pose2& submap_pose, const geometry::Pose2& node_pose,
@@ -37,7 +50,8 @@ OptimizationSummary optimizePoseGraph(std::vector<geometry::Pose2>& submap_poses
                                       std::vector<geometry::Pose2>& node_poses,
                                       std::vector<Constraint>& constraints,
                                       const OptimizationOptions& options,
-                                      const LoopClosureOptions& loop_options, int max_iterations) {
+                                      const LoopClosureOptions& loop_options, int max_iterations,
+                                      const std::vector<PosePrior>& priors) {
   OptimizationSummary summary;
   if (submap_poses.empty()) return summary;
   // Every run judges every loop closure afresh: one rejected while the graph was still far from
@@ -58,6 +72,30 @@ OptimizationSummary optimizePoseGraph(std::vector<geometry::Pose2>& submap_poses
                                       ? new ceres::HuberLoss(loop_options.huber_scale)
                                       : nullptr;
       problem.AddResidualBlock(cost, loss, s[size_t(c.submap)].data(), n[size_t(c.node)].data());
+    }
+    for (const PosePrior& p : priors) {
+      if (p.node < 0 || p.node >= int(n.size()) || !(p.sigma > 0.0)) continue;
+      // The first submap is the map's frame and never moves: a node of it could only be torn
+      // off its scans. Her correction of such a node is kept by the node itself.
+      if (std::any_of(constraints.begin(), constraints.end(), [&](const Constraint& c) {
+            return c.node == p.node && c.submap == 0 && c.kind == Constraint::Kind::kIntraSubmap;
+          }))
+        continue;
+      auto hold = [&](double* pose, const Eigen::Vector2d& point, const Eigen::Vector2d& at) {
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PositionPriorCost, 2, 3>(
+                                     new PositionPriorCost{point.x(), point.y(), at.x(), at.y(), p.sigma}),
+                                 nullptr, pose);
+      };
+      hold(n[size_t(p.node)].data(), Eigen::Vector2d::Zero(), p.position);
+      // The node's submaps are pulled along with it, each by where it has the node, by the same
+      // shift: they move as a whole and the graph bends between submaps, rather than the node
+      // tearing away from the scans it was matched with.
+      const Eigen::Vector2d shift = p.position - node_poses[size_t(p.node)].translation();
+      for (const Constraint& c : constraints)
+        if (c.node == p.node && c.kind == Constraint::Kind::kIntraSubmap) {
+          const Eigen::Vector2d point = c.relative.translation();
+          hold(s[size_t(c.submap)].data(), point, submap_poses[size_t(c.submap)] * point + shift);
+        }
     }
     if (problem.HasParameterBlock(s[0].data())) problem.SetParameterBlockConstant(s[0].data());
     ceres::Solver::Options solver_options;

@@ -43,6 +43,7 @@ struct SlamMapView {
   LocalSlamStats local;
   PoseGraphStats graph;
   double mean_match_ms = 0.0;  ///< local SLAM time per scan
+  std::uint64_t version = 0;   ///< counts publications: a newer view has a larger one
 };
 
 /// Renders a submap's grid (known cells only) into an image placed by the submap's map pose.

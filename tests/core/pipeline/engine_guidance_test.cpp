@@ -166,3 +166,99 @@ TEST(EngineGuidance, MapCompletionComesAfterQuitDrivesAloneAndStopsForTheEmergen
       << "released, it does not drive off by itself";
   engine.stop();
 }
+
+namespace {
+
+/// The robot's true poses round the room's inside, legs joined by turns in place: 3 cm or
+/// 0.05 rad per scan. Long enough (about 400 SLAM nodes) for nodes beyond the first submap.
+std::vector<geometry::Pose2> roundTheRoom() {
+  const std::vector<Eigen::Vector2d> corners{{1.5, 1.2}, {9.0, 1.2}, {9.0, 5.2}, {3.5, 5.2}, {3.5, 3.0}};
+  std::vector<geometry::Pose2> poses{geometry::Pose2(corners[0].x(), corners[0].y(), 0.0)};
+  for (size_t i = 1; i < corners.size(); ++i) {
+    const Eigen::Vector2d d = corners[i] - corners[i - 1];
+    const double heading = std::atan2(d.y(), d.x());
+    for (;;) {
+      const double turn = geometry::angleDiff(heading, poses.back().theta());
+      if (std::abs(turn) < 1e-9) break;
+      poses.push_back(geometry::Pose2(poses.back().x(), poses.back().y(),
+                                      poses.back().theta() + std::clamp(turn, -0.05, 0.05)));
+    }
+    const int steps = int(std::ceil(d.norm() / 0.03));
+    for (int k = 1; k <= steps; ++k) {
+      const Eigen::Vector2d p = corners[i - 1] + d * (double(k) / steps);
+      poses.push_back(geometry::Pose2(p.x(), p.y(), heading));
+    }
+  }
+  return poses;
+}
+
+}  // namespace
+
+TEST(EngineGuidance, TheSlamMapFollowsANodeTheCuratorMovedAndComesBackOnUndo) {
+  pipeline::EngineOptions options;
+  options.slam_enabled = true;
+  options.look_around = false;
+  pipeline::Engine engine(options);
+  engine.start();
+  const std::vector<geometry::Pose2> path = roundTheRoom();
+  const std::vector<slam::synthetic::Wall> room = slam::synthetic::roomWalls();
+  std::size_t step = 0;
+  auto drive_to = [&](std::size_t end) {
+    for (; step < std::min(end, path.size()); ++step) {
+      sensors::LaserScan scan = slam::synthetic::simulateScan(room, path[step]);
+      scan.timestamp = 10.0 + 0.1 * double(step);
+      scan.has_odometry_pose = true;
+      scan.odometry_pose = path[0].between(path[step]);
+      engine.push(std::move(scan));
+    }
+    engine.flush();
+  };
+  drive_to(5);
+  engine.requestNode(there("start"));
+  drive_to(path.size() * 3 / 4);  // beyond the second corner: nodes past the first submap
+  engine.requestNode(there("far"));
+  drive_to(path.size());
+  const auto computed = engine.computedTopology();
+  ASSERT_TRUE(computed);
+  const topology::Node *far = nullptr, *start = nullptr;
+  for (const auto& n : computed->nodes()) {
+    if (n.label == "far") far = &n;
+    if (n.label == "start") start = &n;
+  }
+  ASSERT_TRUE(far && start);
+  const auto slam_before = engine.latestSnapshot()->slam;
+  ASSERT_TRUE(slam_before);
+  const int key = far->anchor.key;
+  ASSERT_GE(key, 130) << "the node must hang on a scan beyond the first submap";
+  const geometry::Pose2 far_before = far->pose, start_before = start->pose;
+  const int far_id = far->id;
+  ASSERT_GE(slam_before->submaps.size(), 4u);
+  const geometry::Pose2 last_submap_before = slam_before->submaps.back().T_map_grid;
+
+  // She drags the node 0.3 m: the SLAM node it hangs on goes there, so the robot's own
+  // (computed) map puts the node where she did, and the submaps around it move along.
+  const geometry::Pose2 put(far_before.x() + 0.2, far_before.y() - 0.22, far_before.theta());
+  engine.setTopologyEdits({topology::MoveNodeEdit{far_id, put}});
+  engine.flush();
+  auto computed_node = [&](int id) { return *engine.computedTopology()->find(id); };
+  EXPECT_LT(computed_node(far_id).pose.distanceTo(put), 0.03)
+      << computed_node(far_id).pose.x() << ", " << computed_node(far_id).pose.y();
+  EXPECT_EQ(engine.topology()->find(far_id)->pose.translation(), put.translation());
+  const auto slam_after = engine.latestSnapshot()->slam;
+  const Eigen::Vector2d shift = put.translation() - far_before.translation();
+  const Eigen::Vector2d key_moved =
+      slam_after->trajectory[size_t(key)].translation() - slam_before->trajectory[size_t(key)].translation();
+  EXPECT_LT((key_moved - shift).norm(), 0.03) << "key moved " << key_moved.transpose();
+  const Eigen::Vector2d submap_moved =
+      slam_after->submaps.back().T_map_grid.translation() - last_submap_before.translation();
+  EXPECT_GT(submap_moved.dot(shift.normalized()), 0.6 * shift.norm()) << submap_moved.transpose();
+  // The start of the map is its frame: it stays.
+  EXPECT_LT(computed_node(start->id).pose.distanceTo(start_before), 0.03);
+
+  // Undo: no correction, the map goes back to what the scans say.
+  engine.setTopologyEdits({});
+  engine.flush();
+  EXPECT_LT(computed_node(far_id).pose.distanceTo(far_before), 0.03)
+      << computed_node(far_id).pose.x() << ", " << computed_node(far_id).pose.y();
+  engine.stop();
+}

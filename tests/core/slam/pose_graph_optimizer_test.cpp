@@ -106,3 +106,60 @@ TEST(PoseGraphOptimizer, ConstraintSigmasIsZeroForAnExactConstraint) {
   EXPECT_NEAR(constraintSigmas(s, s * c.relative, c), 0.0, 1e-9);
   EXPECT_NEAR(constraintSigmas(s, s * c.relative * Pose2(0.02, 0, 0), c), 1.0, 1e-9);
 }
+
+namespace {
+
+/// The loop without its closures: an open chain from the fixed submap 0, solved once.
+Loop openChain() {
+  Loop chain;
+  std::erase_if(chain.constraints, [](const Constraint& c) { return c.kind == Constraint::Kind::kLoopClosure; });
+  optimizePoseGraph(chain.submaps, chain.nodes, chain.constraints, OptimizationOptions{}, LoopClosureOptions{}, 100);
+  return chain;
+}
+
+}  // namespace
+
+TEST(PoseGraphOptimizer, APriorHoldsItsNodeWhereTheCuratorPutItAndTheMapAroundFollows) {
+  Loop chain = openChain();
+  const std::vector<Pose2> before_nodes = chain.nodes, before_submaps = chain.submaps;
+  const int moved = 45;
+  const Eigen::Vector2d shift(0.3, -0.25);
+  const Eigen::Vector2d target = before_nodes[moved].translation() + shift;
+  optimizePoseGraph(chain.submaps, chain.nodes, chain.constraints, OptimizationOptions{},
+                    LoopClosureOptions{}, 100, {PosePrior{moved, target}});
+  EXPECT_LT((chain.nodes[moved].translation() - target).norm(), 0.005);
+  // Its neighbours in the same submaps move along, nearly as far.
+  for (int n : {43, 44, 46, 47}) {
+    const Eigen::Vector2d d = chain.nodes[size_t(n)].translation() - before_nodes[size_t(n)].translation();
+    EXPECT_GT(d.dot(shift.normalized()), 0.8 * shift.norm()) << n;
+  }
+  // The map's frame stays: submap 0 is held, and its nodes barely move.
+  EXPECT_LT(chain.submaps[0].distanceTo(before_submaps[0]), 1e-9);
+  for (int n = 0; n < 5; ++n) EXPECT_LT(chain.nodes[size_t(n)].distanceTo(before_nodes[size_t(n)]), 0.02) << n;
+  // The chain bends over its whole length (0.39 m over 23 m: 3.5 sigma at the stiffest joint,
+  // next to the fixed submap), and the moved node does not tear away from its submaps.
+  for (const Constraint& c : chain.constraints) {
+    const double sigmas = constraintSigmas(chain.submaps[size_t(c.submap)], chain.nodes[size_t(c.node)], c);
+    EXPECT_LT(sigmas, c.node == moved ? 1.5 : 4.0) << "submap " << c.submap << " node " << c.node;
+  }
+}
+
+TEST(PoseGraphOptimizer, APriorWhereTheNodeAlreadyIsChangesNothing) {
+  Loop chain = openChain();
+  const std::vector<Pose2> before = chain.nodes;
+  optimizePoseGraph(chain.submaps, chain.nodes, chain.constraints, OptimizationOptions{},
+                    LoopClosureOptions{}, 100, {PosePrior{30, before[30].translation()}});
+  for (size_t n = 0; n < before.size(); ++n) EXPECT_LT(chain.nodes[n].distanceTo(before[n]), 1e-3) << n;
+}
+
+TEST(PoseGraphOptimizer, PriorsOnUnknownNodesOrOnTheFirstSubmapAreIgnored) {
+  Loop chain = openChain();
+  const std::vector<Pose2> before = chain.nodes;
+  optimizePoseGraph(chain.submaps, chain.nodes, chain.constraints, OptimizationOptions{},
+                    LoopClosureOptions{}, 100,
+                    {PosePrior{-1, Eigen::Vector2d(9, 9)}, PosePrior{Loop::kNodes, Eigen::Vector2d(9, 9)},
+                     PosePrior{30, Eigen::Vector2d(9, 9), 0.0},
+                     // In the first submap, the map's frame: it cannot move, nor tear its node off.
+                     PosePrior{12, before[12].translation() + Eigen::Vector2d(0.3, 0)}});
+  for (size_t n = 0; n < before.size(); ++n) EXPECT_LT(chain.nodes[n].distanceTo(before[n]), 1e-3) << n;
+}
