@@ -4,6 +4,7 @@
 #include <QTextStream>
 #include <chrono>
 #include <cstdio>
+#include <deque>
 #include <map>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "app/cli/commands.h"
 #include "core/io/carmen_reader.h"
 #include "core/io/line_source.h"
+#include "core/people/offline_tracks.h"
 #include "core/people/people_tracker.h"
 #include "core/people/tracking_evaluator.h"
 
@@ -71,6 +73,10 @@ int runPeople(const QStringList& args) {
                     "file"});
   parser.addOption(
       {"max-coast", "Also report a person unseen for up to this long (s).", "s", "0.2"});
+  parser.addOption({"online",
+                    "Report each scan as the live tracker saw it then. By default a person is "
+                    "also reported at the scans that saw her before she was confirmed (the log "
+                    "is read offline, with 3 s of look-ahead)."});
   parser.process(args);
   if (!parser.isSet("log") || !parser.isSet("out")) {
     std::fprintf(stderr, "people: --log FILE and --out FILE are required\n");
@@ -103,9 +109,39 @@ int runPeople(const QStringList& args) {
   people::PeopleTracker tracker;
   std::map<std::string, std::string> params;
   std::optional<geometry::Pose2> odometry;
+  // What each held-back frame needs when it comes out (BackfilledTracks keeps the same order).
+  struct ScanRecord {
+    std::string stamp;
+    sensors::LaserScan scan;
+  };
+  std::deque<ScanRecord> held;
+  const bool online = parser.isSet("online");
+  people::OfflineTracksOptions offline_options;
+  if (online) offline_options.lag = offline_options.smoothing_half_window = 0.0;
+  people::OfflineTracks backfilled(offline_options);
+  long scans = 0, rows = 0, bad = 0;
+  auto report = [&](const people::PeopleFrame& frame) {
+    const ScanRecord record = std::move(held.front());
+    held.pop_front();
+    for (const auto& p : frame.people) {
+      if (!p.seen && frame.timestamp - p.last_seen > max_coast) continue;
+      csv << QString::fromStdString(record.stamp) << ',' << p.id << ','
+          << QString::number(p.position_laser.x(), 'f', 4) << ','
+          << QString::number(p.position_laser.y(), 'f', 4) << ','
+          << QString::number(p.velocity_laser.x(), 'f', 4) << ','
+          << QString::number(p.velocity_laser.y(), 'f', 4) << '\n';
+      ++rows;
+    }
+    if (!truth.empty()) {
+      auto it = truth.find(record.stamp);
+      sensors::GroundTruth g = it != truth.end() ? it->second : sensors::GroundTruth{};
+      g.timestamp = record.scan.timestamp;
+      g.robot = record.scan.T_base_laser.inverse();  // truth is in the laser frame
+      evaluator.add(frame, record.scan, g);
+    }
+  };
   std::string_view line;
   bool terminated = false;
-  long scans = 0, rows = 0, bad = 0;
   const auto t0 = std::chrono::steady_clock::now();
   double track_seconds = 0.0;
   while ((*source)->next(line, terminated)) {
@@ -125,28 +161,15 @@ int runPeople(const QStringList& args) {
     const auto a = std::chrono::steady_clock::now();
     const auto& frame = tracker.update(*scan, T_odom_base);
     track_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
-    const std::string stamp = ipcTimestampText(line);
-    for (const auto& p : frame.people) {
-      if (!p.seen && frame.timestamp - p.last_seen > max_coast) continue;
-      csv << QString::fromStdString(stamp) << ',' << p.id << ','
-          << QString::number(p.position_laser.x(), 'f', 4) << ','
-          << QString::number(p.position_laser.y(), 'f', 4) << ','
-          << QString::number(p.velocity_laser.x(), 'f', 4) << ','
-          << QString::number(p.velocity_laser.y(), 'f', 4) << '\n';
-      ++rows;
-    }
-    if (!truth.empty()) {
-      auto it = truth.find(stamp);
-      sensors::GroundTruth g = it != truth.end() ? it->second : sensors::GroundTruth{};
-      g.timestamp = scan->timestamp;
-      g.robot = scan->T_base_laser.inverse();  // truth is in the laser frame
-      evaluator.add(frame, *scan, g);
-    }
+    held.push_back({ipcTimestampText(line), *scan});
+    for (const auto& due : backfilled.push(frame)) report(due);
   }
+  for (const auto& due : backfilled.finish()) report(due);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("log:              %s\n", qPrintable(parser.value("log")));
   std::printf("laser scans:      %ld\n", scans);
-  std::printf("track rows:       %ld\n", rows);
+  std::printf("track rows:       %ld (%s)\n", rows,
+              online ? "online" : qPrintable(QString("%1 of them from before confirmation").arg(backfilled.backfilled())));
   std::printf("malformed lines:  %ld\n", bad);
   std::printf("time:             %.3f s, detection + tracking %.3f ms per scan\n", wall,
               scans ? 1e3 * track_seconds / double(scans) : 0.0);

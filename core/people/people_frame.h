@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "core/geometry/pose2.h"
@@ -34,6 +35,21 @@ struct PeopleFrame {
   std::vector<LegCandidate> candidates;     ///< every leg-shaped interval, laser frame
   std::vector<Eigen::Vector2d> legs_laser;  ///< candidates taken by confirmed people
   std::vector<TrackedPerson> people;        ///< confirmed people only
+  /// What the tracker measured of a person at one scan: her legs' midpoint (or the one leg
+  /// seen), odom frame.
+  struct Measurement {
+    sensors::Timestamp t = 0.0;
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    int leg_count = 0;
+  };
+  /// People confirmed (or given back a lost identity) in this scan, with what was measured of
+  /// their track at the earlier scans that saw it before, oldest first. A live reader cannot
+  /// use them; an offline one (OfflineTracks) reports her at those scans too.
+  struct Backlog {
+    int id = 0;
+    std::vector<Measurement> samples;
+  };
+  std::vector<Backlog> newly_confirmed;
 
   const TrackedPerson* find(int id) const {
     for (const auto& p : people)

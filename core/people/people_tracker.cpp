@@ -193,6 +193,11 @@ int PeopleTracker::reidentify(const Track& tr, double t) {
   return 0;
 }
 
+void PeopleTracker::rememberTentative(Track& tr, double t, const Eigen::Vector2d& z) const {
+  tr.tentative_path.push_back({t, z, tr.leg_count});
+  while (t - tr.tentative_path.front().t > options_.tentative_memory) tr.tentative_path.pop_front();
+}
+
 void PeopleTracker::confirm(Track& tr, double t) {
   if (tr.id > 0) return;
   if ((T_laser_odom_ * tr.kf.position()).norm() > options_.max_birth_range) return;
@@ -324,6 +329,7 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
     while (!tr.path.empty() && t - tr.path.front().first > options_.path_memory) tr.path.pop_front();
     while (tr.history.size() > 2 && t - tr.history[1].t >= options_.motion_window)
       tr.history.pop_front();
+    if (tr.id == 0) rememberTentative(tr, t, z);
     confirm(tr, t);
   }
 
@@ -364,6 +370,7 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
     tr.hits = 1;
     tr.seen = true;
     tr.history.push_back({t, z, tr.legs, tr.leg_count});
+    rememberTentative(tr, t, z);
     tracks_.push_back(std::move(tr));
   }
 
@@ -418,8 +425,16 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
   const Eigen::Matrix2d R_laser_odom = (Eigen::Matrix2d() << c, -s, s, c).finished();
   frame_.people.clear();
   frame_.legs_laser.clear();
-  for (const Track& tr : tracks_) {
+  frame_.newly_confirmed.clear();
+  for (Track& tr : tracks_) {
     if (tr.id == 0) continue;
+    if (!tr.tentative_path.empty()) {
+      PeopleFrame::Backlog backlog{tr.id, {}};
+      for (const auto& sample : tr.tentative_path)
+        if (sample.t < t) backlog.samples.push_back(sample);  // this scan is in `people`
+      tr.tentative_path.clear();
+      if (!backlog.samples.empty()) frame_.newly_confirmed.push_back(std::move(backlog));
+    }
     TrackedPerson p;
     p.id = tr.id;
     p.position = tr.kf.position();

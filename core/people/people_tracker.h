@@ -77,6 +77,7 @@ struct PeopleTrackerOptions {
   double elsewhere = 1.0;  ///< m from the return's place that makes her "elsewhere" then
   double path_step = 0.25;    ///< s between remembered positions of a track
   double path_memory = 15.0;  ///< s of them kept
+  double tentative_memory = 5.0;  ///< s of a tentative track's positions kept for the backlog
   /// Correct odometry's heading by aligning consecutive scans (wheel slip while turning).
   bool refine_heading = true;
   HeadingRefinerOptions heading;
@@ -127,6 +128,9 @@ class PeopleTracker {
     /// Where it was, every path_step seconds over the last path_memory: to tell whether a
     /// place that has been returning the laser for a while was hers then.
     std::deque<std::pair<double, Eigen::Vector2d>> path;
+    /// Its measurements at the scans that saw it while it was tentative (the frame's backlog
+    /// once it is confirmed), the last tentative_memory seconds of them.
+    std::deque<PeopleFrame::Measurement> tentative_path;
     double confirmed_at = 0.0;  ///< when it became a person
     Eigen::Vector2d confirmed_position = Eigen::Vector2d::Zero();
   };
@@ -137,6 +141,7 @@ class PeopleTracker {
   };
   void associate(bool confirmed_pass, double t);
   void confirm(Track& track, double t);
+  void rememberTentative(Track& track, double t, const Eigen::Vector2d& z) const;
   double gateOf(const Track& track) const;
   /// True when every leg of `track` stands where returns began before `since` (she was last
   /// seen then, at `her`) and away from her: something already there, not her.
