@@ -21,6 +21,8 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QUndoStack>
+#include <QWheelEvent>
+#include <cmath>
 #include "widgets/topology_item.h"
 #include "core/topology/hybrid_map.h"
 #include "core/slam/slam_map_view.h"
@@ -49,6 +51,7 @@ class MainWindowTest : public QObject {
   void followFromTheToolbarAndTakeOverByHand();
   void guidedTourLeavesLabelledNodesOnTheMap();
   void curatorCorrectsNodesAndUndoes();
+  void theSlamMapFollowsANodeSheDrags();
   void floorPlanFromTheMenuEditedIn2DFollowedIn3D();
   void italianTranslationIsSelectable();
   void aRecordedSessionReopensWithItsMapAndUndoHistory();
@@ -363,6 +366,75 @@ void MainWindowTest::curatorCorrectsNodesAndUndoes() {
   QVERIFY(node());
   QVERIFY(!node()->corrected_pose);
   QCOMPARE(node()->label, std::string("Corridor"));
+}
+
+void MainWindowTest::theSlamMapFollowsANodeSheDrags() {
+  app::MainWindow w;
+  w.resize(1280, 800);
+  w.show();
+  w.activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(&w));
+  QVERIFY(w.openSimulator("museum", testOptions()));
+  QVERIFY(startFollowing(w, 4.0));
+  // Far enough along the tour that the robot hangs on a scan beyond the first submap (the
+  // map's frame, which never moves).
+  auto slam = [&] { return w.session().latestSnapshot() ? w.session().latestSnapshot()->slam : nullptr; };
+  QVERIFY(waitFor([&] { return slam() && slam()->trajectory.size() > 260; }, 90000));
+  w.createNode(false, "Far", topology::NodeCategory::Room);
+  auto computed_far = [&]() -> std::optional<topology::Node> {
+    if (auto map = w.session().computedTopology())
+      for (const auto& n : map->nodes())
+        if (n.label == "Far") return n;
+    return std::nullopt;
+  };
+  QVERIFY(waitFor([&] { return computed_far() && computed_far()->views && computed_far()->views->complete; }, 60000));
+  QTest::qWait(3000);  // the robot follows on, off the pin
+  w.session().setPaused(true);
+  QTest::qWait(500);
+  const topology::Node before = *computed_far();
+  QVERIFY2(before.anchor.key >= 130, "the node must hang beyond the first submap");
+  const auto slam_before = slam();
+  widgets::MapCanvas* canvas = w.mapCanvas();
+  // Close enough to see a wall move by the 0.4 m she drags.
+  auto pixels_per_metre = [&] { return (canvas->mapFromScene(QPointF(1, 0)) - canvas->mapFromScene(QPointF(0, 0))).manhattanLength(); };
+  canvas->centerOn(before.pose.x(), before.pose.y());
+  QTest::qWait(100);
+  {  // the mouse wheel, as she zooms in (which also ends the canvas's fitting to the map)
+    const QPointF centre(canvas->viewport()->width() / 2.0, canvas->viewport()->height() / 2.0);
+    const double notches = std::log(100.0 / pixels_per_metre()) / std::log(1.0015);
+    QWheelEvent wheel(centre, canvas->viewport()->mapToGlobal(centre), QPoint(), QPoint(0, int(notches)),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(canvas->viewport(), &wheel);
+  }
+  canvas->centerOn(before.pose.x(), before.pose.y());
+  QTest::qWait(300);
+  w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_before_drag.png"));
+
+  // She drags the pin 0.4 m; the robot's own map (not just the pin) goes along.
+  const QPoint at = canvas->mapFromScene(QPointF(before.pose.x(), before.pose.y()));
+  const QPoint to = at + QPoint(0, int(0.4 * pixels_per_metre()));
+  const QPointF to_map = canvas->mapToScene(to);
+  QTest::mousePress(canvas->viewport(), Qt::LeftButton, {}, at);
+  QTest::mouseMove(canvas->viewport(), at + QPoint(0, 30));
+  QTest::mouseMove(canvas->viewport(), to);
+  QTest::mouseRelease(canvas->viewport(), Qt::LeftButton, {}, to);
+  const Eigen::Vector2d put(to_map.x(), to_map.y());
+  const double dragged = (put - before.pose.translation()).norm();
+  QVERIFY(dragged > 0.3);
+  const bool followed = waitFor([&] { return (computed_far()->pose.translation() - put).norm() < 0.05; }, 10000);
+  const topology::Node* shown_far = w.session().topology()->find(before.id);
+  qInfo("dragged %.2f m; the computed node is %.3f m from where she put it; shown at %.3f m from it (%s)",
+        dragged, (computed_far()->pose.translation() - put).norm(),
+        shown_far ? (shown_far->pose.translation() - put).norm() : -1.0,
+        shown_far && shown_far->corrected_pose ? "corrected" : "not corrected");
+  QVERIFY(followed);
+  // The submaps around it moved along, and the view shows them there.
+  QVERIFY(waitFor([&] { return slam() != slam_before && slam()->version > slam_before->version; }, 5000));
+  QTest::qWait(2500);  // a composite of the moved submaps
+  w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_after_drag.png"));
+  // Undo: the map goes back to what the scans say.
+  w.undoStack()->undo();
+  QVERIFY(waitFor([&] { return (computed_far()->pose.translation() - before.pose.translation()).norm() < 0.05; }, 10000));
 }
 
 void MainWindowTest::floorPlanFromTheMenuEditedIn2DFollowedIn3D() {
