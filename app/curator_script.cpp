@@ -2,10 +2,39 @@
 
 namespace cicerone::app_cli {
 
-void sayToEngine(const sim::CuratorCommand& c, pipeline::Engine& engine) {
+namespace {
+
+/// The tracked person standing where she is (the one she would click), 0 if none.
+int trackAt(const sensors::GroundTruth& truth, const pipeline::Engine& engine) {
+  const sensors::GroundTruth::Person* her = nullptr;
+  for (const auto& p : truth.people)
+    if (p.is_curator) her = &p;
+  const auto frame = engine.latestPeople();
+  const auto scan = engine.latestScan();
+  if (!her || !frame || !scan) return 0;
+  // The frame's laser pose at its scan, from the true robot pose (the lidar view draws people
+  // around the robot, and she sees where she stands relative to it).
+  const geometry::Pose2 T_map_laser = truth.robot * scan->T_base_laser;
+  int best = 0;
+  double best_d = 0.6;
+  for (const auto& p : frame->people) {
+    const double d = (T_map_laser * p.position_laser - her->position).norm();
+    if (d < best_d) best = p.id, best_d = d;
+  }
+  return best;
+}
+
+}  // namespace
+
+void sayToEngine(const sim::CuratorCommand& c, pipeline::Engine& engine, const sensors::GroundTruth* truth) {
   using Kind = sim::CuratorCommand::Kind;
   switch (c.kind) {
-    case Kind::Follow: engine.setFollow(true); return;
+    case Kind::Follow:  // she presses FOLLOW: a fresh start, whoever the robot waited for
+      engine.setFollow(false);
+      engine.setFollow(true);
+      if (truth)
+        if (const int id = trackAt(*truth, engine)) engine.selectFollowTarget(id);
+      return;
     case Kind::Quit: engine.quitGuidance(); return;
     case Kind::NodeHere:
     case Kind::NodeThere: {

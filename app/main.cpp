@@ -140,6 +140,7 @@ int main(int argc, char** argv) {
     if (parser.isSet(kScriptOption)) {
       o.curator_waits_beyond = 2.3;
       o.curator_waits_for_look_around = 15.0;  // the robot looks around at each of her nodes
+      o.curator_returns_after = 20.0;          // and comes back for it when it lost her
     }
     const QString record = parser.isSet(kNoRecordOption) ? QString()
                            : !session_path.isEmpty()     ? session_path

@@ -303,10 +303,14 @@ void SessionController::pollFastPath() {
     emit followStatusChanged(follow);
   }
   if (simulator_ && scripted_curator_) {
-    for (const auto& c : simulator_->takeCuratorCommands()) {
-      app_cli::sayToEngine(c, *engine_);
+    sensors::GroundTruth truth;
+    for (const auto& c : simulator_->takeCuratorCommands(&truth)) {
+      app_cli::sayToEngine(c, *engine_, &truth);
       if (c.kind == sim::CuratorCommand::Kind::Quit) emit guidanceEnded();
-      if (!c.label.empty()) emit guidanceMessage(tr("The curator: a node for “%1”.").arg(QString::fromStdString(c.label)));
+      if (c.kind == sim::CuratorCommand::Kind::Follow)
+        emit guidanceMessage(tr("The curator came back for the robot: FOLLOW again."));
+      else if (!c.label.empty())
+        emit guidanceMessage(tr("The curator: a node for “%1”.").arg(QString::fromStdString(c.label)));
     }
   }
   for (const auto& m : engine_->takeGuidanceMessages()) emit guidanceMessage(QString::fromStdString(m));

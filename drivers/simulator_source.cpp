@@ -21,6 +21,7 @@ class SimulatorProducer : public MessageProducer {
     if (auto said = sim_.takeCuratorCommands(); !said.empty()) {
       std::lock_guard lock(voice_->mutex);
       voice_->said.insert(voice_->said.end(), said.begin(), said.end());
+      voice_->truth = sim_.groundTruth();
     }
     return true;
   }
@@ -45,8 +46,9 @@ SimulatorSource::SimulatorSource(sim::World world, sim::SimulatorOptions options
       options_(std::move(options)),
       voice_(std::move(voice)) {}
 
-std::vector<sim::CuratorCommand> SimulatorSource::takeCuratorCommands() {
+std::vector<sim::CuratorCommand> SimulatorSource::takeCuratorCommands(sensors::GroundTruth* truth) {
   std::lock_guard lock(voice_->mutex);
+  if (truth) *truth = voice_->truth;
   return std::exchange(voice_->said, {});
 }
 

@@ -22,13 +22,15 @@ class SimulatorSource : public PacedSource {
   const sim::World& world() const { return world_; }
   const sim::SimulatorOptions& options() const { return options_; }
 
-  /// What the scripted curator said since the last call (her tour's commands), from any thread.
-  std::vector<sim::CuratorCommand> takeCuratorCommands();
+  /// What the scripted curator said since the last call (her tour's commands), from any thread;
+  /// `truth`, if given, gets the simulator's ground truth as she said the last of them.
+  std::vector<sim::CuratorCommand> takeCuratorCommands(sensors::GroundTruth* truth = nullptr);
 
   /// Where the simulator thread leaves what she says.
   struct CuratorVoice {
     std::mutex mutex;
     std::vector<sim::CuratorCommand> said;
+    sensors::GroundTruth truth;  ///< as she said the last of them
   };
 
  private:

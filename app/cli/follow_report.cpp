@@ -24,9 +24,20 @@ void FollowReport::add(const sensors::GroundTruth& truth, const people::FollowSt
   ++samples_;
   last_status_ = status;
   const Eigen::Vector2d robot = truth.robot.translation();
-  if (last_robot_) robot_path_ += (robot - *last_robot_).norm();
+  double speed = 0.0;
+  if (last_robot_) {
+    robot_path_ += (robot - *last_robot_).norm();
+    if (t > last_sample_time_) speed = (robot - *last_robot_).norm() / (t - last_sample_time_);
+  }
   last_robot_ = robot;
-  if (truth.robot_in_collision && !in_collision_) ++collisions_;
+  last_sample_time_ = t;
+  if (truth.robot_in_collision && !in_collision_) {
+    ++collisions_;
+    Collision c{t, robot, speed, -1, 1e9};
+    for (const auto& p : truth.people)
+      if (const double d = (p.position - robot).norm(); d < c.person_distance) c.person = p.id, c.person_distance = d;
+    collision_events_.push_back(c);
+  }
   in_collision_ = truth.robot_in_collision;
   // Clearance from the robot's footprint to walls and things (searched up to 2 m).
   min_obstacle_clearance_ = std::min(
@@ -35,8 +46,8 @@ void FollowReport::add(const sensors::GroundTruth& truth, const people::FollowSt
   for (const auto& p : truth.people) {
     if (p.is_curator) curator = &p;
     // People's bodies are about 0.2 m in radius.
-    min_people_clearance_ =
-        std::min(min_people_clearance_, (p.position - robot).norm() - robot_radius_ - 0.2);
+    const double clearance = (p.position - robot).norm() - robot_radius_ - 0.2;
+    if (clearance < min_people_clearance_) min_people_clearance_ = clearance, min_people_clearance_at_ = t;
   }
   if (frame && scan) evaluator_.add(*frame, *scan, truth);
   if (status.target_id != 0 && acquired_time_ < 0) acquired_time_ = t;
@@ -90,7 +101,14 @@ QJsonObject FollowReport::toJson(double wall_seconds, bool tour_finished) const 
   o["distance_to_curator"] = dist;
   o["min_clearance_obstacles"] = min_obstacle_clearance_;
   o["min_clearance_people"] = min_people_clearance_;
+  o["min_clearance_people_at_s"] = min_people_clearance_at_;
   o["collisions"] = collisions_;
+  QJsonArray collisions;
+  for (const Collision& c : collision_events_)
+    collisions.append(QJsonObject{{"t", c.t}, {"robot", QJsonArray{c.robot.x(), c.robot.y()}},
+                                  {"robot_speed", c.robot_speed}, {"nearest_person", c.person},
+                                  {"nearest_person_distance", c.person_distance}});
+  o["collision_events"] = collisions;
   o["losses"] = last_status_.losses;
   o["max_time_to_stop_after_loss"] = last_status_.max_stop_time;
   o["target_changes"] = target_changes_;
@@ -143,7 +161,14 @@ std::string FollowReport::summary() const {
                 collisions_, last_status_.losses, last_status_.max_stop_time,
                 evaluator_.identitySwitchesOf(0), evaluator_.trackedDistanceOf(0), target_changes_,
                 evaluator_.precision(), evaluator_.recall(), evaluator_.meanPositionError());
-  return buf;
+  std::string out = buf;
+  for (const Collision& c : collision_events_) {
+    std::snprintf(buf, sizeof buf,
+                  "collision:        t %.1f s at (%.2f, %.2f), robot at %.2f m/s, nearest person %d at %.2f m\n",
+                  c.t, c.robot.x(), c.robot.y(), c.robot_speed, c.person, c.person_distance);
+    out += buf;
+  }
+  return out;
 }
 
 }  // namespace cicerone::cli

@@ -42,6 +42,18 @@ class FollowReport {
   double min_obstacle_clearance_ = 1e9, min_people_clearance_ = 1e9;
   int collisions_ = 0;
   bool in_collision_ = false;
+  /// Each collision as it began: when, where, how fast the robot was going (over the last
+  /// sample), and the nearest person (id, distance from the robot's centre) or -1.
+  struct Collision {
+    double t;
+    Eigen::Vector2d robot;
+    double robot_speed;
+    int person;
+    double person_distance;
+  };
+  std::vector<Collision> collision_events_;
+  double min_people_clearance_at_ = 0.0;
+  double last_sample_time_ = -1.0;
   int target_changes_ = 0, last_target_ = 0;
   long wrong_target_ = 0;
   people::FollowStatus last_status_;

@@ -218,11 +218,18 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
       engine.push(std::move(m));
     }
     if (!out.empty()) engine.flush();
-    if (ham) {
-      for (const auto& c : simulator.takeCuratorCommands()) {
-        app_cli::sayToEngine(c, engine);
+    for (const auto& c : simulator.takeCuratorCommands()) {
+      // Without --ham her tour's node commands are not said; FOLLOW (when she comes back for
+      // the robot) always is.
+      if (!ham && c.kind != sim::CuratorCommand::Kind::Follow) continue;
+      const sensors::GroundTruth now = simulator.groundTruth();
+      app_cli::sayToEngine(c, engine, &now);
+      if (c.kind == sim::CuratorCommand::Kind::Follow)
+        std::printf("t=%7.2f s  the curator came back for the robot: FOLLOW again\n", simulator.time());
+      else
         ++commands_said;
-      }
+    }
+    if (ham) {
       for (const auto& message : engine.takeGuidanceMessages())
         std::printf("t=%7.2f s  guidance: %s\n", simulator.time(), message.c_str());
       if (truth) session_truth.add(*truth);
@@ -271,6 +278,7 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
   if (truth_csv) std::fclose(truth_csv);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   QJsonObject json = report.toJson(wall, finished_at >= 0);
+  json["curator_comebacks"] = simulator.curatorComebacks();
   topology::SessionEvaluation evaluation;
   if (ham) {
     evaluation = session_truth.evaluate(*topology);
@@ -284,6 +292,7 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
   std::printf("simulated time:   %.1f s (%s), wall %.1f s\n", simulator.time(),
               finished_at >= 0 ? "tour finished" : "tour NOT finished", wall);
   std::printf("%s", report.summary().c_str());
+  std::printf("curator came back: %d times for a robot that had lost her\n", simulator.curatorComebacks());
   if (ham) std::printf("curator commands: %d\n%s", commands_said, hamSummary(evaluation).c_str());
   if (complete) std::printf("%s", completion_report.summary(completion_status, evaluation).c_str());
   if (!report_path.isEmpty()) {
@@ -323,6 +332,9 @@ int runSimulate(const QStringList& args) {
   parser.addOption({"trace", "With --follow: write one CSV row per ground-truth step (robot and "
                     "curator, FOLLOW's state and target, the target's distance from the true curator).",
                     "file"});
+  parser.addOption({"curator-returns", "With --follow: a curator who has waited this long (s) for "
+                    "a robot that lost her walks back in front of it and presses FOLLOW again "
+                    "(0 = she waits for ever).", "s", "20"});
   parser.addOption({"distance", "With --follow: distance kept to the curator (1-2.5 m).", "m", "1.5"});
   parser.addOption({"curator-waits", "With --follow: the curator waits while the robot is farther "
                     "than this behind her (m; 0 = never).", "m", "2.3"});
@@ -359,6 +371,7 @@ int runSimulate(const QStringList& args) {
       o.camera.rate_hz = 2.0;
     }
     o.curator_waits_beyond = parser.value("curator-waits").toDouble();
+    o.curator_returns_after = parser.value("curator-returns").toDouble();
     if (ham) o.curator_waits_for_look_around = kCuratorWaitsForLookAround;
     if (!o.tour.empty() && !world->findTour(o.tour)) {
       std::fprintf(stderr, "simulate: no tour named '%s' in %s\n", o.tour.c_str(),

@@ -39,6 +39,8 @@ class PersonWalker {
   void detour(const std::vector<Eigen::Vector2d>& via);
 
   bool present() const { return present_; }
+  /// Walking a detour (detour()) not yet done.
+  bool detouring() const { return detour_left_ > 0; }
   /// Standing at a waypoint for its pause.
   bool pausing() const { return pause_left_ > 0.0; }
   /// Where she is going: towards the waypoint walked to now (a detour point included), else

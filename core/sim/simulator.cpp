@@ -1,6 +1,8 @@
 #include "core/sim/simulator.h"
 
 #include <algorithm>
+#include <numbers>
+#include <utility>
 #include <cmath>
 
 #include "core/common/log.h"
@@ -52,7 +54,13 @@ struct Person {
   double turning_away = 0.0;  ///< s left to turn towards a detour before the robot blocks again
   double stepping_aside = 0.0;  ///< s left on a side step for another person
   double waiting_for_people = 0.0;  ///< s waited for someone in the way
+  double waiting_for_robot = 0.0;   ///< curator: s waited for a robot that does not come
+  bool returning = false;           ///< curator: walking back to stand in front of it
+  bool replanning = false;          ///< curator: her way back met the robot; a new one is due
 };
+
+/// m in front of the robot's edge where a curator who comes back for it stands.
+constexpr double kComesBackTo = 0.7;
 
 constexpr double kPatienceWithPeople = 2.0;  // s before someone waiting in vain backs off
 constexpr double kStrangersApart = 1.0;      // m: a visitor stops no nearer to someone standing
@@ -86,6 +94,8 @@ struct Simulator::Impl {
   std::unique_ptr<CameraRenderer> camera;
   Rng inclinometer_rng;
   std::vector<Person> people;
+  std::vector<CuratorCommand> said_again;  ///< the curator's FOLLOW after she came back
+  int comebacks = 0;
   std::int64_t steps = 0;
   double time = 0.0;
   bool collision = false;
@@ -289,6 +299,55 @@ struct Simulator::Impl {
     return true;
   }
 
+  /// A curator kept waiting by the robot (`waiting`: it does not come after her, or it stands
+  /// in her way) for curator_returns_after walks to stand in front of it, then presses FOLLOW
+  /// again. True while she walks there (she does not wait for the robot meanwhile).
+  bool comesBackIfForgotten(Person& p, bool waiting, double dt) {
+    if (!(options.curator_returns_after > 0.0)) return false;
+    if (p.returning) {
+      if (p.walker.detouring()) return true;
+      p.returning = false;
+      CuratorCommand again;
+      again.kind = CuratorCommand::Kind::Follow;
+      again.label = "again";
+      said_again.push_back(again);
+      return false;
+    }
+    p.waiting_for_robot = waiting && !p.walker.pausing() ? p.waiting_for_robot + dt : 0.0;
+    if (p.waiting_for_robot < options.curator_returns_after) return false;
+    p.waiting_for_robot = 0.0;
+    const geometry::Pose2& r = base.pose();
+    const Eigen::Vector2d front(std::cos(r.theta()), std::sin(r.theta()));
+    const Eigen::Vector2d to = r.translation() + (options.robot.radius + kComesBackTo) * front;
+    // Round the robot, not through it: from beside it she walks an arc about it to its front.
+    std::vector<Eigen::Vector2d> via;
+    const double around = options.robot.radius + p.walker.body().body_radius + 0.25;
+    const Eigen::Vector2d from = p.walker.position() - r.translation();
+    const Eigen::Vector2d way = to - p.walker.position();
+    const double along = std::clamp(-from.dot(way) / std::max(way.squaredNorm(), 1e-9), 0.0, 1.0);
+    if ((from + along * way).norm() < around) {
+      const double a0 = std::atan2(from.y(), from.x());
+      const double turn = geometry::angleDiff(r.theta(), a0);
+      const int n = 1 + int(std::abs(turn) / (std::numbers::pi / 4));
+      for (int k = 0; k <= n; ++k) {
+        const double a = a0 + turn * double(k) / n;
+        via.push_back(r.translation() + around * Eigen::Vector2d(std::cos(a), std::sin(a)));
+      }
+    }
+    via.push_back(to);
+    // Only a way she can walk and a place the robot sees; else she waits on and tries again.
+    Eigen::Vector2d at = p.walker.position();
+    for (const auto& v : via) {
+      if (!walkableWay(at, v, p.walker.body().body_radius)) return false;
+      at = v;
+    }
+    if (!inSight(r.translation(), to)) return false;
+    p.walker.detour(via);
+    p.returning = true;
+    if (!std::exchange(p.replanning, false)) ++comebacks;
+    return true;
+  }
+
   void physics(double dt) {
     const double t_next = double(steps + 1) * dt;
     const Eigen::Vector2d robot = base.pose().translation();
@@ -299,18 +358,20 @@ struct Simulator::Impl {
       const Eigen::Vector2d facing(std::cos(p.walker.heading()), std::sin(p.walker.heading()));
       // A curator leading the robot waits for it when it falls behind, or before she would step
       // out of its sight (round a door frame).
-      const bool lagging = p.curator && options.curator_waits_beyond > 0.0 && p.walker.present() &&
-                           (to_robot.norm() > options.curator_waits_beyond ||
-                            (to_robot.norm() > kFollowsRoundCorners &&
-                             !inSight(robot, p.walker.position() + 0.4 * facing)));
-      const bool blocked =
-          lagging ||
-          (p.walker.present() &&
-           to_robot.norm() < options.robot.radius + p.walker.body().body_radius + kPersonMargin &&
-           facing.dot(to_robot) > 0.0 &&
-           // only when her straight way would touch it: walking around it is not blocked
-           std::abs(facing.x() * to_robot.y() - facing.y() * to_robot.x()) <
-               options.robot.radius + p.walker.body().body_radius + 0.05);
+      bool lagging = p.curator && options.curator_waits_beyond > 0.0 && p.walker.present() &&
+                     (to_robot.norm() > options.curator_waits_beyond ||
+                      (to_robot.norm() > kFollowsRoundCorners &&
+                       !inSight(robot, p.walker.position() + 0.4 * facing)));
+      bool in_its_way =
+          p.walker.present() &&
+          to_robot.norm() < options.robot.radius + p.walker.body().body_radius + kPersonMargin &&
+          facing.dot(to_robot) > 0.0 &&
+          // only when her straight way would touch it: walking around it is not blocked
+          std::abs(facing.x() * to_robot.y() - facing.y() * to_robot.x()) <
+              options.robot.radius + p.walker.body().body_radius + 0.05;
+      // A curator kept waiting by the robot, behind her or in her way, comes back for it.
+      if (p.curator && comesBackIfForgotten(p, lagging || in_its_way, dt)) lagging = in_its_way = false;
+      const bool blocked = lagging || in_its_way;
       p.turning_away = std::max(0.0, p.turning_away - dt);
       p.blocked_for = blocked && !lagging ? p.blocked_for + dt : 0.0;
       if (p.blocked_for > kPatience) {
@@ -321,8 +382,24 @@ struct Simulator::Impl {
         }
         p.blocked_for = 0.0;
       }
-      p.walker.update(t_next, dt,
-                      waits_for_people || (blocked && (lagging || p.turning_away <= 0.0)));
+      const PersonWalker before = p.walker;
+      const bool hold = waits_for_people || (blocked && (lagging || p.turning_away <= 0.0));
+      p.walker.update(t_next, dt, hold);
+      // Whatever she was doing (walking round it, stepping aside), nobody steps into the
+      // robot: a step that would bring her body onto its disc is not taken; she stands.
+      const double touching = options.robot.radius + p.walker.body().body_radius;
+      const double was = (before.position() - robot).norm(), now = (p.walker.position() - robot).norm();
+      if (!hold && now < touching && now < was) {
+        p.walker = before;
+        p.walker.update(t_next, dt, true);
+        // A curator on her way back to the robot's front plans her way round it again, from
+        // where she stands now (it turned or crept since).
+        if (p.returning) {
+          p.returning = false;
+          p.replanning = true;
+          p.waiting_for_robot = options.curator_returns_after;
+        }
+      }
     }
 
     base.accelerate(dt);
@@ -456,8 +533,13 @@ double Simulator::time() const { return impl_->time; }
 bool Simulator::tourFinished() const { return impl_->people.front().walker.finished(); }
 
 std::vector<CuratorCommand> Simulator::takeCuratorCommands() {
-  return impl_->people.front().walker.takeCommands(time());
+  auto said = impl_->people.front().walker.takeCommands(time());
+  said.insert(said.end(), impl_->said_again.begin(), impl_->said_again.end());
+  impl_->said_again.clear();
+  return said;
 }
+
+int Simulator::curatorComebacks() const { return impl_->comebacks; }
 
 const World& Simulator::world() const { return impl_->world; }
 

@@ -74,6 +74,10 @@ struct SimulatorOptions {
   /// A scripted curator who asks for a node stands this long after saying so (s), while the
   /// robot looks around there (0: she keeps to her script's pauses).
   double curator_waits_for_look_around = 0.0;
+  /// A curator who has waited this long (s) for a robot that does not come (it lost her)
+  /// walks back to stand in front of it and presses FOLLOW again (a Follow command, "again");
+  /// 0: she waits for ever. Needs curator_waits_beyond.
+  double curator_returns_after = 0.0;
 };
 
 /// The virtual museum: robot, sensors and people, stepped at a fixed rate. Deterministic for a
@@ -95,6 +99,8 @@ class Simulator {
   /// What the scripted curator has said to the laptop since the last call (her tour's
   /// waypoint commands), in order.
   std::vector<CuratorCommand> takeCuratorCommands();
+  /// How often the curator came back for a robot that had lost her (curator_returns_after).
+  int curatorComebacks() const;
   const World& world() const;
   const SimulatorOptions& options() const;
   sensors::GroundTruth groundTruth() const;

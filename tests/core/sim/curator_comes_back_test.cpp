@@ -1,0 +1,84 @@
+// A curator whom the robot stopped following walks back to stand in front of it and presses
+// FOLLOW again; nobody ever steps onto the robot.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "sim_test_util.h"
+
+using namespace cicerone;
+using namespace cicerone::sim;
+using namespace cicerone::sim::testing;
+
+namespace {
+
+constexpr double kTouching = 0.28 + 0.2;  // robot radius + body radius
+
+/// The robot stands at the origin facing +x; her tour leads away from it along +x.
+World aTourAwayFromTheRobot(Eigen::Vector2d curator_start) {
+  World w = handBuiltWorld({straightWall("w", {30, -10}, {30, 10})}, {}, curator_start);
+  Walk tour;
+  tour.name = "away";
+  tour.waypoints = {{{8.0, 0.0}, 1.0, 0.0, {}}, {{12.0, 0.0}, 1.0, 0.0, {}}};
+  w.tours.push_back(tour);
+  return w;
+}
+
+SimulatorOptions waitingCurator(double returns_after) {
+  SimulatorOptions o = exactOptions();
+  o.curator_waits_beyond = 2.3;
+  o.curator_returns_after = returns_after;
+  return o;
+}
+
+struct Outcome {
+  double said_at = -1.0;
+  Eigen::Vector2d where_said = Eigen::Vector2d::Zero();
+  double closest = 1e9;  ///< her centre to the robot's, over the run
+};
+
+Outcome standStill(Simulator& sim, double seconds) {
+  Outcome r;
+  while (sim.time() < seconds) {
+    runFor(sim, 0.01);
+    const auto truth = sim.groundTruth();
+    const auto& her = *std::find_if(truth.people.begin(), truth.people.end(), [](const auto& p) { return p.is_curator; });
+    r.closest = std::min(r.closest, (her.position - truth.robot.translation()).norm());
+    for (const auto& c : sim.takeCuratorCommands())
+      if (c.kind == CuratorCommand::Kind::Follow && r.said_at < 0) r.said_at = sim.time(), r.where_said = her.position;
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(CuratorComesBack, SheWaitsThenStandsInFrontOfTheRobotAndPressesFollow) {
+  Simulator sim(aTourAwayFromTheRobot({1.2, 0.0}), waitingCurator(5.0));
+  const Outcome r = standStill(sim, 40.0);
+  // She walks 1.1 m to 2.3 m ahead (about 2 s), waits 5 s, and walks back 1.3 m.
+  ASSERT_GT(r.said_at, 7.0);
+  EXPECT_LT(r.said_at, 14.0);
+  // The robot never moves here, so she leads on, waits and comes back again (each ~13 s).
+  EXPECT_EQ(sim.curatorComebacks(), 3);
+  // In front of it, 0.7 m from its edge: where FOLLOW finds the person to follow.
+  EXPECT_LT((r.where_said - Eigen::Vector2d(0.28 + 0.7, 0.0)).norm(), 0.15) << r.where_said.transpose();
+  EXPECT_GE(r.closest, kTouching - 1e-9);
+}
+
+TEST(CuratorComesBack, NotWithoutTheOption) {
+  Simulator sim(aTourAwayFromTheRobot({1.2, 0.0}), waitingCurator(0.0));
+  const Outcome r = standStill(sim, 40.0);
+  EXPECT_LT(r.said_at, 0.0);
+  EXPECT_EQ(sim.curatorComebacks(), 0);
+}
+
+TEST(CuratorComesBack, FromBehindTheRobotSheWalksRoundItNotThroughIt) {
+  // She starts behind it; her tour leads past it, so she is kept waiting in its way and then
+  // walks round it to its front.
+  World w = aTourAwayFromTheRobot({-0.9, 0.05});
+  Simulator sim(w, waitingCurator(5.0));
+  const Outcome r = standStill(sim, 60.0);
+  EXPECT_GE(r.closest, kTouching - 1e-9);
+  ASSERT_GT(r.said_at, 0.0);
+  EXPECT_LT((r.where_said - Eigen::Vector2d(0.28 + 0.7, 0.0)).norm(), 0.3) << r.where_said.transpose();
+}
