@@ -137,8 +137,8 @@ TEST(TrackerSimulation, StandingRobotAmongChairsAndTheEasel) {
   EXPECT_GE(a.online.precision(), 0.945);
   EXPECT_GE(a.online.recall(), 0.75);  // not yet the target (0.90), as above
   // Offline, both targets are met: people glimpsed through the door are reported from the
-  // first scan that saw them once they are confirmed (room C 0.973 / 0.986, room A 0.962 /
-  // 1.000 in session 11).
+  // first scan that saw them once they are confirmed (room C 0.973 / 0.986, room A 0.963 /
+  // 0.981 in session 11).
   for (const Scores* s : {&c, &a}) {
     expectOfflineAtLeastAsGood(*s);
     EXPECT_GE(s->offline.recall(), 0.90);
