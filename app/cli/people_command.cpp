@@ -109,19 +109,19 @@ int runPeople(const QStringList& args) {
   people::PeopleTracker tracker;
   std::map<std::string, std::string> params;
   std::optional<geometry::Pose2> odometry;
-  // What each held-back frame needs when it comes out (BackfilledTracks keeps the same order).
+  // What each held-back frame needs when it comes out (OfflineTracks keeps the same order).
   struct ScanRecord {
     std::string stamp;
-    sensors::LaserScan scan;
+    sensors::LaserScan scan;  ///< kept only to score against --truth
   };
   std::deque<ScanRecord> held;
   const bool online = parser.isSet("online");
   people::OfflineTracksOptions offline_options;
   if (online) offline_options.lag = offline_options.smoothing_half_window = 0.0;
-  people::OfflineTracks backfilled(offline_options);
+  people::OfflineTracks offline(offline_options);
   long scans = 0, rows = 0, bad = 0;
   auto report = [&](const people::PeopleFrame& frame) {
-    const ScanRecord record = std::move(held.front());
+    ScanRecord record = std::move(held.front());
     held.pop_front();
     for (const auto& p : frame.people) {
       if (!p.seen && frame.timestamp - p.last_seen > max_coast) continue;
@@ -161,15 +161,15 @@ int runPeople(const QStringList& args) {
     const auto a = std::chrono::steady_clock::now();
     const auto& frame = tracker.update(*scan, T_odom_base);
     track_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
-    held.push_back({ipcTimestampText(line), *scan});
-    for (const auto& due : backfilled.push(frame)) report(due);
+    held.push_back({ipcTimestampText(line), truth.empty() ? sensors::LaserScan{} : *scan});
+    for (const auto& due : offline.push(frame)) report(due);
   }
-  for (const auto& due : backfilled.finish()) report(due);
+  for (const auto& due : offline.finish()) report(due);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("log:              %s\n", qPrintable(parser.value("log")));
   std::printf("laser scans:      %ld\n", scans);
   std::printf("track rows:       %ld (%s)\n", rows,
-              online ? "online" : qPrintable(QString("%1 of them from before confirmation").arg(backfilled.backfilled())));
+              online ? "online" : qPrintable(QString("%1 of them from before confirmation").arg(offline.backfilled())));
   std::printf("malformed lines:  %ld\n", bad);
   std::printf("time:             %.3f s, detection + tracking %.3f ms per scan\n", wall,
               scans ? 1e3 * track_seconds / double(scans) : 0.0);

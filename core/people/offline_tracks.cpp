@@ -48,9 +48,13 @@ void OfflineTracks::smooth(std::size_t index) {
     double sw = 0, st = 0, stt = 0;
     Eigen::Vector2d sp = Eigen::Vector2d::Zero(), stp = Eigen::Vector2d::Zero();
     bool before = false, after = false;
-    for (const Held& o : held_) {
+    // Frames are in time order: only those within the window, outwards from this one.
+    std::size_t first = index, last = index;
+    while (first > 0 && t0 - held_[first - 1].frame.timestamp <= w) --first;
+    while (last + 1 < held_.size() && held_[last + 1].frame.timestamp - t0 <= w) ++last;
+    for (std::size_t j = first; j <= last; ++j) {
+      const Held& o = held_[j];
       const double dt = o.frame.timestamp - t0;
-      if (std::abs(dt) > w) continue;
       for (const auto& [id, m] : o.measured) {
         if (id != p.id || m.leg_count == 0) continue;
         const double sigma = m.leg_count >= 2 ? options_.two_leg_sigma : options_.one_leg_sigma;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numbers>
+#include <optional>
 #include <utility>
 #include <cmath>
 
@@ -382,15 +383,18 @@ struct Simulator::Impl {
         }
         p.blocked_for = 0.0;
       }
-      const PersonWalker before = p.walker;
       const bool hold = waits_for_people || (blocked && (lagging || p.turning_away <= 0.0));
-      p.walker.update(t_next, dt, hold);
       // Whatever she was doing (walking round it, stepping aside), nobody steps into the
-      // robot: a step that would bring her body onto its disc is not taken; she stands.
+      // robot: a step that would bring her body onto its disc is not taken; she stands. Only
+      // someone within a step of it is kept to undo the step (a walker copy is not free).
       const double touching = options.robot.radius + p.walker.body().body_radius;
-      const double was = (before.position() - robot).norm(), now = (p.walker.position() - robot).norm();
-      if (!hold && now < touching && now < was) {
-        p.walker = before;
+      const double was = to_robot.norm();
+      std::optional<PersonWalker> before;
+      // (A step is her speed times dt; 1 m/s more covers any speeding up within it.)
+      if (!hold && was < touching + (p.walker.velocity().norm() + 1.0) * dt + 0.05) before = p.walker;
+      p.walker.update(t_next, dt, hold);
+      if (before && (p.walker.position() - robot).norm() < std::min(touching, was)) {
+        p.walker = *before;
         p.walker.update(t_next, dt, true);
         // A curator on her way back to the robot's front plans her way round it again, from
         // where she stands now (it turned or crept since).

@@ -50,7 +50,6 @@ LiveSlam::TrajectoryAnchor LiveSlam::latestAnchor() {
 void LiveSlam::setPriors(std::vector<PosePrior> priors) {
   std::lock_guard lock(state_mutex_);
   graph_.setPriors(std::move(priors));
-  graph_.poll();
 }
 
 void LiveSlam::poll() {

@@ -36,6 +36,7 @@ class LiveSlam {
   TrajectoryAnchor latestAnchor();
 
   /// The curator's corrections as node positions (see PoseGraph::setPriors); mapping thread.
+  /// The optimisation they ask for starts at the next poll().
   void setPriors(std::vector<PosePrior> priors);
   /// Applies what background work finished without a scan to carry it (the optimisation for
   /// new priors, a composite of moved submaps) and publishes; never waits. Mapping thread.

@@ -57,6 +57,32 @@ OptimizationSummary optimizePoseGraph(std::vector<geometry::Pose2>& submap_poses
   // Every run judges every loop closure afresh: one rejected while the graph was still far from
   // converged may fit once it is.
   for (Constraint& c : constraints) c.active = true;
+  // Her priors as points held in place, fixed before the first round (later rounds start from
+  // where the first left the poses, and must not take that for where she put them).
+  struct Hold {
+    int node = -1, submap = -1;  ///< the pose that holds `point` (a submap, if >= 0)
+    Eigen::Vector2d point, target;
+    double sigma;
+  };
+  std::vector<Hold> holds;
+  for (const PosePrior& p : priors) {
+    if (p.node < 0 || p.node >= int(node_poses.size()) || !(p.sigma > 0.0)) continue;
+    std::vector<const Constraint*> intra;
+    for (const Constraint& c : constraints)
+      if (c.node == p.node && c.kind == Constraint::Kind::kIntraSubmap) intra.push_back(&c);
+    // The first submap is the map's frame and never moves: a node of it could only be torn off
+    // its scans. Her correction of such a node is kept by the node itself.
+    if (std::any_of(intra.begin(), intra.end(), [](const Constraint* c) { return c->submap == 0; })) continue;
+    holds.push_back({p.node, -1, Eigen::Vector2d::Zero(), p.position, p.sigma});
+    // The node's submaps are pulled along with it, each at the point where it has the node, by
+    // the same shift: they move as a whole and the graph bends between submaps, rather than the
+    // node tearing away from the scans it was matched with.
+    const Eigen::Vector2d shift = p.position - node_poses[size_t(p.node)].translation();
+    for (const Constraint* c : intra) {
+      const Eigen::Vector2d point = c->relative.translation();
+      holds.push_back({-1, c->submap, point, submap_poses[size_t(c->submap)] * point + shift, p.sigma});
+    }
+  }
   constexpr int kMaxRounds = 3;
   for (int round = 0; round < kMaxRounds; ++round) {
     std::vector<std::array<double, 3>> s(submap_poses.size()), n(node_poses.size());
@@ -73,30 +99,10 @@ OptimizationSummary optimizePoseGraph(std::vector<geometry::Pose2>& submap_poses
                                       : nullptr;
       problem.AddResidualBlock(cost, loss, s[size_t(c.submap)].data(), n[size_t(c.node)].data());
     }
-    for (const PosePrior& p : priors) {
-      if (p.node < 0 || p.node >= int(n.size()) || !(p.sigma > 0.0)) continue;
-      // The first submap is the map's frame and never moves: a node of it could only be torn
-      // off its scans. Her correction of such a node is kept by the node itself.
-      if (std::any_of(constraints.begin(), constraints.end(), [&](const Constraint& c) {
-            return c.node == p.node && c.submap == 0 && c.kind == Constraint::Kind::kIntraSubmap;
-          }))
-        continue;
-      auto hold = [&](double* pose, const Eigen::Vector2d& point, const Eigen::Vector2d& at) {
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PositionPriorCost, 2, 3>(
-                                     new PositionPriorCost{point.x(), point.y(), at.x(), at.y(), p.sigma}),
-                                 nullptr, pose);
-      };
-      hold(n[size_t(p.node)].data(), Eigen::Vector2d::Zero(), p.position);
-      // The node's submaps are pulled along with it, each by where it has the node, by the same
-      // shift: they move as a whole and the graph bends between submaps, rather than the node
-      // tearing away from the scans it was matched with.
-      const Eigen::Vector2d shift = p.position - node_poses[size_t(p.node)].translation();
-      for (const Constraint& c : constraints)
-        if (c.node == p.node && c.kind == Constraint::Kind::kIntraSubmap) {
-          const Eigen::Vector2d point = c.relative.translation();
-          hold(s[size_t(c.submap)].data(), point, submap_poses[size_t(c.submap)] * point + shift);
-        }
-    }
+    for (const Hold& h : holds)
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PositionPriorCost, 2, 3>(new PositionPriorCost{
+                                   h.point.x(), h.point.y(), h.target.x(), h.target.y(), h.sigma}),
+                               nullptr, (h.submap >= 0 ? s[size_t(h.submap)] : n[size_t(h.node)]).data());
     if (problem.HasParameterBlock(s[0].data())) problem.SetParameterBlockConstant(s[0].data());
     ceres::Solver::Options solver_options;
     solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;

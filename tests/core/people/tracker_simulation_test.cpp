@@ -38,9 +38,9 @@ Scores run(sim::World world, const geometry::Pose2& start, double seconds,
   sim::Simulator simulator(world, o);
   simulator.setCommand(command);
   PeopleTracker tracker;
-  OfflineTracks backfilled;
+  OfflineTracks offline;
   Scores scores;
-  std::deque<std::pair<sensors::LaserScan, sensors::GroundTruth>> held;  // in step with backfilled
+  std::deque<std::pair<sensors::LaserScan, sensors::GroundTruth>> held;  // in step with offline
   auto score_offline = [&](const PeopleFrame& frame) {
     scores.offline.add(frame, held.front().first, held.front().second);
     held.pop_front();
@@ -58,12 +58,12 @@ Scores run(sim::World world, const geometry::Pose2& start, double seconds,
         const PeopleFrame& frame = tracker.update(*pending, odom);
         scores.online.add(frame, *pending, *g);
         held.emplace_back(*pending, *g);
-        for (const auto& due : backfilled.push(frame)) score_offline(due);
+        for (const auto& due : offline.push(frame)) score_offline(due);
         pending.reset();
       }
     }
   }
-  for (const auto& due : backfilled.finish()) score_offline(due);
+  for (const auto& due : offline.finish()) score_offline(due);
   return scores;
 }
 

@@ -15,6 +15,16 @@ using namespace cicerone;
 
 namespace {
 
+/// The scan the robot takes at `truth` (step `step`), with odometry exact from `start`.
+void pushScan(pipeline::Engine& engine, const std::vector<slam::synthetic::Wall>& room,
+              const geometry::Pose2& start, const geometry::Pose2& truth, int step) {
+  sensors::LaserScan scan = slam::synthetic::simulateScan(room, truth);
+  scan.timestamp = 10.0 + 0.1 * step;
+  scan.has_odometry_pose = true;
+  scan.odometry_pose = start.between(truth);
+  engine.push(std::move(scan));
+}
+
 struct Drive {
   pipeline::Engine& engine;
   geometry::Pose2 start{1.5, 1.5, 0.0};
@@ -31,13 +41,7 @@ struct Drive {
            geometry::Pose2(i - straight > 32 ? 0.03 * (i - straight - 32) : 0.0, 0.0, 0.0);
   }
   void scans(int n) {
-    for (int k = 0; k < n; ++k, ++step) {
-      sensors::LaserScan scan = slam::synthetic::simulateScan(room, truth(step));
-      scan.timestamp = 10.0 + 0.1 * step;
-      scan.has_odometry_pose = true;
-      scan.odometry_pose = start.between(truth(step));
-      engine.push(std::move(scan));
-    }
+    for (int k = 0; k < n; ++k, ++step) pushScan(engine, room, start, truth(step), step);
     engine.flush();
   }
 };
@@ -204,13 +208,7 @@ TEST(EngineGuidance, TheSlamMapFollowsANodeTheCuratorMovedAndComesBackOnUndo) {
   const std::vector<slam::synthetic::Wall> room = slam::synthetic::roomWalls();
   std::size_t step = 0;
   auto drive_to = [&](std::size_t end) {
-    for (; step < std::min(end, path.size()); ++step) {
-      sensors::LaserScan scan = slam::synthetic::simulateScan(room, path[step]);
-      scan.timestamp = 10.0 + 0.1 * double(step);
-      scan.has_odometry_pose = true;
-      scan.odometry_pose = path[0].between(path[step]);
-      engine.push(std::move(scan));
-    }
+    for (; step < std::min(end, path.size()); ++step) pushScan(engine, room, path[0], path[step], int(step));
     engine.flush();
   };
   drive_to(5);
