@@ -49,6 +49,12 @@ void FollowReport::add(const sensors::GroundTruth& truth, const people::FollowSt
     const double clearance = (p.position - robot).norm() - robot_radius_ - 0.2;
     if (clearance < min_people_clearance_) min_people_clearance_ = clearance, min_people_clearance_at_ = t;
   }
+  // People among themselves (centres; bodies touch at about 0.4 m): what the tracker faces.
+  for (size_t a = 0; a < truth.people.size(); ++a)
+    for (size_t b = a + 1; b < truth.people.size(); ++b) {
+      const double apart = (truth.people[a].position - truth.people[b].position).norm();
+      if (apart < closest_people_apart_) closest_people_apart_ = apart, closest_people_apart_at_ = t;
+    }
   if (frame && scan) evaluator_.add(*frame, *scan, truth);
   if (status.target_id != 0 && acquired_time_ < 0) acquired_time_ = t;
   // A change to someone else (FOLLOW switched off, e.g. by QUIT, is no change of target).
@@ -102,6 +108,8 @@ QJsonObject FollowReport::toJson(double wall_seconds, bool tour_finished) const 
   o["min_clearance_obstacles"] = min_obstacle_clearance_;
   o["min_clearance_people"] = min_people_clearance_;
   o["min_clearance_people_at_s"] = min_people_clearance_at_;
+  o["closest_people_apart_m"] = closest_people_apart_;
+  o["closest_people_apart_at_s"] = closest_people_apart_at_;
   o["collisions"] = collisions_;
   QJsonArray collisions;
   for (const Collision& c : collision_events_)
@@ -151,6 +159,7 @@ std::string FollowReport::summary() const {
                 "tracked:          %.1f %% of the time after acquisition\n"
                 "curator distance: mean %.2f m, min %.2f, max %.2f; within 1-2.5 m %.1f %%\n"
                 "clearance:        obstacles %.2f m, people %.2f m; collisions %d\n"
+                "between people:   centres at least %.2f m apart (t %.1f s)\n"
                 "losses:           %d, slowest stop %.2f s\n"
                 "identity:         curator switches %d over %.1f m; target changes %d\n"
                 "detection:        precision %.3f recall %.3f error %.3f m\n",
@@ -158,7 +167,7 @@ std::string FollowReport::summary() const {
                 distances_.empty() ? 0.0 : distance_sum_ / double(distances_.size()),
                 distances_.empty() ? 0.0 : distance_min_, distance_max_,
                 100.0 * double(within_) / n, min_obstacle_clearance_, min_people_clearance_,
-                collisions_, last_status_.losses, last_status_.max_stop_time,
+                collisions_, closest_people_apart_, closest_people_apart_at_, last_status_.losses, last_status_.max_stop_time,
                 evaluator_.identitySwitchesOf(0), evaluator_.trackedDistanceOf(0), target_changes_,
                 evaluator_.precision(), evaluator_.recall(), evaluator_.meanPositionError());
   std::string out = buf;

@@ -53,6 +53,7 @@ class FollowReport {
   };
   std::vector<Collision> collision_events_;
   double min_people_clearance_at_ = 0.0;
+  double closest_people_apart_ = 1e9, closest_people_apart_at_ = 0.0;
   double last_sample_time_ = -1.0;
   int target_changes_ = 0, last_target_ = 0;
   long wrong_target_ = 0;

@@ -33,6 +33,31 @@ WallCandidate makeWall(const LineFit& fit, const std::vector<Projected>& points,
   return w;
 }
 
+/// Drops short clusters of returns standing alone in a gap wider than a door (a person who
+/// stood in a doorway long enough to be mapped, a post): split in two by them, the gap would
+/// be two narrow ones and be closed. Whether the whole gap is a door is then for the grid to
+/// say (seen through or not). Clusters at the line's ends are kept: they may be a wall's end.
+void dropLoneBlobs(std::vector<Projected>& points, double door) {
+  constexpr double kInCluster = 0.1;  // m between returns of one cluster (2 cells)
+  constexpr double kBlob = 0.25;      // m: a leg or a post, not a stretch of wall
+  std::vector<std::pair<std::size_t, std::size_t>> clusters;  // [first, last]
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (k == 0 || points[k].s - points[k - 1].s > kInCluster) clusters.push_back({k, k});
+    else clusters.back().second = k;
+  }
+  std::vector<bool> drop(points.size(), false);
+  for (std::size_t c = 1; c + 1 < clusters.size(); ++c) {
+    const auto [first, last] = clusters[c];
+    const double before = points[clusters[c - 1].second].s, after = points[clusters[c + 1].first].s;
+    if (points[last].s - points[first].s < kBlob && after - before >= door)
+      for (std::size_t k = first; k <= last; ++k) drop[k] = true;
+  }
+  std::size_t out = 0;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (!drop[k]) points[out++] = points[k];
+  points.resize(out);
+}
+
 }  // namespace
 
 std::vector<WallCandidate> buildWalls(const std::vector<LineCluster>& lines,
@@ -68,6 +93,7 @@ std::vector<WallCandidate> buildWalls(const std::vector<LineCluster>& lines,
     if (projected.size() < std::size_t(options.min_support)) continue;
     std::sort(projected.begin(), projected.end(),
               [](const Projected& x, const Projected& y) { return x.s < y.s; });
+    if (grid) dropLoneBlobs(projected, options.close_gap);
 
     // Walk along the line; a wide gap that the robot saw through is a door: the wall ends there.
     std::size_t first = 0;

@@ -57,23 +57,58 @@ void FollowController::commandSent(const sensors::VelocityCommand& c) {
   }
 }
 
+void FollowController::collectObstacles(const sensors::LaserScan& scan,
+                                        const geometry::Pose2& T_odom_base,
+                                        const sensors::SonarRing* sonar) {
+  const double t = scan.timestamp;
+  const geometry::Pose2 T_base_odom = T_odom_base.inverse();
+  const geometry::Pose2 T_laser_base = scan.T_base_laser.inverse();
+  obstacles_.clear();
+  for (size_t i = 0; i < scan.ranges.size(); ++i)
+    if (scan.isValid(i)) obstacles_.push_back(scan.T_base_laser * Eigen::Vector2d(scan.point(i).cast<double>()));
+  if (sonar) {
+    for (size_t i = 0; i < sonar->ranges.size() && i < sonar->T_base_sonar.size(); ++i) {
+      const float r = sonar->ranges[i];
+      if (std::isfinite(r) && r < sonar->max_range)
+        obstacles_.push_back(sonar->T_base_sonar[i] * Eigen::Vector2d(double(r), 0.0));
+    }
+  }
+  const size_t seen_now = obstacles_.size();
+  // What the laser looks at now it has just measured (a person who stood there may have gone);
+  // what lies outside its view stays as it was last seen.
+  const double fov_min = scan.angle_min, fov_max = scan.angle(scan.ranges.size() - 1);
+  auto inView = [&](const Eigen::Vector2d& base) {
+    const Eigen::Vector2d l = T_laser_base * base;
+    const double a = std::atan2(l.y(), l.x());
+    return a >= fov_min && a <= fov_max;
+  };
+  std::erase_if(remembered_, [&](const Remembered& m) {
+    const Eigen::Vector2d base = T_base_odom * m.odom;
+    return t - m.t > options_.remember_for || t < m.t || base.norm() > options_.remember_within ||
+           inView(base);
+  });
+  for (const Remembered& m : remembered_) obstacles_.push_back(T_base_odom * m.odom);
+  for (size_t i = 0; i < seen_now; ++i)
+    if (obstacles_[i].norm() <= options_.remember_within)
+      remembered_.push_back({t, T_odom_base * obstacles_[i]});
+}
+
 sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
                                                   const sensors::LaserScan& scan,
                                                   const geometry::Pose2& T_odom_base,
                                                   const sensors::SonarRing* sonar) {
   const double t = frame.timestamp;
   const geometry::Pose2 T_base_odom = T_odom_base.inverse();
-  const geometry::Pose2 T_base_laser = scan.T_base_laser;
 
-  // Obstacles: every laser return (and sonar echo) in the base frame.
+  // Obstacles: every laser return (and sonar echo) in the base frame, and what it saw near it
+  // that is now out of the laser's view.
   double clearance = std::numeric_limits<double>::infinity();
   double free_ahead = std::numeric_limits<double>::infinity();
   const TrackedPerson* target = target_ ? frame.find(target_) : nullptr;
   const Eigen::Vector2d target_base =
       target ? Eigen::Vector2d(T_base_odom * target->position) : Eigen::Vector2d::Zero();
-  obstacles_.clear();
-  auto consider = [&](const Eigen::Vector2d& p) {
-    obstacles_.push_back(p);
+  collectObstacles(scan, T_odom_base, sonar);
+  for (const Eigen::Vector2d& p : obstacles_) {
     const double r = p.norm();
     clearance = std::min(clearance, r);
     // The way ahead: a corridor as wide as the robot plus a margin. She herself is not in the
@@ -81,15 +116,6 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
     if (p.x() > 0.0 && std::abs(p.y()) < options_.robot_radius + 0.08 &&
         !(target && (p - target_base).norm() < options_.her_radius))
       free_ahead = std::min(free_ahead, p.x() - options_.robot_radius);
-  };
-  for (size_t i = 0; i < scan.ranges.size(); ++i)
-    if (scan.isValid(i)) consider(T_base_laser * Eigen::Vector2d(scan.point(i).cast<double>()));
-  if (sonar) {
-    for (size_t i = 0; i < sonar->ranges.size() && i < sonar->T_base_sonar.size(); ++i) {
-      const float r = sonar->ranges[i];
-      if (std::isfinite(r) && r < sonar->max_range)
-        consider(sonar->T_base_sonar[i] * Eigen::Vector2d(double(r), 0.0));
-    }
   }
   status_.clearance = clearance;
   free_ahead_ = free_ahead;

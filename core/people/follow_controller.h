@@ -38,6 +38,11 @@ struct FollowOptions {
   double lookahead = 0.6;      ///< m: the robot steers to her trail this far ahead
   double trail_spacing = 0.1;  ///< m between remembered points of her path
   double way_margin = 0.2;     ///< m beside the footprint that a straight way must leave free
+  /// Returns seen within this far of the base centre are remembered while they lie outside
+  /// the laser's view: the laser sits ahead of the axle, so a door jamb the robot turns past
+  /// ends up beside its front, where a forward move sweeps but no beam looks.
+  double remember_within = 0.8;  ///< m
+  double remember_for = 30.0;    ///< s at most
   // No straight way to the aim (a door jamb between the robot and her): the robot heads for the
   // free direction nearest to it, among those the laser sees (a gap-following detour).
   double detour_margin = 0.08;     ///< m beside the footprint that a detour heading leaves free
@@ -118,7 +123,17 @@ class FollowController {
   Eigen::Vector2d last_position_ = Eigen::Vector2d::Zero();  ///< odom, at that sighting
   Eigen::Vector2d last_velocity_ = Eigen::Vector2d::Zero();
   bool has_last_ = false;
+  /// Collects this scan's returns (and sonar echoes) and the remembered ones the laser cannot
+  /// see now into obstacles_ (base frame), and remembers the near ones of this scan.
+  void collectObstacles(const sensors::LaserScan& scan, const geometry::Pose2& T_odom_base,
+                        const sensors::SonarRing* sonar);
+
   std::vector<Eigen::Vector2d> obstacles_;  ///< this scan's returns, base frame
+  struct Remembered {
+    double t;
+    Eigen::Vector2d odom;
+  };
+  std::vector<Remembered> remembered_;  ///< near returns, while out of the laser's view
   double free_ahead_ = 0.0;                 ///< m of free way straight ahead, this scan
   double wait_since_ = -1.0;                ///< when the current wait began; < 0: not waiting
   bool looked_ = false;            ///< this wait has turned towards where she went (or had no need)

@@ -107,4 +107,17 @@ void TrackingEvaluator::add(const PeopleFrame& frame, const sensors::LaserScan& 
   }
 }
 
+TrackingEvaluator& TrackingEvaluator::operator+=(const TrackingEvaluator& other) {
+  tp_ += other.tp_;
+  fp_ += other.fp_;
+  fn_ += other.fn_;
+  error_sum_ += other.error_sum_;
+  error_sq_sum_ += other.error_sq_sum_;
+  switches_ += other.switches_;
+  tracked_distance_ += other.tracked_distance_;
+  false_positives_.insert(false_positives_.end(), other.false_positives_.begin(),
+                          other.false_positives_.end());
+  return *this;
+}
+
 }  // namespace cicerone::people

@@ -29,6 +29,10 @@ class TrackingEvaluator {
   void add(const PeopleFrame& frame, const sensors::LaserScan& scan,
            const sensors::GroundTruth& truth);
 
+  /// Pools another run's scores into these (several seeds of one scene): counts, errors,
+  /// switches and distances add up; per-person figures (identitySwitchesOf) stay this run's.
+  TrackingEvaluator& operator+=(const TrackingEvaluator& other);
+
   long truePositives() const { return tp_; }
   long falsePositives() const { return fp_; }
   long falseNegatives() const { return fn_; }

@@ -16,6 +16,9 @@ constexpr double kStandingStep = 0.35;  // s to bring a foot beside the other
 constexpr double kArrived = 1e-3;       // m
 constexpr double kMinSwing = 0.1;       // m the body moves at least while a foot swings
 constexpr double kMaxReach = 0.45;      // m from her centre to a planted foot, at most
+constexpr double kGaitSpeedTime = 0.25;  // s over which the gait follows her speed
+constexpr double kStrideStarts = 0.10;   // m/s of that speed: a stride starts above it
+constexpr double kStrideEnds = 0.05;     // m/s: at this speed or slower she shuffles her feet
 
 double smooth(double x) { return x * x * (3.0 - 2.0 * x); }
 
@@ -167,7 +170,12 @@ bool PersonWalker::sharpTurnAt(int index) const {
 
 void PersonWalker::updateLegs(double dt) {
   const double speed = velocity_.norm();
-  if (speed > 0.05) {
+  // A stride ends as soon as she stops, but starts only once she has been walking for a moment
+  // (her speed smoothed over a quarter of a second): someone held up who creeps on a
+  // centimetre at a time (0 and 0.07 m/s in turn) shuffles her feet after her, instead of
+  // restarting a stride at every flicker and never finishing one (a foot was left 0.3 m behind).
+  gait_speed_ += (speed - gait_speed_) * std::min(1.0, dt / kGaitSpeedTime);
+  if ((striding_ || gait_speed_ > kStrideStarts) && speed > kStrideEnds) {
     // A foot-placement gait: the stance foot stays planted until the body is half a step past
     // it, measured along the way the body goes now; the swing foot lands half a step ahead of
     // where the body will be then. Being geometric rather than timed, it keeps both feet under

@@ -94,6 +94,7 @@ class PersonWalker {
   Eigen::Vector2d legs_[2];
   int swing_ = 0;
   bool striding_ = false;        ///< walking (else standing, feet being brought together)
+  double gait_speed_ = 0.0;      ///< m/s, her speed smoothed for the gait
   double swing_travel_ = 0.0;    ///< m the body moved since this swing began
   double swing_progress_ = 0.0;  ///< of the walking swing, in [0, 1]
   double phase_ = 0.0;           ///< of a standing step, in [0, 1]

@@ -76,13 +76,14 @@ set_tests_properties(cli.simulate_ham_museum PROPERTIES
   PASS_REGULAR_EXPRESSION "tour finished[^\n]*\n.*U-nodes: +7, position error mean 0\\.0[0-9]+ m, max 0\\.0[0-9]+ m\nR-nodes:[^\n]*\nspacing:[^\n]*. [01] not allowed by the rules\nturns > 20 deg: +[0-9]+, 0 without a node[^\n]*\nlook-around: +7 of 7 U-nodes with all 8 views, 56 images\ncompletion: +done \\(1[7-9] of 19 R-nodes revisited[^\n]*\n +drive:[^\n]*collisions 0\n +R-nodes: +1[7-9] of 19 revisited, 1[7-9] with all 8 views; back within 0\\.[01][0-9]+ m \\(mean\\)"
   TIMEOUT 300)
 
-# Seed 2: a visitor takes her identity in room E's narrow passage and the robot waits for him;
-# she comes back for it and presses FOLLOW again. No collision, the tour finishes, every U-node
-# within 0.1 m.
+# Seed 2: until session 11 a visitor took her identity in room E's narrow passage and the
+# robot waited for him, until she came back for it and pressed FOLLOW again (since the
+# simulated feet follow a creeping walker, session 12, she has not needed to). No collision,
+# the tour finishes, every U-node within 0.1 m.
 add_test(NAME cli.simulate_ham_museum_seed2
   COMMAND cicerone-cli simulate --world museum --ham --seed 2)
 set_tests_properties(cli.simulate_ham_museum_seed2 PROPERTIES
-  PASS_REGULAR_EXPRESSION "tour finished[^\n]*\n.*collisions 0\n.*curator came back: [1-9][0-9]* times[^\n]*\n.*U-nodes: +7, position error mean 0\.0[0-9]+ m, max 0\.0[0-9]+ m\n"
+  PASS_REGULAR_EXPRESSION "tour finished[^\n]*\n.*collisions 0\n.*curator came back: [0-9]+ times[^\n]*\n.*U-nodes: +7, position error mean 0\.0[0-9]+ m, max 0\.0[0-9]+ m\n"
   TIMEOUT 300)
 
 # The guided tour is the same every time: the look-around and FOLLOW take messages in order.

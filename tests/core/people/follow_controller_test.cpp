@@ -193,6 +193,50 @@ TEST(FollowController, CrawlsPastAJambBesideItButStopsForOneAhead) {
   EXPECT_EQ(f.status().state, FollowState::ObstacleStop);
 }
 
+// The museum, seed 1 (session 12): the laser sits 0.15 m ahead of the axle, so a door jamb
+// the robot turned past lay beside its front, where a forward move sweeps but no beam looks;
+// it crept into it and stood there touching it. What it saw near it is remembered while out
+// of the laser's view.
+TEST(FollowController, RemembersAJambThatTurnedOutOfTheLasersView) {
+  const geometry::Pose2 T_base_laser(0.15, 0.0, 0.0);
+  const Eigen::Vector2d jamb(0.12, 0.26);  // odom; 0.286 m from the base centre at the origin
+  auto scanFrom = [&](const geometry::Pose2& base, bool jamb_there, double t) {
+    const geometry::Pose2 T_laser_odom = (base * T_base_laser).inverse();
+    std::vector<Disc> discs;
+    if (jamb_there) discs.push_back({T_laser_odom * jamb, 0.01});
+    sensors::LaserScan s = syntheticScan(discs, 20.0, t);
+    s.T_base_laser = T_base_laser;
+    return s;
+  };
+  const geometry::Pose2 turned(0.0, 0.0, 0.7), straight(0.0, 0.0, 0.0);
+  const Eigen::Vector2d her(2.5, 0.0);
+  // Turned left, the jamb is in view (68° left of the laser); then the robot faced her.
+  {
+    FollowController f;
+    f.selectTarget(1);
+    f.update(frameWith(0.0, turned.inverse() * her), scanFrom(turned, true, 0.0), turned);
+    // Now it lies behind the laser's ±90° line, 0.12 m ahead of the axle, 0.26 m to the left:
+    // a forward move would hit it. The robot stays, turning away from it.
+    const auto cmd = f.update(frameWith(0.1, her), scanFrom(straight, true, 0.1), straight);
+    EXPECT_EQ(cmd.linear, 0.0);
+    EXPECT_LT(cmd.angular, 0.0);
+  }
+  // Without having seen it, the robot would have driven on (the hazard this guards against).
+  {
+    FollowController f;
+    f.selectTarget(1);
+    EXPECT_GT(f.update(frameWith(0.1, her), scanFrom(straight, true, 0.1), straight).linear, 0.0);
+  }
+  // What the laser looks at again and finds gone is forgotten (a visitor who stood there).
+  {
+    FollowController f;
+    f.selectTarget(1);
+    f.update(frameWith(0.0, turned.inverse() * her), scanFrom(turned, true, 0.0), turned);
+    f.update(frameWith(0.1, turned.inverse() * her), scanFrom(turned, false, 0.1), turned);
+    EXPECT_GT(f.update(frameWith(0.2, her), scanFrom(straight, false, 0.2), straight).linear, 0.0);
+  }
+}
+
 namespace {
 
 struct Segment {

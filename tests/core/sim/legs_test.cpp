@@ -173,3 +173,31 @@ TEST(Legs, StopAndGoKeepsBothFeetUnderHer) {
   EXPECT_LE(farthest_foot, 0.42);
   EXPECT_LE(split, 0.70);  // a step at 0.9 m/s is 0.6 m
 }
+
+TEST(Legs, CreepingInchByInchKeepsBothFeetUnderHer) {
+  // A visitor held up by someone ahead moves a centimetre, stands a step, moves again: her speed
+  // flickers between 0 and 0.07 m/s from one 10 ms step to the next. A foot must not stay
+  // planted where she stood while she creeps away from it: the tracker would see her 0.3 m off.
+  Walk walk;
+  walk.name = "creep";
+  walk.waypoints = {{{0.0, 10.0}, 0.9, 0.0, {}}};
+  PersonWalker her(walk, {0.0, 0.0}, PersonBody{}, false);
+  double t = 0.0, farthest_foot = 0.0, midpoint_off = 0.0, midpoint_off_sum = 0.0;
+  int samples = 0;
+  for (int k = 0; k < 3000; ++k) {
+    t += 0.01;
+    her.update(t, 0.01, k % 5 >= 3);  // three steps walking, two held
+    for (const Eigen::Vector2d& leg : {her.leftLeg(), her.rightLeg()}) {
+      farthest_foot = std::max(farthest_foot, (leg - her.position()).norm());
+    }
+    const double off = (0.5 * (her.leftLeg() + her.rightLeg()) - her.position()).norm();
+    midpoint_off = std::max(midpoint_off, off);
+    midpoint_off_sum += off;
+    ++samples;
+  }
+  ASSERT_GT(her.position().y(), 0.5);  // she did creep on
+  EXPECT_LE(farthest_foot, 0.35);
+  EXPECT_LE(midpoint_off, 0.10);
+  EXPECT_LE(midpoint_off_sum / samples, 0.05);
+  RecordProperty("farthest_foot", std::to_string(farthest_foot));
+}
