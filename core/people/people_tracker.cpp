@@ -280,6 +280,7 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
   if (options_.refine_heading) frame_.T_odom_laser = heading_.refine(scan, frame_.T_odom_laser);
   T_laser_odom_ = frame_.T_odom_laser.inverse();
   returns_.observe(scan, frame_.T_odom_laser);
+  clutter_.forgetSeenThrough(scan, frame_.T_odom_laser);
   scan_ = &scan;
   detector_.detect(scan, frame_.candidates);
   candidates_odom_.resize(frame_.candidates.size());

@@ -4,6 +4,9 @@
 #include <cstdint>
 #include <unordered_map>
 
+#include "core/geometry/pose2.h"
+#include "core/sensors/laser_scan.h"
+
 namespace cicerone::people {
 
 struct StaticClutterOptions {
@@ -12,6 +15,9 @@ struct StaticClutterOptions {
   double max_gap =
       1.0;  ///< s without a return that still continues a cell's streak (thin legs flicker)
   double memory = 30.0;  ///< s a cell is remembered after it was last seen
+  /// m between neighbouring beams at a cell for it to be forgotten when seen through (a 3 cm
+  /// chair leg falls between beams farther apart).
+  double max_beam_gap = 0.02;
 };
 
 /// Places (odom frame) where leg-shaped returns have stayed put: chair and table legs, easels,
@@ -29,6 +35,9 @@ class StaticClutterMap {
   void markStatic(const Eigen::Vector2d& p, double t);
   /// True when p or a neighbouring cell is static clutter.
   bool isStatic(const Eigen::Vector2d& p, double t) const;
+  /// Forgets the places this scan (laser at T_odom_laser) sees through: what stood there has
+  /// gone (a visitor who stood at a painting), and the next person to stand there is a person.
+  void forgetSeenThrough(const sensors::LaserScan& scan, const geometry::Pose2& T_odom_laser);
   void expire(double t);
   void clear() { cells_.clear(); }
   std::size_t size() const { return cells_.size(); }
