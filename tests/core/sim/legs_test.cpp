@@ -200,4 +200,6 @@ TEST(Legs, CreepingInchByInchKeepsBothFeetUnderHer) {
   EXPECT_LE(midpoint_off, 0.10);
   EXPECT_LE(midpoint_off_sum / samples, 0.05);
   RecordProperty("farthest_foot", std::to_string(farthest_foot));
+  RecordProperty("midpoint_off_max", std::to_string(midpoint_off));
+  RecordProperty("midpoint_off_mean", std::to_string(midpoint_off_sum / samples));
 }
