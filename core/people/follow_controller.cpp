@@ -74,6 +74,10 @@ void FollowController::collectObstacles(const sensors::LaserScan& scan,
     }
   }
   const size_t seen_now = obstacles_.size();
+  if (scan.ranges.empty()) {  // no view (a broken scan): nothing seen, nothing known gone
+    for (const Remembered& m : remembered_) obstacles_.push_back(T_base_odom * m.odom);
+    return;
+  }
   // What the laser looks at now it has just measured (a person who stood there may have gone);
   // what lies outside its view stays as it was last seen.
   const double fov_min = scan.angle_min, fov_max = scan.angle(scan.ranges.size() - 1);
