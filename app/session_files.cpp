@@ -259,9 +259,9 @@ void SessionFiles::saveHistory() {
 
 void SessionFiles::saveComputedPlan(const modeling::FloorPlan& plan) {
   if (reviewed_) reviewed_->plan = plan;
-  const std::string text = modeling::floorPlanToJson(plan);
-  withStore([this, &text](io::SessionStore& store) {
-    if (auto s = store.setResult("plan", {store.lastSeq(), {text.begin(), text.end()}}); !s)
+  withStore([this, &plan](io::SessionStore& store) {
+    // Extracted from the live map: no refined trajectory goes with it.
+    if (auto s = exporting::saveComputedPlan(store, plan, {}, store.lastSeq()); !s)
       emit message(QString::fromStdString(s.error().message));
   });
 }

@@ -6,8 +6,12 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/input_messages.h"
-#include "core/io/session_store.h"
 #include "app/cli/plan_image.h"
+#include "app/cli/session_results_cli.h"
+#include "core/export/session_cache.h"
+#include "core/export/trajectory_frames.h"
+#include "core/geometry/angle.h"
+#include "core/io/session_store.h"
 #include "core/io/carmen_reader.h"
 #include "core/modeling/floor_plan_extractor.h"
 #include "core/modeling/id_reconciliation.h"
@@ -132,6 +136,26 @@ int runFloorPlan(const QStringList& args) {
   modeling::FloorPlan plan = modeling::extractFloorPlan(
       scans, parser.isSet("no-grid") ? nullptr : &slam.map, options, &report);
   const double extraction_seconds = since(t);
+  // A session's results live in its live map's frame; this plan is in the offline map's, which
+  // starts from its own anchor (they differ by centimetres). The plan, and the trajectory it was
+  // extracted from, are moved into the session's frame so that they fit its nodes and images.
+  std::vector<exporting::TrajectoryPose> refined;
+  if (from_session) {
+    auto session = sessionResults(source, false, "floorplan");
+    if (!session) return fail(session.error().message);
+    std::vector<exporting::TrajectoryPose> offline;
+    for (const auto& p : slam.trajectory) offline.push_back({p.time, p.pose});
+    if (const auto change = exporting::fitFrameChange(offline, session->trajectory)) {
+      plan = modeling::transformPlan(plan, change->T_to_from);
+      refined = exporting::transformTrajectory(offline, change->T_to_from);
+      std::printf("frame:            offline map moved into the session's by (%.3f m, %.3f m, %.3f deg); "
+                  "%d poses agree to %.3f m rms\n",
+                  change->T_to_from.x(), change->T_to_from.y(), geometry::radToDeg(change->T_to_from.theta()),
+                  change->poses, change->rms);
+    } else {
+      std::printf("frame:            the session has no trajectory to fit; the plan stays in the offline map's frame\n");
+    }
+  }
   if (parser.isSet("previous")) {
     auto previous = modeling::readFloorPlanJson(parser.value("previous").toStdString());
     if (!previous) return fail(previous.error().message);
@@ -173,11 +197,7 @@ int runFloorPlan(const QStringList& args) {
     // The computed plan goes into the session's cache; the curator's edits stay on top of it.
     auto store = io::SessionStore::open(source);
     if (!store) return fail(store.error().message);
-    if (auto s = (*store)->setResult("plan", {(*store)->lastSeq(), [&] {
-          const std::string text = modeling::floorPlanToJson(plan);
-          return std::vector<std::uint8_t>(text.begin(), text.end());
-        }()});
-        !s)
+    if (auto s = exporting::saveComputedPlan(**store, plan, refined, (*store)->lastSeq()); !s)
       return fail(s.error().message);
     std::printf("session:          plan cached in %s\n", source.c_str());
   }

@@ -23,7 +23,10 @@ Result<exporting::SessionResults> sessionResults(const std::string& path, bool r
     for (const auto& issue : rebuilt->issues) std::fprintf(stderr, "%s\n", issue.c_str());
     std::printf("rebuilt:          %lld records in %.1f s\n", (long long)rebuilt->records,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    if (cached) rebuilt->results.plan = cached->plan;
+    if (cached) {
+      rebuilt->results.plan = cached->plan;
+      rebuilt->results.refined_trajectory = cached->refined_trajectory;
+    }
     cached = std::move(rebuilt->results);
   } else if (stale) {
     std::printf("note:             the cache covers %lld of %lld journal records (--rebuild to redo it)\n",

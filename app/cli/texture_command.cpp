@@ -54,7 +54,13 @@ int runTexture(const QStringList& args) {
   }
   int in_journal = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  auto loaded = exporting::posedFramesFromSession(session, results->trajectory, {min_step, 0.1});
+  // The plan's own trajectory when it came from the offline re-optimisation (floorplan
+  // --session): the images then lie on the plan as well as SLAM can put them.
+  const bool refined = !results->refined_trajectory.empty();
+  std::printf("poses:            %s\n", refined ? "the offline re-optimisation the floor plan came from"
+                                               : "the live map's trajectory");
+  auto loaded = exporting::posedFramesFromSession(session, refined ? results->refined_trajectory : results->trajectory,
+                                                  {min_step, 0.1});
   if (!loaded) {
     std::fprintf(stderr, "texture: %s\n", loaded.error().message.c_str());
     return 1;

@@ -194,11 +194,16 @@ Status saveResults(io::SessionStore& store, const SessionResults& results, std::
     }
   }
   if (!results.plan.walls.empty()) {
-    if (auto s = store.setResult("plan", {journal_seq, bytesOf(modeling::floorPlanToJson(results.plan))}); !s)
-      return s;
+    if (auto s = saveComputedPlan(store, results.plan, results.refined_trajectory, journal_seq); !s) return s;
   }
   if (!results.title.empty()) return store.setMeta("title", results.title);
   return Ok{};
+}
+
+Status saveComputedPlan(io::SessionStore& store, const modeling::FloorPlan& plan,
+                        const std::vector<TrajectoryPose>& refined_trajectory, std::int64_t journal_seq) {
+  if (auto s = store.setResult("refined_trajectory", {journal_seq, encodeTrajectory(refined_trajectory)}); !s) return s;
+  return store.setResult("plan", {journal_seq, bytesOf(modeling::floorPlanToJson(plan))});
 }
 
 Result<SessionResults> loadResults(const io::SessionStore& store, std::int64_t* journal_seq) {
@@ -220,6 +225,9 @@ Result<SessionResults> loadResults(const io::SessionStore& store, std::int64_t* 
     results.occupancy = std::move(image);
     covered = std::min(covered, r->journal_seq);
     any = true;
+  }
+  if (auto r = store.result("refined_trajectory")) {
+    if (!decodeTrajectory(r->body, results.refined_trajectory)) return garbled("refined trajectory");
   }
   if (auto r = store.result("plan")) {
     auto plan = modeling::floorPlanFromJson(std::string(r->body.begin(), r->body.end()),

@@ -19,6 +19,12 @@ std::vector<TrajectoryPose> trajectoryFromSlam(const slam::SlamMapView& slam);
 /// marked with how much of the journal they cover, so that reopening shows them at once.
 Status saveResults(io::SessionStore& store, const SessionResults& results, std::int64_t journal_seq);
 
+/// A floor plan computed from the session, cached with the trajectory it was extracted from
+/// when that is not the live map's (empty: it was): each belongs to the other, so a plan saved
+/// without one clears the previous plan's.
+Status saveComputedPlan(io::SessionStore& store, const modeling::FloorPlan& plan,
+                        const std::vector<TrajectoryPose>& refined_trajectory, std::int64_t journal_seq);
+
 /// What the session has cached (empty parts where nothing was saved); a garbled result is an
 /// Error that names the file and the result. `journal_seq` is set to the oldest coverage.
 Result<SessionResults> loadResults(const io::SessionStore& store, std::int64_t* journal_seq = nullptr);

@@ -23,6 +23,10 @@ struct TrajectoryPose {
 struct SessionResults {
   std::string title;  ///< the site or session name, for title blocks and file metadata
   std::vector<TrajectoryPose> trajectory;
+  /// The offline re-optimisation of the same drive that the cached floor plan was extracted
+  /// from, moved into the map frame (empty when the plan came from the live map). Images posed
+  /// by it lie on that plan as well as SLAM can put them (docs/texture.md).
+  std::vector<TrajectoryPose> refined_trajectory;
   /// The occupancy map (null when the session has none yet), SubmapImage pixel convention.
   std::shared_ptr<const slam::CompositeImage> occupancy;
   modeling::FloorPlan plan;

@@ -89,7 +89,7 @@ struct CoarsePass {
 
 /// Gains, occluders and quality from the overlaps of the views at the coarse resolution.
 CoarsePass measureOverlaps(const modeling::FloorPlan& plan, const WallFace& fine, const std::vector<FaceView>& views,
-                           const std::vector<Eigen::Vector2d>& offsets, const std::vector<PosedFrame>& frames,
+                           const std::vector<ViewCorrection>& corrections, const std::vector<PosedFrame>& frames,
                            const TexturingOptions& options, FaceTexture& out) {
   CoarsePass pass{WallFace::make(plan.walls[size_t(fine.wall_index)], fine.wall_index, fine.side,
                                  options.overlap_metres_per_pixel),
@@ -97,7 +97,7 @@ CoarsePass measureOverlaps(const modeling::FloorPlan& plan, const WallFace& fine
   for (size_t k = 0; k < views.size(); ++k) {
     auto v = viewOfFace(pass.face, plan, frames[size_t(views[k].frame)], views[k].frame, options);
     if (!v) continue;
-    shiftView(*v, pass.face, offsets[k]);
+    correctView(*v, pass.face, corrections[k]);
     pass.slot[k] = int(pass.views.size());
     pass.views.push_back(coarseView(*v, pass.face, *frames[size_t(v->frame)].frame.image, options.min_cos));
   }
@@ -144,13 +144,13 @@ CoarsePass measureOverlaps(const modeling::FloorPlan& plan, const WallFace& fine
 }
 
 FaceTexture blend(const modeling::FloorPlan& plan, const WallFace& face, const std::vector<FaceView>& views,
-                  const std::vector<Eigen::Vector2d>& offsets, const std::vector<PosedFrame>& frames,
-                  const TexturingOptions& options, FaceTexture out) {
+                  const std::vector<ViewCorrection>& corrections, const std::vector<Eigen::Vector2d>& offsets,
+                  const std::vector<PosedFrame>& frames, const TexturingOptions& options, FaceTexture out) {
   out.wall_id = face.wall_id;
   out.side = face.side;
   out.metres_per_pixel_u = face.su;
   out.metres_per_pixel_v = face.sv;
-  const CoarsePass coarse = measureOverlaps(plan, face, views, offsets, frames, options, out);
+  const CoarsePass coarse = measureOverlaps(plan, face, views, corrections, frames, options, out);
   const std::vector<double>& gains = coarse.gains;
   // Fine texel -> coarse texel, for the occluder masks.
   std::vector<int> coarse_col(size_t(face.width)), coarse_row(size_t(face.rows));
@@ -234,6 +234,7 @@ std::optional<FaceTexture> textureWallFace(const modeling::FloorPlan& plan, int 
   if (views.empty()) return std::nullopt;
   FaceTexture out;
   LinesOfFrame lines_of;  // each image's vertical lines, for both corner searches
+  std::vector<ViewCorrection> corrections(views.size());
   std::vector<Eigen::Vector2d> offsets(views.size(), Eigen::Vector2d::Zero());
   if (options.align_images) {
     // The corner lines of the views as the poses put them: where each image lies along the wall.
@@ -242,8 +243,9 @@ std::optional<FaceTexture> textureWallFace(const modeling::FloorPlan& plan, int 
       anchors = findCornerLines(views, face, frames, options.corner_tolerance_px, lines_of).lines;
     const ViewAlignment alignment = alignViews(plan, face, views, frames, options, anchors);
     if (alignment.moved_views > 0) {
+      corrections = alignment.corrections;
       offsets = alignment.offsets;
-      for (size_t k = 0; k < views.size(); ++k) shiftView(views[k], face, offsets[k]);
+      for (size_t k = 0; k < views.size(); ++k) correctView(views[k], face, corrections[k]);
       out.method = "direct+aligned";
       out.aligned_pairs = alignment.measured_pairs;
     }
@@ -254,7 +256,7 @@ std::optional<FaceTexture> textureWallFace(const modeling::FloorPlan& plan, int 
     out.corner_lines = std::move(corners.lines);
     out.corner_sightings = corners.sightings;
   }
-  return blend(plan, face, views, offsets, frames, options, std::move(out));
+  return blend(plan, face, views, corrections, offsets, frames, options, std::move(out));
 }
 
 }  // namespace

@@ -41,14 +41,14 @@ struct TexturingOptions {
   double occluder_relative = 0.2;
   /// Resolution of the pass that measures overlaps (gains, quality): coarse is enough for means.
   double overlap_metres_per_pixel = 0.01;
-  /// Pose refinement on the wall: each image's displacement on the face is measured against its
-  /// overlapping neighbours (NCC of the high-passed rectified images, 1 cm then 4 mm grid,
-  /// sub-pixel) and solved jointly by least squares, a weak prior (5 cm) keeping each image
-  /// where its pose puts it; then the face is rectified again with the corrected homographies.
-  /// With SLAM-sized pose error (4 cm) it makes the images agree (simulator: coverage 97 -> 99 %)
-  /// but cannot undo the poses' common error against the plan (median placement 17.9 -> 14.3 px at
-  /// 2 mm/px); with exact poses it costs a little (0.26 -> 0.31 px): off by default.
-  bool align_images = false;
+  /// Pose refinement on the wall (view_alignment.h): each image's displacement on the face is
+  /// measured against its overlapping neighbours (NCC of the high-passed rectified images, 1 cm
+  /// then 4 mm grid in tiles, sub-pixel) and the corner lines, and each camera's correction along
+  /// the wall, away from it and in yaw solved jointly by least squares; then the face is
+  /// rectified again from the corrected cameras. Simulator, SLAM's measured error of a tour
+  /// (docs/texture.md): median placement 2.54 -> 1.49 px in the museum, 1.23 -> 1.53 px in the
+  /// corridor; with exact poses 0.26 -> 0.54 px.
+  bool align_images = true;
   /// The face's ends looked for in the images that see them (FaceTexture::corner_lines): the
   /// vertical line nearest where the pose puts an end, within this many pixels (15 px is 6 cm
   /// at 2 m with f = 500, over the 4 cm SLAM leaves).

@@ -5,14 +5,15 @@
 #include <optional>
 #include <opencv2/imgproc.hpp>
 
-#include "core/texturing/offset_solver.h"
+#include "core/texturing/correction_solver.h"
 #include "core/texturing/rectification.h"
 
 namespace cicerone::texturing {
 namespace {
 
 constexpr double kCoarseSearch = 0.12;   // m either way: about 3 sigma of SLAM's 4.3 cm
-constexpr double kFineSearch = 0.012;    // m either way around the coarse estimate
+constexpr double kFineSearch = 0.012;    // m either way around the coarse solution
+constexpr double kTile = 0.25;           // m: the fine level measures each overlap in tiles about this big
 constexpr double kHighPassSigma = 0.02;  // m: takes away shading that differs per view, keeps texture
 constexpr double kMinContrast = 2.0;     // grey levels (std of the high-passed template): below, textureless
 constexpr double kMinPeak = 0.7;         // NCC
@@ -25,7 +26,13 @@ constexpr double kMinTemplate = 0.1;     // m, the template's smaller side
 constexpr int kGaps[] = {1, 2, 4, 8, 16};  // each view against these neighbours in order along the face
 constexpr double kSigmaTexels = 0.3;     // a measurement's standard deviation, in its grid's texels
 constexpr double kRejectTexels = 1.0;    // residual beyond which a measurement is an outlier
-constexpr double kPriorSigma = 0.05;     // m: the pose's own error, weak next to the measurements
+/// The pose's own error, next to the measurements: along and away from the wall (m), yaw (rad).
+/// A live SLAM tour's error in the museum: 1.2 cm rms per axis, 0.1 deg rms in yaw
+/// (tests/bench/data/museum_tour_slam_error.csv). Along the wall the prior is weak: a common
+/// error there is what the corner lines measure. The images alone cannot tell a common move
+/// away from the wall (a scale of the whole face) from moves along it, so that prior is tight,
+/// which keeps the face's scale where the poses put it; yaw is seen only in the keystone.
+const Eigen::Vector3d kPriorSigma(0.1, 0.01, 0.003);
 constexpr double kAnchorSigma = 0.003;   // m: a corner line's place along the wall (bench: 1 mm median)
 
 /// A view rectified onto a grid, high-passed (normalised convolution, so the image border makes
@@ -37,9 +44,10 @@ struct GridView {
 };
 
 std::optional<GridView> gridView(const modeling::FloorPlan& plan, const WallFace& grid, const PosedFrame& frame,
-                                 int index, const TexturingOptions& options) {
-  const auto v = viewOfFace(grid, plan, frame, index, options);
+                                 int index, const TexturingOptions& options, const ViewCorrection& correction) {
+  auto v = viewOfFace(grid, plan, frame, index, options);
   if (!v) return std::nullopt;
+  correctView(*v, grid, correction);
   GridView g;
   g.rect = cv::Rect(v->j0, v->i0, v->j1 - v->j0, v->i1 - v->i0);
   cv::Mat grey;
@@ -67,24 +75,28 @@ double parabola(double l, double c, double r) {
   return std::abs(den) < 1e-12 ? 0.0 : std::clamp(0.5 * (l - r) / den, -0.5, 0.5);
 }
 
-/// The shift s (texels) with b's content at p matching a's at p + s, searched within `radius`
-/// of `guess`; nullopt when the overlap is too small or textureless, or the peak weak or at
-/// the window's edge.
-std::optional<Eigen::Vector2d> measureShift(const GridView& a, const GridView& b, const Eigen::Vector2d& guess,
-                                            int radius, int min_side, int separation) {
+/// Where two views overlap, inside a margin for the search: the template region (grid texels).
+cv::Rect templateRegion(const GridView& a, const GridView& b, int margin) {
   const cv::Rect r = a.rect & b.rect;
-  if (r.area() == 0) return std::nullopt;
+  if (r.area() == 0) return {};
   const cv::Mat both = a.valid(r - a.rect.tl()) & b.valid(r - b.rect.tl());
   const cv::Rect box = cv::boundingRect(both) + r.tl();
+  return {box.x + margin, box.y + margin, box.width - 2 * margin, box.height - 2 * margin};
+}
+
+/// The shift s (texels) with b's content at p in template `t` matching a's at p + s, searched
+/// within `radius` of `guess`; nullopt when the template is too small or textureless, or the
+/// peak weak, at the window's edge or ambiguous.
+std::optional<Eigen::Vector2d> measureShift(const GridView& a, const GridView& b, const cv::Rect& t,
+                                            const Eigen::Vector2d& guess, int radius, int min_side, int separation) {
   const cv::Point g(int(std::lround(guess.x())), int(std::lround(guess.y())));
-  const int mx = radius + std::abs(g.x), my = radius + std::abs(g.y);
-  const cv::Rect t(box.x + mx, box.y + my, box.width - 2 * mx, box.height - 2 * my);
   if (t.width < min_side || t.height < min_side) return std::nullopt;
   const cv::Mat templ = b.detail(t - b.rect.tl());
   cv::Scalar mean, stddev;
   cv::meanStdDev(templ, mean, stddev, b.valid(t - b.rect.tl()));
   if (stddev[0] < kMinContrast) return std::nullopt;
   const cv::Rect s(t.x + g.x - radius, t.y + g.y - radius, t.width + 2 * radius, t.height + 2 * radius);
+  if ((s & a.rect) != s) return std::nullopt;
   cv::Mat score;
   cv::matchTemplate(a.detail(s - a.rect.tl()), templ, score, cv::TM_CCOEFF_NORMED);
   double peak;
@@ -104,53 +116,82 @@ std::optional<Eigen::Vector2d> measureShift(const GridView& a, const GridView& b
 
 std::vector<std::optional<GridView>> gridViews(const modeling::FloorPlan& plan, const WallFace& grid,
                                                const std::vector<FaceView>& views,
-                                               const std::vector<PosedFrame>& frames, const TexturingOptions& options) {
+                                               const std::vector<PosedFrame>& frames, const TexturingOptions& options,
+                                               const std::vector<ViewCorrection>& corrections) {
   std::vector<std::optional<GridView>> out;
-  for (const auto& v : views) out.push_back(gridView(plan, grid, frames[size_t(v.frame)], v.frame, options));
+  for (size_t k = 0; k < views.size(); ++k)
+    out.push_back(gridView(plan, grid, frames[size_t(views[k].frame)], views[k].frame, options, corrections[k]));
   return out;
 }
 
-}  // namespace
-
-void shiftView(FaceView& view, const WallFace& face, const Eigen::Vector2d& offset) {
-  Eigen::Matrix3d T = Eigen::Matrix3d::Identity();
-  T(0, 2) = -offset.x() / face.su;
-  T(1, 2) = -offset.y() / face.sv;
-  view.H = view.H * T;
+/// Face point (m) of the centre of texel rectangle `t` of `grid`, moved by half a shift s (texels).
+Eigen::Vector2d centreOf(const cv::Rect& t, const WallFace& grid, const Eigen::Vector2d& s) {
+  return {(t.x + 0.5 * t.width + 0.5 * s.x()) * grid.su, (t.y + 0.5 * t.height + 0.5 * s.y()) * grid.sv};
 }
+
+/// A measured shift of b's content against a's at face point q, as a measurement of the views'
+/// corrections (linearised about `views`).
+CorrectionMeasurement pairMeasurement(const std::vector<FaceView>& views, const WallFace& face, int a, int b,
+                                      const Eigen::Vector2d& q, const Eigen::Vector2d& shift, double sigma) {
+  CorrectionMeasurement m;
+  m.a = a;
+  m.b = b;
+  m.Ja = contentMotionJacobian(views[size_t(a)], face, q);
+  m.Jb = contentMotionJacobian(views[size_t(b)], face, q);
+  m.value = shift;
+  m.sigma = sigma;
+  return m;
+}
+
+}  // namespace
 
 ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, const std::vector<FaceView>& views,
                          const std::vector<PosedFrame>& frames, const TexturingOptions& options,
                          const std::vector<CornerLine>& anchors) {
   const int n = int(views.size());
   ViewAlignment out;
+  out.corrections.assign(size_t(n), ViewCorrection{});
   out.offsets.assign(size_t(n), Eigen::Vector2d::Zero());
   if (n < 2) return out;
-  // The plan is one more node, held at zero; each corner line measures its view against it.
-  const int plan_node = n;
-  std::vector<PairShift> anchor_shifts;
-  if (anchors.size() >= 2) {
-    for (const auto& c : anchors)
-      for (int k = 0; k < n; ++k)
-        if (views[size_t(k)].frame == c.frame) {
-          const double end_u = c.end == 0 ? 0.0 : face.length;
-          // A line found d beyond the end: the view's content is displaced by d, and its
-          // correction is -d (see shiftView).
-          anchor_shifts.push_back({plan_node, k, {end_u - c.u, 0.0}, kAnchorSigma, true, true});
-        }
-  }
-  auto solve = [&](std::vector<PairShift> measured, double reject) {
-    measured.insert(measured.end(), anchor_shifts.begin(), anchor_shifts.end());
-    std::vector<Eigen::Vector2d> offsets = solveOffsets(n + 1, measured, std::vector<Eigen::Vector2d>(size_t(n + 1), Eigen::Vector2d::Zero()),
-                                                        kPriorSigma, reject, plan_node);
-    offsets.pop_back();
-    return std::pair{offsets, measured};
-  };
   const modeling::Wall& wall = plan.walls[size_t(face.wall_index)];
   const WallFace coarse = WallFace::make(wall, face.wall_index, face.side, options.overlap_metres_per_pixel);
   const WallFace fine = WallFace::make(wall, face.wall_index, face.side,
                                        std::min(2.0 * options.metres_per_pixel, options.overlap_metres_per_pixel));
   const Eigen::Vector2d coarse_texel(coarse.su, coarse.sv), fine_texel(fine.su, fine.sv);
+
+  // Each corner line (used when there are at least two) says where its view's content must go
+  // along the wall: the line found at u belongs on the plan's end. `moved` is where the views
+  // already are (their corrections so far), the Jacobians taken there.
+  auto anchorMeasurements = [&](const std::vector<FaceView>& moved, const std::vector<ViewCorrection>& so_far) {
+    std::vector<CorrectionMeasurement> out_anchors;
+    if (anchors.size() < 2) return out_anchors;
+    for (const auto& c : anchors)
+      for (int k = 0; k < n; ++k) {
+        if (views[size_t(k)].frame != c.frame) continue;
+        const Eigen::Vector2d q(c.u, face.height - views[size_t(k)].camera.centre.z());
+        const Eigen::Vector2d done = contentMotion(views[size_t(k)], face, so_far[size_t(k)], q);
+        CorrectionMeasurement m;
+        m.b = k;
+        m.Jb = contentMotionJacobian(moved[size_t(k)], face, q + done);
+        m.value = Eigen::Vector2d((c.end == 0 ? 0.0 : face.length) - c.u - done.x(), 0.0);
+        m.sigma = kAnchorSigma;
+        m.along_only = true;
+        out_anchors.push_back(m);
+      }
+    return out_anchors;
+  };
+  // Solves for increments on top of `so_far`; the prior holds the total near zero.
+  auto solve = [&](std::vector<CorrectionMeasurement> measured, const std::vector<FaceView>& moved,
+                   const std::vector<ViewCorrection>& so_far, double reject) {
+    const auto anchored = anchorMeasurements(moved, so_far);
+    measured.insert(measured.end(), anchored.begin(), anchored.end());
+    std::vector<Eigen::Vector3d> prior;
+    for (const auto& c : so_far) prior.push_back(-c.vector());
+    const auto increments = solveCorrections(n, measured, prior, kPriorSigma, reject);
+    std::vector<ViewCorrection> total;
+    for (int k = 0; k < n; ++k) total.push_back(ViewCorrection::of(so_far[size_t(k)].vector() + increments[size_t(k)]));
+    return std::pair{total, measured};
+  };
 
   // Candidate pairs: each view with a few neighbours in order along the face.
   std::vector<int> order(static_cast<size_t>(n));
@@ -166,51 +207,80 @@ ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, 
       const cv::Rect r = cv::Rect(a.j0, a.i0, a.j1 - a.j0, a.i1 - a.i0) & cv::Rect(b.j0, b.i0, b.j1 - b.j0, b.i1 - b.i0);
       if (r.area() >= min_overlap) pairs.emplace_back(order[size_t(p)], order[size_t(p + gap)]);
     }
-  if (pairs.empty() && anchor_shifts.empty()) return out;
+  if (pairs.empty() && anchors.size() < 2) return out;
+  const std::vector<ViewCorrection> none(static_cast<size_t>(n));
 
-  // Coarse: the whole pose error's range on the overlap grid.
-  std::vector<PairShift> coarse_shifts;
+  // Coarse: the whole pose error's range on the overlap grid, one shift per overlap.
+  std::vector<CorrectionMeasurement> coarse_shifts;
   {
-    const auto grid = gridViews(plan, coarse, views, frames, options);
+    const auto grid = gridViews(plan, coarse, views, frames, options, none);
     const int radius = int(std::ceil(kCoarseSearch / coarse.su));
     const int min_side = int(std::ceil(kMinTemplate / coarse.su));
     const int separation = int(std::ceil(kPeakSeparation / coarse.su));
     for (const auto& [a, b] : pairs) {
       if (!grid[size_t(a)] || !grid[size_t(b)]) continue;
-      if (auto s = measureShift(*grid[size_t(a)], *grid[size_t(b)], {0.0, 0.0}, radius, min_side, separation))
-        coarse_shifts.push_back({a, b, s->cwiseProduct(coarse_texel), kSigmaTexels * coarse.su});
+      const cv::Rect t = templateRegion(*grid[size_t(a)], *grid[size_t(b)], radius);
+      if (auto s = measureShift(*grid[size_t(a)], *grid[size_t(b)], t, {0.0, 0.0}, radius, min_side, separation))
+        coarse_shifts.push_back(pairMeasurement(views, face, a, b, centreOf(t, coarse, *s), s->cwiseProduct(coarse_texel),
+                                                kSigmaTexels * coarse.su));
     }
   }
-  if (coarse_shifts.empty() && anchor_shifts.empty()) return out;
-  const auto [coarse_offsets, coarse_solved] = solve(coarse_shifts, kRejectTexels * coarse.su);
-  for (size_t i = 0; i < coarse_shifts.size(); ++i) coarse_shifts[i].inlier = coarse_solved[i].inlier;
+  if (coarse_shifts.empty() && anchors.size() < 2) return out;
+  const auto [coarse_solution, coarse_solved] = solve(coarse_shifts, views, none, kRejectTexels * coarse.su);
+  std::vector<std::pair<int, int>> kept;
+  for (size_t i = 0; i < coarse_shifts.size(); ++i)
+    if (coarse_solved[i].inlier) kept.emplace_back(coarse_shifts[i].a, coarse_shifts[i].b);
 
-  // Fine: around the coarse solution; a pair the fine level cannot measure keeps its coarse shift.
-  std::vector<PairShift> shifts;
+  // Fine: the views where the coarse solution put them, each overlap measured in tiles, so that
+  // the shift's change across it shows the scale and yaw errors.
+  std::vector<FaceView> moved = views;
+  for (int k = 0; k < n; ++k) correctView(moved[size_t(k)], face, coarse_solution[size_t(k)]);
+  std::vector<CorrectionMeasurement> shifts;
   {
-    const auto grid = gridViews(plan, fine, views, frames, options);
+    const auto grid = gridViews(plan, fine, views, frames, options, coarse_solution);
     const int radius = std::max(2, int(std::ceil(kFineSearch / fine.su)));
     const int min_side = int(std::ceil(kMinTemplate / fine.su));
+    const int tile = int(std::lround(kTile / fine.su));
     const int separation = radius;  // the coarse level chose the peak; here only its sub-texel place
-    for (const auto& c : coarse_shifts) {
-      if (!c.inlier) continue;
-      const Eigen::Vector2d guess = (coarse_offsets[size_t(c.b)] - coarse_offsets[size_t(c.a)]).cwiseQuotient(fine_texel);
-      std::optional<Eigen::Vector2d> s;
-      if (grid[size_t(c.a)] && grid[size_t(c.b)]) s = measureShift(*grid[size_t(c.a)], *grid[size_t(c.b)], guess, radius, min_side, separation);
-      shifts.push_back(s ? PairShift{c.a, c.b, s->cwiseProduct(fine_texel), kSigmaTexels * fine.su} : c);
+    for (const auto& [a, b] : kept) {
+      if (!grid[size_t(a)] || !grid[size_t(b)]) continue;
+      const cv::Rect t = templateRegion(*grid[size_t(a)], *grid[size_t(b)], radius);
+      if (t.width < min_side || t.height < min_side) continue;
+      const int nx = std::max(1, t.width / tile), ny = std::max(1, t.height / tile);
+      for (int ty = 0; ty < ny; ++ty)
+        for (int tx = 0; tx < nx; ++tx) {
+          const int x0 = t.x + tx * t.width / nx, x1 = t.x + (tx + 1) * t.width / nx;
+          const int y0 = t.y + ty * t.height / ny, y1 = t.y + (ty + 1) * t.height / ny;
+          const cv::Rect part(x0, y0, x1 - x0, y1 - y0);
+          if (auto s = measureShift(*grid[size_t(a)], *grid[size_t(b)], part, {0.0, 0.0}, radius, min_side, separation))
+            shifts.push_back(pairMeasurement(moved, face, a, b, centreOf(part, fine, *s), s->cwiseProduct(fine_texel),
+                                             kSigmaTexels * fine.su));
+        }
     }
   }
-  auto [offsets, solved] = solve(shifts, kRejectTexels * fine.su);
-  out.offsets = std::move(offsets);
-  std::vector<bool> moved(size_t(n + 1), false);
-  for (const auto& s : solved) {
-    if (!s.inlier) continue;
-    if (s.a == plan_node) ++out.anchors; else ++out.measured_pairs;
-    moved[size_t(s.a)] = moved[size_t(s.b)] = true;
+  auto [solution, solved] = solve(shifts, moved, coarse_solution, kRejectTexels * fine.su);
+  out.corrections = solution;
+  std::vector<bool> touched(size_t(n), false);
+  std::vector<std::pair<int, int>> measured_pairs;
+  for (const auto& m : solved) {
+    if (!m.inlier) continue;
+    if (m.a < 0) {
+      ++out.anchors;
+    } else {
+      measured_pairs.emplace_back(m.a, m.b);
+      touched[size_t(m.a)] = true;
+    }
+    touched[size_t(m.b)] = true;
   }
-  moved.pop_back();
+  std::sort(measured_pairs.begin(), measured_pairs.end());
+  out.measured_pairs = int(std::unique(measured_pairs.begin(), measured_pairs.end()) - measured_pairs.begin());
   out.rejected_pairs = int(coarse_shifts.size()) - out.measured_pairs;
-  out.moved_views = int(std::count(moved.begin(), moved.end(), true));
+  out.moved_views = int(std::count(touched.begin(), touched.end(), true));
+  for (int k = 0; k < n; ++k) {
+    const FaceView& v = views[size_t(k)];
+    const Eigen::Vector2d centre(0.5 * (v.j0 + v.j1) * face.su, 0.5 * (v.i0 + v.i1) * face.sv);
+    out.offsets[size_t(k)] = contentMotion(v, face, out.corrections[size_t(k)], centre);
+  }
   return out;
 }
 

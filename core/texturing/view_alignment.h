@@ -2,9 +2,10 @@
 // Internal to core/texturing: per-image refinement of the camera poses on the wall plane. With
 // SLAM-sized pose error (a few cm) the images of a face land a few cm apart; here each image's
 // displacement on the face is measured against its overlapping neighbours (NCC, coarse to
-// fine, sub-pixel) and all of them solved jointly by least squares, with a weak prior that
-// keeps every image near where its pose puts it (which fixes the common position: the plan
-// comes from the same map as the poses).
+// fine, sub-pixel, in tiles across each overlap at the fine level) and all of them solved
+// jointly by least squares for each camera's correction along the wall, away from it and in
+// yaw (view_correction.h), with a weak prior that keeps every image near where its pose puts
+// it (which fixes the common position: the plan comes from the same map as the poses).
 
 #include <Eigen/Core>
 #include <vector>
@@ -12,13 +13,16 @@
 #include "core/modeling/floor_plan.h"
 #include "core/texturing/face_views.h"
 #include "core/texturing/texture_plan.h"
+#include "core/texturing/view_correction.h"
 
 namespace cicerone::texturing {
 
-/// The refinement of one face: per view, the correction of its content on the face, in metres
-/// (x along the grid's columns, a -> b; y along its rows, downwards): minus the displacement
-/// its pose gave it. shiftView(view, offset) puts it in place.
+/// The refinement of one face: per view, the correction of its camera (correctView puts it in
+/// place), and how far that moves its content at the centre of what it sees, in metres (x along
+/// the grid's columns, a -> b; y along its rows, downwards): minus the displacement its pose
+/// gave it.
 struct ViewAlignment {
+  std::vector<ViewCorrection> corrections;
   std::vector<Eigen::Vector2d> offsets;
   int measured_pairs = 0;  ///< pairwise shifts kept in the final solve
   int rejected_pairs = 0;  ///< measured, then rejected as inconsistent with the others
@@ -34,8 +38,5 @@ ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, 
                          const std::vector<PosedFrame>& frames, const TexturingOptions& options,
                          const std::vector<CornerLine>& anchors = {});
 
-/// The view's homography with its content moved by `offset` (metres on the face): texel p then
-/// shows what the pose put at p - offset.
-void shiftView(FaceView& view, const WallFace& face, const Eigen::Vector2d& offset);
 
 }  // namespace cicerone::texturing

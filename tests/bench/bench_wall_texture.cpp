@@ -6,18 +6,25 @@
 //  - placement: 64 x 64 texel patches of the texture located in the ground truth (upsampled to
 //    the texture's grid) by NCC with a parabolic sub-pixel peak; the displacement of each patch
 //    from where it belongs, median and 95th percentile, in texture pixels (2 mm).
-// Pose sources: ground truth, and ground truth with a slowly varying error of the size SLAM
-// leaves in the museum (docs/slam.md: 4.3 cm mean, 0.31 deg max heading error).
+// Pose sources: ground truth; the error SLAM left in a simulated guided tour, measured against
+// the truth after one rigid fit (which a plan from the same map shares) and replayed by distance
+// travelled in the robot's frame: the live map's (tests/bench/data/museum_tour_live_slam_error.csv)
+// and the offline re-optimisation's that `floorplan --session` extracts the plan from and
+// `texture --session` poses the images by (museum_tour_offline_slam_error.csv); and a synthetic
+// slowly varying error of 4.3 cm per axis (the museum corridor's live error before any rigid
+// fit, docs/slam.md), three times the tour's live error.
 // Each is textured by the direct method alone and with the per-image refinement on the wall
 // (TexturingOptions::align_images).
 // Run by hand:  build/default/tests/bench/bench_wall_texture [--out DIR] [--step M] [--world NAME] [--faces]
-//                 [--poses gt|slam|both] [--align on|off|both]
+//                 [--poses gt|live|offline|synthetic|all] [--align on|off|both]
+//                 [--error-parts along,across,heading]   (which parts of a measured error are applied)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -111,6 +118,56 @@ std::vector<geometry::Pose2> withSlamError(const std::vector<geometry::Pose2>& p
     ey = rho * ey + k * sigma_xy * g(rng);
     et = rho * et + k * sigma_theta * g(rng);
     out.emplace_back(p.x() + ex, p.y() + ey, p.theta() + et);
+  }
+  return out;
+}
+
+/// A pose error measured along a real run: by distance travelled, in the robot's frame.
+struct ErrorSample {
+  double travel = 0.0, along = 0.0, across = 0.0, heading = 0.0;
+};
+
+std::vector<ErrorSample> readErrorTrace(const std::string& path) {
+  std::vector<ErrorSample> trace;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    ErrorSample e;
+    if (line.empty() || line[0] == '#' ||
+        std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &e.travel, &e.along, &e.across, &e.heading) != 4)
+      continue;
+    trace.push_back(e);
+  }
+  return trace;
+}
+
+/// The measured error replayed along the drive, one `step` of travel per image; back and forth
+/// over the trace when the drive is longer (no jump where it turns).
+/// Which parts of the measured error are applied (--error-parts along,across,heading): to see
+/// what each costs.
+struct ErrorParts {
+  bool along = true, across = true, heading = true;
+};
+
+std::vector<geometry::Pose2> withMeasuredError(const std::vector<geometry::Pose2>& poses, double step,
+                                               const std::vector<ErrorSample>& trace, const ErrorParts& parts) {
+  const double length = trace.back().travel;
+  std::vector<geometry::Pose2> out;
+  for (size_t k = 0; k < poses.size(); ++k) {
+    double s = std::fmod(double(k) * step, 2.0 * length);
+    if (s > length) s = 2.0 * length - s;
+    const auto j = size_t(std::lower_bound(trace.begin(), trace.end(), s,
+                                           [](const ErrorSample& e, double v) { return e.travel < v; }) -
+                          trace.begin());
+    const ErrorSample& b = trace[std::min(j, trace.size() - 1)];
+    const ErrorSample& a = trace[j == 0 ? 0 : j - 1];
+    const double w = b.travel > a.travel ? (s - a.travel) / (b.travel - a.travel) : 1.0;
+    const double along = parts.along ? a.along + w * (b.along - a.along) : 0.0;
+    const double across = parts.across ? a.across + w * (b.across - a.across) : 0.0;
+    const double heading = parts.heading ? a.heading + w * (b.heading - a.heading) : 0.0;
+    const auto& p = poses[k];
+    const double c = std::cos(p.theta()), si = std::sin(p.theta());
+    out.emplace_back(p.x() + c * along - si * across, p.y() + si * along + c * across, p.theta() + heading);
   }
   return out;
 }
@@ -237,10 +294,23 @@ double expectedCornerU(const modeling::Wall& wall, int end, const sensors::Camer
 }
 
 void run(const std::string& name, const std::string& pose_source, bool align, const sim::World& world, Drive& drive,
-         double step, const std::string& out_dir, bool per_face) {
+         double step, const std::string& out_dir, bool per_face, const ErrorParts& parts) {
   const auto& refs = drive.refs;
   const auto& plan = drive.plan;
-  const auto used = pose_source == "ground truth" ? drive.poses : withSlamError(drive.poses, step, 0.043, 0.0035, 2.0, 7);
+  const bool measured = pose_source == "SLAM, live" || pose_source == "SLAM, offline";
+  std::vector<ErrorSample> trace;
+  if (measured) {
+    const std::string path = std::string(CICERONE_SOURCE_DIR) + "/tests/bench/data/museum_tour_" +
+                             (pose_source == "SLAM, live" ? "live" : "offline") + "_slam_error.csv";
+    trace = readErrorTrace(path);
+    if (trace.size() < 2) {
+      std::fprintf(stderr, "bench_wall_texture: no error trace in %s\n", path.c_str());
+      std::exit(1);
+    }
+  }
+  const auto used = pose_source == "ground truth" ? drive.poses
+                    : measured                    ? withMeasuredError(drive.poses, step, trace, parts)
+                                                  : withSlamError(drive.poses, step, 0.043, 0.0035, 2.0, 7);
   auto& frames = drive.frames;
   for (size_t k = 0; k < frames.size(); ++k) frames[k].T_map_base = used[k];
   texturing::TexturingOptions options;
@@ -304,7 +374,10 @@ void run(const std::string& name, const std::string& pose_source, bool align, co
   std::fflush(stdout);
   if (!out_dir.empty()) {
     const std::string dir =
-        out_dir + "/" + name + (pose_source == "ground truth" ? "_gt" : "_slam") + (align ? "_aligned" : "_direct");
+        out_dir + "/" + name + (pose_source == "ground truth"   ? "_gt"
+                          : pose_source == "SLAM, live" ? "_live"
+                          : pose_source == "SLAM, offline" ? "_offline"
+                                                           : "_synthetic") + (align ? "_aligned" : "_direct");
     if (auto s = texturing::writeTextureSet(dir, faces, plan); !s) std::fprintf(stderr, "%s\n", s.error().message.c_str());
   }
 }
@@ -312,17 +385,23 @@ void run(const std::string& name, const std::string& pose_source, bool align, co
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out_dir, only, poses = "both", align = "both";
+  std::string out_dir, only, poses = "all", align = "both";
   double step = 0.08;
   bool per_face = false;
+  ErrorParts parts;
   for (int i = 1; i < argc; ++i)
     if (!std::strcmp(argv[i], "--faces")) per_face = true;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--out")) out_dir = argv[i + 1];
     if (!std::strcmp(argv[i], "--step")) step = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--world")) only = argv[i + 1];
-    if (!std::strcmp(argv[i], "--poses")) poses = argv[i + 1];  // gt | slam | both
+    if (!std::strcmp(argv[i], "--poses")) poses = argv[i + 1];  // gt | tour | synthetic | all
     if (!std::strcmp(argv[i], "--align")) align = argv[i + 1];  // on | off | both
+    if (!std::strcmp(argv[i], "--error-parts")) {
+      const std::string list = argv[i + 1];
+      parts = {list.find("along") != std::string::npos, list.find("across") != std::string::npos,
+               list.find("heading") != std::string::npos};
+    }
   }
   std::printf("Wall texturing, direct method, 2 mm/px, images every %.2f m; placement in texture px (2 mm)\n", step);
   std::printf("%-9s %-13s %-8s %6s %5s %7s %8s %8s %9s %8s %7s %11s %7s %7s %8s %7s %7s %7s\n", "world", "poses", "method",
@@ -335,10 +414,14 @@ int main(int argc, char** argv) {
       return 1;
     }
     Drive drive = renderDrive(*world, step);
-    for (const std::string source : {"ground truth", "SLAM-like"}) {
-      if (poses != "both" && (poses == "gt") != (source == "ground truth")) continue;
+    for (const std::string source : {"ground truth", "SLAM, live", "SLAM, offline", "synthetic"}) {
+      const std::string key = source == "ground truth"    ? "gt"
+                              : source == "SLAM, live"    ? "live"
+                              : source == "SLAM, offline" ? "offline"
+                                                          : "synthetic";
+      if (poses != "all" && poses != key) continue;
       for (const bool on : {false, true})
-        if (align == "both" || (align == "on") == on) run(name, source, on, *world, drive, step, out_dir, per_face);
+        if (align == "both" || (align == "on") == on) run(name, source, on, *world, drive, step, out_dir, per_face, parts);
     }
   }
   return 0;

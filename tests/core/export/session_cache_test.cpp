@@ -113,5 +113,40 @@ TEST(SessionCache, AGarbledCacheIsAnErrorThatSaysSo) {
   EXPECT_NE(loaded.error().message.find(path), std::string::npos);
 }
 
+// A plan from the offline re-optimisation keeps the trajectory it came from; a plan saved later
+// from the live map clears it (each belongs to the other).
+TEST(SessionCache, APlansRefinedTrajectoryGoesAndComesWithIt) {
+  const std::string path = fixtures::scratchDir("cache_refined") + "/s.cicerone";
+  const SessionResults saved = fixtures::smallRoom();
+  std::vector<TrajectoryPose> refined = saved.trajectory;
+  for (auto& p : refined) p.pose = geometry::Pose2(p.pose.x() + 0.05, p.pose.y(), p.pose.theta());
+  {
+    auto store = io::SessionStore::create(path);
+    ASSERT_TRUE(store.ok());
+    ASSERT_TRUE(saveResults(**store, saved, 42).ok());
+    ASSERT_TRUE(saveComputedPlan(**store, saved.plan, refined, 42).ok());
+  }
+  {
+    auto store = io::SessionStore::open(path, io::SessionStore::Mode::ReadOnly);
+    ASSERT_TRUE(store.ok());
+    auto loaded = loadResults(**store);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    ASSERT_EQ(loaded->refined_trajectory.size(), refined.size());
+    EXPECT_EQ(loaded->refined_trajectory[3].pose.x(), refined[3].pose.x());
+    EXPECT_EQ(loaded->trajectory[3].pose.x(), saved.trajectory[3].pose.x());  // the live one untouched
+  }
+  {
+    auto store = io::SessionStore::open(path);
+    ASSERT_TRUE(store.ok());
+    ASSERT_TRUE(saveComputedPlan(**store, saved.plan, {}, 43).ok());
+  }
+  auto store = io::SessionStore::open(path, io::SessionStore::Mode::ReadOnly);
+  ASSERT_TRUE(store.ok());
+  auto loaded = loadResults(**store);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_TRUE(loaded->refined_trajectory.empty());
+  EXPECT_EQ(loaded->plan.walls.size(), saved.plan.walls.size());
+}
+
 }  // namespace
 }  // namespace cicerone::exporting
