@@ -19,6 +19,8 @@ std::vector<Eigen::Vector3d> solveCorrections(int views, std::vector<CorrectionM
   if (views == 0) return x;
   const int n = 3 * views;
   const Eigen::Vector3d wp = prior_sigma.cwiseInverse().cwiseAbs2();
+  for (auto& m : measurements)  // a view seen edge-on has no finite motion: no measurement
+    if (!m.Ja.allFinite() || !m.Jb.allFinite() || !m.value.allFinite() || !(m.sigma > 0.0)) m.inlier = false;
   for (int round = 0; round < 20; ++round) {
     // Normal equations; each view couples only with the views it was measured against, so the
     // system is sparse (a face can have a few hundred views).

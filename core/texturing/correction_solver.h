@@ -24,7 +24,8 @@ struct CorrectionMeasurement {
 /// The corrections minimising sum |(Jb x_b - Ja x_a - value) / sigma|^2 + sum |(x_k - prior_k) / prior_sigma|^2
 /// (prior_sigma per component). The priors keep a view with no measurement where it is and
 /// fix what the measurements cannot see. Measurements with a residual beyond `reject` (m) are
-/// marked outliers and the system solved again, the worst first, until none is left.
+/// marked outliers and the system solved again, the worst first, until none is left; one that
+/// is not finite is an outlier from the start.
 std::vector<Eigen::Vector3d> solveCorrections(int views, std::vector<CorrectionMeasurement>& measurements,
                                               const std::vector<Eigen::Vector3d>& prior, const Eigen::Vector3d& prior_sigma,
                                               double reject);

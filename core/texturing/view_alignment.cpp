@@ -33,6 +33,7 @@ constexpr double kRejectTexels = 1.0;    // residual beyond which a measurement 
 /// away from the wall (a scale of the whole face) from moves along it, so that prior is tight,
 /// which keeps the face's scale where the poses put it; yaw is seen only in the keystone.
 const Eigen::Vector3d kPriorSigma(0.1, 0.01, 0.003);
+constexpr double kMaxYaw = 0.02;          // rad (1.1 deg): beyond, a correction is not believed
 constexpr double kAnchorSigma = 0.003;   // m: a corner line's place along the wall (bench: 1 mm median)
 
 /// A view rectified onto a grid, high-passed (normalised convolution, so the image border makes
@@ -122,6 +123,15 @@ std::vector<std::optional<GridView>> gridViews(const modeling::FloorPlan& plan, 
   for (size_t k = 0; k < views.size(); ++k)
     out.push_back(gridView(plan, grid, frames[size_t(views[k].frame)], views[k].frame, options, corrections[k]));
   return out;
+}
+
+/// A camera the solve moved beyond any pose error SLAM leaves (or not finitely: a view seen
+/// edge-on) keeps its pose.
+void keepBelievable(std::vector<ViewCorrection>& corrections) {
+  for (auto& c : corrections)
+    if (!c.vector().allFinite() || std::abs(c.along) > kCoarseSearch || std::abs(c.normal) > kCoarseSearch ||
+        std::abs(c.yaw) > kMaxYaw)
+      c = ViewCorrection{};
 }
 
 /// Face point (m) of the centre of texel rectangle `t` of `grid`, moved by half a shift s (texels).
@@ -226,7 +236,8 @@ ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, 
     }
   }
   if (coarse_shifts.empty() && anchors.size() < 2) return out;
-  const auto [coarse_solution, coarse_solved] = solve(coarse_shifts, views, none, kRejectTexels * coarse.su);
+  auto [coarse_solution, coarse_solved] = solve(coarse_shifts, views, none, kRejectTexels * coarse.su);
+  keepBelievable(coarse_solution);
   std::vector<std::pair<int, int>> kept;
   for (size_t i = 0; i < coarse_shifts.size(); ++i)
     if (coarse_solved[i].inlier) kept.emplace_back(coarse_shifts[i].a, coarse_shifts[i].b);
@@ -259,6 +270,7 @@ ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, 
     }
   }
   auto [solution, solved] = solve(shifts, moved, coarse_solution, kRejectTexels * fine.su);
+  keepBelievable(solution);
   out.corrections = solution;
   std::vector<bool> touched(size_t(n), false);
   std::vector<std::pair<int, int>> measured_pairs;

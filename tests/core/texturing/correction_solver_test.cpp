@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "core/texturing/correction_solver.h"
@@ -35,7 +36,7 @@ CorrectionMeasurement exact(std::mt19937& rng, int a, int b, const std::vector<E
 
 // Four views, each pair measured three times and view 0 anchored to the plan: with a weak prior
 // the solve recovers every view's three corrections, and one wrong measurement among the
-// redundant ones is rejected and no other.
+// redundant ones is rejected and no other; one that is not finite is never used.
 TEST(CorrectionSolver, RecoversTheCorrectionsAndRejectsAnOutlier) {
   std::mt19937 rng(3);
   const std::vector<Eigen::Vector3d> truth{{0.01, -0.02, 0.003}, {-0.03, 0.01, -0.002}, {0.02, 0.0, 0.001}, {0.0, 0.04, -0.004}};
@@ -44,12 +45,13 @@ TEST(CorrectionSolver, RecoversTheCorrectionsAndRejectsAnOutlier) {
   for (int a = 0; a < 4; ++a)
     for (int b = a + 1; b < 4; ++b)
       for (int k = 0; k < 3; ++k) m.push_back(exact(rng, a, b, truth));
-  const size_t wrong = 7;
+  const size_t wrong = 7, nan = 11;
   m[wrong].value += Eigen::Vector2d(0.05, 0.0);
+  m[nan].Jb(0, 0) = std::numeric_limits<double>::quiet_NaN();
   const std::vector<Eigen::Vector3d> zero(4, Eigen::Vector3d::Zero());
   const auto x = solveCorrections(4, m, zero, Eigen::Vector3d(100.0, 100.0, 100.0), 0.002);
   for (size_t k = 0; k < 4; ++k) EXPECT_LT((x[k] - truth[k]).norm(), 1e-6) << "view " << k;
-  for (size_t i = 0; i < m.size(); ++i) EXPECT_EQ(m[i].inlier, i != wrong) << "measurement " << i;
+  for (size_t i = 0; i < m.size(); ++i) EXPECT_EQ(m[i].inlier, i != wrong && i != nan) << "measurement " << i;
 }
 
 // A view with no measurement keeps its prior; relative measurements alone leave the common part
