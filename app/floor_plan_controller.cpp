@@ -112,6 +112,7 @@ void FloorPlanController::reset(const sim::World* world) {
   job_->cancel();
   latest_.reset();
   computed_ = {};
+  plan_trajectory_.clear();
   edits_.clear();
   has_plan_ = false;
   selected_ = 0;
@@ -121,14 +122,14 @@ void FloorPlanController::reset(const sim::World* world) {
   refresh();
 }
 
-bool FloorPlanController::extract() {
+bool FloorPlanController::extract(const QString& journal) {
   if (job_->isRunning()) return false;
   if (!latest_ || !latest_->slam || latest_->slam->trajectory.empty()) {
     v_.status->showMessage(tr("No SLAM map yet: start a session and let the robot map first."),
                            6000);
     return false;
   }
-  if (!job_->start(latest_)) return false;
+  if (!job_->start(latest_, {}, {}, journal)) return false;
   cancel_action_->setEnabled(true);
   extract_action_->setEnabled(false);
   showProgress(0, tr("Extracting the floor plan"));
@@ -149,9 +150,10 @@ void FloorPlanController::showProgress(int percent, const QString& stage) {
 }
 
 void FloorPlanController::onFinished(const modeling::FloorPlan& plan,
-                                     const modeling::ExtractionReport& report) {
+                                     const modeling::ExtractionReport& report,
+                                     const std::vector<exporting::TrajectoryPose>& trajectory) {
   showProgress(-1, {});
-  const int kept = setComputedPlan(plan);
+  const int kept = setComputedPlan(plan, trajectory);
   std::vector<modeling::SkippedEdit> skipped;
   modeling::applyEdits(computed_, edits_, &skipped);
   QString message = tr("Floor plan: %1 walls, %2 corners, %3 openings in %4 s.")
@@ -168,10 +170,11 @@ void FloorPlanController::onFinished(const modeling::FloorPlan& plan,
   emit extractionFinished(int(plan_.walls.size()));
 }
 
-int FloorPlanController::setComputedPlan(modeling::FloorPlan plan) {
+int FloorPlanController::setComputedPlan(modeling::FloorPlan plan, std::vector<exporting::TrajectoryPose> trajectory) {
   int kept = 0;
   if (has_plan_) kept = modeling::reconcileIds(computed_, plan);
   computed_ = std::move(plan);
+  plan_trajectory_ = std::move(trajectory);
   has_plan_ = true;
   refresh();
   return kept;

@@ -4,6 +4,7 @@
 #include <QObject>
 #include <vector>
 
+#include "core/export/session_results.h"
 #include "core/modeling/floor_plan.h"
 #include "core/modeling/plan_edit.h"
 #include "core/pipeline/snapshot.h"
@@ -57,11 +58,14 @@ class FloorPlanController : public QObject {
   void reset(const sim::World* world);
 
   /// Starts the extraction on the newest snapshot; false if it runs already or there is no map.
-  bool extract();
+  /// With `journal` (a session file, after the guidance): from the offline re-optimisation of
+  /// its journal instead, moved into the live map's frame (docs/texture.md, session 13).
+  bool extract(const QString& journal = {});
   void cancel();
   /// A newly computed plan (what the job delivers): it takes the ids of the walls it replaces,
   /// then the edits apply to it. Returns how many walls kept an id.
-  int setComputedPlan(modeling::FloorPlan plan);
+  /// `trajectory`: the re-optimised trajectory it came from (empty: the live map's).
+  int setComputedPlan(modeling::FloorPlan plan, std::vector<exporting::TrajectoryPose> trajectory = {});
   /// Puts an edit on the undo stack (ids of new walls are given here if they are 0).
   void edit(modeling::PlanEdit edit);
   void selectWall(int id);
@@ -70,6 +74,9 @@ class FloorPlanController : public QObject {
   bool isExtracting() const;
   const modeling::FloorPlan& plan() const { return plan_; }
   const modeling::FloorPlan& computedPlan() const { return computed_; }
+  /// The trajectory the computed plan was extracted from when it was not the live map's: images
+  /// posed by it lie on the plan best.
+  const std::vector<exporting::TrajectoryPose>& planTrajectory() const { return plan_trajectory_; }
   const std::vector<modeling::PlanEdit>& edits() const { return edits_; }
   int selectedWall() const { return selected_; }
   /// Milliseconds the last refresh of every view took (the edit applied, 2D, 3D rebuilt).
@@ -84,7 +91,8 @@ class FloorPlanController : public QObject {
   void extractionFinished(int walls);
 
  private:
-  void onFinished(const modeling::FloorPlan& plan, const modeling::ExtractionReport& report);
+  void onFinished(const modeling::FloorPlan& plan, const modeling::ExtractionReport& report,
+                  const std::vector<exporting::TrajectoryPose>& trajectory);
   void showProgress(int percent, const QString& stage);
   void refresh();
   QString describeEdit(const modeling::PlanEdit& edit) const;
@@ -93,6 +101,7 @@ class FloorPlanController : public QObject {
   FloorPlanJob* job_;
   pipeline::SnapshotPtr latest_;
   modeling::FloorPlan computed_;
+  std::vector<exporting::TrajectoryPose> plan_trajectory_;
   modeling::FloorPlan plan_;  ///< computed_ with edits_ applied: what every view shows
   std::vector<modeling::PlanEdit> edits_;
   bool has_plan_ = false;

@@ -3,6 +3,9 @@
 #include <QMetaObject>
 
 #include "core/common/thread_role.h"
+#include "core/export/session_cache.h"
+#include "core/io/session_store.h"
+#include "core/pipeline/offline_plan.h"
 #include "core/slam/slam_map_view.h"
 
 namespace cicerone::app {
@@ -15,12 +18,15 @@ FloorPlanJob::~FloorPlanJob() {
 }
 
 bool FloorPlanJob::start(pipeline::SnapshotPtr snapshot, modeling::ExtractionOptions options,
-                         modeling::LiveScanOptions cast) {
+                         modeling::LiveScanOptions cast, QString journal) {
   if (running_ || !snapshot || !snapshot->slam || snapshot->slam->trajectory.empty()) return false;
   if (thread_.joinable()) thread_.join();  // the last run has signalled its end already
   cancel_ = false;
   running_ = true;
-  thread_ = std::thread(&FloorPlanJob::run, this, std::move(snapshot), options, cast);
+  if (journal.isEmpty())
+    thread_ = std::thread(&FloorPlanJob::run, this, std::move(snapshot), options, cast);
+  else
+    thread_ = std::thread(&FloorPlanJob::runOnJournal, this, journal.toStdString(), std::move(snapshot), options);
   return true;
 }
 
@@ -64,7 +70,48 @@ void FloorPlanJob::run(pipeline::SnapshotPtr snapshot, modeling::ExtractionOptio
   if (cancel_) return end([this] { emit cancelled(); });
   end([this, plan = std::move(plan), result_report] {
     emit progress(100, tr("Done"));
-    emit finished(plan, result_report);
+    emit finished(plan, result_report, {});
+  });
+}
+
+void FloorPlanJob::runOnJournal(std::string journal, pipeline::SnapshotPtr snapshot,
+                                modeling::ExtractionOptions options) {
+  threads::setCurrentThreadRole(threads::Role::Mapping, "floorplan");
+  auto end = [this](auto&& deliver) {
+    QMetaObject::invokeMethod(
+        this,
+        [this, deliver = std::move(deliver)] {
+          running_ = false;
+          deliver();
+        },
+        Qt::QueuedConnection);
+  };
+  report(0, tr("Reading the journal"));
+  auto store = io::SessionStore::open(journal, io::SessionStore::Mode::ReadOnly);
+  auto messages = store ? (*store)->readAllMessages() : Result<std::vector<sensors::Message>>(store.error());
+  if (!messages) {
+    // The live map still gives a plan: the curator is told why it is the less accurate one.
+    const QString why = QString::fromStdString(messages.error().message);
+    report(0, tr("Journal unreadable (%1): extracting from the live map").arg(why));
+    return run(std::move(snapshot), options, {});
+  }
+  if (cancel_) return end([this] { emit cancelled(); });
+  report(5, tr("Re-optimising the map"));
+  const auto live = exporting::trajectoryFromSlam(*snapshot->slam);
+  auto offline = pipeline::offlinePlan(*messages, live, options, {}, [this](double fraction) {
+    report(5 + int(90 * fraction), fraction < 0.9 ? tr("Re-optimising the map") : tr("Fitting walls"));
+    return !cancel_;
+  });
+  if (offline.cancelled || cancel_) return end([this] { emit cancelled(); });
+  modeling::removeWallsOnLongerWalls(offline.plan);
+  // Without a live trajectory to fit (none yet), the plan would be in another frame: dropped.
+  if (!offline.frame) {
+    report(0, tr("The live map has no trajectory to fit: extracting from the live map"));
+    return run(std::move(snapshot), options, {});
+  }
+  end([this, offline = std::move(offline)] {
+    emit progress(100, tr("Done"));
+    emit finished(offline.plan, offline.extraction, offline.trajectory);
   });
 }
 

@@ -410,7 +410,7 @@ void MainWindow::buildMenus() {
   floor_plan_ = new FloorPlanController(
       {map_canvas_, model_view_, wall_inspector_, undo_stack_, statusBar()}, this);
   connect(floor_plan_, &FloorPlanController::extractionFinished, files_,
-          [this] { files_->saveComputedPlan(floor_plan_->computedPlan()); });
+          [this] { files_->saveComputedPlan(floor_plan_->computedPlan(), floor_plan_->planTrajectory()); });
   connect(wall_inspector_, &widgets::WallInspector::heightEdited, wall_dock_, &QWidget::raise);
   connect(map_canvas_->floorPlanItem(), &widgets::FloorPlanItem::wallSelected, wall_dock_, &QWidget::raise);
   connect(model_view_, &widgets::ModelView::wallPicked, wall_dock_, &QWidget::raise);
@@ -430,7 +430,11 @@ void MainWindow::buildMenus() {
                                             {[this] { return files_->sessionPathForTexturing(); },
                                              [this] { return floor_plan_->plan(); },
                                              [this] {
-                                               // The reviewed session's trajectory, else live SLAM's.
+                                               // The trajectory the plan came from when it was
+                                               // re-optimised, else the reviewed session's, else
+                                               // live SLAM's.
+                                               if (!floor_plan_->planTrajectory().empty())
+                                                 return floor_plan_->planTrajectory();
                                                if (const auto* r = files_->reviewed()) return r->trajectory;
                                                const auto snap = session_->latestSnapshot();
                                                return snap && snap->slam ? exporting::trajectoryFromSlam(*snap->slam)
@@ -443,7 +447,9 @@ void MainWindow::buildMenus() {
   connect(session_.get(), &SessionController::guidanceEnded, this, [this] {
     completion_->guidanceEnded();
     texture_after_plan_ = true;
-    if (!floor_plan_->extract() && !floor_plan_->isExtracting()) {
+    // The plan from the offline re-optimisation of the journal: the textures need poses that
+    // fit it best (docs/texture.md, session 13).
+    if (!floor_plan_->extract(files_->sessionPathForTexturing()) && !floor_plan_->isExtracting()) {
       texture_after_plan_ = false;
       wall_texture_->start();
     }
@@ -509,14 +515,22 @@ void MainWindow::buildToolbars() {
   tb->addSeparator();
   tb->addAction(fit_action_);
 
-  // The emergency stop has a toolbar of its own that cannot be closed, moved or hidden.
+  // The emergency stop has a toolbar of its own that cannot be closed, moved or hidden. It comes
+  // first, and the stop first in it: a toolbar too long for the window hides its last buttons
+  // behind "»", and the stop must never be one of them.
   auto* safety = new QToolBar(tr("Safety"), this);
   safety->setObjectName("toolbar.safety");
   safety->setMovable(false);
   safety->setFloatable(false);
   safety->toggleViewAction()->setEnabled(false);
   safety->toggleViewAction()->setVisible(false);
-  addToolBar(Qt::TopToolBarArea, safety);
+  insertToolBar(tb, safety);
+  estop_button_ = new QToolButton(safety);
+  estop_button_->setDefaultAction(estop_action_);
+  estop_button_->setObjectName("emergencyStopButton");
+  estop_button_->setMinimumHeight(34);
+  safety->addWidget(estop_button_);
+  safety->addSeparator();
   // FOLLOW and its state sit here too: what the robot is doing must always be visible.
   auto* follow_button = new QToolButton(safety);
   follow_button->setDefaultAction(follow_action_);
@@ -539,12 +553,6 @@ void MainWindow::buildToolbars() {
   safety->addAction(node_there_action_);
   safety->addAction(quit_guidance_action_);
   safety->addAction(completion_->action());
-  safety->addSeparator();
-  estop_button_ = new QToolButton(safety);
-  estop_button_->setDefaultAction(estop_action_);
-  estop_button_->setObjectName("emergencyStopButton");
-  estop_button_->setMinimumHeight(34);
-  safety->addWidget(estop_button_);
   showFollowStatus({});
 }
 
@@ -696,7 +704,7 @@ void MainWindow::showResults(const exporting::SessionResults& results) {
   session_->setReviewTopology(results.topology);
   snap->topology = session_->topology();  // with her edits, also after a rebuild
   onSnapshot(snap);
-  if (!results.plan.walls.empty()) floor_plan_->setComputedPlan(results.plan);
+  if (!results.plan.walls.empty()) floor_plan_->setComputedPlan(results.plan, results.refined_trajectory);
   map_canvas_->fitAll();
   setWindowTitle(tr("Cicerone — %1").arg(QString::fromStdString(results.title)));
 }

@@ -257,11 +257,14 @@ void SessionFiles::saveHistory() {
   });
 }
 
-void SessionFiles::saveComputedPlan(const modeling::FloorPlan& plan) {
-  if (reviewed_) reviewed_->plan = plan;
-  withStore([this, &plan](io::SessionStore& store) {
-    // Extracted from the live map: no refined trajectory goes with it.
-    if (auto s = exporting::saveComputedPlan(store, plan, {}, store.lastSeq()); !s)
+void SessionFiles::saveComputedPlan(const modeling::FloorPlan& plan,
+                                    const std::vector<exporting::TrajectoryPose>& trajectory) {
+  if (reviewed_) {
+    reviewed_->plan = plan;
+    reviewed_->refined_trajectory = trajectory;
+  }
+  withStore([this, &plan, &trajectory](io::SessionStore& store) {
+    if (auto s = exporting::saveComputedPlan(store, plan, trajectory, store.lastSeq()); !s)
       emit message(QString::fromStdString(s.error().message));
   });
 }

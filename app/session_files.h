@@ -72,7 +72,8 @@ class SessionFiles : public QObject {
   /// Keeps the undo history (call at every change of the undo stack), so reopening keeps it.
   void saveHistory();
   /// Keeps the floor plan as extracted (her edits are kept apart, in the history).
-  void saveComputedPlan(const modeling::FloorPlan& plan);
+  /// `trajectory`: the re-optimised trajectory it came from (empty: the live map's).
+  void saveComputedPlan(const modeling::FloorPlan& plan, const std::vector<exporting::TrajectoryPose>& trajectory);
 
  signals:
   /// New results to show (a reopened session's cache, then its rebuild).

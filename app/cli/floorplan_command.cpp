@@ -9,7 +9,7 @@
 #include "app/cli/plan_image.h"
 #include "app/cli/session_results_cli.h"
 #include "core/export/session_cache.h"
-#include "core/export/trajectory_frames.h"
+#include "core/pipeline/offline_plan.h"
 #include "core/geometry/angle.h"
 #include "core/io/session_store.h"
 #include "core/io/carmen_reader.h"
@@ -124,37 +124,32 @@ int runFloorPlan(const QStringList& args) {
   auto log = from_session ? readSessionMessages(source) : readLogMessages(log_path.toStdString());
   if (!log) return fail(log.error().message);
   for (const auto& issue : log->issues) std::fprintf(stderr, "%s\n", issue.c_str());
-  slam::SlamOptions slam_options;
-  const auto slam = slam::runOfflineSlam(log->messages, slam_options);
-  const double slam_seconds = since(t);
-  std::printf("slam:             %zu scans, %zu loop closures, %.2f s (reading included)\n",
-              slam.report.scans, slam.report.graph.loop_closures, slam_seconds);
-
-  t = Clock::now();
-  const auto scans = modeling::scansInMapFrame(log->messages, slam.trajectory, options.selection);
-  modeling::ExtractionReport report;
-  modeling::FloorPlan plan = modeling::extractFloorPlan(
-      scans, parser.isSet("no-grid") ? nullptr : &slam.map, options, &report);
-  const double extraction_seconds = since(t);
-  // A session's results live in its live map's frame; this plan is in the offline map's, which
-  // starts from its own anchor (they differ by centimetres). The plan, and the trajectory it was
-  // extracted from, are moved into the session's frame so that they fit its nodes and images.
-  std::vector<exporting::TrajectoryPose> refined;
+  // A session's results live in its live map's frame; the offline map starts from its own
+  // anchor (they differ by centimetres). The plan, and the trajectory it was extracted from, are
+  // moved into the session's frame so that they fit its nodes and images.
+  std::vector<exporting::TrajectoryPose> live;
   if (from_session) {
     auto session = sessionResults(source, false, "floorplan");
     if (!session) return fail(session.error().message);
-    std::vector<exporting::TrajectoryPose> offline;
-    for (const auto& p : slam.trajectory) offline.push_back({p.time, p.pose});
-    if (const auto change = exporting::fitFrameChange(offline, session->trajectory)) {
-      plan = modeling::transformPlan(plan, change->T_to_from);
-      refined = exporting::transformTrajectory(offline, change->T_to_from);
-      std::printf("frame:            offline map moved into the session's by (%.3f m, %.3f m, %.3f deg); "
-                  "%d poses agree to %.3f m rms\n",
-                  change->T_to_from.x(), change->T_to_from.y(), geometry::radToDeg(change->T_to_from.theta()),
-                  change->poses, change->rms);
-    } else {
-      std::printf("frame:            the session has no trajectory to fit; the plan stays in the offline map's frame\n");
-    }
+    live = session->trajectory;
+  }
+  const auto offline = pipeline::offlinePlan(log->messages, live, options, {}, {}, !parser.isSet("no-grid"));
+  const auto& slam = offline.slam;
+  std::printf("slam:             %zu scans, %zu loop closures, %.2f s (reading included)\n",
+              slam.report.scans, slam.report.graph.loop_closures, since(t));
+  modeling::FloorPlan plan = offline.plan;
+  const modeling::ExtractionReport& report = offline.extraction;
+  const double extraction_seconds = report.seconds;
+  std::vector<exporting::TrajectoryPose> refined;
+  if (from_session && offline.frame) {
+    refined = offline.trajectory;
+    const auto& change = *offline.frame;
+    std::printf("frame:            offline map moved into the session's by (%.3f m, %.3f m, %.3f deg); "
+                "%d poses agree to %.3f m rms\n",
+                change.T_to_from.x(), change.T_to_from.y(), geometry::radToDeg(change.T_to_from.theta()), change.poses,
+                change.rms);
+  } else if (from_session) {
+    std::printf("frame:            the session has no trajectory to fit; the plan stays in the offline map's frame\n");
   }
   if (parser.isSet("previous")) {
     auto previous = modeling::readFloorPlanJson(parser.value("previous").toStdString());
@@ -164,7 +159,7 @@ int runFloorPlan(const QStringList& args) {
                 plan.walls.size(), qPrintable(parser.value("previous")));
   }
   std::printf("extraction:       %s", report.toString().c_str());
-  std::printf("extraction time:  %.3f s (placing the scans included)\n", extraction_seconds);
+  std::printf("extraction time:  %.3f s\n", extraction_seconds);
   std::printf("plan:             %zu walls, %zu corners, %zu openings\n", plan.walls.size(),
               plan.corners.size(), plan.openings.size());
 

@@ -43,7 +43,7 @@ std::string OfflineSlamReport::toString() const {
 
 OfflineSlamResult runOfflineSlam(const std::vector<sensors::Message>& messages,
                                  const SlamOptions& options,
-                                 const std::function<void(std::size_t, std::size_t)>& progress) {
+                                 const std::function<bool(std::size_t, std::size_t)>& progress) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   OfflineSlamResult result;
@@ -71,7 +71,11 @@ OfflineSlamResult runOfflineSlam(const std::vector<sensors::Message>& messages,
     anchor.push_back(node);
     local_poses.push_back(r.local_pose);
     result.trajectory.push_back({scan->timestamp, {}});
-    if (progress && result.trajectory.size() % 500 == 0) progress(i, messages.size());
+    if (progress && result.trajectory.size() % 500 == 0 && !progress(i, messages.size())) {
+      OfflineSlamResult stopped;
+      stopped.report.cancelled = true;
+      return stopped;
+    }
   }
   graph.finish();
   // The map frame is the robot's first pose. The pose graph holds the first node there, but the

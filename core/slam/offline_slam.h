@@ -24,6 +24,7 @@ struct OfflineSlamReport {
   double log_seconds = 0.0;   ///< last minus first scan time
   double wall_seconds = 0.0;
   double local_seconds = 0.0; ///< time spent in local SLAM (matching and insertion)
+  bool cancelled = false;     ///< the progress callback asked to stop
   /// The first node's pose in the optimised map, where its scan fits best: the map frame was
   /// moved by its inverse (identity when the fit was implausible or there was no node).
   geometry::Pose2 reanchor;
@@ -39,10 +40,11 @@ struct OfflineSlamResult {
 
 /// Runs local and global SLAM over messages sorted by time (as io::readCarmenLog gives them):
 /// the scans of the first laser seen, with their odometry poses. Deterministic for a given
-/// input and options. `progress(done, total)` is called now and then, if given.
+/// input and options. `progress(done, total)` is called now and then, if given; when it
+/// returns false the run stops at once and the result is empty, with `report.cancelled` set.
 OfflineSlamResult runOfflineSlam(const std::vector<sensors::Message>& messages,
                                  const SlamOptions& options,
-                                 const std::function<void(std::size_t, std::size_t)>& progress = {});
+                                 const std::function<bool(std::size_t, std::size_t)>& progress = {});
 
 /// Re-inserts every node's scan at its global pose into one grid: the final map.
 ProbabilityGrid renderMap(const PoseGraph& graph, const GridOptions& options,

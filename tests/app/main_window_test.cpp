@@ -10,6 +10,7 @@
 #include <QtTest>
 
 #include "app/main_window.h"
+#include "core/export/session_cache.h"
 #include "app/session_controller.h"
 #include "app/session_files.h"
 #include <QFile>
@@ -53,6 +54,7 @@ class MainWindowTest : public QObject {
   void curatorCorrectsNodesAndUndoes();
   void theSlamMapFollowsANodeSheDrags();
   void floorPlanFromTheMenuEditedIn2DFollowedIn3D();
+  void emergencyStopStaysInSightInANarrowWindow();
   void italianTranslationIsSelectable();
   void aRecordedSessionReopensWithItsMapAndUndoHistory();
   void texturedWallShowsInTheMosaicPanel();
@@ -566,6 +568,31 @@ void MainWindowTest::floorPlanFromTheMenuEditedIn2DFollowedIn3D() {
   QVERIFY((plan->plan().findWall(id)->a - moved_a).norm() < 1e-9);
 }
 
+// The emergency stop, FOLLOW and the follow state stay in sight however narrow the window (a
+// toolbar too long for it hides its last buttons behind "»"), in the longer Italian labels too.
+void MainWindowTest::emergencyStopStaysInSightInANarrowWindow() {
+  QTranslator italian;
+  QVERIFY(italian.load(QStringLiteral(CICERONE_QM_DIR "/cicerone_it.qm")));
+  for (const bool translated : {false, true}) {
+    if (translated) QApplication::installTranslator(&italian);
+    for (const QSize size : {QSize(1024, 700), QSize(1280, 800), QSize(1600, 1000)}) {
+      app::MainWindow w;
+      w.resize(size);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      QTest::qWait(50);
+      for (const char* name : {"emergencyStopButton", "followButton", "followState"}) {
+        auto* widget = w.findChild<QWidget*>(name);
+        QVERIFY(widget);
+        const QRect inWindow(widget->mapTo(&w, QPoint(0, 0)), widget->size());
+        QVERIFY2(widget->isVisible() && w.rect().contains(inWindow),
+                 qPrintable(QStringLiteral("%1 out of sight in a %2 x %3 window").arg(name).arg(size.width()).arg(size.height())));
+      }
+    }
+  }
+  QApplication::removeTranslator(&italian);
+}
+
 void MainWindowTest::italianTranslationIsSelectable() {
   QTranslator italian;
   QVERIFY(italian.load(QStringLiteral(CICERONE_QM_DIR "/cicerone_it.qm")));
@@ -666,8 +693,9 @@ void MainWindowTest::aRecordedSessionReopensWithItsMapAndUndoHistory() {
   QVERIFY(w.sessionFiles()->reviewed());  // the open session stays
 }
 
-// A short recorded tour, its plan and textures: selecting the best textured wall shows that
-// face in the mosaic panel, textured where the texturing says and marked where it is not.
+// A short recorded tour, its plan (from the offline re-optimisation of the journal, as after
+// QUIT) and textures: selecting the best textured wall shows that face in the mosaic panel,
+// textured where the texturing says and marked where it is not.
 void MainWindowTest::texturedWallShowsInTheMosaicPanel() {
   const QString path = QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_mosaic.cicerone");
   for (const char* suffix : {"", "-wal", "-shm"}) QFile::remove(path + suffix);
@@ -681,8 +709,26 @@ void MainWindowTest::texturedWallShowsInTheMosaicPanel() {
   QTest::qWait(9000);
   w.session().setPaused(true);
   QSignalSpy planned(w.floorPlan(), &app::FloorPlanController::extractionFinished);
-  QVERIFY(w.floorPlan()->extract());
+  QVERIFY(w.floorPlan()->extract(path));
   QVERIFY(planned.wait(30000));
+  // The re-optimised trajectory came with the plan, moved into the live map's frame: it lies
+  // within centimetres of the live one at the same times (the two frames alone differ by more
+  // when not fitted: docs/texture.md, session 13).
+  const auto& refined = w.floorPlan()->planTrajectory();
+  QVERIFY(refined.size() > 50);
+  const auto snapshot = w.session().latestSnapshot();
+  QVERIFY(snapshot && snapshot->slam);
+  const auto live = exporting::trajectoryFromSlam(*snapshot->slam);
+  int compared = 0;
+  double worst = 0.0;
+  for (const auto& l : live)
+    for (const auto& r : refined)
+      if (std::abs(l.timestamp - r.timestamp) < 1e-6) {
+        worst = std::max(worst, (l.pose.translation() - r.pose.translation()).norm());
+        ++compared;
+      }
+  QVERIFY(compared > 20);
+  QVERIFY2(worst < 0.10, qPrintable(QStringLiteral("refined trajectory up to %1 m from the live one").arg(worst)));
   QSignalSpy textured(w.wallTexture(), &app::WallTextureController::texturingFinished);
   QVERIFY(w.wallTexture()->start());
   QVERIFY(textured.wait(120000));

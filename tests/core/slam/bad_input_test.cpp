@@ -71,3 +71,26 @@ TEST(BadInput, CountedAndSurvived) {
     ASSERT_TRUE(std::isfinite(result.map.probabilityAt(i)));
   }
 }
+
+// A long job can be cancelled: the progress callback is called every 500 scans, and when it says
+// stop the run returns at once with nothing half-done in it.
+TEST(OfflineSlam, ProgressCanCancelAtOnce) {
+  const auto messages = drive(1100);
+  int calls = 0;
+  const auto stopped = runOfflineSlam(messages, SlamOptions{}, [&](std::size_t done, std::size_t total) {
+    ++calls;
+    EXPECT_LT(done, total);
+    return false;
+  });
+  EXPECT_EQ(calls, 1);
+  EXPECT_TRUE(stopped.report.cancelled);
+  EXPECT_TRUE(stopped.trajectory.empty());
+  std::vector<std::size_t> seen;
+  const auto whole = runOfflineSlam(messages, SlamOptions{}, [&](std::size_t done, std::size_t) {
+    seen.push_back(done);
+    return true;
+  });
+  EXPECT_FALSE(whole.report.cancelled);
+  EXPECT_EQ(whole.trajectory.size(), 1100u);
+  EXPECT_EQ(seen.size(), 2u);  // after 500 and 1000 scans
+}
