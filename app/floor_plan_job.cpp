@@ -103,7 +103,6 @@ void FloorPlanJob::runOnJournal(std::string journal, pipeline::SnapshotPtr snaps
     return !cancel_;
   });
   if (offline.cancelled || cancel_) return end([this] { emit cancelled(); });
-  modeling::removeWallsOnLongerWalls(offline.plan);
   // Without a live trajectory to fit (none yet), the plan would be in another frame: dropped.
   if (!offline.frame) {
     report(0, tr("The live map has no trajectory to fit: extracting from the live map"));

@@ -371,6 +371,7 @@ void MainWindow::buildMenus() {
     return results;
   }, [this] { return undoHistory(); });
   connect(files_, &SessionFiles::historyReady, this, &MainWindow::restoreHistory);
+  connect(files_, &SessionFiles::layoutRestored, this, &MainWindow::keepSafetyToolbarFirst);
   files_->setViewState([this] { return map_canvas_->viewState(); },
                        [this](const QByteArray& bytes) { map_canvas_->restoreViewState(bytes); });
   connect(undo_stack_, &QUndoStack::indexChanged, files_, &SessionFiles::saveHistory);
@@ -500,6 +501,8 @@ void MainWindow::buildMenus() {
 void MainWindow::buildToolbars() {
   auto* tb = addToolBar(tr("Session"));
   tb->setObjectName("toolbar.session");
+  tb->setMovable(false);  // dragged before the safety toolbar, it could push the stop out of sight
+  session_toolbar_ = tb;
   tb->addActions({start_action_, pause_action_, step_action_, stop_action_});
   tb->addSeparator();
   tb->addWidget(new QLabel(tr(" Speed "), tb));
@@ -525,6 +528,7 @@ void MainWindow::buildToolbars() {
   safety->toggleViewAction()->setEnabled(false);
   safety->toggleViewAction()->setVisible(false);
   insertToolBar(tb, safety);
+  safety_toolbar_ = safety;
   estop_button_ = new QToolButton(safety);
   estop_button_->setDefaultAction(estop_action_);
   estop_button_->setObjectName("emergencyStopButton");
@@ -573,6 +577,16 @@ void MainWindow::restoreLayout() {
   QSettings settings;
   if (!restoreGeometry(settings.value("window/geometry").toByteArray())) resize(1280, 800);
   restoreState(settings.value("window/state").toByteArray());
+  keepSafetyToolbarFirst();
+}
+
+void MainWindow::keepSafetyToolbarFirst() {
+  removeToolBar(safety_toolbar_);
+  if (toolBarArea(session_toolbar_) == Qt::TopToolBarArea)
+    insertToolBar(session_toolbar_, safety_toolbar_);
+  else
+    addToolBar(Qt::TopToolBarArea, safety_toolbar_);
+  safety_toolbar_->show();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -16,6 +16,7 @@ class QComboBox;
 class QDockWidget;
 class QUndoStack;
 class QLabel;
+class QToolBar;
 class QToolButton;
 
 namespace cicerone::widgets {
@@ -85,6 +86,9 @@ class MainWindow : public QMainWindow {
   void buildActions();
   void buildMenus();
   void buildToolbars();
+  /// A layout saved by an older build (settings, a session) may put the safety toolbar after
+  /// the session's: it goes back in front, where no overflow can hide the stop.
+  void keepSafetyToolbarFirst();
   void buildStatusBar();
   void restoreLayout();
   void onSourceChanged();
@@ -147,6 +151,8 @@ class MainWindow : public QMainWindow {
   QLabel* follow_state_label_ = nullptr;
   QComboBox* speed_box_ = nullptr;
   QToolButton* estop_button_ = nullptr;
+  QToolBar* safety_toolbar_ = nullptr;
+  QToolBar* session_toolbar_ = nullptr;
   QMenu* view_menu_ = nullptr;
 
   QLabel* source_label_ = nullptr;

@@ -229,7 +229,10 @@ void SessionFiles::restoreLayout(const QString& path) {
   auto store = io::SessionStore::open(path.toStdString(), io::SessionStore::Mode::ReadOnly);
   if (!store) return;
   if (auto state = (*store)->uiState(kLayoutKey))
+  {
     window_->restoreState(QByteArray(reinterpret_cast<const char*>(state->data()), int(state->size())));
+    emit layoutRestored();
+  }
   if (auto view = (*store)->uiState(kViewKey); view && put_view_)
     put_view_(QByteArray(reinterpret_cast<const char*>(view->data()), int(view->size())));
 }

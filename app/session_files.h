@@ -83,6 +83,8 @@ class SessionFiles : public QObject {
   /// A reopened session's undo history, to be put back on the window's undo stack.
   void historyReady(const cicerone::exporting::CuratorHistory& history);
   void message(const QString& text);
+  /// A session's window layout was put back (the window may need to mend it).
+  void layoutRestored();
 
  private:
   void remember(const QString& path);

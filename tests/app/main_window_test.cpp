@@ -6,6 +6,8 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QToolButton>
+#include <QSettings>
+#include <QToolBar>
 #include <QTranslator>
 #include <QtTest>
 
@@ -569,8 +571,18 @@ void MainWindowTest::floorPlanFromTheMenuEditedIn2DFollowedIn3D() {
 }
 
 // The emergency stop, FOLLOW and the follow state stay in sight however narrow the window (a
-// toolbar too long for it hides its last buttons behind "»"), in the longer Italian labels too.
+// toolbar too long for it hides its last buttons behind "»"), in the longer Italian labels too,
+// and also when the saved layout (an older build's) had the safety toolbar after the session's.
 void MainWindowTest::emergencyStopStaysInSightInANarrowWindow() {
+  {
+    app::MainWindow old;
+    auto* safety = old.findChild<QToolBar*>("toolbar.safety");
+    QVERIFY(safety);
+    old.removeToolBar(safety);
+    old.addToolBar(Qt::TopToolBarArea, safety);  // the order before session 13
+    safety->show();
+    QSettings().setValue("window/state", old.saveState());
+  }
   QTranslator italian;
   QVERIFY(italian.load(QStringLiteral(CICERONE_QM_DIR "/cicerone_it.qm")));
   for (const bool translated : {false, true}) {
