@@ -28,7 +28,7 @@ constexpr double kSigmaTexels = 0.3;     // a measurement's standard deviation, 
 constexpr double kRejectTexels = 1.0;    // residual beyond which a measurement is an outlier
 /// The pose's own error, next to the measurements: along and away from the wall (m), yaw (rad).
 /// A live SLAM tour's error in the museum: 1.2 cm rms per axis, 0.1 deg rms in yaw
-/// (tests/bench/data/museum_tour_slam_error.csv). Along the wall the prior is weak: a common
+/// (tests/bench/data/museum_tour_live_slam_error.csv). Along the wall the prior is weak: a common
 /// error there is what the corner lines measure. The images alone cannot tell a common move
 /// away from the wall (a scale of the whole face) from moves along it, so that prior is tight,
 /// which keeps the face's scale where the poses put it; yaw is seen only in the keystone.

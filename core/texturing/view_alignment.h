@@ -24,7 +24,7 @@ namespace cicerone::texturing {
 struct ViewAlignment {
   std::vector<ViewCorrection> corrections;
   std::vector<Eigen::Vector2d> offsets;
-  int measured_pairs = 0;  ///< pairwise shifts kept in the final solve
+  int measured_pairs = 0;  ///< overlapping pairs with a measurement (a tile) kept in the final solve
   int rejected_pairs = 0;  ///< measured, then rejected as inconsistent with the others
   int moved_views = 0;     ///< views with at least one kept measurement
   int anchors = 0;         ///< corner-line anchors kept in the final solve
