@@ -2,6 +2,7 @@
 
 #include <QMetaObject>
 
+#include "app/worker_delivery.h"
 #include "core/common/thread_role.h"
 #include "core/export/session_cache.h"
 #include "core/io/session_store.h"
@@ -41,18 +42,9 @@ void FloorPlanJob::run(pipeline::SnapshotPtr snapshot, modeling::ExtractionOptio
                        modeling::LiveScanOptions cast) {
   // The curator waits for this, but the safety loop and the sensors come first.
   threads::setCurrentThreadRole(threads::Role::Mapping, "floorplan");
-  auto end = [this](auto&& deliver) {
-    QMetaObject::invokeMethod(
-        this,
-        [this, deliver = std::move(deliver)] {
-          running_ = false;
-          deliver();
-        },
-        Qt::QueuedConnection);
-  };
   report(0, tr("Reading the SLAM map"));
   const slam::ProbabilityGrid grid = modeling::gridFromSlamView(*snapshot->slam);
-  if (cancel_) return end([this] { emit cancelled(); });
+  if (cancel_) return deliverFromWorker(this, running_, [this] { emit cancelled(); });
   report(10, tr("Scanning the map from the trajectory"));
   cast.max_range = options.selection.max_range;
   const auto scans = modeling::castScans(
@@ -62,13 +54,13 @@ void FloorPlanJob::run(pipeline::SnapshotPtr snapshot, modeling::ExtractionOptio
                  tr("Scanning the map from the trajectory"));
         return !cancel_;
       });
-  if (cancel_) return end([this] { emit cancelled(); });
+  if (cancel_) return deliverFromWorker(this, running_, [this] { emit cancelled(); });
   report(70, tr("Fitting walls"));
   modeling::ExtractionReport result_report;
   auto plan = modeling::extractFloorPlan(scans, &grid, options, &result_report);
   modeling::removeWallsOnLongerWalls(plan);
-  if (cancel_) return end([this] { emit cancelled(); });
-  end([this, plan = std::move(plan), result_report] {
+  if (cancel_) return deliverFromWorker(this, running_, [this] { emit cancelled(); });
+  deliverFromWorker(this, running_, [this, plan = std::move(plan), result_report] {
     emit progress(100, tr("Done"));
     emit finished(plan, result_report, {});
   });
@@ -77,41 +69,35 @@ void FloorPlanJob::run(pipeline::SnapshotPtr snapshot, modeling::ExtractionOptio
 void FloorPlanJob::runOnJournal(std::string journal, pipeline::SnapshotPtr snapshot,
                                 modeling::ExtractionOptions options) {
   threads::setCurrentThreadRole(threads::Role::Mapping, "floorplan");
-  auto end = [this](auto&& deliver) {
-    QMetaObject::invokeMethod(
-        this,
-        [this, deliver = std::move(deliver)] {
-          running_ = false;
-          deliver();
-        },
-        Qt::QueuedConnection);
-  };
   report(0, tr("Reading the journal"));
   auto store = io::SessionStore::open(journal, io::SessionStore::Mode::ReadOnly);
   auto messages = store ? (*store)->readAllMessages() : Result<std::vector<sensors::Message>>(store.error());
   if (!messages) {
-    // The live map still gives a plan: the curator is told why it is the less accurate one.
+    // The live map still gives a plan; the progress line names why it is the less accurate one.
     const QString why = QString::fromStdString(messages.error().message);
     report(0, tr("Journal unreadable (%1): extracting from the live map").arg(why));
     return run(std::move(snapshot), options, {});
   }
-  if (cancel_) return end([this] { emit cancelled(); });
+  if (cancel_) return deliverFromWorker(this, running_, [this] { emit cancelled(); });
   report(5, tr("Re-optimising the map"));
   const auto live = exporting::trajectoryFromSlam(*snapshot->slam);
   auto offline = pipeline::offlinePlan(*messages, live, options, {}, [this](double fraction) {
     report(5 + int(90 * fraction), fraction < 0.9 ? tr("Re-optimising the map") : tr("Fitting walls"));
     return !cancel_;
   });
-  if (offline.cancelled || cancel_) return end([this] { emit cancelled(); });
+  if (offline.cancelled || cancel_) return deliverFromWorker(this, running_, [this] { emit cancelled(); });
   // Without a live trajectory to fit (none yet), the plan would be in another frame: dropped.
   if (!offline.frame) {
     report(0, tr("The live map has no trajectory to fit: extracting from the live map"));
     return run(std::move(snapshot), options, {});
   }
-  end([this, offline = std::move(offline)] {
-    emit progress(100, tr("Done"));
-    emit finished(offline.plan, offline.extraction, offline.trajectory);
-  });
+  // Only what the window takes: the SLAM result (its map) is dropped here, on the worker.
+  deliverFromWorker(this, running_,
+                    [this, plan = std::move(offline.plan), extraction = offline.extraction,
+                     trajectory = std::move(offline.trajectory)] {
+                      emit progress(100, tr("Done"));
+                      emit finished(plan, extraction, trajectory);
+                    });
 }
 
 }  // namespace cicerone::app

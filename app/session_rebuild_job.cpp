@@ -2,6 +2,7 @@
 
 #include <QMetaObject>
 
+#include "app/worker_delivery.h"
 #include "core/common/thread_role.h"
 
 namespace cicerone::app {
@@ -24,20 +25,11 @@ bool SessionRebuildJob::start(const QString& session_path) {
 
 void SessionRebuildJob::run(std::string path) {
   threads::setCurrentThreadRole(threads::Role::Mapping, "cic-rebuild");
-  auto deliver = [this](auto&& what) {
-    QMetaObject::invokeMethod(
-        this,
-        [this, what = std::move(what)] {
-          running_ = false;
-          what();
-        },
-        Qt::QueuedConnection);
-  };
   // Read only: a rebuild never changes what was recorded (the cache is written by the caller).
   auto store = io::SessionStore::open(path, io::SessionStore::Mode::ReadOnly);
   if (!store) {
     const QString why = QString::fromStdString(store.error().message);
-    return deliver([this, why] { emit failed(why); });
+    return deliverFromWorker(this, running_, [this, why] { emit failed(why); });
   }
   pipeline::RebuildOptions options;
   int last_percent = -1;
@@ -52,11 +44,11 @@ void SessionRebuildJob::run(std::string path) {
   auto rebuilt = pipeline::rebuildFromJournal(**store, options);
   if (!rebuilt) {
     const QString why = QString::fromStdString(rebuilt.error().message);
-    return deliver([this, why] { emit failed(why); });
+    return deliverFromWorker(this, running_, [this, why] { emit failed(why); });
   }
-  if (rebuilt->cancelled) return deliver([this] { emit cancelled(); });
+  if (rebuilt->cancelled) return deliverFromWorker(this, running_, [this] { emit cancelled(); });
   auto shared = std::make_shared<const pipeline::RebuiltSession>(std::move(rebuilt.value()));
-  deliver([this, shared] { emit finished(shared); });
+  deliverFromWorker(this, running_, [this, shared] { emit finished(shared); });
 }
 
 }  // namespace cicerone::app

@@ -3,6 +3,7 @@
 #include <QMetaObject>
 #include <chrono>
 
+#include "app/worker_delivery.h"
 #include "core/common/thread_role.h"
 #include "core/export/session_frames.h"
 #include "core/texturing/texture_plan.h"
@@ -29,15 +30,6 @@ bool TextureJob::start(const QString& session_path, modeling::FloorPlan plan,
 void TextureJob::run(std::string path, modeling::FloorPlan plan, std::vector<exporting::TrajectoryPose> trajectory) {
   threads::setCurrentThreadRole(threads::Role::Mapping, "cic-texture");
   const auto t0 = std::chrono::steady_clock::now();
-  auto deliver = [this](auto&& what) {
-    QMetaObject::invokeMethod(
-        this,
-        [this, what = std::move(what)] {
-          running_ = false;
-          what();
-        },
-        Qt::QueuedConnection);
-  };
   auto report = [this](int percent) {
     QMetaObject::invokeMethod(this, [this, percent] { emit progress(percent); }, Qt::QueuedConnection);
   };
@@ -45,9 +37,9 @@ void TextureJob::run(std::string path, modeling::FloorPlan plan, std::vector<exp
   auto loaded = exporting::posedFramesFromSession(path, trajectory);
   if (!loaded) {
     const QString why = QString::fromStdString(loaded.error().message);
-    return deliver([this, why] { emit failed(why); });
+    return deliverFromWorker(this, running_, [this, why] { emit failed(why); });
   }
-  if (cancel_) return deliver([this] { emit cancelled(); });
+  if (cancel_) return deliverFromWorker(this, running_, [this] { emit cancelled(); });
   report(10);
   texturing::TexturingOptions options;
   int last_percent = 10;
@@ -58,13 +50,13 @@ void TextureJob::run(std::string path, modeling::FloorPlan plan, std::vector<exp
   };
   auto walls = std::make_shared<TexturedWalls>();
   walls->faces = texturing::texturePlan(plan, loaded->frames, options);
-  if (cancel_) return deliver([this] { emit cancelled(); });
+  if (cancel_) return deliverFromWorker(this, running_, [this] { emit cancelled(); });
   walls->untextured = texturing::untexturedRegions(walls->faces, plan);
   walls->images_used = int(loaded->frames.size());
   walls->images_in_journal = loaded->images_in_journal;
   walls->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::shared_ptr<const TexturedWalls> result = std::move(walls);
-  deliver([this, result] { emit finished(result); });
+  deliverFromWorker(this, running_, [this, result] { emit finished(result); });
 }
 
 }  // namespace cicerone::app
