@@ -5,22 +5,30 @@
 
 namespace cicerone::texturing {
 
-void correctView(FaceView& view, const WallFace& face, const ViewCorrection& c) {
-  MapCamera& cam = view.camera;
+namespace {
+
+MapCamera corrected(MapCamera cam, const WallFace& face, const ViewCorrection& c) {
   const Eigen::Vector2d move = c.along * face.direction + c.normal * face.normal;
   cam.centre += Eigen::Vector3d(move.x(), move.y(), 0.0);
   // R_map_camera' = Rz(yaw) R_map_camera, so R_camera_map' = R_camera_map Rz(yaw)^T.
   cam.R_camera_map = cam.R_camera_map * Eigen::AngleAxisd(c.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix().transpose();
-  view.H = texelToImage(face, cam);
+  return cam;
+}
+
+}  // namespace
+
+void correctView(FaceView& view, const WallFace& face, const ViewCorrection& c) {
+  view.camera = corrected(view.camera, face, c);
+  view.H = texelToImage(face, view.camera);
 }
 
 Eigen::Vector2d contentMotion(const FaceView& view, const WallFace& face, const ViewCorrection& correction,
                               const Eigen::Vector2d& q) {
-  FaceView moved = view;
-  correctView(moved, face, correction);
+  // Only the camera moves: the view's other parts (its reach, the hidden columns) are not copied.
+  const Eigen::Matrix3d H_moved = texelToImage(face, corrected(view.camera, face, correction));
   // Texel of q -> the pixel the view shows there -> the texel the corrected view shows it at.
   const Eigen::Vector3d texel(q.x() / face.su - 0.5, q.y() / face.sv - 0.5, 1.0);
-  const Eigen::Vector3d there = moved.H.inverse() * (view.H * texel);
+  const Eigen::Vector3d there = H_moved.inverse() * (view.H * texel);
   return Eigen::Vector2d((there.x() / there.z() - texel.x()) * face.su, (there.y() / there.z() - texel.y()) * face.sv);
 }
 
