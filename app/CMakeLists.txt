@@ -18,7 +18,7 @@ target_link_libraries(cicerone-cli PRIVATE cicerone_drivers cicerone_app_options
   cicerone_warnings)
 
 if(CICERONE_BUILD_GUI)
-  add_library(cicerone_app STATIC main_window.cpp main_window.h session_controller.cpp
+  add_library(cicerone_app STATIC main_window.cpp main_window_toolbars.cpp main_window.h session_controller.cpp
     session_controller.h node_dialog.cpp node_dialog.h topology_edit_command.h edit_list_command.h
     floor_plan_job.cpp floor_plan_job.h completion_controller.cpp completion_controller.h floor_plan_controller.cpp floor_plan_controller.h
     plan_edit_command.h session_files.cpp session_files.h session_rebuild_job.cpp session_rebuild_job.h
@@ -31,7 +31,8 @@ if(CICERONE_BUILD_GUI)
 
   file(GLOB CICERONE_TS_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/translations/*.ts)
   qt_add_translations(cicerone TS_FILES ${CICERONE_TS_FILES} RESOURCE_PREFIX /i18n
-    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main_window.cpp ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main_window.cpp ${CMAKE_CURRENT_SOURCE_DIR}/main_window_toolbars.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
             ${CMAKE_CURRENT_SOURCE_DIR}/node_dialog.cpp
             ${CMAKE_CURRENT_SOURCE_DIR}/floor_plan_job.cpp
             ${CMAKE_CURRENT_SOURCE_DIR}/floor_plan_controller.cpp ${CMAKE_CURRENT_SOURCE_DIR}/session_files.cpp
