@@ -13,6 +13,18 @@ set_tests_properties(app.main_window PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config"
   TIMEOUT 300)
 
+# The window's chrome: the emergency stop in sight at any width and after any saved layout,
+# and the Italian interface.
+add_executable(cicerone_window_chrome_tests window_chrome_test.cpp)
+target_link_libraries(cicerone_window_chrome_tests PRIVATE cicerone_app Qt6::Test cicerone_warnings)
+target_compile_definitions(cicerone_window_chrome_tests PRIVATE CICERONE_QM_DIR="${PROJECT_BINARY_DIR}/app")
+add_dependencies(cicerone_window_chrome_tests release_translations)
+add_test(NAME app.window_chrome
+  COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:cicerone_window_chrome_tests>)
+set_tests_properties(app.window_chrome PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config_chrome"
+  TIMEOUT 120)
+
 # The command-line tool over the real Intel log: every scan is counted.
 add_test(NAME cli.replay_intel
   COMMAND cicerone-cli replay --log ${CICERONE_DATASETS_DIR}/intel/intel.clf --speed max)

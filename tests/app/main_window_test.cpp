@@ -6,9 +6,6 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QToolButton>
-#include <QSettings>
-#include <QToolBar>
-#include <QTranslator>
 #include <QtTest>
 
 #include "app/main_window.h"
@@ -56,8 +53,6 @@ class MainWindowTest : public QObject {
   void curatorCorrectsNodesAndUndoes();
   void theSlamMapFollowsANodeSheDrags();
   void floorPlanFromTheMenuEditedIn2DFollowedIn3D();
-  void emergencyStopStaysInSightInANarrowWindow();
-  void italianTranslationIsSelectable();
   void aRecordedSessionReopensWithItsMapAndUndoHistory();
   void texturedWallShowsInTheMosaicPanel();
 };
@@ -568,60 +563,6 @@ void MainWindowTest::floorPlanFromTheMenuEditedIn2DFollowedIn3D() {
   QVERIFY(again.wait(30000));
   QVERIFY(plan->plan().findWall(id));
   QVERIFY((plan->plan().findWall(id)->a - moved_a).norm() < 1e-9);
-}
-
-// The emergency stop, FOLLOW and the follow state stay in sight however narrow the window (a
-// toolbar too long for it hides its last buttons behind "»"), in the longer Italian labels too,
-// and also when the saved layout (an older build's) had the safety toolbar after the session's.
-void MainWindowTest::emergencyStopStaysInSightInANarrowWindow() {
-  {
-    app::MainWindow old;
-    auto* safety = old.findChild<QToolBar*>("toolbar.safety");
-    QVERIFY(safety);
-    old.removeToolBar(safety);
-    old.addToolBar(Qt::TopToolBarArea, safety);  // the order before session 13
-    safety->show();
-    QSettings().setValue("window/state", old.saveState());
-  }
-  QTranslator italian;
-  QVERIFY(italian.load(QStringLiteral(CICERONE_QM_DIR "/cicerone_it.qm")));
-  for (const bool translated : {false, true}) {
-    if (translated) QApplication::installTranslator(&italian);
-    for (const QSize size : {QSize(1024, 700), QSize(1280, 800), QSize(1600, 1000)}) {
-      app::MainWindow w;
-      w.resize(size);
-      w.show();
-      QVERIFY(QTest::qWaitForWindowExposed(&w));
-      QTest::qWait(50);
-      for (const char* name : {"emergencyStopButton", "followButton", "followState"}) {
-        auto* widget = w.findChild<QWidget*>(name);
-        QVERIFY(widget);
-        const QRect inWindow(widget->mapTo(&w, QPoint(0, 0)), widget->size());
-        QVERIFY2(widget->isVisible() && w.rect().contains(inWindow),
-                 qPrintable(QStringLiteral("%1 out of sight in a %2 x %3 window").arg(name).arg(size.width()).arg(size.height())));
-      }
-    }
-  }
-  QApplication::removeTranslator(&italian);
-}
-
-void MainWindowTest::italianTranslationIsSelectable() {
-  QTranslator italian;
-  QVERIFY(italian.load(QStringLiteral(CICERONE_QM_DIR "/cicerone_it.qm")));
-  QApplication::installTranslator(&italian);
-  {
-    app::MainWindow w;
-    auto* estop = w.findChild<QToolButton*>("emergencyStopButton");
-    QVERIFY(estop);
-    QCOMPARE(estop->text(), QStringLiteral("ARRESTO DI EMERGENZA"));
-    QStringList menus;
-    for (QAction* a : w.menuBar()->actions()) menus << a->text();
-    QVERIFY2(menus.contains(QStringLiteral("&Sessione")) && menus.contains(QStringLiteral("&Modifica")), qPrintable(menus.join(", ")));
-  }
-  QApplication::removeTranslator(&italian);
-  app::MainWindow english;
-  QCOMPARE(english.findChild<QToolButton*>("emergencyStopButton")->text(),
-           QStringLiteral("EMERGENCY STOP"));
 }
 
 void MainWindowTest::aRecordedSessionReopensWithItsMapAndUndoHistory() {
