@@ -135,7 +135,7 @@ int runFloorPlan(const QStringList& args) {
   }
   const auto offline = pipeline::offlinePlan(log->messages, live, options, {}, {}, !parser.isSet("no-grid"));
   const auto& slam = offline.slam;
-  std::printf("slam:             %zu scans, %zu loop closures, %.2f s (reading included)\n",
+  std::printf("slam:             %zu scans, %zu loop closures, %.2f s (reading and extraction included)\n",
               slam.report.scans, slam.report.graph.loop_closures, since(t));
   modeling::FloorPlan plan = offline.plan;
   const modeling::ExtractionReport& report = offline.extraction;
