@@ -127,6 +127,27 @@
         <source>Done</source>
         <translation>Fatto</translation>
     </message>
+    <message>
+        <location filename="../app/floor_plan_job.cpp" line="71"/>
+        <source>Reading the journal</source>
+        <translation>Lettura del giornale di sessione</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_job.cpp" line="77"/>
+        <source>Journal unreadable (%1): extracting from the live map</source>
+        <translation>Giornale illeggibile (%1): estrazione dalla mappa in tempo reale</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_job.cpp" line="81"/>
+        <location filename="../app/floor_plan_job.cpp" line="84"/>
+        <source>Re-optimising the map</source>
+        <translation>Ri-ottimizzazione della mappa</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_job.cpp" line="90"/>
+        <source>The live map has no trajectory to fit: extracting from the live map</source>
+        <translation>La mappa in tempo reale non ha una traiettoria da allineare: estrazione dalla mappa in tempo reale</translation>
+    </message>
 </context>
 <context>
     <name>cicerone::app::MainWindow</name>
