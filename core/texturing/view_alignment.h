@@ -13,22 +13,9 @@
 #include "core/modeling/floor_plan.h"
 #include "core/texturing/face_views.h"
 #include "core/texturing/texture_plan.h"
-#include "core/texturing/view_correction.h"
+#include "core/texturing/placement_solve.h"
 
 namespace cicerone::texturing {
-
-/// The refinement of one face: per view, the correction of its camera (correctView puts it in
-/// place), and how far that moves its content at the centre of what it sees, in metres (x along
-/// the grid's columns, a -> b; y along its rows, downwards): minus the displacement its pose
-/// gave it.
-struct ViewAlignment {
-  std::vector<ViewCorrection> corrections;
-  std::vector<Eigen::Vector2d> offsets;
-  int measured_pairs = 0;  ///< overlapping pairs with a measurement (a tile) kept in the final solve
-  int rejected_pairs = 0;  ///< measured, then rejected as inconsistent with the others
-  int moved_views = 0;     ///< views with at least one kept measurement
-  int anchors = 0;         ///< corner-line anchors kept in the final solve
-};
 
 /// Measures and solves the views' displacements on `face` (the views' own grid). `anchors`:
 /// the corner lines found in the (unshifted) views, each saying where its image lies along the
@@ -37,6 +24,5 @@ struct ViewAlignment {
 ViewAlignment alignViews(const modeling::FloorPlan& plan, const WallFace& face, const std::vector<FaceView>& views,
                          const std::vector<PosedFrame>& frames, const TexturingOptions& options,
                          const std::vector<CornerLine>& anchors = {});
-
 
 }  // namespace cicerone::texturing
