@@ -213,6 +213,9 @@ Result<SequenceRegistration> registerSequence(const std::vector<GrayImage>& imag
   if (!motion.travel.empty() && int(motion.travel.size()) != pairCount)
     return Error{std::to_string(images.size()) + " images need " + std::to_string(pairCount) +
                  " travel values, got " + std::to_string(motion.travel.size())};
+  if (!motion.priors.empty() && int(motion.priors.size()) != pairCount)
+    return Error{std::to_string(images.size()) + " images need " + std::to_string(pairCount) +
+                 " prior translations, got " + std::to_string(motion.priors.size())};
   const auto start = Clock::now();
   const int threads = std::max(1, options.threads);
   const OpenCvThreadsOff openCvOff(threads > 1);
@@ -230,9 +233,11 @@ Result<SequenceRegistration> registerSequence(const std::vector<GrayImage>& imag
     const auto k = std::size_t(i);
     return PairInput{images[k], images[k + 1], corners[k], corners[k + 1], prior, odometry};
   };
-  if (motion.pixelsPerMetre && !motion.travel.empty()) {
+  if (!motion.priors.empty() || (motion.pixelsPerMetre && !motion.travel.empty())) {
     parallelFor(pairCount, threads, [&](int i) {
-      const Eigen::Vector2d prior = *motion.pixelsPerMetre * motion.travel[std::size_t(i)];
+      const Eigen::Vector2d prior = !motion.priors.empty()
+                                        ? motion.priors[std::size_t(i)]
+                                        : Eigen::Vector2d(*motion.pixelsPerMetre * motion.travel[std::size_t(i)]);
       seq.pairs[std::size_t(i)] = registerOne(input(i, prior, true), options);
     });
   } else {

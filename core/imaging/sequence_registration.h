@@ -27,6 +27,10 @@ struct SequenceMotion {
   /// wall, signed (x > 0 for a camera looking right of a robot moving forward, where the wall
   /// content moves right in the image). With travel, it gives every pair its prior translation.
   std::optional<Eigen::Vector2d> pixelsPerMetre;
+  /// Per pair (n - 1 values): the translation (px) the poses predict, when they are better known
+  /// than a travel along a straight wall (a robot that turns between images). Each pair's
+  /// prior then, instead of pixelsPerMetre * travel; the median rule still uses the travel.
+  std::vector<Eigen::Vector2d> priors;
 };
 
 /// The fast path for an ordered image sequence taken along a wall (paper §4.2).

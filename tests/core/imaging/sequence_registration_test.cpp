@@ -97,6 +97,39 @@ TEST(SequenceRegistration, RecoversEveryShiftOfATexturedWalkWithAnOdometryPrior)
   }
 }
 
+TEST(SequenceRegistration, PerPairPriorsGuideTheSearchWhereOneScaleTimesTravelMisleads) {
+  // A robot that turns between images: the shifts are not proportional to its travel. Here the
+  // travel says every step is the mean one (off by up to 8 px), the search window is 4 px and
+  // no fallback may rescue a pair; the poses' per-pair prediction (2 px off) finds them all.
+  const Walk w = walk(-1, -1);
+  SequenceOptions options;
+  options.searchRadius = 4.0;
+  options.fallbacks.clear();
+  options.alignTexturelessByMedian = false;
+  SequenceMotion misleading;
+  misleading.travel.assign(w.travel.size(), 36.0 / kTruePixelsPerMetre);
+  misleading.pixelsPerMetre = Eigen::Vector2d(-kTruePixelsPerMetre, 0.0);
+  const auto byTravel = registerSequence(w.images, misleading, options);
+  ASSERT_TRUE(byTravel.ok());
+  int wrong = 0;
+  for (std::size_t i = 0; i < w.trueShift.size(); ++i)
+    wrong += byTravel->pairs[i].source == PairSource::kFailed ||
+             std::abs(byTravel->pairs[i].registration.translation.x() - w.trueShift[i].x()) > 0.5;
+  EXPECT_GT(wrong, 0) << "the test needs pairs that the travel alone misleads";
+
+  SequenceMotion posed = misleading;
+  for (std::size_t i = 0; i < w.trueShift.size(); ++i)
+    posed.priors.push_back(w.trueShift[i] + Eigen::Vector2d(i % 2 ? 2.0 : -2.0, 1.0));
+  const auto byPriors = registerSequence(w.images, posed, options);
+  ASSERT_TRUE(byPriors.ok()) << byPriors.error().message;
+  ASSERT_TRUE(byPriors->complete());
+  for (std::size_t i = 0; i < w.trueShift.size(); ++i)
+    EXPECT_NEAR(byPriors->pairs[i].registration.translation.x(), w.trueShift[i].x(), 0.5) << "pair " << i;
+
+  posed.priors.pop_back();
+  EXPECT_FALSE(registerSequence(w.images, posed, options).ok());
+}
+
 TEST(SequenceRegistration, WithoutPriorsTheShiftsAreFoundAndChainedInOrder) {
   const Walk w = walk(-1, -1);
   SequenceOptions options;
