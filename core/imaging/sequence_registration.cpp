@@ -260,4 +260,35 @@ Result<SequenceRegistration> registerSequence(const std::vector<GrayImage>& imag
   return seq;
 }
 
+Result<std::vector<SequencePair>> registerPairs(const std::vector<GrayImage>& images,
+                                                const std::vector<PairRequest>& requests,
+                                                const SequenceOptions& options) {
+  std::vector<bool> used(images.size(), false);
+  for (std::size_t r = 0; r < requests.size(); ++r) {
+    for (const int k : {requests[r].from, requests[r].to}) {
+      if (k < 0 || std::size_t(k) >= images.size())
+        return Error{"pair " + std::to_string(r + 1) + ": image " + std::to_string(k + 1) + " of " +
+                     std::to_string(images.size()) + " does not exist"};
+      if (images[std::size_t(k)].empty())
+        return Error{"pair " + std::to_string(r + 1) + ": image " + std::to_string(k + 1) + " is empty"};
+      used[std::size_t(k)] = true;
+    }
+  }
+  const int threads = std::max(1, options.threads);
+  const OpenCvThreadsOff openCvOff(threads > 1);
+  std::vector<HarrisCorners> corners(images.size());
+  parallelFor(int(images.size()), threads, [&](int k) {
+    if (used[std::size_t(k)])
+      corners[std::size_t(k)] = detectHarrisCorners(images[std::size_t(k)], options.registration.harris);
+  });
+  std::vector<SequencePair> pairs(requests.size());
+  parallelFor(int(requests.size()), threads, [&](int r) {
+    const PairRequest& q = requests[std::size_t(r)];
+    const auto from = std::size_t(q.from), to = std::size_t(q.to);
+    pairs[std::size_t(r)] = registerOne(
+        PairInput{images[from], images[to], corners[from], corners[to], q.prior, q.prior.has_value()}, options);
+  });
+  return pairs;
+}
+
 }  // namespace cicerone::imaging

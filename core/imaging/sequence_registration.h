@@ -96,4 +96,20 @@ Result<SequenceRegistration> registerSequence(const std::vector<GrayImage>& imag
                                               const SequenceMotion& motion = {},
                                               const SequenceOptions& options = {});
 
+/// One pair of a set of images to register: `from` to `to` (indices), with the translation
+/// expected of it (px) when known.
+struct PairRequest {
+  int from = 0, to = 0;
+  std::optional<Eigen::Vector2d> prior;
+};
+
+/// Any pairs of a set of images, not only consecutive ones (a mosaic closes its chain over
+/// longer baselines that way): corners detected once per image used, pairs on `threads`
+/// threads, each like a pair of registerSequence with its prior taken as the odometry's. No
+/// median rule: a pair that nothing aligns is kFailed. Fails only on bad input (an index out
+/// of range, an empty image used).
+Result<std::vector<SequencePair>> registerPairs(const std::vector<GrayImage>& images,
+                                                const std::vector<PairRequest>& requests,
+                                                const SequenceOptions& options = {});
+
 }  // namespace cicerone::imaging

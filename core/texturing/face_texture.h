@@ -38,6 +38,33 @@ struct CornerLine {
   double detected_px = 0.0;   ///< the line's image column
 };
 
+/// How the feature mosaic registered a face's images (paper §4.2), each with the next, the 4th
+/// and the 16th after it in time.
+struct MosaicChain {
+  int pairs = 0;        ///< pairs that share enough of the face to be registered
+  int harris = 0;       ///< registered by Harris + NCC
+  int invariant = 0;    ///< by an invariant feature method (ORB, SIFT, AKAZE)
+  int textureless = 0;  ///< too plain to register: those images keep their poses' place
+  int failed = 0;       ///< textured, but no method trusted
+};
+
+/// One way of placing a face's images, and how well it did, measured from the images alone in
+/// three independent ways: the shift still left between overlapping rectified images (4 mm
+/// grid, 25 cm tiles, NCC: what the refinement fits), the disagreement with the homographies
+/// registered between the raw images (what the mosaic fits), and the offset of the corner
+/// lines from the plan's ends. The face keeps the candidate with the smallest misregistration.
+struct PlacementCandidate {
+  std::string method;  ///< "direct", "direct+aligned" or "mosaic"
+  double overlap_residual = 0.0;  ///< m, median over the tiles (NaN when none was measurable)
+  int overlap_tiles = 0;
+  double feature_residual = 0.0;  ///< m, median over the registered pairs' points (NaN: none)
+  int feature_points = 0;
+  double corner_residual = 0.0;   ///< m, median over the corner lines (NaN when none was found)
+  int corner_count = 0;
+  /// m: the root sum of squares of the three (of those measured); NaN when none was.
+  double misregistration = 0.0;
+};
+
 /// One rectified wall face. The grid follows exporting::WallTexture: column 0 at end a, the last
 /// column at end b, row 0 at the top of the wall (v = 1), the last row at the floor (v = 0); it
 /// is the face as seen from the right-hand side of a -> b, so a left face reads mirrored, like
@@ -45,10 +72,13 @@ struct CornerLine {
 struct FaceTexture {
   int wall_id = 0;
   FaceSide side = FaceSide::Right;
-  /// How it was made: "direct" (where the poses say), "direct+aligned" (the images moved on the
-  /// face to agree with their neighbours, TexturingOptions::align_images); a later "mosaic"
-  /// method is chosen by quality.
+  /// How its images were placed: "direct" (where the poses say), "direct+aligned" (the cameras
+  /// corrected to agree with their neighbours on the face, TexturingOptions::align_images) or
+  /// "mosaic" (by the features registered between consecutive images,
+  /// TexturingOptions::mosaic_images); the candidate with the smallest misregistration.
   std::string method = "direct";
+  std::vector<PlacementCandidate> candidates;  ///< every method tried, the chosen one among them
+  MosaicChain mosaic;  ///< when the mosaic was tried
   double metres_per_pixel_u = 0.002;  ///< along the wall (wall length / width exactly)
   double metres_per_pixel_v = 0.002;  ///< up the wall (wall height / height exactly)
   sensors::RgbImage image;            ///< untextured texels hold the plain wall colour

@@ -78,10 +78,28 @@ Status writeTextureSet(const std::string& dir, const std::vector<FaceTexture>& f
     nlohmann::json corners = nlohmann::json::array();
     for (const auto& c : f.corner_lines)
       corners.push_back({{"image", c.frame}, {"end", c.end == 0 ? "a" : "b"}, {"offset_m", c.u - f.endU(c.end)}});
+    // Every way of placing the images that was tried, and how well its images agreed.
+    nlohmann::json candidates = nlohmann::json::array();
+    const auto metres = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+    for (const auto& c : f.candidates)
+      candidates.push_back({{"method", c.method},
+                            {"misregistration_m", metres(c.misregistration)},
+                            {"overlap_residual_m", metres(c.overlap_residual)},
+                            {"overlap_tiles", c.overlap_tiles},
+                            {"feature_residual_m", metres(c.feature_residual)},
+                            {"feature_points", c.feature_points},
+                            {"corner_residual_m", metres(c.corner_residual)},
+                            {"corner_lines", c.corner_count}});
     summary["faces"].push_back({{"wall", f.wall_id},
                                 {"side", faceSideName(f.side)},
                                 {"file", file},
                                 {"method", f.method},
+                                {"candidates", candidates},
+                                {"mosaic_chain", {{"pairs", f.mosaic.pairs},
+                                                  {"harris", f.mosaic.harris},
+                                                  {"invariant", f.mosaic.invariant},
+                                                  {"textureless", f.mosaic.textureless},
+                                                  {"failed", f.mosaic.failed}}},
                                 {"width", f.width()},
                                 {"height", f.height()},
                                 {"metres_per_pixel", f.metres_per_pixel_u},

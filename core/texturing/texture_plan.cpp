@@ -13,6 +13,8 @@
 #include "core/texturing/face_outline.h"
 #include "core/texturing/face_views.h"
 #include "core/texturing/gain_compensation.h"
+#include "core/texturing/misregistration.h"
+#include "core/texturing/mosaic_alignment.h"
 #include "core/texturing/occluder_rejection.h"
 #include "core/texturing/rectification.h"
 #include "core/texturing/view_alignment.h"
@@ -233,29 +235,64 @@ std::optional<FaceTexture> textureWallFace(const modeling::FloorPlan& plan, int 
     if (auto v = viewOfFace(face, plan, frames[k], int(k), options)) views.push_back(std::move(*v));
   if (views.empty()) return std::nullopt;
   FaceTexture out;
-  LinesOfFrame lines_of;  // each image's vertical lines, for both corner searches
-  std::vector<ViewCorrection> corrections(views.size());
-  std::vector<Eigen::Vector2d> offsets(views.size(), Eigen::Vector2d::Zero());
-  if (options.align_images) {
+  LinesOfFrame lines_of;  // each image's vertical lines, for every corner search
+  // The ways of placing the images; the face keeps the one whose images agree best.
+  struct Candidate {
+    std::string method;
+    std::vector<ViewCorrection> corrections;
+    std::vector<Eigen::Vector2d> offsets;
+    int pairs = 0;
+  };
+  std::vector<Candidate> candidates{{"direct", std::vector<ViewCorrection>(views.size()),
+                                     std::vector<Eigen::Vector2d>(views.size(), Eigen::Vector2d::Zero()), 0}};
+  FaceRegistration registration;  // the images registered by features, with the mosaic
+  if (options.align_images || options.mosaic_images) {
     // The corner lines of the views as the poses put them: where each image lies along the wall.
     std::vector<CornerLine> anchors;
     if (options.find_corner_lines && options.anchor_corners)
       anchors = findCornerLines(views, face, frames, options.corner_tolerance_px, lines_of).lines;
-    const ViewAlignment alignment = alignViews(plan, face, views, frames, options, anchors);
-    if (alignment.moved_views > 0) {
-      corrections = alignment.corrections;
-      offsets = alignment.offsets;
-      for (size_t k = 0; k < views.size(); ++k) correctView(views[k], face, corrections[k]);
-      out.method = "direct+aligned";
-      out.aligned_pairs = alignment.measured_pairs;
+    if (options.align_images) {
+      const ViewAlignment a = alignViews(plan, face, views, frames, options, anchors);
+      if (a.moved_views > 0) candidates.push_back({"direct+aligned", a.corrections, a.offsets, a.measured_pairs});
+    }
+    if (options.mosaic_images) {
+      registration = registerFaceImages(face, views, frames);
+      out.mosaic = registration.chain;
+      const ViewAlignment m = mosaicViews(face, views, options, anchors, registration);
+      if (m.moved_views > 0) candidates.push_back({"mosaic", m.corrections, m.offsets, m.measured_pairs});
     }
   }
-  if (options.find_corner_lines) {
-    // The same images' lines, now with the views where the refinement put them.
-    FaceCornerLines corners = findCornerLines(views, face, frames, options.corner_tolerance_px, lines_of);
-    out.corner_lines = std::move(corners.lines);
-    out.corner_sightings = corners.sightings;
+  const auto placedBy = [&](const Candidate& c) {
+    std::vector<FaceView> placed = views;
+    for (size_t k = 0; k < views.size(); ++k) correctView(placed[k], face, c.corrections[k]);
+    return placed;
+  };
+  const auto cornersOf = [&](const std::vector<FaceView>& placed) {
+    return options.find_corner_lines ? findCornerLines(placed, face, frames, options.corner_tolerance_px, lines_of)
+                                     : FaceCornerLines{};
+  };
+  size_t chosen = candidates.size() - 1;  // without a measurement, the last method tried
+  if (candidates.size() > 1 && options.choose_by_misregistration) {
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t c = 0; c < candidates.size(); ++c) {
+      const auto placed = placedBy(candidates[c]);
+      PlacementCandidate score =
+          measureMisregistration(plan, face, views, candidates[c].corrections, frames, options,
+                                 featureResiduals(face, placed, options, registration), cornersOf(placed).lines);
+      score.method = candidates[c].method;
+      if (score.misregistration < best) best = score.misregistration, chosen = c;
+      out.candidates.push_back(std::move(score));
+    }
   }
+  const Candidate& kept = candidates[chosen];
+  views = placedBy(kept);
+  out.method = kept.method;
+  out.aligned_pairs = kept.pairs;
+  FaceCornerLines corners = cornersOf(views);
+  out.corner_lines = std::move(corners.lines);
+  out.corner_sightings = corners.sightings;
+  const std::vector<ViewCorrection>& corrections = kept.corrections;
+  const std::vector<Eigen::Vector2d>& offsets = kept.offsets;
   return blend(plan, face, views, corrections, offsets, frames, options, std::move(out));
 }
 

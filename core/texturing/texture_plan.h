@@ -49,6 +49,15 @@ struct TexturingOptions {
   /// (docs/texture.md): median placement 2.54 -> 1.49 px in the museum, 1.23 -> 1.53 px in the
   /// corridor; with exact poses 0.26 -> 0.54 px.
   bool align_images = true;
+  /// The museum method's mosaic as another way of placing the images (mosaic_alignment.h):
+  /// each image registered to the next by features, the chain anchored at the corner lines.
+  /// When more than one way was tried, each face keeps the one with the smallest
+  /// misregistration measured from its images (FaceTexture::candidates), the direct method's
+  /// among them.
+  bool mosaic_images = true;
+  /// Without the choice, the direct method is not compared and the face keeps the last way tried
+  /// that moved an image (the mosaic, else the refinement): to measure one way on its own.
+  bool choose_by_misregistration = true;
   /// The face's ends looked for in the images that see them (FaceTexture::corner_lines): the
   /// vertical line nearest where the pose puts an end, within this many pixels (15 px is 6 cm
   /// at 2 m with f = 500, over the 4 cm SLAM leaves).

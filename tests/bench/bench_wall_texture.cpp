@@ -13,10 +13,14 @@
 // `texture --session` poses the images by (museum_tour_offline_slam_error.csv); and a synthetic
 // slowly varying error of 4.3 cm per axis (the museum corridor's live error before any rigid
 // fit, docs/slam.md), three times the tour's live error.
-// Each is textured by the direct method alone and with the per-image refinement on the wall
-// (TexturingOptions::align_images).
+// Each is textured by every way of placing the images on its own: the direct method (where the
+// poses say), the refinement on the wall (TexturingOptions::align_images) and the feature
+// mosaic (mosaic_images); and by the default, which tries all three and keeps, per face, the one
+// with the smallest misregistration measured from the images ("best"). With --method all, the
+// choice is then judged against the truth: how often it kept the way with the smallest true
+// placement error on the face, and what it cost when it did not.
 // Run by hand:  build/default/tests/bench/bench_wall_texture [--out DIR] [--step M] [--world NAME] [--faces]
-//                 [--poses gt|live|offline|synthetic|all] [--align on|off|both]
+//                 [--poses gt|live|offline|synthetic|all] [--method direct|aligned|mosaic|best|all]
 //                 [--error-parts along,across,heading]   (which parts of a measured error are applied)
 #include <algorithm>
 #include <chrono>
@@ -25,6 +29,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -293,8 +298,59 @@ double expectedCornerU(const modeling::Wall& wall, int end, const sensors::Camer
   return (c.head<2>() + t * ray.head<2>() - wall.a).dot(d);
 }
 
-void run(const std::string& name, const std::string& pose_source, bool align, const sim::World& world, Drive& drive,
-         double step, const std::string& out_dir, bool per_face, const ErrorParts& parts) {
+/// Per face (wall id, side), per way of placing its images: the median true placement error
+/// (px), and the way the default chose.
+struct FaceKey {
+  int wall = 0;
+  texturing::FaceSide side = texturing::FaceSide::Left;
+  bool operator<(const FaceKey& o) const { return wall != o.wall ? wall < o.wall : side < o.side; }
+};
+struct FaceScores {
+  std::map<FaceKey, std::map<std::string, double>> median;  // by the method's own name
+  std::map<FaceKey, std::string> chosen;
+};
+
+texturing::TexturingOptions optionsFor(const std::string& method) {
+  texturing::TexturingOptions o;
+  o.align_images = method == "aligned" || method == "best";
+  o.mosaic_images = method == "mosaic" || method == "best";
+  o.choose_by_misregistration = method == "best";
+  return o;
+}
+
+/// How often the default's choice was the way with the smallest true error on the face.
+void judgeChoice(const FaceScores& scores) {
+  int faces = 0, right = 0;
+  std::vector<double> regret, chosen_error, oracle_error;
+  for (const auto& [key, chosen] : scores.chosen) {
+    const auto it = scores.median.find(key);
+    if (it == scores.median.end()) continue;
+    const auto& by = it->second;
+    const auto c = by.find(chosen);
+    if (c == by.end() || !std::isfinite(c->second)) continue;
+    double best = c->second;
+    for (const auto& [m, e] : by)
+      if (std::isfinite(e)) best = std::min(best, e);
+    ++faces;
+    right += c->second <= best + 1e-9;
+    regret.push_back(c->second - best);
+    chosen_error.push_back(c->second);
+    oracle_error.push_back(best);
+  }
+  std::sort(regret.begin(), regret.end());
+  std::printf("          choice: the least true error of the three on %d of %d faces; cost where not: median %.2f px, max %.2f px; "
+              "median face error %.2f px (chosen) vs %.2f px (the best of the three on each face)\n",
+              right, faces, median(std::vector<double>(regret.begin() + right, regret.end())),
+              regret.empty() ? 0.0 : regret.back(), median(chosen_error), median(oracle_error));
+}
+
+std::string methodOfFace(const std::string& method) {
+  return method == "aligned" ? "direct+aligned" : method;
+}
+
+void run(const std::string& name, const std::string& pose_source, const std::string& method, const sim::World& world,
+         Drive& drive, double step, const std::string& out_dir, bool per_face, const ErrorParts& parts,
+         FaceScores& scores) {
   const auto& refs = drive.refs;
   const auto& plan = drive.plan;
   const bool measured = pose_source == "SLAM, live" || pose_source == "SLAM, offline";
@@ -313,14 +369,14 @@ void run(const std::string& name, const std::string& pose_source, bool align, co
                                                   : withSlamError(drive.poses, step, 0.043, 0.0035, 2.0, 7);
   auto& frames = drive.frames;
   for (size_t k = 0; k < frames.size(); ++k) frames[k].T_map_base = used[k];
-  texturing::TexturingOptions options;
-  options.align_images = align;
+  const texturing::TexturingOptions options = optionsFor(method);
   const auto t0 = std::chrono::steady_clock::now();
   const auto faces = texturing::texturePlan(plan, frames, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   double seen = 0.0, textured = 0.0, min_cov = 1.0, quality = 0.0;
-  int quality_faces = 0, aligned_faces = 0;
+  int quality_faces = 0, moved_faces = 0;
+  std::map<std::string, int> by_method;
   Placement placement;
   std::vector<double> relative;
   for (const auto& f : faces) {
@@ -328,18 +384,29 @@ void run(const std::string& name, const std::string& pose_source, bool align, co
     textured += f.textured_area;
     if (f.seen_area > 0.5) min_cov = std::min(min_cov, f.coverage);
     if (f.quality_pairs > 0) quality += f.quality, ++quality_faces;
-    aligned_faces += f.method == "direct+aligned";
+    moved_faces += f.method != "direct";
+    ++by_method[f.method];
     const SegmentRef& r = refs[size_t(f.wall_id - 1)];
     Placement face_placement;
     placePatches(f, sim::renderWallSegmentTexture(world, world.walls[size_t(r.wall)], r.segment,
                                                   sim::CameraRenderer::kTexturePixelsPerMetre),
                  face_placement);
-    if (per_face)
-      std::printf("  wall %2d %-5s %-14s %4zu images %5d pairs  coverage %6.2f %%  NCC %6.3f  patches %4zu/%-4d median %6.2f  p95 %6.2f\n",
+    const FaceKey key{f.wall_id, f.side};
+    const double face_median = percentile(face_placement.displacement, 0.5);
+    if (method == "best") scores.chosen[key] = f.method;
+    else scores.median[key][methodOfFace(method)] = face_median;
+    if (per_face) {
+      std::printf("  wall %2d %-5s %-14s %4zu images %5d pairs  coverage %6.2f %%  NCC %6.3f  patches %4zu/%-4d median %6.2f  p95 %6.2f",
                   f.wall_id, texturing::faceSideName(f.side), f.method.c_str(), f.frames.size(), f.aligned_pairs,
                   100.0 * f.coverage, f.quality,
-                  face_placement.displacement.size(), face_placement.tried, percentile(face_placement.displacement, 0.5),
+                  face_placement.displacement.size(), face_placement.tried, face_median,
                   percentile(face_placement.displacement, 0.95));
+      for (const auto& c : f.candidates) std::printf("  %s %.1f mm", c.method.c_str(), 1e3 * c.misregistration);
+      if (f.mosaic.pairs > 0)
+        std::printf("  chain %d: harris %d, invariant %d, textureless %d, failed %d", f.mosaic.pairs, f.mosaic.harris,
+                    f.mosaic.invariant, f.mosaic.textureless, f.mosaic.failed);
+      std::printf("\n");
+    }
     const auto face_relative = relativeToFace(face_placement);
     relative.insert(relative.end(), face_relative.begin(), face_relative.end());
     placement.tried += face_placement.tried;
@@ -362,8 +429,8 @@ void run(const std::string& name, const std::string& pose_source, bool align, co
   const auto& d = placement.displacement;
   const double within2 = d.empty() ? 0.0 : double(std::count_if(d.begin(), d.end(), [](double x) { return x <= 2.0; })) / double(d.size());
   std::printf("%-9s %-13s %-8s %6zu %5zu %7d %8.1f %8.1f %7.2f %% %6.1f %% %7.3f %5d/%-5d %7.2f %7.2f %6.0f %% %7.1f %7.2f %7.2f\n",
-              name.c_str(), pose_source.c_str(), align ? "aligned" : "direct", frames.size(), faces.size(),
-              aligned_faces, seen, textured,
+              name.c_str(), pose_source.c_str(), method.c_str(), frames.size(), faces.size(),
+              moved_faces, seen, textured,
               seen > 0 ? 100.0 * textured / seen : 0.0, 100.0 * min_cov, quality_faces ? quality / quality_faces : 0.0,
               int(d.size()), placement.tried, percentile(d, 0.5), percentile(d, 0.95), 100.0 * within2, seconds,
               percentile(relative, 0.5), percentile(relative, 0.95));
@@ -371,13 +438,18 @@ void run(const std::string& name, const std::string& pose_source, bool align, co
               "|line - where the pose error put the end| median %.1f mm, p95 %.1f mm\n",
               corner_offset.size(), sightings, 1e3 * percentile(corner_offset, 0.5), 1e3 * percentile(corner_offset, 0.95),
               1e3 * percentile(corner_error, 0.5), 1e3 * percentile(corner_error, 0.95));
+  if (method == "best") {
+    std::printf("          methods kept:");
+    for (const auto& [m, count] : by_method) std::printf(" %s %d", m.c_str(), count);
+    std::printf("\n");
+  }
   std::fflush(stdout);
   if (!out_dir.empty()) {
     const std::string dir =
         out_dir + "/" + name + (pose_source == "ground truth"   ? "_gt"
                           : pose_source == "SLAM, live" ? "_live"
                           : pose_source == "SLAM, offline" ? "_offline"
-                                                           : "_synthetic") + (align ? "_aligned" : "_direct");
+                                                           : "_synthetic") + "_" + method;
     if (auto s = texturing::writeTextureSet(dir, faces, plan); !s) std::fprintf(stderr, "%s\n", s.error().message.c_str());
   }
 }
@@ -385,7 +457,7 @@ void run(const std::string& name, const std::string& pose_source, bool align, co
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out_dir, only, poses = "all", align = "both";
+  std::string out_dir, only, poses = "all", method = "all";
   double step = 0.08;
   bool per_face = false;
   ErrorParts parts;
@@ -396,16 +468,16 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--step")) step = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--world")) only = argv[i + 1];
     if (!std::strcmp(argv[i], "--poses")) poses = argv[i + 1];  // gt | tour | synthetic | all
-    if (!std::strcmp(argv[i], "--align")) align = argv[i + 1];  // on | off | both
+    if (!std::strcmp(argv[i], "--method")) method = argv[i + 1];  // direct | aligned | mosaic | best | all
     if (!std::strcmp(argv[i], "--error-parts")) {
       const std::string list = argv[i + 1];
       parts = {list.find("along") != std::string::npos, list.find("across") != std::string::npos,
                list.find("heading") != std::string::npos};
     }
   }
-  std::printf("Wall texturing, direct method, 2 mm/px, images every %.2f m; placement in texture px (2 mm)\n", step);
+  std::printf("Wall texturing, 2 mm/px, images every %.2f m; placement in texture px (2 mm)\n", step);
   std::printf("%-9s %-13s %-8s %6s %5s %7s %8s %8s %9s %8s %7s %11s %7s %7s %8s %7s %7s %7s\n", "world", "poses", "method",
-              "images", "faces", "aligned", "seen m2", "tex m2", "coverage", "min face", "NCC", "patches", "median", "p95", "<= 2 px", "time s", "rel med", "rel p95");
+              "images", "faces", "moved", "seen m2", "tex m2", "coverage", "min face", "NCC", "patches", "median", "p95", "<= 2 px", "time s", "rel med", "rel p95");
   for (const std::string name : {"museum", "corridor"}) {
     if (!only.empty() && only != name) continue;
     auto world = sim::loadWorld(std::string(CICERONE_SOURCE_DIR) + "/resources/worlds/" + name + ".json");
@@ -420,8 +492,10 @@ int main(int argc, char** argv) {
                               : source == "SLAM, offline" ? "offline"
                                                           : "synthetic";
       if (poses != "all" && poses != key) continue;
-      for (const bool on : {false, true})
-        if (align == "both" || (align == "on") == on) run(name, source, on, *world, drive, step, out_dir, per_face, parts);
+      FaceScores scores;
+      for (const std::string m : {"direct", "aligned", "mosaic", "best"})
+        if (method == "all" || method == m) run(name, source, m, *world, drive, step, out_dir, per_face, parts, scores);
+      if (method == "all") judgeChoice(scores);
     }
   }
   return 0;

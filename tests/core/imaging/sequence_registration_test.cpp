@@ -130,6 +130,33 @@ TEST(SequenceRegistration, PerPairPriorsGuideTheSearchWhereOneScaleTimesTravelMi
   EXPECT_FALSE(registerSequence(w.images, posed, options).ok());
 }
 
+TEST(SequenceRegistration, AnyPairsOfTheSetAreRegisteredOverLongerBaselines) {
+  // Images two, four and eight steps apart: each translation is the sum of the steps between.
+  const Walk w = walk(-1, -1);
+  const auto across = [&](int from, int to) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (int k = from; k < to; ++k) sum += w.trueShift[std::size_t(k)];
+    return sum;
+  };
+  std::vector<PairRequest> requests;
+  for (const auto& [from, to] : std::vector<std::pair<int, int>>{{0, 2}, {3, 7}, {10, 18}, {5, 6}})
+    requests.push_back({from, to, across(from, to) + Eigen::Vector2d(3.0, -2.0)});
+  requests.push_back({1, 3, std::nullopt});  // no prior: the whole image is searched
+  const auto pairs = registerPairs(w.images, requests);
+  ASSERT_TRUE(pairs.ok()) << pairs.error().message;
+  ASSERT_EQ(pairs->size(), requests.size());
+  for (std::size_t r = 0; r < requests.size(); ++r) {
+    const Eigen::Vector2d truth = across(requests[r].from, requests[r].to);
+    EXPECT_NE((*pairs)[r].source, PairSource::kFailed) << "pair " << r;
+    EXPECT_NEAR((*pairs)[r].registration.translation.x(), truth.x(), 0.5) << "pair " << r;
+    EXPECT_NEAR((*pairs)[r].registration.translation.y(), truth.y(), 0.5) << "pair " << r;
+  }
+  const auto outside = registerPairs(w.images, {{0, int(w.images.size()), std::nullopt}});
+  ASSERT_FALSE(outside.ok());
+  EXPECT_NE(outside.error().message.find("does not exist"), std::string::npos);
+  EXPECT_FALSE(registerPairs({w.images[0], GrayImage{}}, {{0, 1, std::nullopt}}).ok());
+}
+
 TEST(SequenceRegistration, WithoutPriorsTheShiftsAreFoundAndChainedInOrder) {
   const Walk w = walk(-1, -1);
   SequenceOptions options;

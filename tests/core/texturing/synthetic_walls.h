@@ -4,7 +4,9 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <numbers>
 #include <vector>
 
 #include "core/geometry/pose3.h"
@@ -92,10 +94,70 @@ inline PosedFrame render(const std::vector<PatternedWall>& walls, const geometry
   return out;
 }
 
+/// A lattice value in [0, 1) from its indices (integer hash, no period).
+inline double latticeValue(long i, long k) {
+  std::uint64_t h = std::uint64_t(i) * 0x9E3779B97F4A7C15ull ^ (std::uint64_t(k) + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full;
+  h ^= h >> 31;
+  h *= 0xBF58476D1CE4E5B9ull;
+  h ^= h >> 29;
+  return double(h >> 11) / double(1ull << 53);
+}
+
+/// Non-repeating texture: bilinear value noise on a 3 cm lattice, grey 40 .. 210 (a periodic
+/// pattern like the checkerboard would let a shift by one period match as well).
+inline double valueNoise(double s, double z) {
+  const double x = s / 0.03, y = z / 0.03;
+  const long i = long(std::floor(x)), k = long(std::floor(y));
+  const double fx = x - double(i), fy = y - double(k);
+  const double v = (1 - fx) * (1 - fy) * latticeValue(i, k) + fx * (1 - fy) * latticeValue(i + 1, k) +
+                   (1 - fx) * fy * latticeValue(i, k + 1) + fx * fy * latticeValue(i + 1, k + 1);
+  return 40.0 + 170.0 * v;
+}
+
+/// Mean |texture - pattern| over the textured texels of the band z in [0.6, 1.8] m.
+inline double meanAbsError(const FaceTexture& f, const Pattern& pattern, double wall_height) {
+  double sum = 0.0;
+  long n = 0;
+  for (int i = 0; i < f.height(); ++i) {
+    const double z = wall_height - (i + 0.5) * f.metres_per_pixel_v;
+    if (z < 0.6 || z > 1.8) continue;
+    for (int j = 0; j < f.width(); ++j) {
+      if (!f.texturedAt(j, i)) continue;
+      sum += std::abs(double(f.image.row(i)[3 * j]) - pattern((j + 0.5) * f.metres_per_pixel_u, z));
+      ++n;
+    }
+  }
+  return n ? sum / double(n) : 1e9;
+}
+
 inline modeling::FloorPlan planOf(const std::vector<PatternedWall>& walls) {
   modeling::FloorPlan plan;
   for (const auto& w : walls) plan.walls.push_back(w.wall);
   return plan;
+}
+
+/// The robot drives along a 5 m wall (id 4; camera looking +y at its right face from 1.5 m),
+/// six images 0.4 m apart, the poses given off along the wall by up to 3 cm (15 texels), zero
+/// on average.
+struct PoseErrorDrive {
+  std::vector<PatternedWall> walls;
+  std::vector<PosedFrame> frames;
+  std::vector<double> pose_error;  ///< m along x, per image
+  std::vector<geometry::Pose2> truth;
+};
+
+inline PoseErrorDrive poseErrorDrive(const Pattern& pattern, double wall_height) {
+  PoseErrorDrive d;
+  d.walls = {{wall(4, {0.0, 0.0}, {5.0, 0.0}, wall_height), pattern}};
+  d.pose_error = {0.03, -0.02, 0.01, -0.03, 0.025, -0.015};
+  for (size_t k = 0; k < d.pose_error.size(); ++k) {
+    const double x = 1.5 + 0.4 * double(k);
+    d.truth.emplace_back(x, -1.5, std::numbers::pi);
+    PosedFrame f = render(d.walls, d.truth.back());
+    f.T_map_base = geometry::Pose2(x + d.pose_error[k], -1.5, std::numbers::pi);
+    d.frames.push_back(std::move(f));
+  }
+  return d;
 }
 
 }  // namespace cicerone::texturing::testing

@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdint>
 #include <numbers>
 
 #include "core/texturing/texture_plan.h"
@@ -16,75 +15,18 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kWallHeight = 2.5;
 
-/// A lattice value in [0, 1) from its indices (integer hash, no period).
-double latticeValue(long i, long k) {
-  std::uint64_t h = std::uint64_t(i) * 0x9E3779B97F4A7C15ull ^ (std::uint64_t(k) + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full;
-  h ^= h >> 31;
-  h *= 0xBF58476D1CE4E5B9ull;
-  h ^= h >> 29;
-  return double(h >> 11) / double(1ull << 53);
-}
-
-/// Non-repeating texture: bilinear value noise on a 3 cm lattice, grey 40 .. 210 (a periodic
-/// pattern like the checkerboard would let a shift by one period match as well).
-double valueNoise(double s, double z) {
-  const double x = s / 0.03, y = z / 0.03;
-  const long i = long(std::floor(x)), k = long(std::floor(y));
-  const double fx = x - double(i), fy = y - double(k);
-  const double v = (1 - fx) * (1 - fy) * latticeValue(i, k) + fx * (1 - fy) * latticeValue(i + 1, k) +
-                   (1 - fx) * fy * latticeValue(i, k + 1) + fx * fy * latticeValue(i + 1, k + 1);
-  return 40.0 + 170.0 * v;
-}
-
-/// Mean |texture - pattern| over the textured texels of the band z in [0.6, 1.8] m.
-double meanAbsError(const FaceTexture& f, const Pattern& pattern) {
-  double sum = 0.0;
-  long n = 0;
-  for (int i = 0; i < f.height(); ++i) {
-    const double z = kWallHeight - (i + 0.5) * f.metres_per_pixel_v;
-    if (z < 0.6 || z > 1.8) continue;
-    for (int j = 0; j < f.width(); ++j) {
-      if (!f.texturedAt(j, i)) continue;
-      sum += std::abs(double(f.image.row(i)[3 * j]) - pattern((j + 0.5) * f.metres_per_pixel_u, z));
-      ++n;
-    }
-  }
-  return n ? sum / double(n) : 1e9;
-}
-
-// The robot drives along a wall (camera looking +y at its right face), the poses given off
-// along the wall by up to 3 cm (15 texels), zero on average: the refinement finds each image's
-// displacement (minus its pose error) to a fraction of a texel, and the blend is the wall.
-struct Drive {
-  std::vector<PatternedWall> walls;
-  std::vector<PosedFrame> frames;
-  std::vector<double> pose_error;  // m along x
-};
-
-Drive drive(const Pattern& pattern) {
-  Drive d;
-  d.walls = {{wall(4, {0.0, 0.0}, {5.0, 0.0}, kWallHeight), pattern}};
-  d.pose_error = {0.03, -0.02, 0.01, -0.03, 0.025, -0.015};
-  for (size_t k = 0; k < d.pose_error.size(); ++k) {
-    const double x = 1.5 + 0.4 * double(k);
-    PosedFrame f = render(d.walls, {x, -1.5, kPi});
-    f.T_map_base = geometry::Pose2(x + d.pose_error[k], -1.5, kPi);
-    d.frames.push_back(std::move(f));
-  }
-  return d;
-}
-
-/// The refinement is off by default.
+/// The refinement alone (the mosaic has tests of its own).
 TexturingOptions aligned() {
   TexturingOptions o;
   o.align_images = true;
+  o.mosaic_images = false;
   return o;
 }
 
 }  // namespace
 
 TEST(ViewAlignment, RecoversKnownPoseOffsetsAndTheBlendMatchesTheWall) {
-  const Drive d = drive(valueNoise);
+  const PoseErrorDrive d = poseErrorDrive(valueNoise, kWallHeight);
   const auto faces = texturePlan(planOf(d.walls), d.frames, aligned());
   ASSERT_EQ(faces.size(), 1u);
   const FaceTexture& f = faces.front();
@@ -101,16 +43,17 @@ TEST(ViewAlignment, RecoversKnownPoseOffsetsAndTheBlendMatchesTheWall) {
   }
   TexturingOptions direct;
   direct.align_images = false;
+  direct.mosaic_images = false;
   const auto unaligned = texturePlan(planOf(d.walls), d.frames, direct);
   ASSERT_EQ(unaligned.size(), 1u);
   EXPECT_EQ(unaligned.front().method, "direct");
   // The same images with their true poses: the best the blend can do.
   std::vector<PosedFrame> exact = d.frames;
-  for (size_t k = 0; k < exact.size(); ++k) exact[k].T_map_base = geometry::Pose2(1.5 + 0.4 * double(k), -1.5, kPi);
+  for (size_t k = 0; k < exact.size(); ++k) exact[k].T_map_base = d.truth[k];
   const auto ideal = texturePlan(planOf(d.walls), exact, direct);
   ASSERT_EQ(ideal.size(), 1u);
-  const double err_aligned = meanAbsError(f, valueNoise), err_direct = meanAbsError(unaligned.front(), valueNoise);
-  const double err_ideal = meanAbsError(ideal.front(), valueNoise);
+  const double err_aligned = meanAbsError(f, valueNoise, kWallHeight), err_direct = meanAbsError(unaligned.front(), valueNoise, kWallHeight);
+  const double err_ideal = meanAbsError(ideal.front(), valueNoise, kWallHeight);
   EXPECT_LT(err_aligned, err_ideal + 1.0) << "direct " << err_direct << ", true poses " << err_ideal;
   EXPECT_GT(err_direct, err_ideal + 5.0) << "the pose error is visible without the refinement";
 }
@@ -118,7 +61,7 @@ TEST(ViewAlignment, RecoversKnownPoseOffsetsAndTheBlendMatchesTheWall) {
 // Plain plaster with a slow shading: nothing to measure, so no image moves.
 TEST(ViewAlignment, TexturelessWallMovesNoImage) {
   const auto plaster = [](double s, double z) { return 150.0 + 10.0 * z + 4.0 * s; };
-  const Drive d = drive(plaster);
+  const PoseErrorDrive d = poseErrorDrive(plaster, kWallHeight);
   const auto faces = texturePlan(planOf(d.walls), d.frames, aligned());
   ASSERT_EQ(faces.size(), 1u);
   const FaceTexture& f = faces.front();
@@ -132,8 +75,8 @@ TEST(ViewAlignment, TexturelessWallMovesNoImage) {
 
 // True poses: the refinement finds nothing to correct (within a tenth of a texel).
 TEST(ViewAlignment, ExactPosesStayPut) {
-  Drive d = drive(valueNoise);
-  for (size_t k = 0; k < d.frames.size(); ++k) d.frames[k].T_map_base = geometry::Pose2(1.5 + 0.4 * double(k), -1.5, kPi);
+  PoseErrorDrive d = poseErrorDrive(valueNoise, kWallHeight);
+  for (size_t k = 0; k < d.frames.size(); ++k) d.frames[k].T_map_base = d.truth[k];
   const auto faces = texturePlan(planOf(d.walls), d.frames, aligned());
   ASSERT_EQ(faces.size(), 1u);
   const FaceTexture& f = faces.front();
