@@ -5,6 +5,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSignalBlocker>
+#include <QStringList>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -119,6 +120,19 @@ void WallMosaicPanel::refresh() {
                      .arg(wall_)
                      .arg(side_ == texturing::FaceSide::Left ? tr("left") : tr("right"))
                      .arg(QString::fromStdString(f->method));
+  if (!f->candidates.empty()) {
+    // Why this way of placing the images: how well they agreed with each way tried.
+    const auto mm = [this](double metres) {
+      return std::isfinite(metres) ? tr("%1 mm").arg(1e3 * metres, 0, 'f', 1) : tr("unmeasured");
+    };
+    QStringList others;
+    QString kept;
+    for (const auto& c : f->candidates) {
+      if (c.method == f->method) kept = mm(c.misregistration);
+      else others << QStringLiteral("%1 %2").arg(QString::fromStdString(c.method), mm(c.misregistration));
+    }
+    text += tr(" (images agree to %1; %2)").arg(kept, others.join(QStringLiteral(", ")));
+  }
   if (f->quality_pairs > 0 && std::isfinite(f->quality))
     text += tr(", photometric agreement (NCC) %1").arg(f->quality, 0, 'f', 2);
   text += tr(", %1 % of the %2 m² seen textured").arg(100.0 * f->coverage, 0, 'f', 1).arg(f->seen_area, 0, 'f', 1);

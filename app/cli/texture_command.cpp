@@ -83,9 +83,17 @@ int runTexture(const QStringList& args) {
   for (const auto& f : faces) {
     seen += f.seen_area;
     textured += f.textured_area;
-    std::printf("  %-22s %-7s %5zu images  coverage %5.1f %%  NCC %s\n", texturing::faceFileStem(f).c_str(),
+    std::printf("  %-22s %-14s %5zu images  coverage %5.1f %%  NCC %s", texturing::faceFileStem(f).c_str(),
                 f.method.c_str(), f.frames.size(), 100.0 * f.coverage,
                 f.quality_pairs > 0 ? std::to_string(f.quality).substr(0, 5).c_str() : "-");
+    // Each way of placing the images that was tried, by the misregistration of its images.
+    for (const auto& c : f.candidates) {
+      if (std::isfinite(c.misregistration))
+        std::printf("  %s %.1f mm", c.method.c_str(), 1e3 * c.misregistration);
+      else
+        std::printf("  %s -", c.method.c_str());
+    }
+    std::printf("\n");
   }
   std::printf("faces:            %zu textured of %zu walls; %.1f of %.1f m2 seen textured (%.1f %%)\n", faces.size(),
               results->plan.walls.size(), textured, seen, seen > 0 ? 100.0 * textured / seen : 100.0);

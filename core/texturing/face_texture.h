@@ -52,7 +52,7 @@ struct MosaicChain {
 /// three independent ways: the shift still left between overlapping rectified images (4 mm
 /// grid, 25 cm tiles, NCC: what the refinement fits), the disagreement with the homographies
 /// registered between the raw images (what the mosaic fits), and the offset of the corner
-/// lines from the plan's ends. The face keeps the candidate with the smallest misregistration.
+/// lines from the plan's ends. The face keeps the candidate with the smallest score.
 struct PlacementCandidate {
   std::string method;  ///< "direct", "direct+aligned" or "mosaic"
   double overlap_residual = 0.0;  ///< m, median over the tiles (NaN when none was measurable)
@@ -63,6 +63,13 @@ struct PlacementCandidate {
   int corner_count = 0;
   /// m: the root sum of squares of the three (of those measured); NaN when none was.
   double misregistration = 0.0;
+  /// m: how far the way moved the images from where their poses put them (rms over the images,
+  /// at each image's centre); zero for the direct method.
+  double departure = 0.0;
+  /// What the choice minimises: misregistration and departure, each over what is expected of
+  /// it (TexturingOptions::choice_image_sigma, choice_pose_sigma), in quadrature. The images
+  /// alone cannot see a whole group of them slid along a plain wall; the poses can.
+  double score = 0.0;
 };
 
 /// One rectified wall face. The grid follows exporting::WallTexture: column 0 at end a, the last

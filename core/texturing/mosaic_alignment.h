@@ -2,12 +2,11 @@
 // Internal to core/texturing: the museum method's mosaic (paper §4.2) as a way of placing a
 // face's images. Each image is registered by features to the next one in time, and to the 4th
 // and 16th after it (imaging::registerPairs: Harris + NCC windowed around the poses'
-// prediction, ORB, SIFT or AKAZE where that fails), and each pair's homography says where the
-// wall content of one image lies in the other. The chain of those relations, cut at the plan's ends by the
-// images' corner lines, places the images; the poses only hold what the chain cannot see (a
-// textureless stretch, the face's scale). The refinement of view_alignment.h compares the
-// images once rectified by their poses; this compares them as taken, so a pose error large
-// enough to blur the rectified overlaps does not mislead it.
+// prediction; ORB, SIFT or AKAZE between neighbours where that fails). Each pair's homography
+// says where the wall content of one image lies in the other. Those relations, cut at the
+// plan's ends by the images' corner lines, place the images; the poses only hold what they
+// cannot see (a textureless stretch, the face's scale). The refinement of view_alignment.h
+// compares the images once rectified by their poses; this compares them as taken.
 
 #include <Eigen/Core>
 #include <vector>

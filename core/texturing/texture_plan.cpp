@@ -280,7 +280,12 @@ std::optional<FaceTexture> textureWallFace(const modeling::FloorPlan& plan, int 
           measureMisregistration(plan, face, views, candidates[c].corrections, frames, options,
                                  featureResiduals(face, placed, options, registration), cornersOf(placed).lines);
       score.method = candidates[c].method;
-      if (score.misregistration < best) best = score.misregistration, chosen = c;
+      double moved = 0.0;
+      for (const auto& o : candidates[c].offsets) moved += o.squaredNorm();
+      score.departure = std::sqrt(moved / double(std::max<size_t>(1, candidates[c].offsets.size())));
+      score.score = std::hypot(score.misregistration / options.choice_image_sigma,
+                               score.departure / options.choice_pose_sigma);
+      if (score.score < best) best = score.score, chosen = c;
       out.candidates.push_back(std::move(score));
     }
   }

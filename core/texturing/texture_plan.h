@@ -58,6 +58,12 @@ struct TexturingOptions {
   /// Without the choice, the direct method is not compared and the face keeps the last way tried
   /// that moved an image (the mosaic, else the refinement): to measure one way on its own.
   bool choose_by_misregistration = true;
+  /// The choice's scale for each term (FaceTexture::candidates, PlacementCandidate::score): the
+  /// images' misregistration against what registration resolves (a third of a 4 mm texel),
+  /// and the images' departure from their poses against the error SLAM leaves (offline
+  /// 0.95 cm, live 1.72 cm mean on a museum tour, docs/texture.md).
+  double choice_image_sigma = 0.0015;
+  double choice_pose_sigma = 0.015;
   /// The face's ends looked for in the images that see them (FaceTexture::corner_lines): the
   /// vertical line nearest where the pose puts an end, within this many pixels (15 px is 6 cm
   /// at 2 m with f = 500, over the 4 cm SLAM leaves).
