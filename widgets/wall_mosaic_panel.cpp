@@ -125,13 +125,16 @@ void WallMosaicPanel::refresh() {
     const auto mm = [this](double metres) {
       return std::isfinite(metres) ? tr("%1 mm").arg(1e3 * metres, 0, 'f', 1) : tr("unmeasured");
     };
+    const auto figures = [&](const texturing::PlacementCandidate& c) {
+      return tr("images agree to %1, %2 cm from their poses").arg(mm(c.misregistration)).arg(100.0 * c.departure, 0, 'f', 1);
+    };
     QStringList others;
     QString kept;
     for (const auto& c : f->candidates) {
-      if (c.method == f->method) kept = mm(c.misregistration);
-      else others << QStringLiteral("%1 %2").arg(QString::fromStdString(c.method), mm(c.misregistration));
+      if (c.method == f->method) kept = figures(c);
+      else others << QStringLiteral("%1: %2").arg(QString::fromStdString(c.method), figures(c));
     }
-    text += tr(" (images agree to %1; %2)").arg(kept, others.join(QStringLiteral(", ")));
+    text += tr(" (%1; rather than %2)").arg(kept, others.join(QStringLiteral("; ")));
   }
   if (f->quality_pairs > 0 && std::isfinite(f->quality))
     text += tr(", photometric agreement (NCC) %1").arg(f->quality, 0, 'f', 2);

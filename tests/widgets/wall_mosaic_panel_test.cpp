@@ -138,6 +138,24 @@ class WallMosaicPanelTest : public QObject {
     QVERIFY2(s.contains("Wall 7, right face: direct, 1 image"), qPrintable(s));
     QVERIFY2(s.contains("87.5 % of the 1.8 m² seen textured"), qPrintable(s));
     QVERIFY2(s.contains("1 line(s) in 2 sighting(s), median 5.0 cm off the plan"), qPrintable(s));
+    QVERIFY2(!s.contains("rather than"), qPrintable(s));
+    // A face whose placement was chosen among ways tried says what each of them measured.
+    std::vector<FaceTexture> chosen{face(7, FaceSide::Right)};
+    chosen.front().method = "mosaic";
+    cicerone::texturing::PlacementCandidate direct, mosaic;
+    direct.method = "direct";
+    direct.misregistration = 0.0123;
+    mosaic.method = "mosaic";
+    mosaic.misregistration = 0.0008;
+    mosaic.departure = 0.011;
+    chosen.front().candidates = {direct, mosaic};
+    panel->setTextures(std::make_shared<std::vector<FaceTexture>>(chosen));
+    const QString why = panel->summary();
+    QVERIFY2(why.contains("right face: mosaic, 1 image (images agree to 0.8 mm, 1.1 cm from their poses; "
+                          "rather than direct: images agree to 12.3 mm, 0.0 cm from their poses)"),
+             qPrintable(why));
+    panel->setTextures(std::make_shared<std::vector<FaceTexture>>(
+        std::vector<FaceTexture>{face(7, FaceSide::Right), face(7, FaceSide::Left), face(8, FaceSide::Left)}));
     // A wall with only a left face shows it, whatever face was chosen before.
     panel->setWall(8);
     QCOMPARE(panel->side(), FaceSide::Left);
