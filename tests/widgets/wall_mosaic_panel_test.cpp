@@ -151,7 +151,7 @@ class WallMosaicPanelTest : public QObject {
     chosen.front().candidates = {direct, mosaic};
     panel->setTextures(std::make_shared<std::vector<FaceTexture>>(chosen));
     const QString why = panel->summary();
-    QVERIFY2(why.contains("right face: mosaic, 1 image (images agree to 0.8 mm, 1.1 cm from their poses; "
+    QVERIFY2(why.contains("right face: mosaic, 1 image(s) (images agree to 0.8 mm, 1.1 cm from their poses; "
                           "rather than direct: images agree to 12.3 mm, 0.0 cm from their poses)"),
              qPrintable(why));
     panel->setTextures(std::make_shared<std::vector<FaceTexture>>(
