@@ -44,7 +44,10 @@ struct MosaicChain {
   int pairs = 0;        ///< pairs that share enough of the face to be registered
   int harris = 0;       ///< registered by Harris + NCC
   int invariant = 0;    ///< by an invariant feature method (ORB, SIFT, AKAZE)
-  int textureless = 0;  ///< too plain to register: those images keep their poses' place
+  int textureless = 0;  ///< too plain to register
+  /// Neighbours too plain to register, aligned by the paper's median rule: the median over the
+  /// registered neighbours of measured / predicted translation, times their own prediction.
+  int median_rule = 0;
   int failed = 0;       ///< textured, but no method trusted
 };
 

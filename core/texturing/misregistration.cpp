@@ -28,6 +28,7 @@ double median(std::vector<double> v) {
 PlacementCandidate measureMisregistration(const modeling::FloorPlan& plan, const WallFace& face,
                                           const std::vector<FaceView>& views,
                                           const std::vector<ViewCorrection>& corrections,
+                                          const std::vector<Eigen::Vector2d>& offsets,
                                           const std::vector<PosedFrame>& frames, const TexturingOptions& options,
                                           const std::vector<double>& feature_residuals,
                                           const std::vector<CornerLine>& corners) {
@@ -58,19 +59,23 @@ PlacementCandidate measureMisregistration(const modeling::FloorPlan& plan, const
       }
     }
   }
-  std::vector<double> offsets;
-  for (const auto& c : corners) offsets.push_back(std::abs(c.u - (c.end == 0 ? 0.0 : face.length)));
+  std::vector<double> corner_offsets;
+  for (const auto& c : corners) corner_offsets.push_back(std::abs(c.u - (c.end == 0 ? 0.0 : face.length)));
   out.overlap_tiles = int(residuals.size());
   out.overlap_residual = median(residuals);
   out.feature_points = int(feature_residuals.size());
   out.feature_residual = median(feature_residuals);
-  out.corner_count = int(offsets.size());
-  out.corner_residual = median(offsets);
+  out.corner_count = int(corner_offsets.size());
+  out.corner_residual = median(corner_offsets);
   double sum = 0.0;
   int parts = 0;
   for (const double part : {out.overlap_residual, out.feature_residual, out.corner_residual})
     if (std::isfinite(part)) sum += part * part, ++parts;
   out.misregistration = parts > 0 ? std::sqrt(sum) : std::numeric_limits<double>::quiet_NaN();
+  double moved = 0.0;
+  for (const auto& o : offsets) moved += o.squaredNorm();
+  out.departure = std::sqrt(moved / double(std::max<size_t>(1, offsets.size())));
+  out.score = std::hypot(out.misregistration / options.choice_image_sigma, out.departure / options.choice_pose_sigma);
   return out;
 }
 

@@ -18,10 +18,13 @@ namespace cicerone::texturing {
 /// counts as 3 cm), the features' disagreement with the placement (`feature_residuals`, m,
 /// from mosaic_alignment.h's featureResiduals; empty when the images were not registered) and
 /// the offset of the corner lines `corners` (found with the views so placed) from the plan's
-/// ends. Fills every field of the candidate but its method.
+/// ends; and the departure from the poses of the views' `offsets` (their content's motion at
+/// each view's centre), and the score the choice minimises. Fills every field of the candidate
+/// but its method.
 PlacementCandidate measureMisregistration(const modeling::FloorPlan& plan, const WallFace& face,
                                           const std::vector<FaceView>& views,
                                           const std::vector<ViewCorrection>& corrections,
+                                          const std::vector<Eigen::Vector2d>& offsets,
                                           const std::vector<PosedFrame>& frames, const TexturingOptions& options,
                                           const std::vector<double>& feature_residuals,
                                           const std::vector<CornerLine>& corners);

@@ -23,6 +23,8 @@ constexpr double kMinSigmaPx = 0.5;   // a registered pair's error, at least (px
 constexpr double kPointsPerHomography = 4.0;
 constexpr double kReject = 0.006;  // m: a sample this far from the others' solution is an outlier
 constexpr int kRounds = 2;         // solves, each linearised where the last one put the views
+constexpr double kMinPredictedShiftPx = 5.0;  // a pair that hardly moves says nothing of the travel
+constexpr double kMedianRuleSigmaPx = 2.0;    // a plain pair aligned by the median rule
 
 std::optional<Eigen::Vector2d> project(const Eigen::Matrix3d& H, const Eigen::Vector2d& p) {
   const Eigen::Vector3d h = H * p.homogeneous();
@@ -120,6 +122,29 @@ void pairMeasurements(const RegisteredPair& p, const std::vector<FaceView>& move
   }
 }
 
+
+/// Paper §4.2's rule for textureless walls: a plain pair's translation is the median, over the
+/// registered neighbours, of the measured translation per predicted one (the robot's travel as
+/// the poses know it, turns included), times its own prediction. Fewer than three registered
+/// neighbours: nothing to take a median of, and the plain images keep their poses' place.
+void alignPlainPairsByMedian(const std::vector<std::tuple<int, int, Eigen::Vector2d>>& plain,
+                             const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& measured_predicted,
+                             FaceRegistration& out) {
+  std::vector<double> ratios;
+  for (const auto& [measured, predicted] : measured_predicted)
+    if (std::abs(predicted.x()) > kMinPredictedShiftPx) ratios.push_back(measured.x() / predicted.x());
+  if (ratios.size() < 3) return;
+  const auto mid = ratios.begin() + std::ptrdiff_t(ratios.size() / 2);
+  std::nth_element(ratios.begin(), mid, ratios.end());
+  const double ratio = *mid;
+  for (const auto& [a, b, predicted] : plain) {
+    Eigen::Matrix3d H = Eigen::Matrix3d::Identity();
+    H.block<2, 1>(0, 2) = ratio * predicted;
+    out.pairs.push_back({a, b, H, kMedianRuleSigmaPx});
+    ++out.chain.median_rule;
+  }
+}
+
 }  // namespace
 
 FaceRegistration registerFaceImages(const WallFace& face, const std::vector<FaceView>& views,
@@ -128,6 +153,8 @@ FaceRegistration registerFaceImages(const WallFace& face, const std::vector<Face
   if (views.size() < 2) return out;
   std::vector<imaging::GrayImage> images;
   for (const FaceView& v : views) images.push_back(imaging::grayFromRgb(*frames[size_t(v.frame)].frame.image));
+  std::vector<std::tuple<int, int, Eigen::Vector2d>> plain;  // neighbours too plain to register
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> measured_predicted;  // registered neighbours
   // Neighbours with every method; longer baselines with Harris + NCC only (the invariant
   // methods cost ten times as much, and a pair they alone register adds little to a chain that
   // its neighbours already hold).
@@ -144,16 +171,21 @@ FaceRegistration registerFaceImages(const WallFace& face, const std::vector<Face
     if (!result) continue;  // an empty image: nothing to register
     for (size_t r = 0; r < pairs.size(); ++r) {
       const imaging::SequencePair& pair = (*result)[r];
+      const bool registered =
+          pair.source == imaging::PairSource::kHarrisNcc || pair.source == imaging::PairSource::kFallback;
       ++out.chain.pairs;
-      switch (pair.source) {
-        case imaging::PairSource::kHarrisNcc: ++out.chain.harris; break;
-        case imaging::PairSource::kFallback: ++out.chain.invariant; break;
-        default: ++(pair.textureless ? out.chain.textureless : out.chain.failed); break;
-      }
-      if (pair.source == imaging::PairSource::kHarrisNcc || pair.source == imaging::PairSource::kFallback)
+      if (pair.source == imaging::PairSource::kHarrisNcc) ++out.chain.harris;
+      else if (pair.source == imaging::PairSource::kFallback) ++out.chain.invariant;
+      else ++(pair.textureless ? out.chain.textureless : out.chain.failed);
+      if (registered) {
         out.pairs.push_back({pairs[r].first, pairs[r].second, pair.registration.H, pair.registration.rmsError});
+        if (neighbours) measured_predicted.emplace_back(pair.registration.translation, *requests[r].prior);
+      } else if (neighbours && pair.textureless) {
+        plain.emplace_back(pairs[r].first, pairs[r].second, *requests[r].prior);
+      }
     }
   }
+  alignPlainPairsByMedian(plain, measured_predicted, out);
   return out;
 }
 

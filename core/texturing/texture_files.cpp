@@ -99,6 +99,7 @@ Status writeTextureSet(const std::string& dir, const std::vector<FaceTexture>& f
                                                   {"harris", f.mosaic.harris},
                                                   {"invariant", f.mosaic.invariant},
                                                   {"textureless", f.mosaic.textureless},
+                                                  {"median_rule", f.mosaic.median_rule},
                                                   {"failed", f.mosaic.failed}}},
                                 {"width", f.width()},
                                 {"height", f.height()},

@@ -236,7 +236,7 @@ std::optional<FaceTexture> textureWallFace(const modeling::FloorPlan& plan, int 
   if (views.empty()) return std::nullopt;
   FaceTexture out;
   LinesOfFrame lines_of;  // each image's vertical lines, for every corner search
-  // The ways of placing the images; the face keeps the one whose images agree best.
+  // The ways of placing the images; the face keeps the one with the best score.
   struct Candidate {
     std::string method;
     std::vector<ViewCorrection> corrections;
@@ -276,15 +276,10 @@ std::optional<FaceTexture> textureWallFace(const modeling::FloorPlan& plan, int 
     double best = std::numeric_limits<double>::infinity();
     for (size_t c = 0; c < candidates.size(); ++c) {
       const auto placed = placedBy(candidates[c]);
-      PlacementCandidate score =
-          measureMisregistration(plan, face, views, candidates[c].corrections, frames, options,
-                                 featureResiduals(face, placed, options, registration), cornersOf(placed).lines);
+      PlacementCandidate score = measureMisregistration(
+          plan, face, views, candidates[c].corrections, candidates[c].offsets, frames, options,
+          featureResiduals(face, placed, options, registration), cornersOf(placed).lines);
       score.method = candidates[c].method;
-      double moved = 0.0;
-      for (const auto& o : candidates[c].offsets) moved += o.squaredNorm();
-      score.departure = std::sqrt(moved / double(std::max<size_t>(1, candidates[c].offsets.size())));
-      score.score = std::hypot(score.misregistration / options.choice_image_sigma,
-                               score.departure / options.choice_pose_sigma);
       if (score.score < best) best = score.score, chosen = c;
       out.candidates.push_back(std::move(score));
     }

@@ -404,8 +404,8 @@ void run(const std::string& name, const std::string& pose_source, const std::str
       for (const auto& c : f.candidates)
         std::printf("  %s %.1f mm %.1f cm %.2f", c.method.c_str(), 1e3 * c.misregistration, 1e2 * c.departure, c.score);
       if (f.mosaic.pairs > 0)
-        std::printf("  chain %d: harris %d, invariant %d, textureless %d, failed %d", f.mosaic.pairs, f.mosaic.harris,
-                    f.mosaic.invariant, f.mosaic.textureless, f.mosaic.failed);
+        std::printf("  chain %d: harris %d, invariant %d, textureless %d (median rule %d), failed %d", f.mosaic.pairs,
+                    f.mosaic.harris, f.mosaic.invariant, f.mosaic.textureless, f.mosaic.median_rule, f.mosaic.failed);
       std::printf("\n");
     }
     const auto face_relative = relativeToFace(face_placement);

@@ -102,6 +102,38 @@ TEST(MosaicAlignment, TexturelessWallKeepsThePoses) {
   EXPECT_TRUE(f.candidates.empty()) << "nothing to choose from";
 }
 
+// Paper §4.2's rule for textureless walls. The odometry's travel is 3 % long (the poses say
+// 0.412 m per step, the robot made 0.40), and the wall is plain beyond 3 m: the plain images'
+// pairs cannot be registered, so each takes the median measured/predicted translation of the
+// registered ones times its own prediction. The chain then shortens every step by 12 mm, on
+// the plain stretch as on the textured one; without the rule the plain images would keep their
+// poses.
+TEST(MosaicAlignment, TexturelessPairsFollowTheMedianRule) {
+  const auto half_plain = [](double s, double z) { return s < 3.0 ? valueNoise(s, z) : 150.0 + 2.0 * z; };
+  const std::vector<PatternedWall> walls = {{wall(4, {0.0, 0.0}, {9.0, 0.0}, kWallHeight), half_plain}};
+  std::vector<PosedFrame> frames;
+  for (int k = 0; k < 10; ++k) {
+    PosedFrame f = render(walls, {1.5 + 0.40 * k, -1.5, kPi});
+    f.T_map_base = geometry::Pose2(1.5 + 0.412 * k, -1.5, kPi);
+    frames.push_back(std::move(f));
+  }
+  TexturingOptions o = mosaicOnly();
+  o.find_corner_lines = false;  // the wall's own ends are out of sight; nothing else to anchor
+  const auto face = textureFace(planOf(walls), 4, FaceSide::Right, frames, o);
+  ASSERT_TRUE(face);
+  ASSERT_EQ(face->method, "mosaic");
+  EXPECT_GE(face->mosaic.textureless, 2);
+  EXPECT_EQ(face->mosaic.median_rule, face->mosaic.textureless) << "every plain neighbour pair";
+  // A pose 0.012 k too far along +x: the correction is -0.012 k, up to a common shift.
+  const auto offset_of = [&](int frame) {
+    for (size_t i = 0; i < face->frames.size(); ++i)
+      if (face->frames[i] == frame) return face->offset_u[i];
+    return std::nan("");
+  };
+  const double common = offset_of(0);
+  for (int k = 1; k < 10; ++k) EXPECT_NEAR(offset_of(k) - common, -0.012 * k, 0.003) << "image " << k;
+}
+
 // All three ways tried (the default): each is listed with its measurement, the face keeps the
 // smallest, and its blend is as good as the true poses' blend.
 TEST(PlacementChoice, KeepsTheCandidateWithTheSmallestMisregistration) {
