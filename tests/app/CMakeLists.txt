@@ -9,9 +9,10 @@ target_compile_definitions(cicerone_app_tests PRIVATE
 add_dependencies(cicerone_app_tests release_translations)
 add_test(NAME app.main_window
   COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:cicerone_app_tests>)
+# About 190 s on the 2-core machine since each wall face is textured every way (session 14).
 set_tests_properties(app.main_window PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config"
-  TIMEOUT 300)
+  TIMEOUT 500)
 
 # The window's chrome: the emergency stop in sight at any width and after any saved layout,
 # and the Italian interface.
