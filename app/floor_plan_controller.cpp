@@ -166,6 +166,9 @@ void FloorPlanController::onFinished(const modeling::FloorPlan& plan,
                                       .arg(kept)
                                       .arg(int(edits_.size() - skipped.size()))
                                       .arg(edits_.size());
+  // A plan asked of the journal but made from the live map says why, or the reason is lost.
+  if (!job_->fallbackReason().isEmpty())
+    message += QLatin1Char(' ') + tr("From the live map: %1.").arg(job_->fallbackReason());
   v_.status->showMessage(message, 10000);
   emit extractionFinished(int(plan_.walls.size()));
 }

@@ -24,8 +24,9 @@ bool FloorPlanJob::start(pipeline::SnapshotPtr snapshot, modeling::ExtractionOpt
   if (thread_.joinable()) thread_.join();  // the last run has signalled its end already
   cancel_ = false;
   running_ = true;
+  fallback_reason_.clear();
   if (journal.isEmpty())
-    thread_ = std::thread(&FloorPlanJob::run, this, std::move(snapshot), options, cast);
+    thread_ = std::thread(&FloorPlanJob::run, this, std::move(snapshot), options, cast, QString());
   else
     thread_ = std::thread(&FloorPlanJob::runOnJournal, this, journal.toStdString(), std::move(snapshot), options);
   return true;
@@ -39,7 +40,7 @@ void FloorPlanJob::report(int percent, const QString& stage) {
 }
 
 void FloorPlanJob::run(pipeline::SnapshotPtr snapshot, modeling::ExtractionOptions options,
-                       modeling::LiveScanOptions cast) {
+                       modeling::LiveScanOptions cast, QString fallback) {
   // The curator waits for this, but the safety loop and the sensors come first.
   threads::setCurrentThreadRole(threads::Role::Mapping, "floorplan");
   report(0, tr("Reading the SLAM map"));
@@ -60,7 +61,8 @@ void FloorPlanJob::run(pipeline::SnapshotPtr snapshot, modeling::ExtractionOptio
   auto plan = modeling::extractFloorPlan(scans, &grid, options, &result_report);
   modeling::removeWallsOnLongerWalls(plan);
   if (cancel_) return deliverFromWorker(this, running_, [this] { emit cancelled(); });
-  deliverFromWorker(this, running_, [this, plan = std::move(plan), result_report] {
+  deliverFromWorker(this, running_, [this, plan = std::move(plan), result_report, fallback] {
+    fallback_reason_ = fallback;
     emit progress(100, tr("Done"));
     emit finished(plan, result_report, {});
   });
@@ -74,9 +76,9 @@ void FloorPlanJob::runOnJournal(std::string journal, pipeline::SnapshotPtr snaps
   auto messages = store ? (*store)->readAllMessages() : Result<std::vector<sensors::Message>>(store.error());
   if (!messages) {
     // The live map still gives a plan; the progress line names why it is the less accurate one.
-    const QString why = QString::fromStdString(messages.error().message);
-    report(0, tr("Journal unreadable (%1): extracting from the live map").arg(why));
-    return run(std::move(snapshot), options, {});
+    const QString why = tr("the journal is unreadable (%1)").arg(QString::fromStdString(messages.error().message));
+    report(0, tr("Extracting from the live map: %1").arg(why));
+    return run(std::move(snapshot), options, {}, why);
   }
   if (cancel_) return deliverFromWorker(this, running_, [this] { emit cancelled(); });
   report(5, tr("Re-optimising the map"));
@@ -88,8 +90,9 @@ void FloorPlanJob::runOnJournal(std::string journal, pipeline::SnapshotPtr snaps
   if (offline.cancelled || cancel_) return deliverFromWorker(this, running_, [this] { emit cancelled(); });
   // Without a live trajectory to fit (none yet), the plan would be in another frame: dropped.
   if (!offline.frame) {
-    report(0, tr("The live map has no trajectory to fit: extracting from the live map"));
-    return run(std::move(snapshot), options, {});
+    const QString why = tr("the live map has no trajectory to fit the re-optimised one to");
+    report(0, tr("Extracting from the live map: %1").arg(why));
+    return run(std::move(snapshot), options, {}, why);
   }
   // Only what the window takes: the SLAM result (its map) is dropped here, on the worker.
   deliverFromWorker(this, running_,

@@ -45,15 +45,22 @@ class FloorPlanJob : public QObject {
                 const std::vector<cicerone::exporting::TrajectoryPose>& trajectory);
   void cancelled();
 
+ public:
+  /// After `finished`: why a plan asked of the journal came from the live map instead (the
+  /// journal could not be read, or the live map had no trajectory to fit); empty otherwise.
+  const QString& fallbackReason() const { return fallback_reason_; }
+
  private:
+  /// `fallback`: why the live map is used although the journal was asked for (empty: it was asked).
   void run(pipeline::SnapshotPtr snapshot, modeling::ExtractionOptions options,
-           modeling::LiveScanOptions cast);
+           modeling::LiveScanOptions cast, QString fallback = {});
   void runOnJournal(std::string journal, pipeline::SnapshotPtr snapshot, modeling::ExtractionOptions options);
   void report(int percent, const QString& stage);
 
   std::thread thread_;
   std::atomic<bool> cancel_{false};
   bool running_ = false;  ///< GUI thread only
+  QString fallback_reason_;  ///< GUI thread only
 };
 
 }  // namespace cicerone::app

@@ -69,6 +69,11 @@
         <translation>%1 muri hanno mantenuto il loro id; %2 delle tue %3 correzioni si applicano.</translation>
     </message>
     <message>
+        <location filename="../app/floor_plan_controller.cpp" line="170"/>
+        <source>From the live map: %1.</source>
+        <translation>Dalla mappa in tempo reale: %1.</translation>
+    </message>
+    <message>
         <location filename="../app/floor_plan_controller.cpp" line="232"/>
         <source>Move a corner of wall %1</source>
         <translation>Sposta un angolo del muro %1</translation>
@@ -134,8 +139,14 @@
     </message>
     <message>
         <location filename="../app/floor_plan_job.cpp" line="77"/>
-        <source>Journal unreadable (%1): extracting from the live map</source>
-        <translation>Giornale illeggibile (%1): estrazione dalla mappa in tempo reale</translation>
+        <source>the journal is unreadable (%1)</source>
+        <translation>il giornale di sessione è illeggibile (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/floor_plan_job.cpp" line="78"/>
+        <location filename="../app/floor_plan_job.cpp" line="92"/>
+        <source>Extracting from the live map: %1</source>
+        <translation>Estrazione dalla mappa in tempo reale: %1</translation>
     </message>
     <message>
         <location filename="../app/floor_plan_job.cpp" line="81"/>
@@ -144,9 +155,9 @@
         <translation>Ri-ottimizzazione della mappa</translation>
     </message>
     <message>
-        <location filename="../app/floor_plan_job.cpp" line="90"/>
-        <source>The live map has no trajectory to fit: extracting from the live map</source>
-        <translation>La mappa in tempo reale non ha una traiettoria da allineare: estrazione dalla mappa in tempo reale</translation>
+        <location filename="../app/floor_plan_job.cpp" line="91"/>
+        <source>the live map has no trajectory to fit the re-optimised one to</source>
+        <translation>la mappa in tempo reale non ha una traiettoria a cui allineare quella ri-ottimizzata</translation>
     </message>
 </context>
 <context>

@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
+#include <QStatusBar>
 #include <QToolButton>
 #include <QtTest>
 
@@ -563,6 +564,15 @@ void MainWindowTest::floorPlanFromTheMenuEditedIn2DFollowedIn3D() {
   QVERIFY(again.wait(30000));
   QVERIFY(plan->plan().findWall(id));
   QVERIFY((plan->plan().findWall(id)->a - moved_a).norm() < 1e-9);
+
+  // A plan asked of a journal that cannot be read comes from the live map, and says why.
+  QSignalSpy fallback(plan, &app::FloorPlanController::extractionFinished);
+  QVERIFY(plan->extract(QStringLiteral("/nonexistent/journal.cicerone")));
+  QVERIFY(fallback.wait(30000));
+  QVERIFY(plan->plan().walls.size() >= 4);
+  const QString said = w.statusBar()->currentMessage();
+  QVERIFY2(said.contains("From the live map: the journal is unreadable (") && said.contains("journal.cicerone"),
+           qPrintable(said));
 }
 
 void MainWindowTest::aRecordedSessionReopensWithItsMapAndUndoHistory() {
