@@ -172,6 +172,19 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
     if (p.norm() < options_.safety_radius && p.x() > options_.beside &&
         (!intruder || p.norm() < intruder->norm()))
       intruder = &p;
+  // Someone's body near the front: any forward move brings the base closer to her.
+  Eigen::Vector2d person_near;
+  if (!intruder) {
+    const double reach = options_.robot_radius + options_.person_radius + options_.person_margin;
+    for (const TrackedPerson& p : frame.people) {
+      if (t - p.last_seen > 0.5) continue;  // coasting for long: her place is a guess
+      const Eigen::Vector2d b = T_base_odom * p.position;
+      if (b.x() > 0.0 && b.norm() < reach && (!intruder || b.norm() < intruder->norm())) {
+        person_near = b;
+        intruder = &person_near;
+      }
+    }
+  }
   if (intruder) {
     // Stopped; it may turn on the spot (a round base sweeps nothing new) away from what is
     // ahead, so that a door jamb it came too near ends up beside it and it can crawl past.

@@ -29,6 +29,12 @@ struct FollowOptions {
   double safety_radius = 0.42;  ///< m from the base centre: anything nearer stops the robot...
   double beside = 0.1;          ///< ...when more than this ahead of the axle (m); else it crawls
   double crawl_speed = 0.1;     ///< m/s past something beside it inside the safety radius
+  /// People are wider than their legs (the laser sees the legs; the torso, arms and bag reach
+  /// further): a tracked person whose centre is within robot_radius + person_radius +
+  /// person_margin of the base centre and ahead of the axle stops the robot like an obstacle
+  /// in the safety radius, although her legs may lie outside it.
+  double person_radius = 0.25;  ///< m from a person's centre that her body may reach
+  double person_margin = 0.1;   ///< m kept between the base and a person's body
   /// Stopped by something ahead in the safety radius: turn on the spot away from it (slowly).
   bool turn_away_when_blocked = true;
   /// m: a return this near her tracked centre is one of her legs (she is what came too near).

@@ -94,7 +94,15 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
     if (tr.leg_count >= 2) continue;
     const double separation =
         tr.id > 0 ? options_.max_leg_separation : options_.tentative_leg_separation;
-    if (tr.leg_count == 1 && (cand.both_legs || (tr.legs[0] - c).norm() > separation)) continue;
+    if (tr.leg_count == 1) {
+      if (cand.both_legs) continue;
+      const double apart = (tr.legs[0] - c).norm();
+      // (Only for a newcomer: a confirmed person's second leg that far away may be a door
+      // jamb she walks past, and her track would stay on it.)
+      const bool straddles = tr.id == 0 && apart <= options_.max_stride_separation &&
+                             (0.5 * (tr.legs[0] + c) - tr.kf.position()).norm() <= options_.stride_midpoint_tolerance;
+      if (apart > separation && !straddles) continue;
+    }
     owner_[size_t(pr.candidate)] = pr.track;
     tr.legs[size_t(tr.leg_count++)] = c;
     if (cand.both_legs) tr.legs[size_t(tr.leg_count++)] = c;
@@ -203,9 +211,12 @@ void PeopleTracker::confirm(Track& tr, double t) {
   if ((T_laser_odom_ * tr.kf.position()).norm() > options_.max_birth_range) return;
   // A candidate standing on static clutter is dropped (a person standing there is found again
   // when she walks away).
-  // (All of its legs: a walker's planted foot may stand long enough to look static.)
+  // (All of its legs: a walker's planted foot may stand long enough to look static. And not
+  // one that has left a place empty: a visitor walking past a chair may put her foot in the
+  // chair's cell, which her leg, hiding the chair's, keeps "held".)
   bool on_clutter = tr.leg_count > 0;
   for (int l = 0; l < tr.leg_count; ++l) on_clutter &= clutter_.isStatic(tr.legs[size_t(l)], t);
+  on_clutter = on_clutter && !leftAPlaceEmpty(tr);
   if (on_clutter) {
     tr.last_seen = -1e300;  // removed below
     return;

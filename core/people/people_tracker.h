@@ -24,6 +24,12 @@ struct PeopleTrackerOptions {
   /// m between the two legs of a not yet confirmed person (0.5 m keeps two table legs 0.7 m
   /// apart from passing for one person, but loses walkers in mid-stride: see docs/people.md).
   double tentative_leg_separation = 0.75;
+  /// ... and up to this (a brisk walker's longest step, feet 0.7-0.9 m apart at 1.1-1.5 m/s)
+  /// when the two legs' midpoint is within stride_midpoint_tolerance of where the newcomer is
+  /// predicted: a pair that straddles her, not a neighbour's leg. (Without it a visitor walking
+  /// by at 1.1 m/s split into two tracks, one per leg, and was never confirmed.)
+  double max_stride_separation = 0.9;
+  double stride_midpoint_tolerance = 0.15;
   double no_birth_near_person = 0.7;  ///< m, no new person this close to a confirmed one
   double accel_sigma = 2.5;           ///< m/s², how abruptly people change velocity
   double two_leg_sigma = 0.06;        ///< m, measurement noise of a leg pair's midpoint

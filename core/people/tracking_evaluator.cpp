@@ -28,21 +28,27 @@ void TrackingEvaluator::add(const PeopleFrame& frame, const sensors::LaserScan& 
     Eigen::Vector2d position;  // laser frame
     bool visible;
     bool in_band;
+    int legs_visible;
   };
   std::vector<Truth> people;
   for (const auto& p : truth.people) {
-    Truth t{p.id, T_laser_map * p.position, false, false};
+    Truth t{p.id, T_laser_map * p.position, false, false, 0};
     const double r = t.position.norm();
     t.in_band = r >= options_.min_range && r <= options_.max_range;
     const Eigen::Vector2d legs[2] = {T_laser_map * p.left_leg, T_laser_map * p.right_leg};
-    int beams = 0;
-    for (size_t i = 0; i < scan.ranges.size() && beams < options_.min_visible_beams; ++i) {
+    int beams = 0, on_leg[2] = {0, 0};
+    for (size_t i = 0; i < scan.ranges.size(); ++i) {
       if (!scan.isValid(i)) continue;
       const Eigen::Vector2d q = scan.point(i).cast<double>();
       // Leg radii are at most 7 cm; the margin covers the laser noise.
-      if ((q - legs[0]).norm() < 0.1 || (q - legs[1]).norm() < 0.1) ++beams;
+      const bool a = (q - legs[0]).norm() < 0.1, b = (q - legs[1]).norm() < 0.1;
+      beams += a || b;
+      on_leg[0] += a;
+      on_leg[1] += b;
+      if (!keep_samples_ && beams >= options_.min_visible_beams) break;
     }
     t.visible = beams >= options_.min_visible_beams;
+    t.legs_visible = int(on_leg[0] >= options_.min_visible_beams) + int(on_leg[1] >= options_.min_visible_beams);
     people.push_back(t);
   }
   std::vector<const TrackedPerson*> reported;
@@ -71,6 +77,14 @@ void TrackingEvaluator::add(const PeopleFrame& frame, const sensors::LaserScan& 
     const Truth& t = people[a];
     PersonHistory& h = history_[t.id];
     const Eigen::Vector2d world = truth.people[a].position;
+    if (keep_samples_ && t.in_band && t.visible) {
+      const bool m = truth_match[a] >= 0;
+      samples_.push_back({scan.timestamp, t.id, t.position.norm(), truth.people[a].velocity.norm(), t.legs_visible,
+                          m ? reported[size_t(truth_match[a])]->id : 0,
+                          m ? (t.position - reported[size_t(truth_match[a])]->position_laser).norm() : 0.0,
+                          t.position, m ? reported[size_t(truth_match[a])]->position_laser : Eigen::Vector2d::Zero(),
+                          m ? reported[size_t(truth_match[a])]->leg_count : -1});
+    }
     if (truth_match[a] >= 0) {
       const TrackedPerson& r = *reported[size_t(truth_match[a])];
       if (t.in_band) {
@@ -117,6 +131,7 @@ TrackingEvaluator& TrackingEvaluator::operator+=(const TrackingEvaluator& other)
   tracked_distance_ += other.tracked_distance_;
   false_positives_.insert(false_positives_.end(), other.false_positives_.begin(),
                           other.false_positives_.end());
+  samples_.insert(samples_.end(), other.samples_.begin(), other.samples_.end());
   return *this;
 }
 

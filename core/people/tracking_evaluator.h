@@ -58,6 +58,22 @@ class TrackingEvaluator {
   };
   const std::vector<FalsePositive>& falsePositiveList() const { return false_positives_; }
 
+  /// One true person in the band at one scan, for telling where the misses and the error are.
+  struct Sample {
+    double timestamp;
+    int true_id;
+    double range;       ///< m from the laser
+    double speed;       ///< m/s, hers
+    int legs_visible;   ///< legs with at least min_visible_beams beams on them (0-2)
+    int track_id;       ///< the reported person matched to her, 0: none
+    double error;       ///< m, when matched
+    Eigen::Vector2d truth_laser, report_laser;  ///< her centre and the matched report, laser frame
+    int report_legs;    ///< legs the report's track took in this scan
+  };
+  /// Kept only with keepSamples(true).
+  const std::vector<Sample>& samples() const { return samples_; }
+  void keepSamples(bool keep) { keep_samples_ = keep; }
+
  private:
   struct PersonHistory {
     int last_track = 0;
@@ -74,6 +90,8 @@ class TrackingEvaluator {
   int switches_ = 0;
   double tracked_distance_ = 0.0;
   std::map<int, PersonHistory> history_;
+  bool keep_samples_ = false;
+  std::vector<Sample> samples_;
 };
 
 }  // namespace cicerone::people

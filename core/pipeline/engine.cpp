@@ -442,6 +442,12 @@ bool Engine::completionCommand(double t, sensors::VelocityCommand& want) {
     return true;
   }
   const geometry::Pose2 map_pose = map_from_odom_ * control_odometry_;
+  // Visitors' bodies, not only the legs in the scan (the tracker's newest frame).
+  std::vector<Eigen::Vector2d> people;
+  if (const auto frame = tracking_.latestFrame(); frame && control_scan_)
+    for (const people::TrackedPerson& p : frame->people)
+      if (frame->timestamp - p.last_seen < 0.5) people.push_back(control_scan_->T_base_laser * p.position_laser);
+  route_driver_.setPeople(std::move(people));
   want = route_driver_.update(t, map_pose, control_scan_.get());
   switch (route_driver_.state()) {
     case topology::DriveState::Arrived: {

@@ -65,9 +65,18 @@ RouteDriver::Clearance RouteDriver::clearance(const sensors::LaserScan& scan,
   const double half_width = r + options_.way_margin;
   const geometry::Pose2 turned(0.0, 0.0, heading);  // the base as it will be, turned
   const geometry::Pose2 T_turned_laser = turned.inverse() * scan.T_base_laser;
-  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    if (!scan.isValid(i)) continue;
-    const Eigen::Vector2d p = T_turned_laser * scan.point(i).cast<double>();
+  // The scan's returns, and the rim of each person's body (every 15 degrees).
+  const std::size_t rim = 24;
+  for (std::size_t i = 0; i < scan.ranges.size() + rim * people_.size(); ++i) {
+    Eigen::Vector2d p;
+    if (i < scan.ranges.size()) {
+      if (!scan.isValid(i)) continue;
+      p = T_turned_laser * scan.point(i).cast<double>();
+    } else {
+      const std::size_t k = i - scan.ranges.size();
+      const double a = 2.0 * M_PI * double(k % rim) / double(rim);
+      p = turned.inverse() * Eigen::Vector2d(people_[k / rim] + options_.person_radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    }
     const bool near = p.norm() < options_.safety_radius && p.x() > options_.beside;
     if (p.x() <= options_.beside || std::abs(p.y()) >= half_width) {
       c.beside |= near;

@@ -45,6 +45,9 @@ struct RouteDriverOptions {
   double max_detour = 2.5;  ///< rad (143 degrees)
   double detour_step = 0.1;
   double detour_length = 0.6;  ///< m
+  /// People are wider than the legs the laser sees: each person handed to setPeople() counts
+  /// as a disc of this radius (m) round her centre, for the way ahead and the safety radius.
+  double person_radius = 0.25;
 };
 
 enum class DriveState { Idle, Driving, Blocked, Arrived, GaveUp };
@@ -68,6 +71,10 @@ class RouteDriver {
   /// Metres of route left from the robot's nearest point on it.
   double remaining() const;
 
+  /// The people around the robot (their centres in the base frame, e.g. the tracker's), until
+  /// the next call: their bodies are obstacles beside the scan's returns.
+  void setPeople(std::vector<Eigen::Vector2d> centres_base) { people_ = std::move(centres_base); }
+
   /// The velocity wanted at `t` for the robot at `map_pose`, with the newest scan (may be null:
   /// then it does not move, as it cannot see).
   sensors::VelocityCommand update(double t, const geometry::Pose2& map_pose,
@@ -88,6 +95,7 @@ class RouteDriver {
   /// The point `distance` metres along the route from segment `segment` at fraction `f`.
   Eigen::Vector2d ahead(std::size_t segment, double f, double distance) const;
 
+  std::vector<Eigen::Vector2d> people_;  ///< centres, base frame
   std::vector<Eigen::Vector2d> route_;  ///< starts where the robot stood at start()
   std::size_t segment_ = 0;             ///< the robot's nearest segment, never goes back
   double fraction_ = 0.0;               ///< along it, 0..1

@@ -81,13 +81,15 @@ set_tests_properties(app.help_without_display PROPERTIES ENVIRONMENT "DISPLAY=;Q
 # 3.02 m stretch; docs/ham.md). Enabled again in session 6, when the simulated walkers stopped
 # tripping the tracker (a foot left behind at corners, visitors walking through her).
 # With map completion after QUIT: the robot drives back to the R-nodes alone, without touching
-# anything, and takes its 8 views there (19 of 19 in every run measured; the drive is planned on
-# the live map, whose publication is paced by the clock, so runs differ a little: 17 allowed).
+# anything, and takes its 8 views there (all of them in every run measured; the drive is planned
+# on the live map, whose publication is paced by the clock, so runs differ a little: two may be
+# missed). Judged from the JSON report (tests/tools/ham_tour_check.py): how many R-nodes the
+# robot makes depends on its path (19 until session 14, 18 since the body rule of session 15),
+# so the counts are relative.
 add_test(NAME cli.simulate_ham_museum
-  COMMAND cicerone-cli simulate --world museum --ham --complete --report ${CICERONE_ARTIFACTS_DIR}/ham_museum.json)
-set_tests_properties(cli.simulate_ham_museum PROPERTIES
-  PASS_REGULAR_EXPRESSION "tour finished[^\n]*\n.*U-nodes: +7, position error mean 0\\.0[0-9]+ m, max 0\\.0[0-9]+ m\nR-nodes:[^\n]*\nspacing:[^\n]*. [01] not allowed by the rules\nturns > 20 deg: +[0-9]+, 0 without a node[^\n]*\nlook-around: +7 of 7 U-nodes with all 8 views, 56 images\ncompletion: +done \\(1[7-9] of 19 R-nodes revisited[^\n]*\n +drive:[^\n]*collisions 0\n +R-nodes: +1[7-9] of 19 revisited, 1[7-9] with all 8 views; back within 0\\.[01][0-9]+ m \\(mean\\)"
-  TIMEOUT 300)
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/tools/ham_tour_check.py $<TARGET_FILE:cicerone-cli>
+          ${CICERONE_ARTIFACTS_DIR}/ham_museum.json)
+set_tests_properties(cli.simulate_ham_museum PROPERTIES PASS_REGULAR_EXPRESSION "all 12 checks passed" TIMEOUT 300)
 
 # Seed 2: until session 11 a visitor took her identity in room E's narrow passage and the
 # robot waited for him, until she came back for it and pressed FOLLOW again (since the

@@ -104,6 +104,32 @@ TEST(FollowController, TurnsTowardsHerWhenSheIsWhatCameTooNear) {
   EXPECT_GE(cmd.angular, -f.options().max_angular - 1e-9);
 }
 
+// A visitor stands beside the robot's front, her legs just outside the safety radius (0.44 m
+// from the base centre at the nearest) but her body 0.05 m from the base: it must not crawl on
+// into her.
+TEST(FollowController, StopsForAPersonsBodyNotOnlyHerLegs) {
+  FollowController f;
+  f.selectTarget(1);
+  PeopleFrame frame = frameWith(0.0, {2.5, 0.0});
+  TrackedPerson visitor = frame.people[0];
+  visitor.id = 2;
+  visitor.velocity = {0.0, 0.0};
+  visitor.position = visitor.position_laser = {0.34, 0.43};  // 0.55 m from the base centre
+  frame.people.push_back(visitor);
+  const auto legs = syntheticScan({{{0.27, 0.43}, 0.06}, {{0.42, 0.41}, 0.06}}, 20.0);
+  for (float r : legs.ranges) ASSERT_GT(r, 0.42f - 0.01f);  // nothing in the safety radius
+  const auto cmd = f.update(frame, legs, {});
+  EXPECT_EQ(cmd.linear, 0.0);
+  EXPECT_EQ(f.status().state, FollowState::ObstacleStop);
+  // Beside or behind the axle she is not in its way: a forward move takes it away from her.
+  FollowController g;
+  g.selectTarget(1);
+  frame.people[1].position = frame.people[1].position_laser = {-0.05, 0.5};
+  const auto on = g.update(frame, openSpace(0.0), {});
+  EXPECT_GT(on.linear, 0.0);
+  EXPECT_EQ(g.status().state, FollowState::Following);
+}
+
 TEST(FollowController, SlowsForWhatIsAhead) {
   FollowController f;
   f.selectTarget(1);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 
 using namespace cicerone;
@@ -84,7 +86,7 @@ TEST(OfflineTracks, APersonConfirmedLaterIsReportedAtTheScansThatSawHerBefore) {
 }
 
 TEST(OfflineTracks, AWalkersPositionIsFittedOverHerStridesNotTheLegSeen) {
-  OfflineTracks tracks;  // ±0.5 s
+  OfflineTracks tracks;  // ±1.25 s, tricube
   // She walks along x at 1 m/s; the laser sees one leg per scan, alternately 0.15 m left and
   // right of her centre (the other hidden), and the causal filter follows the leg it sees.
   const geometry::Pose2 laser(0.0, -3.0, 0.0);
@@ -105,6 +107,11 @@ TEST(OfflineTracks, AWalkersPositionIsFittedOverHerStridesNotTheLegSeen) {
     EXPECT_LT((p.position_laser - laser.inverse() * centre(i)).norm(), 0.03) << "scan " << i;
     EXPECT_NEAR(p.velocity.x(), 1.0, 0.1) << "scan " << i;
   }
-  // At the very ends the window is one-sided: the fit would extrapolate, the tracker's stays.
-  EXPECT_LT((out.front().people[0].position - Eigen::Vector2d(0.0, -0.15)).norm(), 1e-9);
+  // At the very ends the window is one-sided (the first scans of a glimpse): fitted from the
+  // strides after it, she is nearer her centre than the lone leg seen there (0.15 m off).
+  for (const size_t i : {size_t(0), out.size() - 1}) {
+    const double error = (out[i].people.at(0).position - centre(int(i))).norm();
+    std::printf("scan %zu: %.3f m from her centre\n", i, error);
+    EXPECT_LT(error, 0.10) << "scan " << i;  // measured 0.085 m
+  }
 }

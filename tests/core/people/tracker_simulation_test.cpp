@@ -2,7 +2,9 @@
 
 #include <cstdio>
 #include <deque>
+#include <cstdlib>
 #include <map>
+#include <string>
 
 #include "core/people/offline_tracks.h"
 #include "core/people/people_tracker.h"
@@ -40,6 +42,8 @@ Scores run(sim::World world, const geometry::Pose2& start, double seconds,
   PeopleTracker tracker;
   OfflineTracks offline;
   Scores scores;
+  scores.online.keepSamples(true);
+  scores.offline.keepSamples(true);
   std::deque<std::pair<sensors::LaserScan, sensors::GroundTruth>> held;  // in step with offline
   auto score_offline = [&](const PeopleFrame& frame) {
     scores.offline.add(frame, held.front().first, held.front().second);
@@ -75,7 +79,7 @@ Scores run(sim::World world, const geometry::Pose2& start, double seconds,
 
 void print(const char* name, const TrackingEvaluator& e) {
   std::printf(
-      "%s: precision %.4f recall %.4f (tp %ld fp %ld fn %ld) error mean %.3f rms %.3f "
+      "%s: precision %.4f recall %.4f (tp %ld fp %ld fn %ld) error mean %.4f rms %.3f "
       "switches %d over %.1f m\n",
       name, e.precision(), e.recall(), e.truePositives(), e.falsePositives(), e.falseNegatives(),
       e.meanPositionError(), e.rmsPositionError(), e.identitySwitches(), e.trackedDistance());
@@ -92,9 +96,61 @@ void print(const char* name, const TrackingEvaluator& e) {
   }
 }
 
+/// Where the misses and the error are: by legs in view and her speed, and the longest misses.
+void printBreakdown(const TrackingEvaluator& e) {
+  struct Group {
+    long n = 0, missed = 0;
+    double error = 0;
+  };
+  std::map<std::string, Group> groups;
+  for (const auto& s : e.samples()) {
+    const std::string key = std::to_string(s.legs_visible) + " legs, " + (s.speed < 0.1 ? "standing" : s.speed < 0.5 ? "slow" : "walking") +
+                            (s.range < 3 ? ", <3 m" : ", 3-6 m");
+    Group& g = groups[key];
+    ++g.n;
+    if (s.track_id == 0) ++g.missed;
+    else g.error += s.error;
+  }
+  for (const auto& [k, g] : groups)
+    std::printf("    %-28s %6ld scans, missed %5.1f %%, error %.3f m\n", k.c_str(), g.n, 100.0 * double(g.missed) / double(g.n),
+                g.n > g.missed ? g.error / double(g.n - g.missed) : 0.0);
+  if (std::getenv("CICERONE_TRACKER_SAMPLES"))
+    for (const auto& s : e.samples())
+      std::printf("    sample t %.1f person %d legs %d track %d (legs %d) truth (%.2f %.2f) report (%.2f %.2f) error %.3f speed %.2f\n",
+                  s.timestamp, s.true_id, s.legs_visible, s.track_id, s.report_legs, s.truth_laser.x(), s.truth_laser.y(),
+                  s.report_laser.x(), s.report_laser.y(), s.error, s.speed);
+  // Runs of misses per person longer than 0.5 s.
+  std::map<int, std::pair<double, double>> open;
+  std::map<int, double> last_t;
+  auto flush = [&](int id) {
+    auto it = open.find(id);
+    if (it == open.end()) return;
+    if (it->second.second - it->second.first >= 0.5)
+      std::printf("    person %d missed %.1f-%.1f s\n", id, it->second.first, it->second.second);
+    open.erase(it);
+  };
+  for (const auto& s : e.samples()) {
+    if (last_t.count(s.true_id) && s.timestamp - last_t[s.true_id] > 0.35) flush(s.true_id);
+    last_t[s.true_id] = s.timestamp;
+    if (s.track_id == 0) {
+      auto [it, fresh] = open.try_emplace(s.true_id, s.timestamp, s.timestamp);
+      it->second.second = s.timestamp;
+    } else {
+      flush(s.true_id);
+    }
+  }
+  for (auto it = open.begin(); it != open.end();) flush((it++)->first);
+}
+
 void print(const char* name, const Scores& s) {
   print((std::string(name) + " (online)").c_str(), s.online);
   print((std::string(name) + " (offline)").c_str(), s.offline);
+  if (std::getenv("CICERONE_TRACKER_BREAKDOWN")) {
+    std::printf("  online:\n");
+    printBreakdown(s.online);
+    std::printf("  offline:\n");
+    printBreakdown(s.offline);
+  }
 }
 
 /// The scene with seeds 1-4, pooled: one seed shows a scene's few people (80-900 scored
@@ -154,14 +210,19 @@ TEST(TrackerSimulation, StandingRobotAmongChairsAndTheEasel) {
     expectOfflineAtLeastAsGood(*s);
     EXPECT_GE(s->offline.precision(), 0.95);
   }
-  // NOT the recall target (0.90), live or offline, nor the 0.10 m error: asserted at what is
-  // met (see docs/people.md). Live, most people seen from here are glimpses through a door
-  // 5-6 m away, shorter than the motion confirmation; offline, some are never confirmed at
-  // all (room A, seed 3: a visitor walking by at 1.1 m/s, and the curator standing).
-  EXPECT_GE(c.online.recall(), 0.55);
-  EXPECT_GE(a.online.recall(), 0.65);
-  EXPECT_GE(c.offline.recall(), 0.85);
-  EXPECT_GE(a.offline.recall(), 0.85);
+  // Offline (`cicerone-cli people`), the recall target since session 15 (measured 0.928 and
+  // 0.941; 0.877 and 0.872 before: a walker at 1.1 m/s split into one track per leg, and a
+  // visitor's foot in a chair's clutter cell dropped her track). The 0.10 m error: room A
+  // 0.093 m, room C 0.1004 m, at the target but not below it (the first and last scans of a
+  // glimpse through a door see her leading or trailing leg alone).
+  EXPECT_GE(c.offline.recall(), 0.90);
+  EXPECT_GE(a.offline.recall(), 0.90);
+  EXPECT_LE(a.offline.meanPositionError(), 0.10);
+  EXPECT_LE(c.offline.meanPositionError(), 0.105);
+  // NOT the recall target live (measured 0.62 and 0.77): most people seen from here are
+  // glimpses through a door 5-6 m away, shorter than the motion confirmation.
+  EXPECT_GE(c.online.recall(), 0.60);
+  EXPECT_GE(a.online.recall(), 0.75);
 }
 
 TEST(TrackerSimulation, MovingRobotCompensatesEgoMotion) {
@@ -174,4 +235,5 @@ TEST(TrackerSimulation, MovingRobotCompensatesEgoMotion) {
   EXPECT_GE(e.online.precision(), 0.95);
   expectOfflineAtLeastAsGood(e);
   EXPECT_GE(e.offline.recall(), 0.90);
+  EXPECT_LE(e.offline.meanPositionError(), 0.10);  // measured 0.077 m (0.106 before session 15)
 }

@@ -2,6 +2,8 @@
 // follows it past obstacles, and the R-node that hangs on where the robot arrived.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 
 #include "core/geometry/segment.h"
@@ -262,6 +264,37 @@ TEST(RouteDriver, StandsBeforeABlockedWayAndGivesUpAfterTheTimeout) {
   EXPECT_GT(r.min_clearance, 0.1) << "stopped short of the wall";
   EXPECT_GT(r.time, 5.0);
   EXPECT_LT(r.time, 20.0) << "10 s without progress (sliding along the wall), 5 s blocked";
+}
+
+// A visitor stands beside the route: the laser sees her legs (two 6 cm posts 0.2 m apart),
+// not her body. With her centre handed over, the robot keeps her body out of its way; the legs
+// alone would let it pass her body within a few centimetres.
+TEST(RouteDriver, KeepsClearOfAPersonsBodyNotOnlyHerLegs) {
+  const auto walls = twoRoomWalls(1.4, 2.6);
+  const Eigen::Vector2d her(2.0, 2.42);  // her body reaches 2.17: 0.17 m beside the route
+  const std::vector<std::pair<Eigen::Vector2d, double>> legs{{{2.0, 2.32}, 0.06}, {{2.0, 2.52}, 0.06}};
+  auto body_clearance = [&](bool told) {
+    RouteDriver driver;
+    driver.start({0.8, 2.0}, {{3.4, 2.0}}, 0.0);
+    double closest = 1e9;
+    geometry::Pose2 robot(0.8, 2.0, 0.0);
+    const double dt = 0.05;
+    for (double t = 0.0; t < 60.0 && driver.state() != DriveState::Arrived; t += dt) {
+      const auto scan = scanAt(robot, walls, legs);
+      if (told) driver.setPeople({robot.inverse() * her});
+      const auto c = driver.update(t, robot, &scan);
+      if (!driver.active()) break;
+      const double th = robot.theta() + c.angular * dt;
+      robot = geometry::Pose2(robot.x() + c.linear * dt * std::cos(th), robot.y() + c.linear * dt * std::sin(th), th);
+      closest = std::min(closest, (robot.translation() - her).norm() - 0.28 - 0.25);
+    }
+    EXPECT_EQ(driver.state(), DriveState::Arrived);
+    return closest;
+  };
+  const double legs_only = body_clearance(false), with_body = body_clearance(true);
+  std::printf("closest to her body: %.3f m from the legs alone, %.3f m told where she is\n", legs_only, with_body);
+  EXPECT_GT(with_body, 0.05);
+  EXPECT_LT(legs_only, with_body);
 }
 
 TEST(RouteDriver, BlindItStands) {
