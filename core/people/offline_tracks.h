@@ -15,17 +15,17 @@ struct OfflineTracksOptions {
   /// constant speed, weighted by a tricube in time): about a gait cycle either side, so that
   /// the leg seen alone on alternate steps averages out to her centre, and at the first and
   /// last scans of a glimpse the legs seen together outweigh the lone leading or trailing one.
-  /// (±0.5 s unweighted, before: 0.12-0.14 m mean error in rooms A and C against 0.09 now.)
+  /// (±0.5 s unweighted, before: 0.11-0.14 m mean error in rooms A and C against 0.08 now.)
   /// 0: no smoothing.
   double smoothing_half_window = 1.25;
   /// s a fit with measurements on one side of the scan only must span (0: never one-sided).
   double one_sided_min_span = 0.3;
   double two_leg_sigma = 0.06;  ///< m, as the tracker weighs a leg pair's midpoint
-  /// m, and one leg. More than the tracker's 0.16: over a fit's window the same standing leg
-  /// is seen scan after scan while she walks on (a noise correlated in time), and at the edges
-  /// of a glimpse the lone leg is the leading or the trailing one (0.13 against 0.10 m mean
-  /// error in room C with 0.16).
-  double one_leg_sigma = 0.25;
+  /// m, and one leg: the tracker's 0.16 m times √5. Over a fit's window the same standing leg
+  /// is seen for a whole stance (about five scans at 10 Hz) while she walks on, so its error is
+  /// one draw per stance, not per scan; and at the edges of a glimpse the lone leg is the
+  /// leading or the trailing one. (Room C's mean error: 0.100 m with 0.25, 0.083 m with this.)
+  double one_leg_sigma = 0.36;
 };
 
 /// Reading a recorded log offline (`cicerone-cli people`): each scan's frame is held back for

@@ -212,13 +212,13 @@ TEST(TrackerSimulation, StandingRobotAmongChairsAndTheEasel) {
   }
   // Offline (`cicerone-cli people`), the recall target since session 15 (measured 0.928 and
   // 0.941; 0.877 and 0.872 before: a walker at 1.1 m/s split into one track per leg, and a
-  // visitor's foot in a chair's clutter cell dropped her track). The 0.10 m error: room A
-  // 0.093 m, room C 0.1004 m, at the target but not below it (the first and last scans of a
-  // glimpse through a door see her leading or trailing leg alone).
+  // visitor's foot in a chair's clutter cell dropped her track), and the 0.10 m error (room C
+  // 0.083 m, room A 0.083 m; 0.143 and 0.109 m before: at the first and last scans of a glimpse
+  // through a door the laser sees her leading or trailing leg alone).
   EXPECT_GE(c.offline.recall(), 0.90);
   EXPECT_GE(a.offline.recall(), 0.90);
+  EXPECT_LE(c.offline.meanPositionError(), 0.10);
   EXPECT_LE(a.offline.meanPositionError(), 0.10);
-  EXPECT_LE(c.offline.meanPositionError(), 0.105);
   // NOT the recall target live (measured 0.62 and 0.77): most people seen from here are
   // glimpses through a door 5-6 m away, shorter than the motion confirmation.
   EXPECT_GE(c.online.recall(), 0.60);
@@ -235,5 +235,5 @@ TEST(TrackerSimulation, MovingRobotCompensatesEgoMotion) {
   EXPECT_GE(e.online.precision(), 0.95);
   expectOfflineAtLeastAsGood(e);
   EXPECT_GE(e.offline.recall(), 0.90);
-  EXPECT_LE(e.offline.meanPositionError(), 0.10);  // measured 0.077 m (0.106 before session 15)
+  EXPECT_LE(e.offline.meanPositionError(), 0.10);  // measured 0.065 m (0.106 before session 15)
 }
