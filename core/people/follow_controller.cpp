@@ -173,7 +173,7 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
         (!intruder || p.norm() < intruder->norm()))
       intruder = &p;
   // Someone's body near the front: any forward move brings the base closer to her.
-  Eigen::Vector2d person_near;
+  Eigen::Vector2d person_near = Eigen::Vector2d::Zero();
   if (!intruder) {
     const double reach = options_.robot_radius + options_.person_radius + options_.person_margin;
     for (const TrackedPerson& p : frame.people) {

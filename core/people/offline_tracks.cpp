@@ -47,8 +47,7 @@ void OfflineTracks::smooth(std::size_t index) {
     // Weighted least squares of position = a + b·(t - t0) over the window.
     double sw = 0, st = 0, stt = 0;
     Eigen::Vector2d sp = Eigen::Vector2d::Zero(), stp = Eigen::Vector2d::Zero();
-    bool before = false, after = false;
-    double earliest = 0.0, latest = 0.0;
+    double earliest = 0.0, latest = 0.0;  // s from this scan: measurements on both sides?
     // Frames are in time order: only those within the window, outwards from this one.
     std::size_t first = index, last = index;
     while (first > 0 && t0 - held_[first - 1].frame.timestamp <= w) --first;
@@ -61,10 +60,9 @@ void OfflineTracks::smooth(std::size_t index) {
         const double sigma = m.leg_count >= 2 ? options_.two_leg_sigma : options_.one_leg_sigma;
         // Tricube in time (locally weighted regression): the far ends of the window steady the
         // fit at a glimpse's edges without cutting the corners she turns.
-        const double u = 1.0 - std::pow(std::abs(dt) / w, 3.0);
+        const double a = std::abs(dt) / w, u = 1.0 - a * a * a;
         const double wt = u * u * u / (sigma * sigma);
         sw += wt, st += wt * dt, stt += wt * dt * dt, sp += wt * m.centre, stp += wt * dt * m.centre;
-        before |= dt < 0, after |= dt > 0;
         earliest = std::min(earliest, dt), latest = std::max(latest, dt);
       }
     }
@@ -73,7 +71,7 @@ void OfflineTracks::smooth(std::size_t index) {
     // At the first or last scans of a glimpse (she comes into view one leg first, or leaves it
     // behind a door frame) the fit is one-sided: kept when it spans enough of a gait cycle for
     // the legs seen later (or before) to outweigh the lone leg.
-    if (!(before && after) && (options_.one_sided_min_span <= 0.0 || latest - earliest < options_.one_sided_min_span))
+    if (!(earliest < 0.0 && latest > 0.0) && (options_.one_sided_min_span <= 0.0 || latest - earliest < options_.one_sided_min_span))
       continue;
     const Eigen::Vector2d slope = (sw * stp - st * sp) / den;
     p.position = (sp - slope * st) / sw;

@@ -65,29 +65,28 @@ RouteDriver::Clearance RouteDriver::clearance(const sensors::LaserScan& scan,
   const double half_width = r + options_.way_margin;
   const geometry::Pose2 turned(0.0, 0.0, heading);  // the base as it will be, turned
   const geometry::Pose2 T_turned_laser = turned.inverse() * scan.T_base_laser;
-  // The scan's returns, and the rim of each person's body (every 15 degrees).
-  const std::size_t rim = 24;
-  for (std::size_t i = 0; i < scan.ranges.size() + rim * people_.size(); ++i) {
-    Eigen::Vector2d p;
-    if (i < scan.ranges.size()) {
-      if (!scan.isValid(i)) continue;
-      p = T_turned_laser * scan.point(i).cast<double>();
-    } else {
-      const std::size_t k = i - scan.ranges.size();
-      const double a = 2.0 * M_PI * double(k % rim) / double(rim);
-      p = turned.inverse() * Eigen::Vector2d(people_[k / rim] + options_.person_radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
-    }
+  // One obstacle point p, in the frame of the base as it will be, turned.
+  auto consider = [&](const Eigen::Vector2d& p) {
     const bool near = p.norm() < options_.safety_radius && p.x() > options_.beside;
     if (p.x() <= options_.beside || std::abs(p.y()) >= half_width) {
       c.beside |= near;
-      continue;
+      return;
     }
     c.too_near |= near;
     // How far the round base drives straight before it touches p (beside it, in the margin:
     // before it passes it).
     const double front = std::abs(p.y()) < r ? std::sqrt(r * r - p.y() * p.y()) : 0.0;
     c.free_ahead = std::min(c.free_ahead, p.x() - front);
-  }
+  };
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i)
+    if (scan.isValid(i)) consider(T_turned_laser * scan.point(i).cast<double>());
+  // The rim of each person's body, every 15 degrees.
+  const geometry::Pose2 T_turned_base = turned.inverse();
+  for (const Eigen::Vector2d& centre : people_)
+    for (int k = 0; k < 24; ++k) {
+      const double a = 2.0 * M_PI * k / 24.0;
+      consider(T_turned_base * Eigen::Vector2d(centre + options_.person_radius * Eigen::Vector2d(std::cos(a), std::sin(a))));
+    }
   return c;
 }
 

@@ -4,7 +4,7 @@
 Runs `cicerone-cli simulate --world museum --ham --complete --report REPORT` and checks what
 the session must give, whatever path the robot took (how many R-nodes it made depends on it):
 the tour finishes without a collision; 7 U-nodes, each within 0.10 m of where the curator
-stood, each with its 8 views; no spacing stretch outside the rules but at most one, no turn
+stood, each with its 8 views and 8 images; no spacing stretch outside the rules but at most one, no turn
 over 20 degrees without a node; the completion drive ends, touches nothing, and revisits all
 R-nodes but at most two, with their 8 views, back within 0.2 m (mean) of where they were made.
 
@@ -26,8 +26,9 @@ checks = [
     ("no collision while following", r["collisions"] == 0),
     ("7 U-nodes", s["u_nodes"] == 7),
     (f"U-nodes within 0.10 m (max {s['u_max_position_error']:.3f} m)", s["u_max_position_error"] < 0.10),
-    ("every U-node looked around with 8 views",
-     all(n.get("look_around", {}).get("views") == 8 for n in u_nodes)),
+    ("every U-node looked around with 8 views and 8 images",
+     all(n.get("look_around", {}).get("views") == 8 and n.get("look_around", {}).get("images") == 8
+         for n in u_nodes)),
     (f"at most one stretch outside the spacing rules ({s['spacing_violations']})", s["spacing_violations"] <= 1),
     (f"no turn over 20 degrees without a node ({s['turns_missed']})", s["turns_missed"] == 0),
     ("completion done", c.get("phase") == "done"),

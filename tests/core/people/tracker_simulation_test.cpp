@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <deque>
 #include <cstdlib>
+#include <deque>
 #include <map>
 #include <string>
 

@@ -2,9 +2,8 @@
 // follows it past obstacles, and the R-node that hangs on where the robot arrived.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
 #include <cmath>
+#include <cstdio>
 
 #include "core/geometry/segment.h"
 #include "core/topology/completion_planner.h"
