@@ -243,6 +243,13 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
       if (trace) writeTraceRow(trace, *truth, engine.followStatus(), same_time ? frame.get() : nullptr,
                                same_time ? scan.get() : nullptr);
     }
+    if (truth && completing && trace) {
+      // The completion drive: the state column names its phase and the stop under way.
+      const auto c = engine.completionStatus();
+      std::fprintf(trace, "%.2f,%.3f,%.3f,%.4f,0,0,completion %s,%d,0,0,0,-1\n", truth->timestamp,
+                   truth->robot.x(), truth->robot.y(), truth->robot.theta(),
+                   pipeline::completionPhaseName(c.phase), c.stop);
+    }
     session.maybeSave(engine);
     return truth;
   };

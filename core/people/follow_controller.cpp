@@ -234,7 +234,11 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
   // Keep her in the laser's view: when she walks off to the side (a sharp turn of her path
   // while the robot is still on the last stretch), slow down and turn towards her; a person
   // who leaves the 180° view is lost, and finding her again costs far more.
-  if (std::abs(face_error) > options_.keep_in_view) {
+  // Only, though, with nothing between them: with a jamb in between (she went through a door
+  // and turned behind it) turning towards her takes the robot off the way round it, and into
+  // the jamb (the museum's survey tour, room E's door: it turned to her and away again for
+  // ever). The jamb hides her soon anyway; her trail round it brings her back into view.
+  if (std::abs(face_error) > options_.keep_in_view && wayIsFree(her, her)) {
     v *= std::max(0.0, std::cos(face_error));
     err = face_error;
   }

@@ -151,9 +151,15 @@ sensors::VelocityCommand RouteDriver::update(double t, const geometry::Pose2& ma
   double error = wanted;
   bool found = free(wanted);
   if (found) detour_side_ = 0;
-  // A detour keeps to the side it took (no dithering in front of a post).
+  // A detour keeps to the side it took (no dithering in front of a post). Off a way the laser
+  // does not see, it may not lead backwards from it: in the museum's door between rooms A and
+  // B, with the way behind the robot, a free heading 143 degrees off it took it into room A
+  // along the wall (the route's nearest point sliding along beside it, behind the wall) and
+  // into a corner. Beside a post the way on lies well off the route's direction, but not
+  // behind it.
   const double first = detour_side_ < 0 ? -1.0 : 1.0;
-  for (double d = options_.detour_step; !found && d <= options_.max_detour + 1e-9;
+  const double widest = std::abs(wanted) > visible ? M_PI / 2 : options_.max_detour;
+  for (double d = options_.detour_step; !found && d <= widest + 1e-9;
        d += options_.detour_step)
     for (double sign : {first, -first})
       if (!found && free(wanted + sign * d)) {
@@ -162,8 +168,8 @@ sensors::VelocityCommand RouteDriver::update(double t, const geometry::Pose2& ma
         found = true;
       }
   if (!found && std::abs(wanted) > visible) {
-    // The way lies outside the laser's view and nothing seen is free: turn on the spot until
-    // it can see the way (turning sweeps no new ground).
+    // The way lies outside the laser's view and nothing seen near it is free: turn on the
+    // spot until it can see the way (turning sweeps no new ground).
     blocked_since_ = -1.0;
     state_ = DriveState::Driving;
     want.angular = wanted > 0 ? options_.max_angular : -options_.max_angular;

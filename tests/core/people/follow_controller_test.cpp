@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "core/people/follow_controller.h"
 #include "people_test_util.h"
 
@@ -305,6 +307,52 @@ sensors::LaserScan castScan(const geometry::Pose2& pose, const std::vector<Segme
   return s;
 }
 
+/// A closed loop on a flat plan: she walks `path` at 0.8 m/s, waiting while the robot is more
+/// than 2.3 m behind (the simulator's curator); the base follows each command for 0.1 s.
+struct DoorRun {
+  geometry::Pose2 robot;
+  Eigen::Vector2d her;
+  double min_clearance = 1e9;  ///< m between the footprint and the walls, over the run
+  bool through = false;        ///< `arrived` held before the time ran out
+};
+
+DoorRun followThroughDoor(const std::vector<Segment>& walls, const std::vector<Eigen::Vector2d>& path,
+                          geometry::Pose2 robot,
+                          const std::function<bool(const DoorRun&)>& arrived,
+                          const std::function<bool(const DoorRun&, size_t leg)>& glitch = {}) {
+  FollowController f;
+  f.selectTarget(1);
+  DoorRun run{robot, path[0]};
+  size_t leg = 1;
+  for (int k = 0; k < 600 && !run.through; ++k) {
+    const double t = 0.1 * k;
+    const bool lagging = (run.robot.translation() - run.her).norm() > 2.3;
+    if (!lagging && leg < path.size()) {
+      const Eigen::Vector2d to = path[leg] - run.her;
+      if (to.norm() <= 0.08)
+        run.her = path[leg++];
+      else
+        run.her += 0.08 * to.normalized();
+    }
+    const bool blind = glitch && glitch(run, leg == path.size());
+    const auto scan = castScan(run.robot, blind ? std::vector<Segment>{} : walls, run.her, t);
+    const auto cmd = f.update(frameWith(t, run.her), scan, run.robot);
+    EXPECT_GE(cmd.linear, 0.0);  // never backwards
+    EXPECT_LE(cmd.linear, f.options().max_linear + 1e-9);
+    EXPECT_LE(std::abs(cmd.angular), f.options().max_angular + 1e-9);
+    const double th = run.robot.theta() + 0.5 * 0.1 * cmd.angular;
+    run.robot = geometry::Pose2(run.robot.x() + 0.1 * cmd.linear * std::cos(th),
+                                run.robot.y() + 0.1 * cmd.linear * std::sin(th),
+                                run.robot.theta() + 0.1 * cmd.angular);
+    for (const Segment& w : walls)
+      run.min_clearance =
+          std::min(run.min_clearance,
+                   distanceToSegment(run.robot.translation(), w) - f.options().robot_radius);
+    run.through = arrived(run);
+  }
+  return run;
+}
+
 }  // namespace
 
 // The museum's deadlock (main tour, seeds 2–5): she walked through a door and turned behind
@@ -315,45 +363,36 @@ TEST(FollowController, GetsRoundADoorJambToACuratorWaitingBehindIt) {
   // A wall at x = 1.5 with a 1.2 m door (y from −0.6 to 0.6); the robot starts at the origin.
   const std::vector<Segment> walls = {
       {{1.5, 0.6}, {1.5, 6.0}}, {{1.5, -6.0}, {1.5, -0.6}}, {{6.0, -6.0}, {6.0, 6.0}}};
-  const std::vector<Eigen::Vector2d> path = {{0.9, 0.0}, {2.1, 0.0}, {2.2, 2.0}};
-  FollowController f;
-  f.selectTarget(1);
-  geometry::Pose2 robot;
-  Eigen::Vector2d her = path[0];
-  size_t leg = 1;
-  double min_clearance = 1e9;
-  bool glitched = false, through = false;
-  for (int k = 0; k < 600 && !through; ++k) {
-    const double t = 0.1 * k;
-    // She walks at 0.8 m/s, waiting while the robot is more than 2.3 m behind (the simulator).
-    const bool lagging = (robot.translation() - her).norm() > 2.3;
-    if (!lagging && leg < path.size()) {
-      const Eigen::Vector2d to = path[leg] - her;
-      if (to.norm() <= 0.08)
-        her = path[leg++];
-      else
-        her += 0.08 * to.normalized();
-    }
-    // One scan that sees neither wall nor jamb while the robot approaches the door.
-    const bool glitch = !glitched && leg == path.size() && robot.x() > 0.6;
-    glitched |= glitch;
-    const auto scan = glitch ? castScan(robot, {}, her, t) : castScan(robot, walls, her, t);
-    const auto cmd = f.update(frameWith(t, her), scan, robot);
-    ASSERT_GE(cmd.linear, 0.0);  // never backwards
-    ASSERT_LE(cmd.linear, f.options().max_linear + 1e-9);
-    ASSERT_LE(std::abs(cmd.angular), f.options().max_angular + 1e-9);
-    // The base follows the command for 0.1 s.
-    const double th = robot.theta() + 0.5 * 0.1 * cmd.angular;
-    robot = geometry::Pose2(robot.x() + 0.1 * cmd.linear * std::cos(th),
-                            robot.y() + 0.1 * cmd.linear * std::sin(th),
-                            robot.theta() + 0.1 * cmd.angular);
-    for (const Segment& w : walls)
-      min_clearance = std::min(
-          min_clearance, distanceToSegment(robot.translation(), w) - f.options().robot_radius);
-    through = robot.x() > 1.8 && (robot.translation() - her).norm() < 2.0;
-  }
+  bool glitched = false;
+  // One scan that sees neither wall nor jamb while the robot approaches the door.
+  const auto run = followThroughDoor(
+      walls, {{0.9, 0.0}, {2.1, 0.0}, {2.2, 2.0}}, {},
+      [](const DoorRun& r) { return r.robot.x() > 1.8 && (r.robot.translation() - r.her).norm() < 2.0; },
+      [&](const DoorRun& r, bool last_leg) {
+        const bool now = !glitched && last_leg && r.robot.x() > 0.6;
+        glitched |= now;
+        return now;
+      });
   EXPECT_TRUE(glitched);
-  EXPECT_TRUE(through) << "stuck at " << robot.x() << ", " << robot.y() << " heading "
-                       << robot.theta() << ", she is at " << her.x() << ", " << her.y();
-  EXPECT_GT(min_clearance, 0.05);  // never touched the jamb
+  EXPECT_TRUE(run.through) << "stuck at " << run.robot.x() << ", " << run.robot.y() << " heading "
+                           << run.robot.theta() << ", she is at " << run.her.x() << ", " << run.her.y();
+  EXPECT_GT(run.min_clearance, 0.05);  // never touched the jamb
+}
+
+// The museum's survey tour (session 16): the robot came at room E's door from the side, cut
+// the corner and stood with the east jamb beside its front, while she waited in the corridor
+// beyond, 1.8 m away and 40–70° to its left. Keeping her in view turned it towards her, which
+// swung the jamb in front of it (stop); the stop turned it away again, and back, for ever. A
+// turn towards her that would swing something in the safety radius ahead is not made.
+TEST(FollowController, DoesNotTurnIntoAJambToKeepHerInView) {
+  // Room above y = 0, corridor below it (2 m wide); the door from x = −0.6 to 0.6.
+  const std::vector<Segment> walls = {
+      {{-6.0, 0.0}, {-0.6, 0.0}}, {{0.6, 0.0}, {6.0, 0.0}}, {{-6.0, -2.0}, {6.0, -2.0}}};
+  // She walks west along the room, through the door, and east along the corridor.
+  const auto run = followThroughDoor(
+      walls, {{2.6, 0.9}, {0.0, 0.9}, {0.0, -1.0}, {2.0, -1.0}}, geometry::Pose2(4.3, 1.9, -2.6),
+      [](const DoorRun& r) { return r.robot.y() < -0.5 && (r.robot.translation() - r.her).norm() < 2.0; });
+  EXPECT_TRUE(run.through) << "stuck at " << run.robot.x() << ", " << run.robot.y() << " heading "
+                           << run.robot.theta() << ", she is at " << run.her.x() << ", " << run.her.y();
+  EXPECT_GT(run.min_clearance, 0.05);
 }

@@ -82,6 +82,7 @@ struct DriveResult {
   DriveState last = DriveState::Idle;
   double time = 0.0;
   Eigen::Vector2d end = Eigen::Vector2d::Zero();
+  double min_x = 1e9;  ///< m, the westmost the base centre came
 };
 
 /// Drives a perfect unicycle with the driver's commands (20 Hz) until it arrives or gives up.
@@ -102,6 +103,7 @@ DriveResult drive(RouteDriver& driver, geometry::Pose2 robot,
     const double th = robot.theta() + c.angular * dt;
     robot = geometry::Pose2(robot.x() + c.linear * dt * std::cos(th),
                             robot.y() + c.linear * dt * std::sin(th), th);
+    r.min_x = std::min(r.min_x, robot.x());
     for (const auto& w : walls)
       r.min_clearance = std::min(r.min_clearance, w.distanceTo(robot.translation()) - radius);
     for (const auto& [c0, rad] : posts)
@@ -124,8 +126,9 @@ TEST(GridRoutePlanner, GoesThroughTheMiddleOfTheDoor) {
     EXPECT_GE(planner.clearance(p), GridRouteOptions{}.min_clearance - 1e-6);
   // Where it crosses x = 4: near the door's middle (y = 2), not at a jamb.
   for (std::size_t k = 1; k < route->size(); ++k)
-    if (((*route)[k - 1].x() - 4.0) * ((*route)[k].x() - 4.0) <= 0.0)
+    if (((*route)[k - 1].x() - 4.0) * ((*route)[k].x() - 4.0) <= 0.0) {
       EXPECT_NEAR((*route)[k].y(), 2.0, 0.1);
+    }
   double length = 0;
   for (std::size_t k = 1; k < route->size(); ++k) length += ((*route)[k] - (*route)[k - 1]).norm();
   EXPECT_LT(length, 1.25 * (std::hypot(3.0, 1.2) + std::hypot(3.0, 1.2)));
@@ -294,6 +297,28 @@ TEST(RouteDriver, KeepsClearOfAPersonsBodyNotOnlyHerLegs) {
   std::printf("closest to her body: %.3f m from the legs alone, %.3f m told where she is\n", legs_only, with_body);
   EXPECT_GT(with_body, 0.05);
   EXPECT_LT(legs_only, with_body);
+}
+
+// The museum's guided tour, seed 1 (session 16): after a look-around in the door between
+// rooms A and B the robot faced back into room A, with the way on behind it, into room B and
+// round the jamb. The widest detour (143 degrees) off that unseen way was free, so it drove
+// off into room A along the wall, the route's nearest point sliding along beside it behind
+// the wall, and stuck in room A's corner. A way behind the robot is turned to first.
+TEST(RouteDriver, TurnsToAWayBehindItBeforeDrivingOff) {
+  const auto walls = twoRoomWalls(1.4, 2.6);
+  // In the door, facing the west room at headings round west; the way on is east, then round
+  // the south jamb into the east room.
+  for (double y : {1.95, 2.05, 2.2})
+    for (double heading = 2.2; heading <= 4.1; heading += 0.1) {
+      RouteDriver driver;
+      const geometry::Pose2 start(4.01, y, heading);
+      driver.start(start.translation(), {{4.3, 2.0}, {4.55, 1.75}, {4.6, 1.3}, {4.8, 1.05}, {5.6, 1.0}}, 0.0);
+      const DriveResult r = drive(driver, start, walls, {});
+      EXPECT_TRUE(r.arrived) << "from y " << y << " heading " << heading << ": "
+                             << driveStateName(r.last) << " at t " << r.time << " at " << r.end.transpose();
+      EXPECT_GT(r.min_x, 3.85) << "from y " << y << " heading " << heading << ": drove into the west room";
+      EXPECT_GT(r.min_clearance, 0.05);
+    }
 }
 
 TEST(RouteDriver, BlindItStands) {
