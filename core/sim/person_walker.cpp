@@ -63,6 +63,17 @@ void PersonWalker::detour(const std::vector<Eigen::Vector2d>& via) {
   }
 }
 
+bool PersonWalker::passCoveredWaypoint(const Eigen::Vector2d& centre, double radius, double near) {
+  if (walk_.waypoints.empty() || finished_ || detour_left_ > 0 || pause_left_ > 0.0) return false;
+  const Waypoint& wp = target();
+  const int n = int(walk_.waypoints.size());
+  const bool last = target_ + 1 >= n && !walk_.loop;
+  if (last || wp.pause > 0.0 || !wp.commands.empty()) return false;
+  if ((wp.position - centre).norm() >= radius || (wp.position - position_).norm() >= near) return false;
+  target_ = target_ + 1 < n ? target_ + 1 : 0;
+  return true;
+}
+
 void PersonWalker::update(double t, double dt, bool blocked) {
   const Eigen::Vector2d before = position_;
   now_ = t;

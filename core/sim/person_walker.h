@@ -38,6 +38,12 @@ class PersonWalker {
   /// Walks via these points before going on to the current waypoint (around the robot).
   void detour(const std::vector<Eigen::Vector2d>& via);
 
+  /// People walk to places, not to points: a waypoint on the way (no pause, nothing said
+  /// there, not the walk's end) that lies within `radius` of `centre` (where the robot stands)
+  /// counts as reached once she is within `near` of it, and she walks on to the next. True
+  /// when it was passed so.
+  bool passCoveredWaypoint(const Eigen::Vector2d& centre, double radius, double near);
+
   bool present() const { return present_; }
   /// Walking a detour (detour()) not yet done.
   bool detouring() const { return detour_left_ > 0; }

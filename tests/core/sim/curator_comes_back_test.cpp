@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "sim_test_util.h"
 
@@ -81,4 +82,29 @@ TEST(CuratorComesBack, FromBehindTheRobotSheWalksRoundItNotThroughIt) {
   EXPECT_GE(r.closest, kTouching - 1e-9);
   ASSERT_GT(r.said_at, 0.0);
   EXPECT_LT((r.where_said - Eigen::Vector2d(0.28 + 0.7, 0.0)).norm(), 0.3) << r.where_said.transpose();
+}
+
+// The museum's guided tour, seed 5 (session 16): the robot stood on a corner of her way, in
+// the mouth of a door; she walked round it to reach that point, found it still covered, and
+// walked round again, for ever. A point of her way that the robot covers is passed by.
+TEST(CuratorComesBack, SheWalksOnPastAPointOfHerWayThatTheRobotCovers) {
+  // Her way turns at (0.2, 0.1), where the robot stands (at the origin), and goes on to +y.
+  World w = handBuiltWorld({straightWall("w", {30, -10}, {30, 10})}, {}, {-2.0, 0.0});
+  Walk tour;
+  tour.name = "round the corner";
+  tour.waypoints = {{{0.2, 0.1}, 0.8, 0.0, {}}, {{0.2, 4.0}, 0.8, 0.0, {}}};
+  w.tours.push_back(tour);
+  Simulator sim(w, exactOptions());
+  double closest = 1e9, arrived = -1.0;
+  while (sim.time() < 60.0 && arrived < 0.0) {
+    runFor(sim, 0.01);
+    const auto truth = sim.groundTruth();
+    const auto& her = *std::find_if(truth.people.begin(), truth.people.end(), [](const auto& p) { return p.is_curator; });
+    closest = std::min(closest, (her.position - truth.robot.translation()).norm());
+    if (sim.tourFinished()) arrived = sim.time();
+  }
+  std::printf("she arrived at %.2f s, %.3f m from the robot at the closest\n", arrived, closest);
+  ASSERT_GT(arrived, 0.0) << "she never got past the robot";
+  EXPECT_LT(arrived, 20.0);  // 6 m at 0.8 m/s, a wait of 1.5 s and a step round it
+  EXPECT_GE(closest, kTouching - 1e-9);
 }
