@@ -1,10 +1,11 @@
 #include "core/sim/simulator.h"
 
 #include <algorithm>
+#include <cmath>
+#include <deque>
 #include <numbers>
 #include <optional>
 #include <utility>
-#include <cmath>
 
 #include "core/common/log.h"
 #include "core/sim/camera_renderer.h"
@@ -58,7 +59,12 @@ struct Person {
   double waiting_for_robot = 0.0;   ///< curator: s waited for a robot that does not come
   bool returning = false;           ///< curator: walking back to stand in front of it
   bool replanning = false;          ///< curator: her way back met the robot; a new one is due
+  /// curator: where she walked, every kBreadcrumb metres (newest last), for her way back.
+  std::deque<Eigen::Vector2d> walked = {};
 };
+
+constexpr double kBreadcrumb = 0.25;       // m between the points of her way kept
+constexpr std::size_t kBreadcrumbs = 200;  // the last 50 m of it
 
 /// m in front of the robot's edge where a curator who comes back for it stands.
 constexpr double kComesBackTo = 0.7;
@@ -320,29 +326,45 @@ struct Simulator::Impl {
     const geometry::Pose2& r = base.pose();
     const Eigen::Vector2d front(std::cos(r.theta()), std::sin(r.theta()));
     const Eigen::Vector2d to = r.translation() + (options.robot.radius + kComesBackTo) * front;
-    // Round the robot, not through it: from beside it she walks an arc about it to its front.
-    std::vector<Eigen::Vector2d> via;
-    const double around = options.robot.radius + p.walker.body().body_radius + 0.25;
-    const Eigen::Vector2d from = p.walker.position() - r.translation();
-    const Eigen::Vector2d way = to - p.walker.position();
-    const double along = std::clamp(-from.dot(way) / std::max(way.squaredNorm(), 1e-9), 0.0, 1.0);
-    if ((from + along * way).norm() < around) {
-      const double a0 = std::atan2(from.y(), from.x());
-      const double turn = geometry::angleDiff(r.theta(), a0);
-      const int n = 1 + int(std::abs(turn) / (std::numbers::pi / 4));
-      for (int k = 0; k <= n; ++k) {
-        const double a = a0 + turn * double(k) / n;
-        via.push_back(r.translation() + around * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    // From `start`: round the robot, not through it (from beside it an arc about it to its
+    // front), only a way she can walk and a place the robot sees; else nothing.
+    auto wayFrom = [&](const Eigen::Vector2d& start) -> std::optional<std::vector<Eigen::Vector2d>> {
+      std::vector<Eigen::Vector2d> via;
+      const double around = options.robot.radius + p.walker.body().body_radius + 0.25;
+      const Eigen::Vector2d from = start - r.translation();
+      const Eigen::Vector2d way = to - start;
+      const double along = std::clamp(-from.dot(way) / std::max(way.squaredNorm(), 1e-9), 0.0, 1.0);
+      if ((from + along * way).norm() < around) {
+        const double a0 = std::atan2(from.y(), from.x());
+        const double turn = geometry::angleDiff(r.theta(), a0);
+        const int n = 1 + int(std::abs(turn) / (std::numbers::pi / 4));
+        for (int k = 0; k <= n; ++k) {
+          const double a = a0 + turn * double(k) / n;
+          via.push_back(r.translation() + around * Eigen::Vector2d(std::cos(a), std::sin(a)));
+        }
+      }
+      via.push_back(to);
+      Eigen::Vector2d at = start;
+      for (const auto& v : via) {
+        if (!walkableWay(at, v, p.walker.body().body_radius)) return std::nullopt;
+        at = v;
+      }
+      if (!inSight(r.translation(), to)) return std::nullopt;
+      return via;
+    };
+    // Straight there; else back the way she came (through the door she went through) to the
+    // first place from which it is, as a curator who lost her robot round a corner does.
+    std::optional<std::vector<Eigen::Vector2d>> found = wayFrom(p.walker.position());
+    std::vector<Eigen::Vector2d> back;
+    for (auto it = p.walked.rbegin(); !found && it != p.walked.rend(); ++it) {
+      back.push_back(*it);
+      if (auto rest = wayFrom(*it)) {
+        found = back;
+        found->insert(found->end(), rest->begin(), rest->end());
       }
     }
-    via.push_back(to);
-    // Only a way she can walk and a place the robot sees; else she waits on and tries again.
-    Eigen::Vector2d at = p.walker.position();
-    for (const auto& v : via) {
-      if (!walkableWay(at, v, p.walker.body().body_radius)) return false;
-      at = v;
-    }
-    if (!inSight(r.translation(), to)) return false;
+    if (!found) return false;
+    const std::vector<Eigen::Vector2d>& via = *found;
     p.walker.detour(via);
     p.returning = true;
     if (!std::exchange(p.replanning, false)) ++comebacks;
@@ -397,6 +419,10 @@ struct Simulator::Impl {
       // (A step is her speed times dt; 1 m/s more covers any speeding up within it.)
       if (!hold && was < touching + (p.walker.velocity().norm() + 1.0) * dt + 0.05) before = p.walker;
       p.walker.update(t_next, dt, hold);
+      if (p.curator && (p.walked.empty() || (p.walker.position() - p.walked.back()).norm() >= kBreadcrumb)) {
+        p.walked.push_back(p.walker.position());
+        if (p.walked.size() > kBreadcrumbs) p.walked.pop_front();
+      }
       if (before && (p.walker.position() - robot).norm() < std::min(touching, was)) {
         p.walker = *before;
         p.walker.update(t_next, dt, true);

@@ -108,3 +108,26 @@ TEST(CuratorComesBack, SheWalksOnPastAPointOfHerWayThatTheRobotCovers) {
   EXPECT_LT(arrived, 20.0);  // 6 m at 0.8 m/s, a wait of 1.5 s and a step round it
   EXPECT_GE(closest, kTouching - 1e-9);
 }
+
+// The museum's guided tour, seed 4 (session 16): she went through a door and round its jamb,
+// and the robot lost her there; her straight way back to its front crossed the wall, so she
+// waited behind it for ever. She walks back the way she came, to where she can go straight.
+TEST(CuratorComesBack, RoundACornerSheWalksBackTheWaySheCame) {
+  // A wall along y = 0 with a door from x = 0.2 to 1.4; the robot in the room above it, beside
+  // the door. She walks through the door and back west under the robot, behind the wall, until
+  // she is 2.3 m from it: out of its sight, and the straight way back crosses the wall.
+  World w = handBuiltWorld({straightWall("west", {-10, 0}, {0.2, 0}), straightWall("east", {1.4, 0}, {10, 0})},
+                           geometry::Pose2(-0.3, 0.6, 0.0), {0.6, 0.6});
+  Walk tour;
+  tour.name = "through the door";
+  tour.waypoints = {{{0.8, 0.6}, 0.8, 0.0, {}}, {{0.8, -0.6}, 0.8, 0.0, {}},
+                    {{-3.0, -0.6}, 0.8, 0.0, {}}, {{-8.0, -0.6}, 0.8, 0.0, {}}};
+  w.tours.push_back(tour);
+  Simulator sim(w, waitingCurator(5.0));
+  const Outcome r = standStill(sim, 60.0);
+  ASSERT_GT(r.said_at, 0.0) << "she never came back";
+  EXPECT_LT(r.said_at, 30.0);
+  // In front of it, 0.7 m from its edge.
+  EXPECT_LT((r.where_said - Eigen::Vector2d(-0.3 + 0.28 + 0.7, 0.6)).norm(), 0.3) << r.where_said.transpose();
+  EXPECT_GE(r.closest, kTouching - 1e-9);
+}
