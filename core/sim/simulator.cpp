@@ -73,6 +73,7 @@ constexpr double kPatienceWithPeople = 2.0;  // s before someone waiting in vain
 constexpr double kStrangersApart = 1.0;      // m: a visitor stops no nearer to someone standing
 
 constexpr double kPatience = 1.5;  // s a person waits for the robot before walking around it
+constexpr double kStandingRobotSeenFrom = 1.4;  // m: she steers round a robot standing in her way
 // m: a curator walks round a door frame when the robot is this close behind her (it follows
 // her trail); farther, she waits in its sight first.
 constexpr double kFollowsRoundCorners = 1.8;
@@ -168,7 +169,9 @@ struct Simulator::Impl {
     return scene.castRay(from, d / n, n, kLegTop * 0.5, false).kind == RayHit::Kind::None;
   }
 
-  bool walkAround(Person& p, const Eigen::Vector2d& robot) {
+  /// `from_afar`: she is still some way off (a robot standing in her way): she steers round it
+  /// on a diagonal, without the step to the side.
+  bool walkAround(Person& p, const Eigen::Vector2d& robot, bool from_afar = false) {
     const Eigen::Vector2d h(std::cos(p.walker.heading()), std::sin(p.walker.heading()));
     const Eigen::Vector2d n(-h.y(), h.x());
     const double body = p.walker.body().body_radius;
@@ -183,11 +186,12 @@ struct Simulator::Impl {
       for (double s : {1.0, -1.0}) {
         const Eigen::Vector2d line = robot + s * side * n;
         const Eigen::Vector2d step = line + before * h, a = line - 0.2 * h, b = line + 0.8 * h;
-        const double room = std::min({scene.clearance(step, 1.0, kLegTop), scene.clearance(a, 1.0, kLegTop),
-                                      scene.clearance(b, 1.0, kLegTop)});
-        if (room > body + 0.08 && room > best) {
+        const double room = std::min({from_afar ? 1.0 : scene.clearance(step, 1.0, kLegTop),
+                                      scene.clearance(a, 1.0, kLegTop), scene.clearance(b, 1.0, kLegTop)});
+        if (room > body + 0.08 && room > best &&
+            (!from_afar || walkableWay(p.walker.position(), a, body))) {
           best = room;
-          via = {step, a, b};
+          via = from_afar ? std::vector<Eigen::Vector2d>{a, b} : std::vector<Eigen::Vector2d>{step, a, b};
         }
       }
       if (!via.empty()) break;
@@ -396,6 +400,16 @@ struct Simulator::Impl {
           // only when her straight way would touch it: walking around it is not blocked
           std::abs(facing.x() * to_robot.y() - facing.y() * to_robot.x()) <
               options.robot.radius + p.walker.body().body_radius + 0.05;
+      // A robot standing in her way is walked round from afar, as people steer round a
+      // pillar; only one that moves is waited for when she comes up to it (it may be about to
+      // clear the way). Not on her way back to its front (comesBackIfForgotten plans that).
+      const bool robot_standing = std::abs(base.linear()) < 0.02 && std::abs(base.angular()) < 0.05;
+      if (robot_standing && !in_its_way && !lagging && !p.returning && p.walker.present() &&
+          !p.walker.detouring() && !p.walker.pausing() && p.walker.velocity().norm() > 0.1 &&
+          to_robot.norm() < kStandingRobotSeenFrom && facing.dot(to_robot) > 0.0 &&
+          std::abs(facing.x() * to_robot.y() - facing.y() * to_robot.x()) <
+              options.robot.radius + p.walker.body().body_radius + 0.05)
+        walkAround(p, robot, true);
       // A curator kept waiting by the robot, behind her or in her way, comes back for it.
       if (p.curator && comesBackIfForgotten(p, lagging || in_its_way, dt)) lagging = in_its_way = false;
       const bool blocked = lagging || in_its_way;

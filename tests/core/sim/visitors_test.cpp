@@ -141,3 +141,29 @@ TEST(Visitors, AVisitorTheRobotBlocksInADoorwayStepsBackOutOfItsWay) {
   }
   EXPECT_LT(longest, 4.0);
 }
+
+// Session 16: people walked up to a robot standing in their way, stood 0.6 m from it for the
+// 1.5 s of patience, and only then went round it; the turn-back tours' curator was nearer than
+// 1 m to the robot for 6.6 s at each turn. A standing robot is steered round from afar, as
+// people steer round a pillar, without stopping; the berth is as wide as the room allows.
+TEST(Visitors, APersonSteersRoundAStandingRobotWithoutStopping) {
+  // A 2 m corridor (y 0-2), the robot standing in its middle; she walks along the middle at it.
+  World w = handBuiltWorld({straightWall("n", {-10, 2}, {30, 2}), straightWall("s", {-10, 0}, {30, 0})},
+                           geometry::Pose2(5.0, 1.0, 3.14159), {1.0, 1.0});
+  Walk tour = line("towards it", {1.0, 1.0}, {10.0, 1.0}, 0.8);
+  w.tours.push_back(tour);
+  Simulator sim(w, exactOptions());
+  double closest = 1e9, stood = 0.0, walked_past = -1.0;
+  for (double t = 0.0; t < 30.0 && walked_past < 0.0; t += 0.05) {
+    runFor(sim, 0.05);
+    const auto truth = sim.groundTruth();
+    const auto& her = truth.people.front();
+    const double d = (her.position - truth.robot.translation()).norm();
+    closest = std::min(closest, d);
+    if (d < 1.5 && her.velocity.norm() < 0.05) stood += 0.05;
+    if (her.position.x() > 6.0) walked_past = t;
+  }
+  ASSERT_GT(walked_past, 0.0) << "she never got past the robot";
+  EXPECT_LT(stood, 0.2) << "she stood in front of it";
+  EXPECT_GT(closest, 0.28 + 0.2 + 0.12) << "the berth is wider than touching";
+}
