@@ -393,22 +393,21 @@ struct Simulator::Impl {
                      (to_robot.norm() > options.curator_waits_beyond ||
                       (to_robot.norm() > kFollowsRoundCorners &&
                        !inSight(robot, p.walker.position() + 0.4 * facing)));
-      bool in_its_way =
-          p.walker.present() &&
-          to_robot.norm() < options.robot.radius + p.walker.body().body_radius + kPersonMargin &&
-          facing.dot(to_robot) > 0.0 &&
-          // only when her straight way would touch it: walking around it is not blocked
+      // The robot is ahead of her and her straight way would touch it (walking round it is not
+      // blocked).
+      const bool on_her_way =
+          p.walker.present() && facing.dot(to_robot) > 0.0 &&
           std::abs(facing.x() * to_robot.y() - facing.y() * to_robot.x()) <
               options.robot.radius + p.walker.body().body_radius + 0.05;
+      bool in_its_way =
+          on_her_way && to_robot.norm() < options.robot.radius + p.walker.body().body_radius + kPersonMargin;
       // A robot standing in her way is walked round from afar, as people steer round a
       // pillar; only one that moves is waited for when she comes up to it (it may be about to
       // clear the way). Not on her way back to its front (comesBackIfForgotten plans that).
       const bool robot_standing = std::abs(base.linear()) < 0.02 && std::abs(base.angular()) < 0.05;
-      if (robot_standing && !in_its_way && !lagging && !p.returning && p.walker.present() &&
+      if (robot_standing && on_her_way && !in_its_way && !lagging && !p.returning &&
           !p.walker.detouring() && !p.walker.pausing() && p.walker.velocity().norm() > 0.1 &&
-          to_robot.norm() < kStandingRobotSeenFrom && facing.dot(to_robot) > 0.0 &&
-          std::abs(facing.x() * to_robot.y() - facing.y() * to_robot.x()) <
-              options.robot.radius + p.walker.body().body_radius + 0.05)
+          to_robot.norm() < kStandingRobotSeenFrom)
         walkAround(p, robot, true);
       // A curator kept waiting by the robot, behind her or in her way, comes back for it.
       if (p.curator && comesBackIfForgotten(p, lagging || in_its_way, dt)) lagging = in_its_way = false;
