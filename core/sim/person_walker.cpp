@@ -63,14 +63,18 @@ void PersonWalker::detour(const std::vector<Eigen::Vector2d>& via) {
   }
 }
 
-bool PersonWalker::passCoveredWaypoint(const Eigen::Vector2d& centre, double radius, double near) {
+bool PersonWalker::passCoveredWaypoint(
+    const Eigen::Vector2d& centre, double radius, double near,
+    const std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)>& can_walk) {
   if (walk_.waypoints.empty() || finished_ || detour_left_ > 0 || pause_left_ > 0.0) return false;
   const Waypoint& wp = target();
   const int n = int(walk_.waypoints.size());
   const bool last = target_ + 1 >= n && !walk_.loop;
   if (last || wp.pause > 0.0 || !wp.commands.empty()) return false;
   if ((wp.position - centre).norm() >= radius || (wp.position - position_).norm() >= near) return false;
-  target_ = target_ + 1 < n ? target_ + 1 : 0;
+  const int next = target_ + 1 < n ? target_ + 1 : 0;
+  if (!can_walk(position_, walk_.waypoints[size_t(next)].position)) return false;
+  target_ = next;
   return true;
 }
 

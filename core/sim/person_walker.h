@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -40,9 +41,11 @@ class PersonWalker {
 
   /// People walk to places, not to points: a waypoint on the way (no pause, nothing said
   /// there, not the walk's end) that lies within `radius` of `centre` (where the robot stands)
-  /// counts as reached once she is within `near` of it, and she walks on to the next. True
-  /// when it was passed so.
-  bool passCoveredWaypoint(const Eigen::Vector2d& centre, double radius, double near);
+  /// counts as reached once she is within `near` of it, and she walks on to the next, if
+  /// `can_walk` says the straight way there from where she stands is free (a waypoint may turn
+  /// a corner). True when it was passed so.
+  bool passCoveredWaypoint(const Eigen::Vector2d& centre, double radius, double near,
+                           const std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)>& can_walk);
 
   bool present() const { return present_; }
   /// Walking a detour (detour()) not yet done.

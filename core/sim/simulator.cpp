@@ -379,10 +379,14 @@ struct Simulator::Impl {
     const double t_next = double(steps + 1) * dt;
     const Eigen::Vector2d robot = base.pose().translation();
     for (Person& p : people) {
-      // The robot stands on a point of her way (it parked in a door's mouth): she walks on
-      // past it to the next one, instead of round it for ever to reach a point it covers.
+      // The robot that follows her stands on a point of her way (it parked in a door's mouth):
+      // she walks on past it to the next one, instead of round it for ever to reach a point it
+      // covers. (Only a curator leading the robot: it is there because it follows her.)
       const double covered = options.robot.radius + p.walker.body().body_radius + kPersonMargin;
-      if (p.walker.present()) p.walker.passCoveredWaypoint(robot, covered, covered + 0.5);
+      if (p.curator && options.curator_waits_beyond > 0.0 && p.walker.present())
+        p.walker.passCoveredWaypoint(robot, covered, covered + 0.5, [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+          return walkableWay(a, b, p.walker.body().body_radius);
+        });
       const bool waits_for_people = waitsForPeople(p, dt);
       // People do not walk through the robot: one about to bump into it waits.
       const Eigen::Vector2d to_robot = robot - p.walker.position();

@@ -94,18 +94,18 @@ TEST(CuratorComesBack, SheWalksOnPastAPointOfHerWayThatTheRobotCovers) {
   tour.name = "round the corner";
   tour.waypoints = {{{0.2, 0.1}, 0.8, 0.0, {}}, {{0.2, 4.0}, 0.8, 0.0, {}}};
   w.tours.push_back(tour);
-  Simulator sim(w, exactOptions());
-  double closest = 1e9, arrived = -1.0;
-  while (sim.time() < 60.0 && arrived < 0.0) {
+  Simulator sim(w, waitingCurator(0.0));  // she leads the robot; it stands
+  double closest = 1e9, past = -1.0;
+  while (sim.time() < 60.0 && past < 0.0) {
     runFor(sim, 0.01);
     const auto truth = sim.groundTruth();
     const auto& her = *std::find_if(truth.people.begin(), truth.people.end(), [](const auto& p) { return p.is_curator; });
     closest = std::min(closest, (her.position - truth.robot.translation()).norm());
-    if (sim.tourFinished()) arrived = sim.time();
+    if (her.position.y() > 1.5) past = sim.time();  // round the corner, on her way to +y
   }
-  std::printf("she arrived at %.2f s, %.3f m from the robot at the closest\n", arrived, closest);
-  ASSERT_GT(arrived, 0.0) << "she never got past the robot";
-  EXPECT_LT(arrived, 20.0);  // 6 m at 0.8 m/s, a wait of 1.5 s and a step round it
+  std::printf("she was round the corner at %.2f s, %.3f m from the robot at the closest\n", past, closest);
+  ASSERT_GT(past, 0.0) << "she never got past the robot";
+  EXPECT_LT(past, 12.0);  // 4 m at 0.8 m/s and a step round it
   EXPECT_GE(closest, kTouching - 1e-9);
 }
 
