@@ -328,11 +328,11 @@ struct Simulator::Impl {
     if (p.waiting_for_robot < options.curator_returns_after) return false;
     p.waiting_for_robot = 0.0;
     const geometry::Pose2& r = base.pose();
-    const Eigen::Vector2d front(std::cos(r.theta()), std::sin(r.theta()));
-    const Eigen::Vector2d to = r.translation() + (options.robot.radius + kComesBackTo) * front;
-    // From `start`: round the robot, not through it (from beside it an arc about it to its
-    // front), only a way she can walk and a place the robot sees; else nothing.
-    auto wayFrom = [&](const Eigen::Vector2d& start) -> std::optional<std::vector<Eigen::Vector2d>> {
+    // From `start` to `to`, `bearing` off the robot's heading: round the robot, not through it
+    // (from beside it an arc about it), only a way she can walk and a place the robot sees;
+    // else nothing.
+    auto wayFrom = [&](const Eigen::Vector2d& start, const Eigen::Vector2d& to,
+                       double bearing) -> std::optional<std::vector<Eigen::Vector2d>> {
       std::vector<Eigen::Vector2d> via;
       const double around = options.robot.radius + p.walker.body().body_radius + 0.25;
       const Eigen::Vector2d from = start - r.translation();
@@ -340,7 +340,7 @@ struct Simulator::Impl {
       const double along = std::clamp(-from.dot(way) / std::max(way.squaredNorm(), 1e-9), 0.0, 1.0);
       if ((from + along * way).norm() < around) {
         const double a0 = std::atan2(from.y(), from.x());
-        const double turn = geometry::angleDiff(r.theta(), a0);
+        const double turn = geometry::angleDiff(r.theta() + bearing, a0);
         const int n = 1 + int(std::abs(turn) / (std::numbers::pi / 4));
         for (int k = 0; k <= n; ++k) {
           const double a = a0 + turn * double(k) / n;
@@ -356,16 +356,30 @@ struct Simulator::Impl {
       if (!inSight(r.translation(), to)) return std::nullopt;
       return via;
     };
-    // Straight there; else back the way she came (through the door she went through) to the
-    // first place from which it is, as a curator who lost her robot round a corner does.
-    std::optional<std::vector<Eigen::Vector2d>> found = wayFrom(p.walker.position());
-    std::vector<Eigen::Vector2d> back;
-    for (auto it = p.walked.rbegin(); !found && it != p.walked.rend(); ++it) {
-      back.push_back(*it);
-      if (auto rest = wayFrom(*it)) {
-        found = back;
-        found->insert(found->end(), rest->begin(), rest->end());
+    // Where she stands: 0.7 m in front of it, or, with something there (it faces a pedestal
+    // or a bench), a little to a side or nearer, still where FOLLOW takes a person (within
+    // 1 m of its front, ±60°). Straight there; else back the way she came (through the door
+    // she went through) to the first place from which it is, as a curator who lost her robot
+    // round a corner does.
+    std::optional<std::vector<Eigen::Vector2d>> found;
+    for (const double ahead : {kComesBackTo, 0.5}) {
+      for (const double bearing : {0.0, 0.35, -0.35, 0.7, -0.7}) {
+        const Eigen::Vector2d to =
+            r.translation() + (options.robot.radius + ahead) *
+                                  Eigen::Vector2d(std::cos(r.theta() + bearing), std::sin(r.theta() + bearing));
+        if (scene.clearance(to, 1.0, kLegTop) < p.walker.body().body_radius + 0.05) continue;
+        found = wayFrom(p.walker.position(), to, bearing);
+        std::vector<Eigen::Vector2d> back;
+        for (auto it = p.walked.rbegin(); !found && it != p.walked.rend(); ++it) {
+          back.push_back(*it);
+          if (auto rest = wayFrom(*it, to, bearing)) {
+            found = back;
+            found->insert(found->end(), rest->begin(), rest->end());
+          }
+        }
+        if (found) break;
       }
+      if (found) break;
     }
     if (!found) return false;
     const std::vector<Eigen::Vector2d>& via = *found;

@@ -131,3 +131,26 @@ TEST(CuratorComesBack, RoundACornerSheWalksBackTheWaySheCame) {
   EXPECT_LT((r.where_said - Eigen::Vector2d(-0.3 + 0.28 + 0.7, 0.6)).norm(), 0.3) << r.where_said.transpose();
   EXPECT_GE(r.closest, kTouching - 1e-9);
 }
+
+// The museum's guided tour, seed 3 (session 16): the robot had stopped facing pedestal B1,
+// whose face lay where she stands to be found (0.7 m in front of it), so she never came back.
+// She stands a little to a side instead, still where FOLLOW takes a person.
+TEST(CuratorComesBack, WithSomethingInFrontOfTheRobotSheStandsBesideIt) {
+  World w = aTourAwayFromTheRobot({0.9, -0.9});
+  Obstacle pedestal;
+  pedestal.kind = Obstacle::Kind::Pedestal;
+  pedestal.id = "pedestal";
+  pedestal.pose = geometry::Pose2(0.85, 0.0, 0.0);  // x 0.6-1.1: over the point 0.98 m ahead
+  pedestal.size = {0.5, 0.5};
+  w.obstacles.push_back(pedestal);
+  w.tours.front().waypoints = {{{8.0, -0.9}, 1.0, 0.0, {}}, {{12.0, -0.9}, 1.0, 0.0, {}}};
+  Simulator sim(w, waitingCurator(5.0));
+  const Outcome r = standStill(sim, 40.0);
+  ASSERT_GT(r.said_at, 0.0) << "she never came back";
+  const double bearing = std::atan2(r.where_said.y(), r.where_said.x());
+  EXPECT_LE(r.where_said.norm() - 0.28, 1.0) << r.where_said.transpose();  // FOLLOW's reach
+  EXPECT_LE(std::abs(bearing), 1.05) << r.where_said.transpose();
+  const Eigen::Vector2d off = (r.where_said - Eigen::Vector2d(0.85, 0.0)).cwiseAbs() - Eigen::Vector2d(0.25, 0.25);
+  EXPECT_GT(off.cwiseMax(0.0).norm(), 0.2) << "she stands clear of the pedestal";
+  EXPECT_GE(r.closest, kTouching - 1e-9);
+}
