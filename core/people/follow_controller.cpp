@@ -287,6 +287,10 @@ std::optional<double> FollowController::freeHeading(double bearing, double lengt
     for (const Eigen::Vector2d& p : obstacles_) {
       if ((p - her).norm() < options_.her_radius) continue;  // her own legs
       const double along = p.dot(u);
+      // Turned to it, nothing in the safety radius may lie ahead of the axle (it would stop
+      // the robot there: the heading is no way on), with 3 cm to spare: the nearest free
+      // heading lies on that edge, and one turned to within a hair of it must be free too.
+      if (p.norm() < options_.safety_radius && along > options_.beside - 0.03) return false;
       if (along <= 0.02) continue;
       if ((along < length && std::abs(u.x() * p.y() - u.y() * p.x()) < half) ||
           (p - end).norm() < half)
@@ -396,7 +400,11 @@ sensors::VelocityCommand FollowController::wait(double t, const TrackedPerson* c
                               crawling ? options_.crawl_speed : options_.creep_speed);
       status_.turning_to_last_seen = true;
       status_.creeping_along_trail = cmd.linear > 0.0;
-      if (cmd.linear > 0.0 || std::abs(err) >= options_.wait_aligned) return cmd;
+      // A free way a little off its heading (round a pedestal it stands before): turn on until
+      // it faces it, then creep; looking towards her meanwhile turned it away again, and back,
+      // for ever (the guided tour's seed 3, pedestal B1).
+      const double aligned = free ? options_.creep_aligned : options_.wait_aligned;
+      if (cmd.linear > 0.0 || std::abs(err) >= aligned) return cmd;
       // Facing a way it cannot take: fall through and look towards her instead.
     }
   }

@@ -76,6 +76,7 @@ struct FollowOptions {
   double creep_speed = 0.15;      ///< m/s
   double creep_stop_short = 0.8;  ///< m before her last sighting
   double creep_heading = 0.5;     ///< rad: turn in place first when the trail is farther off
+  double creep_aligned = 0.05;    ///< rad: facing a free way this well, it creeps or looks on
 };
 
 /// The people-following control loop (Milella et al. §3.2): locks on to one identity, keeps a

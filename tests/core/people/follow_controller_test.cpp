@@ -396,3 +396,44 @@ TEST(FollowController, DoesNotTurnIntoAJambToKeepHerInView) {
                            << run.robot.theta() << ", she is at " << run.her.x() << ", " << run.her.y();
   EXPECT_GT(run.min_clearance, 0.05);
 }
+
+// The museum's guided tour, seed 3 (session 16): she walked off round pedestal B1 and the
+// robot, standing before it, lost her. Her trail's free way lay a little to one side of its
+// heading; turning to it, it was soon "aligned" enough to stop turning but not enough to
+// creep, so it looked towards where she went instead (the other way), and back, for ever.
+TEST(FollowController, WhileWaitingTurnsOnToAFreeWayRoundAPedestalAndCreeps) {
+  // A 0.5 m pedestal ahead-left of the robot (x 0.5-1.0, y 0.17-0.67).
+  const std::vector<Segment> pedestal = {{{0.5, 0.17}, {1.0, 0.17}}, {{1.0, 0.17}, {1.0, 0.67}},
+                                         {{1.0, 0.67}, {0.5, 0.67}}, {{0.5, 0.67}, {0.5, 0.17}}};
+  // She walks from in front of it to the right of the pedestal and on behind it, where the
+  // laser cannot see her.
+  const std::vector<Eigen::Vector2d> path = {{1.1, -0.3}, {1.6, -0.35}, {2.0, 0.2}, {2.1, 1.0}};
+  FollowController f;
+  f.selectTarget(1);
+  geometry::Pose2 robot;
+  Eigen::Vector2d her = path[0];
+  size_t leg = 1;
+  double min_clearance = 1e9;
+  for (int k = 0; k < 250; ++k) {
+    const double t = 0.1 * k;
+    if (leg < path.size()) {
+      const Eigen::Vector2d to = path[leg] - her;
+      her = to.norm() <= 0.08 ? path[leg++] : Eigen::Vector2d(her + 0.08 * to.normalized());
+    }
+    const bool hidden = leg == path.size();  // behind the pedestal
+    const Eigen::Vector2d legs_at = hidden ? Eigen::Vector2d(50.0, 50.0) : her;
+    const auto scan = castScan(robot, pedestal, legs_at, t);
+    PeopleFrame frame = hidden ? PeopleFrame{} : frameWith(t, her);
+    frame.timestamp = t;
+    const auto cmd = f.update(frame, scan, robot);
+    ASSERT_GE(cmd.linear, 0.0);
+    const double th = robot.theta() + 0.5 * 0.1 * cmd.angular;
+    robot = geometry::Pose2(robot.x() + 0.1 * cmd.linear * std::cos(th),
+                            robot.y() + 0.1 * cmd.linear * std::sin(th), robot.theta() + 0.1 * cmd.angular);
+    for (const Segment& s : pedestal)
+      min_clearance = std::min(min_clearance, distanceToSegment(robot.translation(), s) - f.options().robot_radius);
+  }
+  // It crept along her trail, past the pedestal's front, towards where she was last seen.
+  EXPECT_GT(robot.x(), 0.6) << "stood at " << robot.x() << ", " << robot.y() << " heading " << robot.theta();
+  EXPECT_GT(min_clearance, 0.05);
+}
