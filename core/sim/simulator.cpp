@@ -428,7 +428,13 @@ struct Simulator::Impl {
           to_robot.norm() < kStandingRobotSeenFrom)
         walkAround(p, robot, true);
       // A curator kept waiting by the robot, behind her or in her way, comes back for it.
-      if (p.curator && comesBackIfForgotten(p, lagging || in_its_way, dt)) lagging = in_its_way = false;
+      // On her way back she walks round a standing robot (her way is planned round it), but,
+      // like everybody, waits for one that moves in her way (the guided tour's seed 6: the
+      // robot, following a visitor, crept on into her as she walked back to it).
+      if (p.curator && comesBackIfForgotten(p, lagging || in_its_way, dt)) {
+        lagging = false;
+        in_its_way = in_its_way && !robot_standing;
+      }
       const bool blocked = lagging || in_its_way;
       p.turning_away = std::max(0.0, p.turning_away - dt);
       p.blocked_for = blocked && !lagging ? p.blocked_for + dt : 0.0;
