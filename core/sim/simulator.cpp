@@ -429,11 +429,12 @@ struct Simulator::Impl {
         walkAround(p, robot, true);
       // A curator kept waiting by the robot, behind her or in her way, comes back for it.
       // On her way back she walks round a standing robot (her way is planned round it), but,
-      // like everybody, waits for one that moves in her way (the guided tour's seed 6: the
-      // robot, following a visitor, crept on into her as she walked back to it).
+      // like everybody, waits for one that drives in her way (the guided tour's seed 6: the
+      // robot, following a visitor, crept on into her as she walked back to it). Not for one
+      // turning on the spot: a robot that lost her looks round for her so (seed 7 waited on).
       if (p.curator && comesBackIfForgotten(p, lagging || in_its_way, dt)) {
         lagging = false;
-        in_its_way = in_its_way && !robot_standing;
+        in_its_way = in_its_way && std::abs(base.linear()) >= 0.02;
       }
       const bool blocked = lagging || in_its_way;
       p.turning_away = std::max(0.0, p.turning_away - dt);
