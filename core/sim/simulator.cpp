@@ -422,7 +422,8 @@ struct Simulator::Impl {
       // A robot standing in her way is walked round from afar, as people steer round a
       // pillar; only one that moves is waited for when she comes up to it (it may be about to
       // clear the way). Not on her way back to its front (comesBackIfForgotten plans that).
-      const bool robot_standing = std::abs(base.linear()) < 0.02 && std::abs(base.angular()) < 0.05;
+      const bool robot_driving = std::abs(base.linear()) >= 0.02;
+      const bool robot_standing = !robot_driving && std::abs(base.angular()) < 0.05;
       if (robot_standing && on_her_way && !in_its_way && !lagging && !p.returning &&
           !p.walker.detouring() && !p.walker.pausing() && p.walker.velocity().norm() > 0.1 &&
           to_robot.norm() < kStandingRobotSeenFrom)
@@ -434,7 +435,7 @@ struct Simulator::Impl {
       // turning on the spot: a robot that lost her looks round for her so (seed 7 waited on).
       if (p.curator && comesBackIfForgotten(p, lagging || in_its_way, dt)) {
         lagging = false;
-        in_its_way = in_its_way && std::abs(base.linear()) >= 0.02;
+        in_its_way = in_its_way && robot_driving;
       }
       const bool blocked = lagging || in_its_way;
       p.turning_away = std::max(0.0, p.turning_away - dt);
