@@ -77,6 +77,9 @@ int runPeople(const QStringList& args) {
                     "Report each scan as the live tracker saw it then. By default a person is "
                     "also reported at the scans that saw her before she was confirmed (the log "
                     "is read offline, with 3 s of look-ahead)."});
+  parser.addOption({"lone-leg-model",
+                    "Place a person seen by one leg, the other hidden behind it, beyond that leg "
+                    "along the beam (PeopleTrackerOptions::lone_leg_model; off by default)."});
   parser.process(args);
   if (!parser.isSet("log") || !parser.isSet("out")) {
     std::fprintf(stderr, "people: --log FILE and --out FILE are required\n");
@@ -106,7 +109,9 @@ int runPeople(const QStringList& args) {
 
   QTextStream csv(&out);
   csv << "timestamp,track_id,x,y,vx,vy\n";
-  people::PeopleTracker tracker;
+  people::PeopleTrackerOptions tracker_options;
+  tracker_options.lone_leg_model = parser.isSet("lone-leg-model");
+  people::PeopleTracker tracker(tracker_options);
   std::map<std::string, std::string> params;
   std::optional<geometry::Pose2> odometry;
   // What each held-back frame needs when it comes out (OfflineTracks keeps the same order).
@@ -183,6 +188,10 @@ int runPeople(const QStringList& args) {
     std::printf("identity:         %d switches over %.1f m walked (%.2f per 100 m)\n",
                 evaluator.identitySwitches(), evaluator.trackedDistance(),
                 evaluator.switchesPer100m());
+    // The simulator writes its curator as person 0: the one FOLLOW must never lose.
+    if (evaluator.trackedDistanceOf(0) > 0.0)
+      std::printf("person 0:         %d switches over %.1f m walked (the curator in simulated logs)\n",
+                  evaluator.identitySwitchesOf(0), evaluator.trackedDistanceOf(0));
   }
   return 0;
 }

@@ -28,8 +28,12 @@ void KalmanTrack::predict(double dt, double accel_sigma) {
 }
 
 void KalmanTrack::update(const Eigen::Vector2d& z, double sigma) {
+  update(z, Eigen::Matrix2d(sigma * sigma * Eigen::Matrix2d::Identity()));
+}
+
+void KalmanTrack::update(const Eigen::Vector2d& z, const Eigen::Matrix2d& R) {
   // H = [I 0]: the innovation covariance is the position block plus R.
-  const Eigen::Matrix2d S = P_.topLeftCorner<2, 2>() + sigma * sigma * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d S = P_.topLeftCorner<2, 2>() + R;
   const Eigen::Matrix<double, 4, 2> K = P_.leftCols<2>() * S.inverse();
   x_ += K * (z - x_.head<2>());
   P_ -= K * P_.topRows<2>();

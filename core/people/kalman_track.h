@@ -15,6 +15,8 @@ class KalmanTrack {
   void predict(double dt, double accel_sigma);
   /// Fuses a position measurement with isotropic standard deviation `sigma` (m).
   void update(const Eigen::Vector2d& z, double sigma);
+  /// Fuses a position measurement with covariance R (m²).
+  void update(const Eigen::Vector2d& z, const Eigen::Matrix2d& R);
 
   Eigen::Vector2d position() const { return x_.head<2>(); }
   Eigen::Vector2d velocity() const { return x_.tail<2>(); }

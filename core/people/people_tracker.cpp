@@ -42,6 +42,50 @@ double PeopleTracker::gateOf(const Track& track) const {
   return std::min(options_.gate + 1.5 * std::sqrt(std::max(largest, 0.0)), options_.max_gate);
 }
 
+void PeopleTracker::measurement(const Track& tr, Eigen::Vector2d& z, Eigen::Matrix2d& R) const {
+  if (tr.leg_count == 2) {
+    z = 0.5 * (tr.legs[0] + tr.legs[1]);
+    R = options_.two_leg_sigma * options_.two_leg_sigma * Eigen::Matrix2d::Identity();
+    return;
+  }
+  const Eigen::Vector2d beam = tr.legs[0] - frame_.T_odom_laser.translation();
+  const double range = beam.norm();
+  if (!(range > 1e-6) || !options_.lone_leg_model || !otherLegBehind(tr.leg_candidates[0])) {
+    z = tr.legs[0];
+    R = options_.one_leg_sigma * options_.one_leg_sigma * Eigen::Matrix2d::Identity();
+    return;
+  }
+  const Eigen::Vector2d along = beam / range, across(-along.y(), along.x());
+  z = tr.legs[0] + options_.one_leg_centre_behind * along;
+  const double a2 = options_.one_leg_sigma_along * options_.one_leg_sigma_along;
+  const double c2 = options_.one_leg_sigma_across * options_.one_leg_sigma_across;
+  R = a2 * along * along.transpose() + c2 * across * across.transpose();
+}
+
+bool PeopleTracker::otherLegBehind(int c) const {
+  if (c < 0 || !scan_) return false;
+  const LegCandidate& cand = frame_.candidates[size_t(c)];
+  const double r = cand.position.norm();
+  const double stride = options_.max_leg_separation;
+  const int n = int(scan_->ranges.size());
+  // How much farther than the leg the laser reaches at beam i (+inf: nothing, or no beam).
+  const auto beyond = [&](int i) {
+    if (i < 0 || i >= n || !scan_->isValid(size_t(i))) return std::numeric_limits<double>::infinity();
+    return double(scan_->ranges[size_t(i)]) - r;
+  };
+  // Her other leg peeps out beside this one, a little farther: a sliver too narrow for a leg.
+  const double left = beyond(cand.first_beam - 1), right = beyond(cand.last_beam + 1);
+  if (!((left > 0.0 && left < stride) || (right > 0.0 && right < stride))) return false;
+  // And nothing beside it stands nearer the laser, hiding it instead (by more than the
+  // laser's noise and a leg's curvature).
+  constexpr double kInFront = 0.05;
+  if (!(r > stride) || !(scan_->angle_increment > 0.0f)) return false;
+  const int reach = int(std::ceil(std::asin(stride / r) / double(scan_->angle_increment)));
+  for (int k = 1; k <= reach; ++k)
+    if (beyond(cand.first_beam - k) < -kInFront || beyond(cand.last_beam + k) < -kInFront) return false;
+  return true;
+}
+
 namespace {
 constexpr int kNewcomerHits = 2;  // scans that give a new track a velocity
 /// s two tracks must both have been seen for to be two people (one scan may see both
@@ -104,6 +148,7 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
       if (apart > separation && !straddles) continue;
     }
     owner_[size_t(pr.candidate)] = pr.track;
+    tr.leg_candidates[size_t(tr.leg_count)] = pr.candidate;
     tr.legs[size_t(tr.leg_count++)] = c;
     if (cand.both_legs) tr.legs[size_t(tr.leg_count++)] = c;
   }
@@ -307,6 +352,7 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
     tr.kf.predict(dt, options_.accel_sigma);
     tr.seen = false;
     tr.leg_count = 0;
+    tr.leg_candidates = {-1, -1};
   }
   // Confirmed people choose first: a tentative candidate must not steal a known person's leg.
   associate(true, t);
@@ -328,9 +374,10 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
   }
   for (Track& tr : tracks_) {
     if (tr.leg_count == 0) continue;
-    const Eigen::Vector2d z =
-        tr.leg_count == 2 ? Eigen::Vector2d(0.5 * (tr.legs[0] + tr.legs[1])) : tr.legs[0];
-    tr.kf.update(z, tr.leg_count == 2 ? options_.two_leg_sigma : options_.one_leg_sigma);
+    Eigen::Vector2d z;
+    Eigen::Matrix2d R;
+    measurement(tr, z, R);
+    tr.kf.update(z, R);
     tr.seen_position = tr.kf.position();
     tr.seen_velocity = tr.kf.velocity();
     tr.seen = true;

@@ -34,6 +34,20 @@ struct PeopleTrackerOptions {
   double accel_sigma = 2.5;           ///< m/s², how abruptly people change velocity
   double two_leg_sigma = 0.06;        ///< m, measurement noise of a leg pair's midpoint
   double one_leg_sigma = 0.16;        ///< m, of one leg (the other one may be a stride away)
+  /// The lone-leg model: a leg seen alone with a sliver of something just behind it beside it
+  /// (her other leg, too narrow to pass for one) and nothing nearer the laser next to it: her
+  /// centre is then farther along the beam, not at the leg. Measured on 15 recorded museum tours
+  /// (1,457 such lone legs of confirmed people): 0.185 m beyond the leg (sd 0.11 m), sd 0.065 m
+  /// across the beam; the other lone legs (947) average 0.07 m beyond (sd 0.14 m) and keep
+  /// one_leg_sigma. On those tours, tracked offline scan by scan, it cuts the mean position
+  /// error from 0.057 to 0.051 m and identity switches from 75 to 72 (the curator's from 15 to
+  /// 13) and changes the standing-robot scenes by less than their spread. Off by default: in
+  /// closed loop it reshuffles the tours so that three simulated survey tours deadlock, for
+  /// reasons in the simulated curator's behaviour (docs/people.md, "Session 17").
+  bool lone_leg_model = false;
+  double one_leg_centre_behind = 0.185;  ///< m beyond the leg, along the beam
+  double one_leg_sigma_along = 0.11;     ///< m, along the beam
+  double one_leg_sigma_across = 0.065;   ///< m, across it
   // Motion confirmation (§3.1): a candidate becomes a person when it moves at a leg's speed.
   double min_speed = 0.2;           ///< m/s, the paper's lower leg speed
   double max_speed = 1.5;           ///< m/s, mean over the window (a swing leg is faster)
@@ -122,6 +136,7 @@ class PeopleTracker {
     bool seen = false;
     int leg_count = 0;
     std::array<Eigen::Vector2d, 2> legs{};  ///< odom frame
+    std::array<int, 2> leg_candidates{-1, -1};  ///< this scan's candidates they came from
     struct Sample {
       double t;
       Eigen::Vector2d centre;
@@ -149,6 +164,12 @@ class PeopleTracker {
   void confirm(Track& track, double t);
   void rememberTentative(Track& track, double t, const Eigen::Vector2d& z) const;
   double gateOf(const Track& track) const;
+  /// What this scan measured of track's centre (its legs' midpoint, or where a lone leg puts
+  /// it) and the measurement's covariance.
+  void measurement(const Track& track, Eigen::Vector2d& z, Eigen::Matrix2d& R) const;
+  /// True when candidate c, a leg seen alone, has her other leg just behind it: a sliver
+  /// within a stride farther than it beside it, and nothing nearer the laser next to it.
+  bool otherLegBehind(int c) const;
   /// True when every leg of `track` stands where returns began before `since` (she was last
   /// seen then, at `her`) and away from her: something already there, not her.
   bool wasThereBefore(const Track& track, double since, const Eigen::Vector2d& her, double t) const;
