@@ -117,7 +117,7 @@ void writeTraceRow(std::FILE* trace, const sensors::GroundTruth& truth, const pe
 int runFollowTour(sim::World world, sim::SimulatorOptions options, double duration,
                   const QString& report_path, double follow_distance,
                   const QString& record_path, bool ham, const QString& session_path, bool journal_progress,
-                  const QString& trace_path, bool complete) {
+                  const QString& trace_path, bool complete, bool lone_leg_model) {
   // --record: the tour as a CARMEN log (FLASER + ODOM) and the people's true legs beside it.
   std::FILE* log = nullptr;
   std::FILE* truth_csv = nullptr;
@@ -151,6 +151,7 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
   engine_options.watchdog_seconds = 0.0;       // the simulated world waits for the engine
   engine_options.tracking.follow.distance = follow_distance;
   engine_options.tracking.follow.robot_radius = options.robot.radius;
+  engine_options.tracking.tracker.lone_leg_model = lone_leg_model;
   pipeline::Engine engine(engine_options);
   SessionSaving session;
   session.progress_ = journal_progress;
@@ -345,6 +346,8 @@ int runSimulate(const QStringList& args) {
   parser.addOption({"distance", "With --follow: distance kept to the curator (1-2.5 m).", "m", "1.5"});
   parser.addOption({"curator-waits", "With --follow: the curator waits while the robot is farther "
                     "than this behind her (m; 0 = never).", "m", "2.3"});
+  parser.addOption({"lone-leg-model", "With --follow: the people tracker's lone-leg model "
+                    "(PeopleTrackerOptions::lone_leg_model)."});
   parser.process(args);
   auto options = app_cli::simulatorOptionsFrom(parser);
   auto speed = app_cli::speedFrom(parser, 0.0);
@@ -389,7 +392,7 @@ int runSimulate(const QStringList& args) {
     return runFollowTour(std::move(world.value()), o, limit, parser.value("report"),
                          parser.value("distance").toDouble(), parser.value("record"), ham,
                          parser.value("session"), parser.isSet("journal-progress"), parser.value("trace"),
-                         ham && parser.isSet("complete"));
+                         ham && parser.isSet("complete"), parser.isSet("lone-leg-model"));
   }
   pipeline::EngineOptions engine_options;
   engine_options.mapping_overflow = pipeline::OverflowPolicy::Block;

@@ -61,6 +61,9 @@ struct Person {
   bool replanning = false;          ///< curator: her way back met the robot; a new one is due
   /// curator: where she walked, every kBreadcrumb metres (newest last), for her way back.
   std::deque<Eigen::Vector2d> walked = {};
+  /// curator: a detour (a way round someone, back to the robot) has taken her off her tour
+  /// since she last set out for its next point.
+  bool off_her_way = false;
 };
 
 constexpr double kBreadcrumb = 0.25;       // m between the points of her way kept
@@ -356,13 +359,13 @@ struct Simulator::Impl {
       if (!inSight(r.translation(), to)) return std::nullopt;
       return via;
     };
-    // Where she stands: 0.7 m in front of it, or, with something there (it faces a pedestal
-    // or a bench), a little to a side or nearer, still where FOLLOW takes a person (within
-    // 1 m of its front, ±60°). Straight there; else back the way she came (through the door
+    // Where she stands: 0.7 m in front of it, or, with something there (it faces a pedestal,
+    // a bench or a wall), a little to a side or nearer, still where FOLLOW takes a person
+    // (within 1 m of its front, ±60°). Straight there; else back the way she came (through the door
     // she went through) to the first place from which it is, as a curator who lost her robot
     // round a corner does.
     std::optional<std::vector<Eigen::Vector2d>> found;
-    for (const double ahead : {kComesBackTo, 0.5}) {
+    for (const double ahead : {kComesBackTo, 0.5, 0.35}) {
       for (const double bearing : {0.0, 0.35, -0.35, 0.7, -0.7}) {
         const Eigen::Vector2d to =
             r.translation() + (options.robot.radius + ahead) *
@@ -387,6 +390,24 @@ struct Simulator::Impl {
     p.returning = true;
     if (!std::exchange(p.replanning, false)) ++comebacks;
     return true;
+  }
+
+  /// A curator taken off her tour (she came back for the robot, or walked round someone)
+  /// whose straight way on to her tour's next point crosses a wall walks back the way she came
+  /// (through the door she came by) to the first place from which it does not, then on.
+  void backOnHerWay(Person& p) {
+    const Waypoint* next = p.walker.walkingTo();
+    if (!next) return;
+    const double body = p.walker.body().body_radius;
+    if (walkableWay(p.walker.position(), next->position, body)) return;
+    std::vector<Eigen::Vector2d> back;
+    for (auto it = p.walked.rbegin(); it != p.walked.rend(); ++it) {
+      back.push_back(*it);
+      if (walkableWay(*it, next->position, body)) {
+        p.walker.detour(back);
+        return;
+      }
+    }
   }
 
   void physics(double dt) {
@@ -461,6 +482,13 @@ struct Simulator::Impl {
       if (p.curator && (p.walked.empty() || (p.walker.position() - p.walked.back()).norm() >= kBreadcrumb)) {
         p.walked.push_back(p.walker.position());
         if (p.walked.size() > kBreadcrumbs) p.walked.pop_front();
+      }
+      // (Once back in front of the robot she first presses FOLLOW: not while still returning.)
+      if (p.curator && p.walker.detouring()) {
+        p.off_her_way = true;
+      } else if (p.curator && p.off_her_way && !p.returning) {
+        p.off_her_way = false;
+        backOnHerWay(p);
       }
       if (before && (p.walker.position() - robot).norm() < std::min(touching, was)) {
         p.walker = *before;

@@ -154,3 +154,59 @@ TEST(CuratorComesBack, WithSomethingInFrontOfTheRobotSheStandsBesideIt) {
   EXPECT_GT(off.cwiseMax(0.0).norm(), 0.2) << "she stands clear of the pedestal";
   EXPECT_GE(r.closest, kTouching - 1e-9);
 }
+
+// The survey tour with the lone-leg model (session 17): she came back for the robot into the
+// room beside the corridor and then set out for her tour's next point, in the next room, in a
+// straight line: through the wall between them (here, without a way on, she never got on).
+// Back on her way, she goes the way she came, through the door.
+TEST(CuratorComesBack, AfterComingBackSheGoesOnThroughTheDoorNotTheWall) {
+  // The corner world of RoundACornerSheWalksBackTheWaySheCame: a wall along y = 0 with a door
+  // from x = 0.2 to 1.4, the robot above it; her tour goes through the door and west under it.
+  World w = handBuiltWorld({straightWall("west", {-10, 0}, {0.2, 0}), straightWall("east", {1.4, 0}, {10, 0})},
+                           geometry::Pose2(-0.3, 0.6, 0.0), {0.6, 0.6});
+  Walk tour;
+  tour.name = "through the door";
+  tour.waypoints = {{{0.8, 0.6}, 0.8, 0.0, {}}, {{0.8, -0.6}, 0.8, 0.0, {}},
+                    {{-3.0, -0.6}, 0.8, 0.0, {}}, {{-8.0, -0.6}, 0.8, 0.0, {}}};
+  w.tours.push_back(tour);
+  Simulator sim(w, waitingCurator(5.0));
+  int said = 0, crossings = 0;
+  Eigen::Vector2d was(0.6, 0.6);
+  double below_after_said = 0.0;
+  while (sim.time() < 90.0) {
+    runFor(sim, 0.01);
+    const auto truth = sim.groundTruth();
+    const auto& her = *std::find_if(truth.people.begin(), truth.people.end(), [](const auto& p) { return p.is_curator; });
+    for (const auto& c : sim.takeCuratorCommands()) said += c.kind == CuratorCommand::Kind::Follow;
+    const Eigen::Vector2d now = her.position;
+    if ((was.y() > 0.0) != (now.y() > 0.0)) {
+      ++crossings;
+      const double x = was.x() + (now.x() - was.x()) * was.y() / (was.y() - now.y());
+      EXPECT_TRUE(x > 0.2 && x < 1.4) << "t " << sim.time() << ": she crossed the wall at x " << x;
+    }
+    if (said > 0 && now.y() < 0.0) below_after_said += 0.01;
+    was = now;
+  }
+  ASSERT_GT(said, 0) << "she never came back";
+  EXPECT_GE(crossings, 3);  // out, back to the robot, out again
+  EXPECT_GT(below_after_said, 5.0) << "she went on with her tour";
+}
+
+// The survey tour with the lone-leg model (session 17): the robot had stopped facing the
+// corridor's wall, half a metre from it; none of the places she stands to be found was clear
+// of the wall, so she never came back. She stands nearer then, still in FOLLOW's reach.
+TEST(CuratorComesBack, WithAWallJustInFrontOfTheRobotSheStandsNearerAndToASide) {
+  World w = handBuiltWorld({straightWall("wall", {0.8, -10}, {0.8, 10})}, geometry::Pose2(0, 0, 0), {0.2, -0.9});
+  Walk tour;
+  tour.name = "along the wall";
+  tour.waypoints = {{{0.2, -6.0}, 1.0, 0.0, {}}, {{0.2, -9.0}, 1.0, 0.0, {}}};
+  w.tours.push_back(tour);
+  Simulator sim(w, waitingCurator(5.0));
+  const Outcome r = standStill(sim, 40.0);
+  ASSERT_GT(r.said_at, 0.0) << "she never came back";
+  const Eigen::Vector2d from_front = r.where_said - Eigen::Vector2d(0.28, 0.0);
+  EXPECT_LE(from_front.norm(), 1.0) << r.where_said.transpose();  // FOLLOW's reach
+  EXPECT_LE(std::abs(std::atan2(r.where_said.y(), r.where_said.x())), 1.05) << r.where_said.transpose();
+  EXPECT_LT(r.where_said.x(), 0.8 - 0.2) << "clear of the wall";
+  EXPECT_GE(r.closest, kTouching - 1e-9);
+}
