@@ -123,6 +123,15 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
   }
   status_.clearance = clearance;
   free_ahead_ = free_ahead;
+  unconfirmed_legs_.clear();
+  if (options_.stop_for_unconfirmed_legs) {
+    const double reach = options_.robot_radius + options_.person_radius + options_.person_margin;
+    for (const LegCandidate& c : frame.candidates) {
+      if (c.person || c.clutter) continue;
+      const Eigen::Vector2d b = scan.T_base_laser * c.position;
+      if (b.x() > 0.0 && b.norm() < reach) unconfirmed_legs_.push_back(b);
+    }
+  }
 
   if (emergency_stop_) return stop(t, FollowState::EmergencyStop);
   if (!engaged_) {
@@ -184,6 +193,8 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
         intruder = &person_near;
       }
     }
+    for (const Eigen::Vector2d& b : unconfirmed_legs_)
+      if (!intruder || b.norm() < intruder->norm()) intruder = &b;
   }
   if (intruder) {
     // Stopped; it may turn on the spot (a round base sweeps nothing new) away from what is
@@ -352,6 +363,7 @@ sensors::VelocityCommand FollowController::wait(double t, const TrackedPerson* c
   bool blocked_ahead = false;
   for (const Eigen::Vector2d& p : obstacles_)
     blocked_ahead |= p.norm() < options_.safety_radius && p.x() > options_.beside;
+  blocked_ahead |= !unconfirmed_legs_.empty();  // someone not yet confirmed, within a body's reach
   const bool crawling = status_.clearance < options_.safety_radius;
   auto turnTowards = [&](double bearing) {
     return std::clamp(options_.wait_turn_gain * bearing, -options_.wait_turn_rate,

@@ -35,6 +35,10 @@ struct FollowOptions {
   /// in the safety radius, although her legs may lie outside it.
   double person_radius = 0.25;  ///< m from a person's centre that her body may reach
   double person_margin = 0.1;   ///< m kept between the base and a person's body
+  /// The same reach for a leg that is neither a confirmed person's nor on the clutter map:
+  /// someone the tracker has not confirmed yet (she stood, or has just come into view, or
+  /// walks back to the robot) has a body as wide as anybody's.
+  bool stop_for_unconfirmed_legs = true;
   /// Stopped by something ahead in the safety radius: turn on the spot away from it (slowly).
   bool turn_away_when_blocked = true;
   /// m: a return this near her tracked centre is one of her legs (she is what came too near).
@@ -136,6 +140,9 @@ class FollowController {
                         const sensors::SonarRing* sonar);
 
   std::vector<Eigen::Vector2d> obstacles_;  ///< this scan's returns, base frame
+  /// This scan's legs of nobody confirmed and not clutter, ahead of the axle and within a
+  /// body's reach of the base (base frame).
+  std::vector<Eigen::Vector2d> unconfirmed_legs_;
   struct Remembered {
     double t;
     Eigen::Vector2d odom;

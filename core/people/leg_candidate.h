@@ -13,6 +13,9 @@ struct LegCandidate {
   int last_beam = 0;   ///< index m of its last beam
   /// Wider than one leg but narrow enough for two legs seen as one blob (legs together).
   bool both_legs = false;
+  // The tracker's verdicts on it (PeopleTracker::update), for FOLLOW's safety rules:
+  bool person = false;   ///< taken by a confirmed person
+  bool clutter = false;  ///< on the clutter map: a chair or table leg, an easel, a jamb
 };
 
 }  // namespace cicerone::people

@@ -152,6 +152,29 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
     tr.legs[size_t(tr.leg_count++)] = c;
     if (cand.both_legs) tr.legs[size_t(tr.leg_count++)] = c;
   }
+  if (!confirmed_pass || !(options_.standing_stance > 0.0)) return;
+  // A confirmed person standing still with one leg found: her other leg may stand where the
+  // clutter map saw leg-shaped returns keep still (a visitor stood there a moment ago, within
+  // the map's cell), so static clutter a stance from her leg may be her second leg. (Not while
+  // she walks: a walker passing a chair must not carry its leg away.)
+  pairs.clear();
+  for (int k = 0; k < int(tracks_.size()); ++k) {
+    const Track& tr = tracks_[size_t(k)];
+    if (tr.id == 0 || tr.leg_count != 1 || tr.kf.velocity().norm() >= options_.min_speed) continue;
+    for (int c = 0; c < int(candidates_odom_.size()); ++c) {
+      if (owner_[size_t(c)] >= 0 || !static_[size_t(c)] || frame_.candidates[size_t(c)].both_legs) continue;
+      const double apart = (candidates_odom_[size_t(c)] - tr.legs[0]).norm();
+      if (apart <= options_.standing_stance) pairs.push_back({k, c, apart});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pairing& a, const Pairing& b) { return a.distance < b.distance; });
+  for (const Pairing& pr : pairs) {
+    Track& tr = tracks_[size_t(pr.track)];
+    if (owner_[size_t(pr.candidate)] >= 0 || tr.leg_count != 1) continue;
+    owner_[size_t(pr.candidate)] = pr.track;
+    tr.leg_candidates[1] = pr.candidate;
+    tr.legs[size_t(tr.leg_count++)] = candidates_odom_[size_t(pr.candidate)];
+  }
 }
 
 bool PeopleTracker::leftAPlaceEmpty(const Track& tr) const {
@@ -390,6 +413,12 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
       tr.history.pop_front();
     if (tr.id == 0) rememberTentative(tr, t, z);
     confirm(tr, t);
+  }
+
+  for (size_t c = 0; c < candidates_odom_.size(); ++c) {
+    LegCandidate& cand = frame_.candidates[c];
+    cand.person = owner_[c] >= 0 && tracks_[size_t(owner_[c])].id > 0;
+    cand.clutter = !cand.person && clutter_.isStatic(candidates_odom_[c], t);
   }
 
   // Births from candidates nobody took, two legs close together making one person.

@@ -31,19 +31,22 @@ struct PeopleTrackerOptions {
   double max_stride_separation = 0.9;
   double stride_midpoint_tolerance = 0.15;
   double no_birth_near_person = 0.7;  ///< m, no new person this close to a confirmed one
+  /// m between the feet of someone standing: a confirmed person standing still (slower than
+  /// min_speed) with one leg found takes a static-clutter candidate this near it as her other
+  /// leg (0: never).
+  double standing_stance = 0.35;
   double accel_sigma = 2.5;           ///< m/s², how abruptly people change velocity
   double two_leg_sigma = 0.06;        ///< m, measurement noise of a leg pair's midpoint
   double one_leg_sigma = 0.16;        ///< m, of one leg (the other one may be a stride away)
   /// The lone-leg model: a leg seen alone with a sliver of something just behind it beside it
   /// (her other leg, too narrow to pass for one) and nothing nearer the laser next to it: her
-  /// centre is then farther along the beam, not at the leg. Measured on 15 recorded museum tours
+  /// centre is then farther along the beam, not at the leg. Measured on four recorded museum tours
   /// (1,457 such lone legs of confirmed people): 0.185 m beyond the leg (sd 0.11 m), sd 0.065 m
   /// across the beam; the other lone legs (947) average 0.07 m beyond (sd 0.14 m) and keep
-  /// one_leg_sigma. On those tours, tracked offline scan by scan, it cuts the mean position
-  /// error from 0.057 to 0.051 m and identity switches from 75 to 72 (the curator's from 15 to
-  /// 13) and changes the standing-robot scenes by less than their spread. Off by default: in
-  /// closed loop it reshuffles the tours so that three simulated survey tours deadlock, for
-  /// reasons in the simulated curator's behaviour (docs/people.md, "Session 17").
+  /// one_leg_sigma. On 15 recorded tours, tracked again scan by scan (`people --online`), it
+  /// cuts the mean position error from 0.057 to 0.051 m; the identity switches move within
+  /// their noise. Off by default: in closed loop the curator's switches double (docs/people.md,
+  /// "Session 17").
   bool lone_leg_model = false;
   double one_leg_centre_behind = 0.185;  ///< m beyond the leg, along the beam
   double one_leg_sigma_along = 0.11;     ///< m, along the beam

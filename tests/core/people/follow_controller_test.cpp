@@ -132,6 +132,63 @@ TEST(FollowController, StopsForAPersonsBodyNotOnlyHerLegs) {
   EXPECT_EQ(g.status().state, FollowState::Following);
 }
 
+// Someone the tracker has not confirmed (she stood still, or walks back to the robot and has
+// just come into view) has a body as wide as anybody's: her legs, 0.56 and 0.65 m from the base
+// centre, outside the safety radius and beside its way, stop it as a confirmed person's body does. A chair leg there
+// (on the clutter map) does not. The guided tour's seed 6, session 16: the robot crept on into
+// the curator walking back to it, not yet confirmed, her legs just outside the safety radius.
+TEST(FollowController, StopsForTheLegsOfSomeoneNotYetConfirmed) {
+  const auto legs = syntheticScan({{{0.30, 0.47}, 0.06}, {{0.46, 0.46}, 0.06}}, 20.0);
+  for (float r : legs.ranges) ASSERT_GT(r, 0.42f - 0.01f);  // nothing in the safety radius
+  PeopleFrame frame = frameWith(0.0, {2.5, 0.0});  // only the target is a confirmed person
+  LegCandidate left, right;
+  left.position = {0.30, 0.47};
+  right.position = {0.46, 0.46};
+  frame.candidates = {left, right};
+  FollowController f;
+  f.selectTarget(1);
+  const auto cmd = f.update(frame, legs, {});
+  EXPECT_EQ(cmd.linear, 0.0);
+  EXPECT_EQ(f.status().state, FollowState::ObstacleStop);
+  // Waiting for the target, it does not creep towards her either.
+  FollowController waiting;
+  waiting.selectTarget(1);
+  waiting.update(frameWith(0.0, {1.5, 0.0}), openSpace(0.0), {});
+  PeopleFrame lost = frameWith(5.0, {1.5, 0.0}, 1, false, 0.0);
+  lost.candidates = frame.candidates;
+  for (double t = 5.0; t < 8.0; t += 0.1) {
+    lost.timestamp = t;
+    auto scan = legs;
+    scan.timestamp = t;
+    EXPECT_EQ(waiting.update(lost, scan, {}).linear, 0.0) << "t " << t;
+  }
+  // The same returns known as a chair's legs: it follows on.
+  for (LegCandidate& c : frame.candidates) c.clutter = true;
+  FollowController g;
+  g.selectTarget(1);
+  const auto on = g.update(frame, legs, {});
+  EXPECT_GT(on.linear, 0.0);
+  EXPECT_EQ(g.status().state, FollowState::Following);
+  // Without the rule it would have driven on, and crept while waiting (what the test guards).
+  FollowOptions without;
+  without.stop_for_unconfirmed_legs = false;
+  for (LegCandidate& c : frame.candidates) c.clutter = false;
+  FollowController h(without);
+  h.selectTarget(1);
+  EXPECT_GT(h.update(frame, legs, {}).linear, 0.0);
+  FollowController creeping(without);
+  creeping.selectTarget(1);
+  creeping.update(frameWith(0.0, {1.5, 0.0}), openSpace(0.0), {});
+  double crept = 0.0;
+  for (double t = 5.0; t < 8.0; t += 0.1) {
+    lost.timestamp = t;
+    auto scan = legs;
+    scan.timestamp = t;
+    crept = std::max(crept, creeping.update(lost, scan, {}).linear);
+  }
+  EXPECT_GT(crept, 0.0);
+}
+
 TEST(FollowController, SlowsForWhatIsAhead) {
   FollowController f;
   f.selectTarget(1);
