@@ -313,6 +313,23 @@ struct Simulator::Impl {
     return true;
   }
 
+  /// The way on from where the curator stands (`onward` from there), or else back along her
+  /// breadcrumbs, newest first, to the first one from which `onward` finds a way, then that
+  /// way: a curator goes back through the door she came by.
+  template <class Onward>
+  std::optional<std::vector<Eigen::Vector2d>> theWaySheCame(const Person& p, Onward onward) const {
+    if (auto direct = onward(p.walker.position())) return direct;
+    std::vector<Eigen::Vector2d> back;
+    for (auto it = p.walked.rbegin(); it != p.walked.rend(); ++it) {
+      back.push_back(*it);
+      if (auto rest = onward(*it)) {
+        back.insert(back.end(), rest->begin(), rest->end());
+        return back;
+      }
+    }
+    return std::nullopt;
+  }
+
   /// A curator kept waiting by the robot (`waiting`: it does not come after her, or it stands
   /// in her way) for curator_returns_after walks to stand in front of it, then presses FOLLOW
   /// again. True while she walks there (she does not wait for the robot meanwhile).
@@ -371,15 +388,7 @@ struct Simulator::Impl {
             r.translation() + (options.robot.radius + ahead) *
                                   Eigen::Vector2d(std::cos(r.theta() + bearing), std::sin(r.theta() + bearing));
         if (scene.clearance(to, 1.0, kLegTop) < p.walker.body().body_radius + 0.05) continue;
-        found = wayFrom(p.walker.position(), to, bearing);
-        std::vector<Eigen::Vector2d> back;
-        for (auto it = p.walked.rbegin(); !found && it != p.walked.rend(); ++it) {
-          back.push_back(*it);
-          if (auto rest = wayFrom(*it, to, bearing)) {
-            found = back;
-            found->insert(found->end(), rest->begin(), rest->end());
-          }
-        }
+        found = theWaySheCame(p, [&](const Eigen::Vector2d& from) { return wayFrom(from, to, bearing); });
         if (found) break;
       }
       if (found) break;
@@ -399,15 +408,11 @@ struct Simulator::Impl {
     const Waypoint* next = p.walker.walkingTo();
     if (!next) return;
     const double body = p.walker.body().body_radius;
-    if (walkableWay(p.walker.position(), next->position, body)) return;
-    std::vector<Eigen::Vector2d> back;
-    for (auto it = p.walked.rbegin(); it != p.walked.rend(); ++it) {
-      back.push_back(*it);
-      if (walkableWay(*it, next->position, body)) {
-        p.walker.detour(back);
-        return;
-      }
-    }
+    const auto way = theWaySheCame(p, [&](const Eigen::Vector2d& from) -> std::optional<std::vector<Eigen::Vector2d>> {
+      if (walkableWay(from, next->position, body)) return std::vector<Eigen::Vector2d>{};
+      return std::nullopt;
+    });
+    if (way && !way->empty()) p.walker.detour(*way);
   }
 
   void physics(double dt) {
