@@ -50,7 +50,7 @@ void PeopleTracker::measurement(const Track& tr, Eigen::Vector2d& z, Eigen::Matr
   }
   const Eigen::Vector2d beam = tr.legs[0] - frame_.T_odom_laser.translation();
   const double range = beam.norm();
-  if (!(range > 1e-6) || !options_.lone_leg_model || !otherLegBehind(tr.leg_candidates[0])) {
+  if (!options_.lone_leg_model || !(range > 1e-6) || !otherLegBehind(tr.leg_candidates[0])) {
     z = tr.legs[0];
     R = options_.one_leg_sigma * options_.one_leg_sigma * Eigen::Matrix2d::Identity();
     return;

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 
 #include "core/people/follow_controller.h"
@@ -134,8 +136,8 @@ TEST(FollowController, StopsForAPersonsBodyNotOnlyHerLegs) {
 
 // Someone the tracker has not confirmed (she stood still, or walks back to the robot and has
 // just come into view) has a body as wide as anybody's: her legs, 0.56 and 0.65 m from the base
-// centre, outside the safety radius and beside its way, stop it as a confirmed person's body does. A chair leg there
-// (on the clutter map) does not. The guided tour's seed 6, session 16: the robot crept on into
+// centre, outside the safety radius and beside its way, stop it as a confirmed person's body
+// does. A chair leg there (on the clutter map) does not. The guided tour's seed 6, session 16: the robot crept on into
 // the curator walking back to it, not yet confirmed, her legs just outside the safety radius.
 TEST(FollowController, StopsForTheLegsOfSomeoneNotYetConfirmed) {
   const auto legs = syntheticScan({{{0.30, 0.47}, 0.06}, {{0.46, 0.46}, 0.06}}, 20.0);
@@ -156,12 +158,18 @@ TEST(FollowController, StopsForTheLegsOfSomeoneNotYetConfirmed) {
   waiting.update(frameWith(0.0, {1.5, 0.0}), openSpace(0.0), {});
   PeopleFrame lost = frameWith(5.0, {1.5, 0.0}, 1, false, 0.0);
   lost.candidates = frame.candidates;
-  for (double t = 5.0; t < 8.0; t += 0.1) {
-    lost.timestamp = t;
-    auto scan = legs;
-    scan.timestamp = t;
-    EXPECT_EQ(waiting.update(lost, scan, {}).linear, 0.0) << "t " << t;
-  }
+  // The fastest it drives (either way) over 3 s of waiting for her, lost since 0 s.
+  auto fastestWhileWaiting = [&](FollowController& c) {
+    double fastest = 0.0;
+    for (double t = 5.0; t < 8.0; t += 0.1) {
+      lost.timestamp = t;
+      auto scan = legs;
+      scan.timestamp = t;
+      fastest = std::max(fastest, std::abs(c.update(lost, scan, {}).linear));
+    }
+    return fastest;
+  };
+  EXPECT_EQ(fastestWhileWaiting(waiting), 0.0);
   // The same returns known as a chair's legs: it follows on.
   for (LegCandidate& c : frame.candidates) c.clutter = true;
   FollowController g;
@@ -179,14 +187,7 @@ TEST(FollowController, StopsForTheLegsOfSomeoneNotYetConfirmed) {
   FollowController creeping(without);
   creeping.selectTarget(1);
   creeping.update(frameWith(0.0, {1.5, 0.0}), openSpace(0.0), {});
-  double crept = 0.0;
-  for (double t = 5.0; t < 8.0; t += 0.1) {
-    lost.timestamp = t;
-    auto scan = legs;
-    scan.timestamp = t;
-    crept = std::max(crept, creeping.update(lost, scan, {}).linear);
-  }
-  EXPECT_GT(crept, 0.0);
+  EXPECT_GT(fastestWhileWaiting(creeping), 0.0);
 }
 
 TEST(FollowController, SlowsForWhatIsAhead) {

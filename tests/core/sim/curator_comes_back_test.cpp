@@ -25,6 +25,20 @@ World aTourAwayFromTheRobot(Eigen::Vector2d curator_start) {
   return w;
 }
 
+/// A wall along y = 0 with a door from x = 0.2 to 1.4; the robot in the room above it, beside
+/// the door, facing +x. Her tour goes through the door and back west under the robot, behind
+/// the wall.
+World throughTheDoor() {
+  World w = handBuiltWorld({straightWall("west", {-10, 0}, {0.2, 0}), straightWall("east", {1.4, 0}, {10, 0})},
+                           geometry::Pose2(-0.3, 0.6, 0.0), {0.6, 0.6});
+  Walk tour;
+  tour.name = "through the door";
+  tour.waypoints = {{{0.8, 0.6}, 0.8, 0.0, {}}, {{0.8, -0.6}, 0.8, 0.0, {}},
+                    {{-3.0, -0.6}, 0.8, 0.0, {}}, {{-8.0, -0.6}, 0.8, 0.0, {}}};
+  w.tours.push_back(tour);
+  return w;
+}
+
 SimulatorOptions waitingCurator(double returns_after) {
   SimulatorOptions o = exactOptions();
   o.curator_waits_beyond = 2.3;
@@ -113,16 +127,9 @@ TEST(CuratorComesBack, SheWalksOnPastAPointOfHerWayThatTheRobotCovers) {
 // and the robot lost her there; her straight way back to its front crossed the wall, so she
 // waited behind it for ever. She walks back the way she came, to where she can go straight.
 TEST(CuratorComesBack, RoundACornerSheWalksBackTheWaySheCame) {
-  // A wall along y = 0 with a door from x = 0.2 to 1.4; the robot in the room above it, beside
-  // the door. She walks through the door and back west under the robot, behind the wall, until
-  // she is 2.3 m from it: out of its sight, and the straight way back crosses the wall.
-  World w = handBuiltWorld({straightWall("west", {-10, 0}, {0.2, 0}), straightWall("east", {1.4, 0}, {10, 0})},
-                           geometry::Pose2(-0.3, 0.6, 0.0), {0.6, 0.6});
-  Walk tour;
-  tour.name = "through the door";
-  tour.waypoints = {{{0.8, 0.6}, 0.8, 0.0, {}}, {{0.8, -0.6}, 0.8, 0.0, {}},
-                    {{-3.0, -0.6}, 0.8, 0.0, {}}, {{-8.0, -0.6}, 0.8, 0.0, {}}};
-  w.tours.push_back(tour);
+  // She walks through the door and back west under the robot, behind the wall, until she is
+  // 2.3 m from it: out of its sight, and the straight way back crosses the wall.
+  const World w = throughTheDoor();
   Simulator sim(w, waitingCurator(5.0));
   const Outcome r = standStill(sim, 60.0);
   ASSERT_GT(r.said_at, 0.0) << "she never came back";
@@ -160,15 +167,8 @@ TEST(CuratorComesBack, WithSomethingInFrontOfTheRobotSheStandsBesideIt) {
 // straight line: through the wall between them (here, without a way on, she never got on).
 // Back on her way, she goes the way she came, through the door.
 TEST(CuratorComesBack, AfterComingBackSheGoesOnThroughTheDoorNotTheWall) {
-  // The corner world of RoundACornerSheWalksBackTheWaySheCame: a wall along y = 0 with a door
-  // from x = 0.2 to 1.4, the robot above it; her tour goes through the door and west under it.
-  World w = handBuiltWorld({straightWall("west", {-10, 0}, {0.2, 0}), straightWall("east", {1.4, 0}, {10, 0})},
-                           geometry::Pose2(-0.3, 0.6, 0.0), {0.6, 0.6});
-  Walk tour;
-  tour.name = "through the door";
-  tour.waypoints = {{{0.8, 0.6}, 0.8, 0.0, {}}, {{0.8, -0.6}, 0.8, 0.0, {}},
-                    {{-3.0, -0.6}, 0.8, 0.0, {}}, {{-8.0, -0.6}, 0.8, 0.0, {}}};
-  w.tours.push_back(tour);
+  // The corner world of RoundACornerSheWalksBackTheWaySheCame.
+  const World w = throughTheDoor();
   Simulator sim(w, waitingCurator(5.0));
   int said = 0, crossings = 0;
   Eigen::Vector2d was(0.6, 0.6);
