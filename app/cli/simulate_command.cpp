@@ -114,10 +114,48 @@ void writeTraceRow(std::FILE* trace, const sensors::GroundTruth& truth, const pe
 
 /// A whole guided tour with FOLLOW, stepped in lock-step with the engine (every message is
 /// processed before the simulator steps on), so a run is deterministic and as fast as the CPU.
-int runFollowTour(sim::World world, sim::SimulatorOptions options, double duration,
-                  const QString& report_path, double follow_distance,
-                  const QString& record_path, bool ham, const QString& session_path, bool journal_progress,
-                  const QString& trace_path, bool complete, bool lone_leg_model) {
+/// What `simulate --follow` was asked for, beside the world and the simulator's options.
+struct FollowTourRequest {
+  double duration = 1800.0;  ///< simulated seconds at most
+  double follow_distance = 1.5;
+  bool ham = false;       ///< a guided session (nodes, QUIT)
+  bool complete = false;  ///< with ham: map completion after the tour
+  bool lone_leg_model = false;
+  bool journal_progress = false;
+  QString report_path, record_path, session_path, trace_path;
+  QString slam_out_path;  ///< with ham: the live SLAM trajectory at the end
+};
+
+/// --slam-out: the live SLAM trajectory as the session ends, one line per pose-graph node,
+/// `timestamp x y theta` in the map frame (as `slam --out`, but nodes only, not every scan).
+bool writeLiveTrajectory(const QString& path, const pipeline::Engine& engine) {
+  const auto snapshot = engine.latestSnapshot();
+  std::FILE* f = std::fopen(qPrintable(path), "w");
+  if (!f) {
+    std::fprintf(stderr, "simulate: cannot write %s\n", qPrintable(path));
+    return false;
+  }
+  if (snapshot && snapshot->slam) {
+    const auto& view = *snapshot->slam;
+    for (std::size_t i = 0; i < view.trajectory.size(); ++i)
+      std::fprintf(f, "%.6f %.6f %.6f %.6f\n", view.trajectory_stamps[i], view.trajectory[i].x(),
+                   view.trajectory[i].y(), view.trajectory[i].theta());
+    const auto& g = view.graph;
+    std::printf("live SLAM:        %zu nodes, %zu submaps, %zu loop closures (%zu inter-submap "
+                "constraints, %zu switched off), %zu optimisations\n",
+                g.nodes, g.submaps, g.loop_closures, g.inter_constraints, g.rejected_constraints,
+                g.optimizations);
+  }
+  std::fclose(f);
+  return true;
+}
+
+int runFollowTour(sim::World world, sim::SimulatorOptions options, const FollowTourRequest& request) {
+  const double duration = request.duration;
+  const bool ham = request.ham, complete = request.complete;
+  const QString& record_path = request.record_path;
+  const QString& trace_path = request.trace_path;
+  const QString& report_path = request.report_path;
   // --record: the tour as a CARMEN log (FLASER + ODOM) and the people's true legs beside it.
   std::FILE* log = nullptr;
   std::FILE* truth_csv = nullptr;
@@ -149,13 +187,13 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
   engine_options.slam_enabled = ham;  // the nodes hang on the SLAM trajectory
   engine_options.slam.repeatable_live = true;  // lock-step: the same seed, the same map
   engine_options.watchdog_seconds = 0.0;       // the simulated world waits for the engine
-  engine_options.tracking.follow.distance = follow_distance;
+  engine_options.tracking.follow.distance = request.follow_distance;
   engine_options.tracking.follow.robot_radius = options.robot.radius;
-  engine_options.tracking.tracker.lone_leg_model = lone_leg_model;
+  engine_options.tracking.tracker.lone_leg_model = request.lone_leg_model;
   pipeline::Engine engine(engine_options);
   SessionSaving session;
-  session.progress_ = journal_progress;
-  if (!session.open(session_path, world.name + (options.tour.empty() ? "" : ", tour " + options.tour), engine))
+  session.progress_ = request.journal_progress;
+  if (!session.open(request.session_path, world.name + (options.tour.empty() ? "" : ", tour " + options.tour), engine))
     return 1;
   std::mutex command_mutex;
   std::optional<sensors::VelocityCommand> command;
@@ -277,6 +315,7 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, double durati
     for (const double end = simulator.time() + 1.0; simulator.time() < end;) step();
   }
   engine.flush();
+  if (!request.slam_out_path.isEmpty() && !writeLiveTrajectory(request.slam_out_path, engine)) return 1;
   const auto completion_status = engine.completionStatus();
   const auto topology = engine.topology();
   session.finish(engine);
@@ -348,6 +387,8 @@ int runSimulate(const QStringList& args) {
                     "than this behind her (m; 0 = never).", "m", "2.3"});
   parser.addOption({"lone-leg-model", "With --follow: the people tracker's lone-leg model "
                     "(PeopleTrackerOptions::lone_leg_model)."});
+  parser.addOption({"slam-out", "With --ham: write the live SLAM trajectory as the session ends "
+                    "(one line per pose-graph node: timestamp x y theta, map frame).", "file"});
   parser.process(args);
   auto options = app_cli::simulatorOptionsFrom(parser);
   auto speed = app_cli::speedFrom(parser, 0.0);
@@ -388,11 +429,19 @@ int runSimulate(const QStringList& args) {
                    world->name.c_str());
       return 1;
     }
-    const double limit = parser.isSet("duration") ? duration : 1800.0;
-    return runFollowTour(std::move(world.value()), o, limit, parser.value("report"),
-                         parser.value("distance").toDouble(), parser.value("record"), ham,
-                         parser.value("session"), parser.isSet("journal-progress"), parser.value("trace"),
-                         ham && parser.isSet("complete"), parser.isSet("lone-leg-model"));
+    FollowTourRequest request;
+    request.duration = parser.isSet("duration") ? duration : 1800.0;
+    request.follow_distance = parser.value("distance").toDouble();
+    request.ham = ham;
+    request.complete = ham && parser.isSet("complete");
+    request.lone_leg_model = parser.isSet("lone-leg-model");
+    request.journal_progress = parser.isSet("journal-progress");
+    request.report_path = parser.value("report");
+    request.record_path = parser.value("record");
+    request.session_path = parser.value("session");
+    request.trace_path = parser.value("trace");
+    request.slam_out_path = ham ? parser.value("slam-out") : QString();
+    return runFollowTour(std::move(world.value()), o, request);
   }
   pipeline::EngineOptions engine_options;
   engine_options.mapping_overflow = pipeline::OverflowPolicy::Block;

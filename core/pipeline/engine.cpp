@@ -157,14 +157,19 @@ void Engine::push(sensors::Message message) {
 
 void Engine::mappingLoop() {
   threads::setCurrentThreadRole(threads::Role::Mapping, "cic-mapping");
+  int idle_polls = 0;  // 100 ms waits without a message, in a row
   for (;;) {
     auto item = mapping_queue_.pop(100ms);
     if (!item) {
       if (!running_) break;
       std::lock_guard work(mapping_work_mutex_);
+      // No message for a second: the source stopped (a replay ended). A lock-step run may
+      // pause that long on a slow machine, so it is left to its explicit requests.
+      if (++idle_polls == 10 && slam_ && !options_.slam.repeatable_live) slam_->requestFullOptimization();
       pollMap(false);  // a replay that ended, a robot standing still: nothing else would
       continue;
     }
+    idle_polls = 0;
     std::lock_guard work(mapping_work_mutex_);
     geometry::Pose2 odometry_pose;
     {
@@ -212,6 +217,7 @@ void Engine::mappingLoop() {
 void Engine::pollMap(bool wait) {
   if (!slam_) return;
   if (auto priors = guidance_.takeAnchorPriors()) slam_->setPriors(std::move(*priors));
+  if (full_optimization_requested_.exchange(false)) slam_->requestFullOptimization();
   if (wait) slam_->settle();
   else slam_->poll();
   const auto view = slam_->view();
@@ -418,6 +424,7 @@ void Engine::endCompletion(CompletionStatus::Phase phase, std::string message) {
   completion_.message = std::move(message);
   completion_.stop = 0;
   completion_.node_id = 0;
+  full_optimization_requested_ = true;  // the drive's loop closures, to convergence
 }
 
 void Engine::nextCompletionStop(double t) {
@@ -552,6 +559,7 @@ void Engine::quitGuidance() {
   journalCuratorEvent(std::move(said));
   guidance_.quit();
   guidance_ended_ = true;
+  full_optimization_requested_ = true;
   // The guidance is over: the robot stops following her (and stands, not waiting for her).
   tracking_.setFollow(false);
 }

@@ -209,6 +209,9 @@ class Engine {
   std::shared_ptr<const sensors::LaserScan> control_scan_;  ///< the newest scan, for obstacles
   std::atomic<bool> guidance_ended_{false};
   std::atomic<bool> completion_requested_{false};
+  /// The mapping is over for now (QUIT, the end of map completion): the mapping thread asks
+  /// SLAM for an optimisation to convergence (LiveSlam::requestFullOptimization).
+  std::atomic<bool> full_optimization_requested_{false};
   CommandListener command_listener_;
 
   std::mutex listener_mutex_;

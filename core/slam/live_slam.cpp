@@ -66,6 +66,13 @@ void LiveSlam::settle() {
   if (graph_.settle() || dirty_) publish(true);
 }
 
+void LiveSlam::requestFullOptimization() {
+  std::lock_guard lock(state_mutex_);
+  if (graph_.numNodes() == nodes_at_full_optimization_) return;  // converged on these already
+  nodes_at_full_optimization_ = graph_.numNodes();
+  graph_.requestFullOptimization();
+}
+
 void LiveSlam::publishPending() {
   std::lock_guard lock(state_mutex_);
   if (dirty_) publish(true);

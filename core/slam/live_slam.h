@@ -43,6 +43,9 @@ class LiveSlam {
   void poll();
   /// Waits for the optimisation new priors asked for, and publishes.
   void settle();
+  /// The mapping is over for now: see PoseGraph::requestFullOptimization(). Mapping thread;
+  /// poll() carries it out without waiting, settle() waits for it.
+  void requestFullOptimization();
 
  private:
   void publish(bool force);
@@ -60,6 +63,7 @@ class LiveSlam {
   std::size_t scans_ = 0;
   double match_seconds_ = 0.0;
   std::size_t nodes_at_publish_ = 0;
+  std::size_t nodes_at_full_optimization_ = 0;  ///< graph size at the last requestFullOptimization
   bool dirty_ = false;  ///< scans added since the last publish
   std::chrono::steady_clock::time_point last_publish_;
   /// Finished submaps never change: their images are rendered once, keyed by submap id.

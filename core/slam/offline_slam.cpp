@@ -6,17 +6,9 @@
 #include <sstream>
 
 #include "core/geometry/angle.h"
-#include "core/slam/ceres_scan_matcher.h"
-#include "core/slam/range_data_inserter.h"
-#include "core/slam/scan_filter.h"
+#include "core/slam/reanchor.h"
 
 namespace cicerone::slam {
-namespace {
-
-constexpr double kMaxReanchorShift = 0.15;  // m
-constexpr double kMaxReanchorTurn = 0.02;   // rad
-
-}  // namespace
 
 std::string OfflineSlamReport::toString() const {
   std::ostringstream s;
@@ -78,10 +70,7 @@ OfflineSlamResult runOfflineSlam(const std::vector<sensors::Message>& messages,
     }
   }
   graph.finish();
-  // The map frame is the robot's first pose. The pose graph holds the first node there, but the
-  // walls around it were placed by the scans matched against the young first submap, which can
-  // all lean the same way (docs/slam.md, session 8: 0.2° and half a cell in the museum). The
-  // first scan, matched against the finished map, says where the start really lies in it.
+  // The map frame is the robot's first pose, where its scan fits the finished map (fitFirstScan).
   result.report.reanchor = reanchorOnFirstNode(graph, renderMap(graph, options.grid), options);
   const geometry::Pose2 T_fixed_map = result.report.reanchor.inverse();
   for (std::size_t k = 0; k < result.trajectory.size(); ++k) {
@@ -102,29 +91,14 @@ OfflineSlamResult runOfflineSlam(const std::vector<sensors::Message>& messages,
 
 ProbabilityGrid renderMap(const PoseGraph& graph, const GridOptions& options,
                           const geometry::Pose2& T_out_map) {
-  ProbabilityGrid grid(options.resolution, Eigen::Vector2d::Zero());
-  RangeDataInserter inserter(options);
-  for (int n = 0; n < int(graph.numNodes()); ++n) {
-    inserter.insert(transformRangeData(T_out_map * graph.nodeGlobalPose(n), graph.nodeRangeData(n)), grid);
-  }
-  grid.finishUpdates();
-  return grid;
+  return renderScans(graph.nodeGlobalPoses(), graph.nodeRangeDataAll(), options, T_out_map);
 }
 
 geometry::Pose2 reanchorOnFirstNode(const PoseGraph& graph, const ProbabilityGrid& map,
                                     const SlamOptions& options) {
   if (graph.numNodes() == 0) return {};
-  const RangeData& data = graph.nodeRangeData(0);
-  if (int(data.returns.size()) < options.filter.min_points) return graph.nodeGlobalPose(0);
-  const geometry::Pose2& pose = graph.nodeGlobalPose(0);
-  const std::vector<float> weights = samplingWeights(data.returns, options.filter.sampling_spacing);
-  const geometry::Pose2 fitted = CeresScanMatcher(options.ceres).match(pose, pose, data.returns, map, weights);
-  // A correction of a few centimetres and tenths of a degree is what a young submap's bias
-  // gives; much more means the first scan does not fit the map (people around the robot).
-  const geometry::Pose2 shift = pose.between(fitted);
-  if (std::hypot(shift.x(), shift.y()) > kMaxReanchorShift || std::abs(shift.theta()) > kMaxReanchorTurn)
-    return pose;
-  return fitted;
+  return fitFirstScan(graph.nodeGlobalPose(0), graph.nodeRangeData(0), map, options)
+      .value_or(graph.nodeGlobalPose(0));
 }
 
 Status writeTrajectory(const std::vector<TrajectoryPose>& trajectory, const std::string& path) {

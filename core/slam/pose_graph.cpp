@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/slam/ceres_scan_matcher.h"
+#include "core/slam/reanchor.h"
 #include "core/slam/scan_filter.h"
 
 namespace cicerone::slam {
@@ -205,21 +206,39 @@ void PoseGraph::collectFoundConstraints() {
   constraints_.insert(constraints_.end(), found.begin(), found.end());
 }
 
-void PoseGraph::launchOptimization(int max_iterations) {
+std::vector<std::shared_ptr<const RangeData>> PoseGraph::nodeRangeDataAll() const {
+  std::vector<std::shared_ptr<const RangeData>> scans;
+  scans.reserve(nodes_.size());
+  for (const auto& n : nodes_) scans.push_back(n.data);
+  return scans;
+}
+
+void PoseGraph::launchOptimization(int max_iterations, bool reanchor) {
   optimizing_ = true;
   ++optimizations_;
   auto submaps = submap_poses_;
   auto nodes = node_poses_;
   auto constraints = constraints_;
   auto priors = priors_;
-  const OptimizationOptions opt = options_.optimization;
-  const LoopClosureOptions lc = options_.loop_closure;
+  // The curator's corrections hold nodes in the map frame: it must not move under them.
+  std::vector<std::shared_ptr<const RangeData>> scans;
+  if (reanchor && priors.empty()) scans = nodeRangeDataAll();
   pool_.schedule([this, submaps = std::move(submaps), nodes = std::move(nodes),
-                  constraints = std::move(constraints), priors = std::move(priors), opt, lc,
-                  max_iterations]() mutable {
+                  constraints = std::move(constraints), priors = std::move(priors),
+                  scans = std::move(scans), max_iterations]() mutable {
     const auto start = std::chrono::steady_clock::now();
     OptimizationResult r;
-    r.summary = optimizePoseGraph(submaps, nodes, constraints, opt, lc, max_iterations, priors);
+    r.summary = optimizePoseGraph(submaps, nodes, constraints, options_.optimization,
+                                  options_.loop_closure, max_iterations, priors);
+    if (!scans.empty()) {
+      const auto fit = fitFirstScan(nodes.front(), *scans.front(),
+                                    renderScans(nodes, scans, options_.grid), options_);
+      if (fit) {
+        const geometry::Pose2 T_fixed_map = fit->inverse();
+        for (auto& p : submaps) p = T_fixed_map * p;
+        for (auto& p : nodes) p = T_fixed_map * p;
+      }
+    }
     r.submaps = std::move(submaps);
     r.nodes = std::move(nodes);
     r.active.reserve(constraints.size());
@@ -280,19 +299,24 @@ bool PoseGraph::poll() {
     prior_result_pending_ = false;
     applied = true;
   }
-  if (priors_changed_ && !optimizing_ && !nodes_.empty()) {
+  if (nodes_.empty()) full_optimization_wanted_ = false;  // nothing to optimise
+  // A full optimisation waits for the searches under way (nothing blocks on them: a later poll
+  // launches it); the curator's corrections do not wait.
+  const bool full_due = full_optimization_wanted_ && !optimizing_ && pool_.idle();
+  if ((priors_changed_ || full_due) && !optimizing_ && !nodes_.empty()) {
     applyOptimizationResult();
     collectFoundConstraints();
     // A correction may bend the map far from where it was: run it to convergence.
-    launchOptimization(options_.optimization.final_max_iterations);
+    launchOptimization(options_.optimization.final_max_iterations, full_due);
     priors_changed_ = false;
+    if (full_due) full_optimization_wanted_ = false;
     prior_result_pending_ = true;
   }
   return applied;
 }
 
 bool PoseGraph::settle() {
-  if (!priors_changed_ && !prior_result_pending_) return false;
+  if (!priors_changed_ && !prior_result_pending_ && !full_optimization_wanted_) return false;
   pool_.waitIdle();
   poll();
   pool_.waitIdle();

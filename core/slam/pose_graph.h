@@ -47,8 +47,15 @@ class PoseGraph {
   /// robot standing still adds no nodes that would.
   void setPriors(std::vector<PosePrior> priors);
   const std::vector<PosePrior>& priors() const { return priors_; }
-  /// Launches the optimisation a change of priors asks for, and applies it once it is done;
-  /// true when poses changed. Never waits.
+  /// The mapping is over for now (the guidance ended, map completion ended): once the
+  /// loop-closure searches under way have finished, one optimisation to convergence over all
+  /// of them, as offline's last. Live, optimisations are short and come at node counts; the
+  /// closures found in the last stretch would otherwise wait for nodes that never come.
+  /// Without curator's corrections (priors) it also re-anchors the map frame on the first scan,
+  /// as offline does.
+  void requestFullOptimization() { full_optimization_wanted_ = true; }
+  /// Launches the optimisation a change of priors or requestFullOptimization() asks for, and
+  /// applies it once it is done; true when poses changed. Never waits.
   bool poll();
   /// The same, waiting for it: for lock-step runs and for a session rebuilt from its journal.
   /// False when there was nothing to wait for.
@@ -56,6 +63,9 @@ class PoseGraph {
 
   std::size_t numNodes() const { return nodes_.size(); }
   const geometry::Pose2& nodeGlobalPose(int node) const { return node_poses_[size_t(node)]; }
+  const std::vector<geometry::Pose2>& nodeGlobalPoses() const { return node_poses_; }
+  /// Every node's scan, in node order (shared: the scans never change).
+  std::vector<std::shared_ptr<const RangeData>> nodeRangeDataAll() const;
   const geometry::Pose2& nodeLocalPose(int node) const { return nodes_[size_t(node)].local_pose; }
   sensors::Timestamp nodeTime(int node) const { return nodes_[size_t(node)].time; }
   const RangeData& nodeRangeData(int node) const { return *nodes_[size_t(node)].data; }
@@ -96,7 +106,9 @@ class PoseGraph {
   void searchFinishedSubmap(int submap);
   void scheduleSearch(int node, int submap);
   void collectFoundConstraints();
-  void launchOptimization(int max_iterations);
+  /// `reanchor`: then also move the whole map so that the first scan fits it at the origin
+  /// (fitFirstScan), as offline's last step does.
+  void launchOptimization(int max_iterations, bool reanchor = false);
   void applyOptimizationResult();
 
   SlamOptions options_;
@@ -108,7 +120,8 @@ class PoseGraph {
   std::vector<Constraint> constraints_;
   std::vector<PosePrior> priors_;
   bool priors_changed_ = false;        ///< not yet in a launched optimisation
-  bool prior_result_pending_ = false;  ///< launched for new priors, not yet applied
+  bool full_optimization_wanted_ = false;  ///< asked for, not yet launched
+  bool prior_result_pending_ = false;  ///< launched for new priors or to converge, not yet applied
   std::size_t searches_ = 0, optimizations_ = 0;
   int last_optimization_nodes_ = 0;  ///< graph size at the last optimisation point
 

@@ -33,6 +33,11 @@ void ThreadPool::waitIdle() {
   idle_.wait(lock, [this] { return jobs_.empty() && running_ == 0; });
 }
 
+bool ThreadPool::idle() {
+  std::lock_guard lock(mutex_);
+  return jobs_.empty() && running_ == 0;
+}
+
 void ThreadPool::run() {
   threads::setCurrentThreadRole(threads::Role::Mapping, "cic-slam-pool");
   for (;;) {

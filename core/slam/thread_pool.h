@@ -21,6 +21,8 @@ class ThreadPool {
   void schedule(std::function<void()> job);
   /// Blocks until every job scheduled so far has finished.
   void waitIdle();
+  /// No job waiting or running (at the moment of asking); never blocks.
+  bool idle();
   int numThreads() const { return int(threads_.size()); }
 
  private:

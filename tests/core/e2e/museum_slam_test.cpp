@@ -2,8 +2,10 @@
 // live SLAM must put it, and the walls it maps, where the simulator says they are.
 #include <gtest/gtest.h>
 
+
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <thread>
 
 #include "core/geometry/segment.h"
@@ -39,8 +41,9 @@ double distanceToWalls(const sim::World& world, const Eigen::Vector2d& p) {
 //   the pose, each seen in 5 cm cells, so about half a cell of offset (2.5 cm along, 2 cm
 //   across) is fixed in the first metre and kept. Mean 5 cm, max 8 cm. Every wall of the museum
 //   lies on a cell edge of the first submap, the worst case (docs/slam.md, session 8).
-// - Offline, the map frame is re-anchored on the first scan (0.015 m mean): at most 0.6 times
-//   the live error.
+// - Offline, the map frame is re-anchored on the first scan (0.014 m mean): at most 0.6 times
+//   the live error. So is the live map's after its final optimisation (QUIT): 0.013 m mean
+//   over its nodes, 0.037 m without the re-anchoring.
 // - Walls: 90 %. The rest are real returns that are not walls (obstacles, people who stood
 //   still) and the cells at the far end seen at grazing angles.
 void driveTheCorridorAndCompareWithTheTruth(const sim::LidarModel& lidar) {
@@ -136,6 +139,27 @@ void driveTheCorridorAndCompareWithTheTruth(const sim::LidarModel& lidar) {
   const double offline_mean = offline_sum / double(truth_at_scan.size());
   std::printf("  offline, re-anchored on the first scan: mean error %.3f m, max %.3f m\n", offline_mean, offline_max);
   EXPECT_LT(offline_mean, 0.6 * mean_error) << "offline mean trajectory error";
+
+  // Live, when the mapping is over (QUIT): one optimisation to convergence, re-anchored on the
+  // first scan as offline is. Every node of the live trajectory against the truth of its scan.
+  slam.requestFullOptimization();
+  slam.settle();
+  const auto final_view = slam.view();
+  std::map<double, std::size_t> scan_at_time;
+  for (std::size_t i = 0; i < scans_recorded.size(); ++i)
+    scan_at_time[sensors::timestampOf(scans_recorded[i])] = i;
+  double final_sum = 0.0, final_max = 0.0;
+  for (std::size_t n = 0; n < final_view->trajectory.size(); ++n) {
+    const auto it = scan_at_time.find(final_view->trajectory_stamps[n]);
+    ASSERT_NE(it, scan_at_time.end());
+    const double e = final_view->trajectory[n].distanceTo(truth_at_scan[it->second]);
+    final_sum += e;
+    final_max = std::max(final_max, e);
+  }
+  const double final_mean = final_sum / double(final_view->trajectory.size());
+  std::printf("  live after the final optimisation: mean node error %.3f m, max %.3f m\n", final_mean, final_max);
+  EXPECT_LT(final_mean, 0.6 * mean_error) << "live mean node error after the final optimisation";
+  EXPECT_LT(final_max, max_error);
 }
 
 TEST(MuseumSlam, TrajectoryAndWallsMatchTheSimulatorsTruth) {

@@ -102,6 +102,31 @@ TEST(EngineGuidance, NodesLandWhereTheRobotWasOnTheMap) {
   engine.stop();
 }
 
+// QUIT ends the mapping for now: the closures found since the last optimisation point must not
+// wait for nodes that may never come, so the engine asks SLAM for one optimisation to
+// convergence (LiveSlam.AFullOptimisationAppliesTheClosuresFoundSinceTheLastOptimisationPoint
+// shows what it corrects). Once per new stretch of trajectory.
+TEST(EngineGuidance, QuitOptimisesTheMapToConvergenceOnce) {
+  pipeline::EngineOptions options;
+  options.slam_enabled = true;
+  options.slam.repeatable_live = true;  // lock-step, as the simulator: no request when idle
+  options.look_around = false;
+  pipeline::Engine engine(options);
+  engine.start();
+  Drive drive{engine};
+  drive.scans(135);
+  const auto optimisations = [&engine] { return engine.latestSnapshot()->slam->graph.optimizations; };
+  const std::size_t before = optimisations();
+  engine.flush();
+  EXPECT_EQ(optimisations(), before) << "nothing asked for";
+  engine.quitGuidance();
+  engine.flush();  // waits for it
+  EXPECT_EQ(optimisations(), before + 1);
+  engine.flush();
+  EXPECT_EQ(optimisations(), before + 1) << "asked once";
+  engine.stop();
+}
+
 TEST(EngineGuidance, MapCompletionComesAfterQuitDrivesAloneAndStopsForTheEmergencyStop) {
   pipeline::EngineOptions options;
   options.slam_enabled = true;

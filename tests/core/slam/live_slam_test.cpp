@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <thread>
 
@@ -103,4 +104,70 @@ TEST(LiveSlam, ViewPlacesRobotAndWallsWhereTheyAre) {
     }
   EXPECT_GT(composite_walls, 200);
   EXPECT_LT(composite_off, composite_walls / 50);
+}
+
+// Live, optimisations come at node counts; the loop closures found after the last of them
+// wait for nodes that may never come (the curator said QUIT, a replay ended). A full
+// optimisation, asked for then, applies them. Here local SLAM is made to trust the drifting
+// odometry and no optimisation point comes during the drive, so only the closures that the
+// full optimisation applies can bring the robot back to where it truly is.
+TEST(LiveSlam, AFullOptimisationAppliesTheClosuresFoundSinceTheLastOptimisationPoint) {
+  SlamOptions options;
+  options.repeatable_live = true;  // results taken at fixed points: the same run every time
+  // Local matching held close to the odometry's prediction, so that the drift survives it.
+  options.correlative.enabled = false;
+  options.ceres.translation_weight = 100.0;
+  options.ceres.degenerate_translation_weight = 100.0;
+  options.ceres.rotation_weight = 100.0;
+  options.optimization.optimize_every_n_nodes = 1000000;
+  LiveSlam slam(options);
+  const auto room = synthetic::roomWalls();
+  const int kScans = 900;  // one and a half laps of a 1.8 m circle, odometry drifting 2 % / 3 %
+  const double step = 2.0 * 3.14159265358979 / 600.0;
+  const Pose2 start(4.2, 2.9 - 1.8, 0.0);
+  Pose2 truth = start, odometry;
+  std::vector<Pose2> truths;  // per scan, in the map frame (the start pose)
+  for (int i = 0; i < kScans; ++i) {
+    if (i > 0) {
+      const Pose2 delta(1.8 * step, 0.0, step);
+      truth = truth * delta;
+      odometry = odometry * Pose2(1.02 * delta.x(), 0.0, 1.03 * delta.theta());
+    }
+    truths.push_back(start.between(truth));
+    sensors::LaserScan scan = synthetic::simulateScan(room, truth);
+    scan.timestamp = 0.1 * i;
+    scan.has_odometry_pose = true;
+    scan.odometry_pose = odometry;
+    slam.addScan(scan);
+  }
+  const Pose2 rel = truths.back();
+  const auto worstNodeError = [&truths](const SlamMapView& view) {
+    double worst = 0.0;
+    for (std::size_t n = 0; n < view.trajectory.size(); ++n) {
+      const auto scan = std::size_t(std::lround(view.trajectory_stamps[n] / 0.1));
+      worst = std::max(worst, view.trajectory[n].distanceTo(truths.at(scan)));
+    }
+    return worst;
+  };
+  slam.settle();  // nothing asked for yet: the drive's own state
+  const auto before = slam.view();
+  ASSERT_TRUE(before && before->has_pose);
+  EXPECT_GT(before->current_pose.distanceTo(rel), 0.10) << "the odometry's drift, not yet corrected";
+  EXPECT_EQ(before->graph.optimizations, 0u);
+
+  slam.requestFullOptimization();
+  slam.settle();
+  const auto after = slam.view();
+  EXPECT_EQ(after->graph.optimizations, 1u);
+  EXPECT_GT(after->graph.loop_closures, 20u);
+  EXPECT_LT(after->current_pose.distanceTo(rel), 0.05);
+  EXPECT_LT(std::abs(geometry::angleDiff(after->current_pose.theta(), rel.theta())), 0.02);
+  // Every node, not only the last.
+  EXPECT_GT(worstNodeError(*before), 0.10);
+  EXPECT_LT(worstNodeError(*after), 0.07);
+
+  // Asked again without a new node: nothing to do, no optimisation.
+  slam.requestFullOptimization();
+  slam.settle();
+  EXPECT_EQ(slam.view()->graph.optimizations, 1u);
 }
