@@ -28,8 +28,11 @@ enum Stream : std::uint64_t {
   kPeopleStream = 100
 };
 constexpr double kLegTop = 0.85;
-constexpr double kPersonMargin = 0.15;  // m, how close people come to the robot before waiting //
-                                        // m, people's legs are seen up to here
+constexpr double kPersonMargin = 0.15;  // m, how close people come to the robot before waiting
+/// m people keep off the robot's shell even when they walk round it closely: standing exactly
+/// at contact, rounding put a visitor a fraction of a millimetre into the base (map completion,
+/// one run in four), and no one leans on a robot.
+constexpr double kShellGap = 0.02;
 constexpr double kInclinationSigma = 2e-4;  // rad, a flat floor read by a real sensor
 
 PersonBody drawBody(std::uint64_t seed, int id, bool curator) {
@@ -476,9 +479,10 @@ struct Simulator::Impl {
       }
       const bool hold = waits_for_people || (blocked && (lagging || p.turning_away <= 0.0));
       // Whatever she was doing (walking round it, stepping aside), nobody steps into the
-      // robot: a step that would bring her body onto its disc is not taken; she stands. Only
-      // someone within a step of it is kept to undo the step (a walker copy is not free).
-      const double touching = options.robot.radius + p.walker.body().body_radius;
+      // robot: a step that would bring her body within kShellGap of its disc is not taken; she
+      // stands. Only someone within a step of it is kept to undo the step (a walker copy is
+      // not free).
+      const double touching = options.robot.radius + p.walker.body().body_radius + kShellGap;
       const double was = to_robot.norm();
       std::optional<PersonWalker> before;
       // (A step is her speed times dt; 1 m/s more covers any speeding up within it.)
