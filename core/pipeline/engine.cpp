@@ -449,11 +449,18 @@ bool Engine::completionCommand(double t, sensors::VelocityCommand& want) {
     return true;
   }
   const geometry::Pose2 map_pose = map_from_odom_ * control_odometry_;
-  // Visitors' bodies, not only the legs in the scan (the tracker's newest frame).
+  // Visitors' bodies, not only the legs in the scan (the tracker's newest frame): round each
+  // person the tracker holds, and round each leg it does not take for clutter. At arm's length
+  // its estimate of someone standing against the base can be far off (0.65 m in a guided
+  // tour's completion drive, session 18) while her legs are still there, beside the axle,
+  // where a bare return only slows the drive to a crawl.
   std::vector<Eigen::Vector2d> people;
-  if (const auto frame = tracking_.latestFrame(); frame && control_scan_)
+  if (const auto frame = tracking_.latestFrame(); frame && control_scan_) {
     for (const people::TrackedPerson& p : frame->people)
       if (frame->timestamp - p.last_seen < 0.5) people.push_back(control_scan_->T_base_laser * p.position_laser);
+    for (const people::LegCandidate& c : frame->candidates)
+      if (!c.clutter) people.push_back(control_scan_->T_base_laser * c.position);
+  }
   route_driver_.setPeople(std::move(people));
   want = route_driver_.update(t, map_pose, control_scan_.get());
   switch (route_driver_.state()) {

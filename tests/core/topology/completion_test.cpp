@@ -299,6 +299,40 @@ TEST(RouteDriver, KeepsClearOfAPersonsBodyNotOnlyHerLegs) {
   EXPECT_LT(legs_only, with_body);
 }
 
+// The tracker's estimate of someone standing against the base can be far off (session 18: 0.65 m
+// in a guided tour's completion drive) while her legs are in the scan. The engine hands the
+// driver every leg that is not clutter as well: a visitor standing sideways beside the route,
+// her body 2 cm into the way the base sweeps, her legs outside it (so the scan alone lets the
+// base drive into her body), is kept clear of when only her legs are handed over.
+TEST(RouteDriver, HandedOnlyHerLegsItStillKeepsClearOfHerBody) {
+  const auto walls = twoRoomWalls(1.4, 2.6);
+  const Eigen::Vector2d her(2.0, 1.54);  // body radius 0.2: reaches y 1.74, the base's side 1.72
+  const std::vector<std::pair<Eigen::Vector2d, double>> legs{{{1.9, 1.54}, 0.06}, {{2.1, 1.54}, 0.06}};
+  auto body_clearance = [&](bool told) {
+    RouteDriver driver;
+    driver.start({0.8, 2.0}, {{3.4, 2.0}}, 0.0);
+    double closest = 1e9;
+    geometry::Pose2 robot(0.8, 2.0, 0.0);
+    const double dt = 0.05;
+    for (double t = 0.0; t < 60.0 && driver.state() != DriveState::Arrived; t += dt) {
+      const auto scan = scanAt(robot, walls, legs);
+      if (told) driver.setPeople({robot.inverse() * legs[0].first, robot.inverse() * legs[1].first});
+      const auto c = driver.update(t, robot, &scan);
+      if (!driver.active()) break;
+      const double th = robot.theta() + c.angular * dt;
+      robot = geometry::Pose2(robot.x() + c.linear * dt * std::cos(th), robot.y() + c.linear * dt * std::sin(th), th);
+      closest = std::min(closest, (robot.translation() - her).norm() - 0.28 - 0.2);
+    }
+    EXPECT_EQ(driver.state(), DriveState::Arrived);
+    return closest;
+  };
+  const double scan_only = body_clearance(false), legs_told = body_clearance(true);
+  std::printf("closest to her body: %.3f m from the scan alone, %.3f m told where her legs are\n", scan_only,
+              legs_told);
+  EXPECT_LT(scan_only, 0.0) << "the scan alone: it drives into her body";
+  EXPECT_GT(legs_told, 0.05);
+}
+
 // The museum's guided tour, seed 1 (session 16): after a look-around in the door between
 // rooms A and B the robot faced back into room A, with the way on behind it, into room B and
 // round the jamb. The widest detour (143 degrees) off that unseen way was free, so it drove
