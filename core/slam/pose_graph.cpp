@@ -216,6 +216,7 @@ std::vector<std::shared_ptr<const RangeData>> PoseGraph::nodeRangeDataAll() cons
 void PoseGraph::launchOptimization(int max_iterations, bool reanchor) {
   optimizing_ = true;
   ++optimizations_;
+  last_launch_ = std::chrono::steady_clock::now();
   auto submaps = submap_poses_;
   auto nodes = node_poses_;
   auto constraints = constraints_;
@@ -253,13 +254,13 @@ void PoseGraph::launchOptimization(int max_iterations, bool reanchor) {
   });
 }
 
-void PoseGraph::applyOptimizationResult() {
+bool PoseGraph::applyOptimizationResult() {
   std::optional<OptimizationResult> r;
   {
     std::lock_guard lock(results_mutex_);
     r.swap(optimization_);
   }
-  if (!r || r->nodes.empty()) return;
+  if (!r || r->nodes.empty()) return false;
   const size_t n0 = r->nodes.size(), s0 = r->submaps.size();
   // Whatever was added since the snapshot moves with the last node of the snapshot.
   const geometry::Pose2 correction = r->nodes[n0 - 1] * node_poses_[n0 - 1].inverse();
@@ -270,6 +271,16 @@ void PoseGraph::applyOptimizationResult() {
     submap_poses_[i] = i < s0 ? r->submaps[i] : correction * submap_poses_[i];
   }
   for (size_t i = 0; i < r->active.size(); ++i) constraints_[i].active = r->active[i];
+  return true;
+}
+
+bool PoseGraph::liveOptimizationDue() const {
+  const double interval = options_.optimization.live_interval;
+  if (options_.deterministic || interval <= 0.0 || optimizing_ || nodes_.empty()) return false;
+  if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last_launch_).count() < interval)
+    return false;
+  std::lock_guard lock(results_mutex_);
+  return !found_.empty();
 }
 
 void PoseGraph::finish() {
@@ -299,6 +310,8 @@ bool PoseGraph::poll() {
     prior_result_pending_ = false;
     applied = true;
   }
+  // Live, a finished optimisation is applied as soon as it is ready, not at the next node count.
+  if (!options_.deterministic && !optimizing_ && applyOptimizationResult()) applied = true;
   if (nodes_.empty()) full_optimization_wanted_ = false;  // nothing to optimise
   // A full optimisation waits for the searches under way (nothing blocks on them: a later poll
   // launches it); the curator's corrections do not wait.
@@ -311,6 +324,9 @@ bool PoseGraph::poll() {
     priors_changed_ = false;
     if (full_due) full_optimization_wanted_ = false;
     prior_result_pending_ = true;
+  } else if (liveOptimizationDue()) {
+    collectFoundConstraints();
+    launchOptimization(options_.optimization.max_iterations);
   }
   return applied;
 }

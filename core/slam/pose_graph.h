@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -55,7 +56,9 @@ class PoseGraph {
   /// as offline does.
   void requestFullOptimization() { full_optimization_wanted_ = true; }
   /// Launches the optimisation a change of priors or requestFullOptimization() asks for, and
-  /// applies it once it is done; true when poses changed. Never waits.
+  /// applies it once it is done; true when poses changed. Never waits. Live (not deterministic)
+  /// it also applies any finished optimisation, and starts one for the closures found since
+  /// the last (OptimizationOptions::live_interval).
   bool poll();
   /// The same, waiting for it: for lock-step runs and for a session rebuilt from its journal.
   /// False when there was nothing to wait for.
@@ -109,7 +112,10 @@ class PoseGraph {
   /// `reanchor`: then also move the whole map so that the first scan fits it at the origin
   /// (fitFirstScan), as offline's last step does.
   void launchOptimization(int max_iterations, bool reanchor = false);
-  void applyOptimizationResult();
+  /// True when a finished optimisation was applied.
+  bool applyOptimizationResult();
+  /// Live: closures waiting and live_interval passed since the last launch.
+  bool liveOptimizationDue() const;
 
   SlamOptions options_;
   std::vector<std::unique_ptr<SubmapEntry>> submaps_;
@@ -124,6 +130,7 @@ class PoseGraph {
   bool prior_result_pending_ = false;  ///< launched for new priors or to converge, not yet applied
   std::size_t searches_ = 0, optimizations_ = 0;
   int last_optimization_nodes_ = 0;  ///< graph size at the last optimisation point
+  std::chrono::steady_clock::time_point last_launch_{};  ///< of the newest optimisation
 
   mutable std::mutex results_mutex_;
   std::vector<Constraint> found_;                   ///< from searches, not yet in the graph

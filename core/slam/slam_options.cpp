@@ -66,6 +66,7 @@ void visitOptions(Options& o, Visit&& kv) {
   kv("optimization.min_growth", o.optimization.min_growth);
   kv("optimization.max_iterations", o.optimization.max_iterations);
   kv("optimization.final_max_iterations", o.optimization.final_max_iterations);
+  kv("optimization.live_interval", o.optimization.live_interval);
   kv("optimization.intra_translation_sigma", o.optimization.intra_translation_sigma);
   kv("optimization.intra_rotation_sigma", o.optimization.intra_rotation_sigma);
   kv("optimization.outlier_sigmas", o.optimization.outlier_sigmas);

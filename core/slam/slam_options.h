@@ -151,6 +151,10 @@ struct OptimizationOptions {
   double min_growth = 0.1;
   int max_iterations = 10;
   int final_max_iterations = 100;
+  /// Live (not deterministic): loop closures found since the last optimisation start one of
+  /// their own once this many seconds (wall time) have passed since it started, between the
+  /// node counts above, which late in a long session come minutes apart. 0: node counts only.
+  double live_interval = 5.0;
   /// Standard deviations of the constraints from local matching (node in its submaps).
   double intra_translation_sigma = 0.02;
   double intra_rotation_sigma = 0.01;

@@ -26,7 +26,7 @@ namespace {
 struct Timing {
   std::vector<double> ms;  ///< per scan, wall time of LiveSlam::addScan
   double engine_mean_ms = 0.0;  ///< what the engine itself reports (matching + graph insertion)
-  std::size_t nodes = 0, loop_closures = 0;
+  std::size_t nodes = 0, loop_closures = 0, optimizations = 0;
 };
 
 double percentile(std::vector<double> v, double q) {
@@ -40,9 +40,9 @@ void print(const std::string& name, const Timing& t) {
   for (double x : t.ms) sum += x;
   const double mean = t.ms.empty() ? 0.0 : sum / double(t.ms.size());
   std::printf("%-28s scans %6zu  mean %.2f ms  median %.2f ms  p99 %.2f ms  max %.1f ms  "
-              "(engine's own figure %.2f ms; nodes %zu, loop closures %zu)\n",
+              "(engine's own figure %.2f ms; nodes %zu, loop closures %zu, optimisations %zu)\n",
               name.c_str(), t.ms.size(), mean, percentile(t.ms, 0.5), percentile(t.ms, 0.99),
-              percentile(t.ms, 1.0), t.engine_mean_ms, t.nodes, t.loop_closures);
+              percentile(t.ms, 1.0), t.engine_mean_ms, t.nodes, t.loop_closures, t.optimizations);
 }
 
 /// Feeds the scans to a LiveSlam, pacing them at `speed` times their own clock (0: no pacing).
@@ -60,12 +60,14 @@ Timing run(const std::vector<sensors::LaserScan>& scans, const slam::SlamOptions
     const auto t0 = Clock::now();
     slam.addScan(scan);
     t.ms.push_back(1e3 * std::chrono::duration<double>(Clock::now() - t0).count());
+    slam.poll();  // as the engine's mapping thread does after each scan
   }
   slam.publishPending();
   const auto view = slam.view();
   t.engine_mean_ms = view->mean_match_ms;
   t.nodes = view->trajectory.size();
   t.loop_closures = view->loop_closures.size();
+  t.optimizations = view->graph.optimizations;
   return t;
 }
 

@@ -171,3 +171,57 @@ TEST(LiveSlam, AFullOptimisationAppliesTheClosuresFoundSinceTheLastOptimisationP
   slam.settle();
   EXPECT_EQ(slam.view()->graph.optimizations, 1u);
 }
+
+// Live (the GUI's sessions), closures found since the last optimisation start one of their own
+// within OptimizationOptions::live_interval of wall time, instead of waiting for the next node
+// count, which late in a long session comes minutes later. The drive of the test above, with
+// no node count reached: with the interval the drift is corrected while the robot stands, with
+// none nothing happens.
+TEST(LiveSlam, LiveTheClosuresFoundAreAppliedWithinTheIntervalWithoutANodeCount) {
+  const auto room = synthetic::roomWalls();
+  const Pose2 start(4.2, 2.9 - 1.8, 0.0);
+  auto run = [&](double interval) {
+    SlamOptions options;  // live: results applied when ready
+    options.correlative.enabled = false;
+    options.ceres.translation_weight = 100.0;
+    options.ceres.degenerate_translation_weight = 100.0;
+    options.ceres.rotation_weight = 100.0;
+    options.optimization.optimize_every_n_nodes = 1000000;
+    options.optimization.live_interval = interval;
+    LiveSlam slam(options);
+    const double step = 2.0 * 3.14159265358979 / 600.0;
+    Pose2 truth = start, odometry;
+    std::vector<Pose2> truths;
+    for (int i = 0; i < 900; ++i) {
+      if (i > 0) {
+        const Pose2 delta(1.8 * step, 0.0, step);
+        truth = truth * delta;
+        odometry = odometry * Pose2(1.02 * delta.x(), 0.0, 1.03 * delta.theta());
+      }
+      truths.push_back(start.between(truth));
+      sensors::LaserScan scan = synthetic::simulateScan(room, truth);
+      scan.timestamp = 0.1 * i;
+      scan.has_odometry_pose = true;
+      scan.odometry_pose = odometry;
+      slam.addScan(scan);
+    }
+    // The robot stands; the engine polls (every scan, or every 0.1 s when none comes).
+    for (int k = 0; k < 40; ++k) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      slam.poll();
+    }
+    const auto view = slam.view();
+    double worst = 0.0;
+    for (std::size_t n = 0; n < view->trajectory.size(); ++n) {
+      const auto scan = std::size_t(std::lround(view->trajectory_stamps[n] / 0.1));
+      worst = std::max(worst, view->trajectory[n].distanceTo(truths.at(scan)));
+    }
+    return std::make_pair(view->graph.optimizations, worst);
+  };
+  const auto [with_optimisations, with_worst] = run(0.2);
+  EXPECT_GE(with_optimisations, 1u);
+  EXPECT_LT(with_worst, 0.07);
+  const auto [without_optimisations, without_worst] = run(0.0);
+  EXPECT_EQ(without_optimisations, 0u);
+  EXPECT_GT(without_worst, 0.10);
+}
