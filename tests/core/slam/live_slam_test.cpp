@@ -106,49 +106,61 @@ TEST(LiveSlam, ViewPlacesRobotAndWallsWhereTheyAre) {
   EXPECT_LT(composite_off, composite_walls / 50);
 }
 
-// Live, optimisations come at node counts; the loop closures found after the last of them
-// wait for nodes that may never come (the curator said QUIT, a replay ended). A full
-// optimisation, asked for then, applies them. Here local SLAM is made to trust the drifting
-// odometry and no optimisation point comes during the drive, so only the closures that the
-// full optimisation applies can bring the robot back to where it truly is.
-TEST(LiveSlam, AFullOptimisationAppliesTheClosuresFoundSinceTheLastOptimisationPoint) {
-  SlamOptions options;
-  options.repeatable_live = true;  // results taken at fixed points: the same run every time
-  // Local matching held close to the odometry's prediction, so that the drift survives it.
-  options.correlative.enabled = false;
-  options.ceres.translation_weight = 100.0;
-  options.ceres.degenerate_translation_weight = 100.0;
-  options.ceres.rotation_weight = 100.0;
-  options.optimization.optimize_every_n_nodes = 1000000;
-  LiveSlam slam(options);
-  const auto room = synthetic::roomWalls();
-  const int kScans = 900;  // one and a half laps of a 1.8 m circle, odometry drifting 2 % / 3 %
-  const double step = 2.0 * 3.14159265358979 / 600.0;
-  const Pose2 start(4.2, 2.9 - 1.8, 0.0);
-  Pose2 truth = start, odometry;
-  std::vector<Pose2> truths;  // per scan, in the map frame (the start pose)
-  for (int i = 0; i < kScans; ++i) {
-    if (i > 0) {
-      const Pose2 delta(1.8 * step, 0.0, step);
-      truth = truth * delta;
-      odometry = odometry * Pose2(1.02 * delta.x(), 0.0, 1.03 * delta.theta());
-    }
-    truths.push_back(start.between(truth));
-    sensors::LaserScan scan = synthetic::simulateScan(room, truth);
-    scan.timestamp = 0.1 * i;
-    scan.has_odometry_pose = true;
-    scan.odometry_pose = odometry;
-    slam.addScan(scan);
+/// One and a half laps of a 1.8 m circle in the synthetic room, odometry drifting 2 % / 3 %,
+/// with local matching held close to the odometry's prediction (so that the drift survives it)
+/// and no optimisation point at a node count during the drive.
+struct DriftingLaps {
+  static SlamOptions options() {
+    SlamOptions o;
+    o.correlative.enabled = false;
+    o.ceres.translation_weight = 100.0;
+    o.ceres.degenerate_translation_weight = 100.0;
+    o.ceres.rotation_weight = 100.0;
+    o.optimization.optimize_every_n_nodes = 1000000;
+    return o;
   }
-  const Pose2 rel = truths.back();
-  const auto worstNodeError = [&truths](const SlamMapView& view) {
+  std::vector<Pose2> truths;  ///< per scan (0.1 s apart), in the map frame (the start pose)
+
+  void drive(LiveSlam& slam) {
+    const auto room = synthetic::roomWalls();
+    const double step = 2.0 * 3.14159265358979 / 600.0;
+    const Pose2 start(4.2, 2.9 - 1.8, 0.0);
+    Pose2 truth = start, odometry;
+    for (int i = 0; i < 900; ++i) {
+      if (i > 0) {
+        const Pose2 delta(1.8 * step, 0.0, step);
+        truth = truth * delta;
+        odometry = odometry * Pose2(1.02 * delta.x(), 0.0, 1.03 * delta.theta());
+      }
+      truths.push_back(start.between(truth));
+      sensors::LaserScan scan = synthetic::simulateScan(room, truth);
+      scan.timestamp = 0.1 * i;
+      scan.has_odometry_pose = true;
+      scan.odometry_pose = odometry;
+      slam.addScan(scan);
+    }
+  }
+  double worstNodeError(const SlamMapView& view) const {
     double worst = 0.0;
     for (std::size_t n = 0; n < view.trajectory.size(); ++n) {
       const auto scan = std::size_t(std::lround(view.trajectory_stamps[n] / 0.1));
       worst = std::max(worst, view.trajectory[n].distanceTo(truths.at(scan)));
     }
     return worst;
-  };
+  }
+};
+
+// Live, optimisations come at node counts; the loop closures found after the last of them
+// wait for nodes that may never come (the curator said QUIT, a replay ended). A full
+// optimisation, asked for then, applies them: only it can bring the robot of DriftingLaps
+// back to where it truly is.
+TEST(LiveSlam, AFullOptimisationAppliesTheClosuresFoundSinceTheLastOptimisationPoint) {
+  SlamOptions options = DriftingLaps::options();
+  options.repeatable_live = true;  // results taken at fixed points: the same run every time
+  LiveSlam slam(options);
+  DriftingLaps laps;
+  laps.drive(slam);
+  const Pose2 rel = laps.truths.back();
   slam.settle();  // nothing asked for yet: the drive's own state
   const auto before = slam.view();
   ASSERT_TRUE(before && before->has_pose);
@@ -163,8 +175,8 @@ TEST(LiveSlam, AFullOptimisationAppliesTheClosuresFoundSinceTheLastOptimisationP
   EXPECT_LT(after->current_pose.distanceTo(rel), 0.05);
   EXPECT_LT(std::abs(geometry::angleDiff(after->current_pose.theta(), rel.theta())), 0.02);
   // Every node, not only the last.
-  EXPECT_GT(worstNodeError(*before), 0.10);
-  EXPECT_LT(worstNodeError(*after), 0.07);
+  EXPECT_GT(laps.worstNodeError(*before), 0.10);
+  EXPECT_LT(laps.worstNodeError(*after), 0.07);
 
   // Asked again without a new node: nothing to do, no optimisation.
   slam.requestFullOptimization();
@@ -174,49 +186,22 @@ TEST(LiveSlam, AFullOptimisationAppliesTheClosuresFoundSinceTheLastOptimisationP
 
 // Live (the GUI's sessions), closures found since the last optimisation start one of their own
 // within OptimizationOptions::live_interval of wall time, instead of waiting for the next node
-// count, which late in a long session comes minutes later. The drive of the test above, with
-// no node count reached: with the interval the drift is corrected while the robot stands, with
-// none nothing happens.
+// count, which late in a long session comes minutes later. DriftingLaps reach no node count:
+// with the interval the drift is corrected while the robot stands, with none nothing happens.
 TEST(LiveSlam, LiveTheClosuresFoundAreAppliedWithinTheIntervalWithoutANodeCount) {
-  const auto room = synthetic::roomWalls();
-  const Pose2 start(4.2, 2.9 - 1.8, 0.0);
-  auto run = [&](double interval) {
-    SlamOptions options;  // live: results applied when ready
-    options.correlative.enabled = false;
-    options.ceres.translation_weight = 100.0;
-    options.ceres.degenerate_translation_weight = 100.0;
-    options.ceres.rotation_weight = 100.0;
-    options.optimization.optimize_every_n_nodes = 1000000;
+  auto run = [](double interval) {
+    SlamOptions options = DriftingLaps::options();  // live: results applied when ready
     options.optimization.live_interval = interval;
     LiveSlam slam(options);
-    const double step = 2.0 * 3.14159265358979 / 600.0;
-    Pose2 truth = start, odometry;
-    std::vector<Pose2> truths;
-    for (int i = 0; i < 900; ++i) {
-      if (i > 0) {
-        const Pose2 delta(1.8 * step, 0.0, step);
-        truth = truth * delta;
-        odometry = odometry * Pose2(1.02 * delta.x(), 0.0, 1.03 * delta.theta());
-      }
-      truths.push_back(start.between(truth));
-      sensors::LaserScan scan = synthetic::simulateScan(room, truth);
-      scan.timestamp = 0.1 * i;
-      scan.has_odometry_pose = true;
-      scan.odometry_pose = odometry;
-      slam.addScan(scan);
-    }
+    DriftingLaps laps;
+    laps.drive(slam);
     // The robot stands; the engine polls (every scan, or every 0.1 s when none comes).
     for (int k = 0; k < 40; ++k) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
       slam.poll();
     }
     const auto view = slam.view();
-    double worst = 0.0;
-    for (std::size_t n = 0; n < view->trajectory.size(); ++n) {
-      const auto scan = std::size_t(std::lround(view->trajectory_stamps[n] / 0.1));
-      worst = std::max(worst, view->trajectory[n].distanceTo(truths.at(scan)));
-    }
-    return std::make_pair(view->graph.optimizations, worst);
+    return std::make_pair(view->graph.optimizations, laps.worstNodeError(*view));
   };
   const auto [with_optimisations, with_worst] = run(0.2);
   EXPECT_GE(with_optimisations, 1u);
