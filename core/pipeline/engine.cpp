@@ -157,19 +157,14 @@ void Engine::push(sensors::Message message) {
 
 void Engine::mappingLoop() {
   threads::setCurrentThreadRole(threads::Role::Mapping, "cic-mapping");
-  int idle_polls = 0;  // 100 ms waits without a message, in a row
   for (;;) {
     auto item = mapping_queue_.pop(100ms);
     if (!item) {
       if (!running_) break;
       std::lock_guard work(mapping_work_mutex_);
-      // No message for a second: the source stopped (a replay ended). A lock-step run may
-      // pause that long on a slow machine, so it is left to its explicit requests.
-      if (++idle_polls == 10 && slam_ && !options_.slam.repeatable_live) slam_->requestFullOptimization();
       pollMap(false);  // a replay that ended, a robot standing still: nothing else would
       continue;
     }
-    idle_polls = 0;
     std::lock_guard work(mapping_work_mutex_);
     geometry::Pose2 odometry_pose;
     {

@@ -390,7 +390,9 @@ void MainWindowTest::theSlamMapFollowsANodeSheDrags() {
   QVERIFY(waitFor([&] { return computed_far() && computed_far()->views && computed_far()->views->complete; }, 60000));
   QTest::qWait(3000);  // the robot follows on, off the pin
   w.session().setPaused(true);
-  QTest::qWait(500);
+  // Closures found before the pause are optimised within optimization.live_interval (5 s):
+  // the map is quiet after that, and "before" is what the scans say.
+  QTest::qWait(6000);
   const topology::Node before = *computed_far();
   QVERIFY2(before.anchor.key >= 130, "the node must hang beyond the first submap");
   const auto slam_before = slam();
