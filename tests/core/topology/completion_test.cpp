@@ -268,32 +268,47 @@ TEST(RouteDriver, StandsBeforeABlockedWayAndGivesUpAfterTheTimeout) {
   EXPECT_LT(r.time, 20.0) << "10 s without progress (sliding along the wall), 5 s blocked";
 }
 
+namespace {
+
+/// The route from (0.8, 2) east to (3.4, 2) in the two rooms, past a visitor standing beside it
+/// whose legs the scan sees. The driver is handed `told` (map frame) as the people round it,
+/// or nothing. The closest the base (0.28 m) came to her body, a disc of `body` round `her`.
+double closestToHerBody(const Eigen::Vector2d& her, double body,
+                        const std::vector<std::pair<Eigen::Vector2d, double>>& legs,
+                        const std::vector<Eigen::Vector2d>& told) {
+  const auto walls = twoRoomWalls(1.4, 2.6);
+  RouteDriver driver;
+  driver.start({0.8, 2.0}, {{3.4, 2.0}}, 0.0);
+  double closest = 1e9;
+  geometry::Pose2 robot(0.8, 2.0, 0.0);
+  const double dt = 0.05;
+  for (double t = 0.0; t < 60.0 && driver.state() != DriveState::Arrived; t += dt) {
+    const auto scan = scanAt(robot, walls, legs);
+    if (!told.empty()) {
+      std::vector<Eigen::Vector2d> in_base;
+      for (const auto& p : told) in_base.push_back(robot.inverse() * p);
+      driver.setPeople(std::move(in_base));
+    }
+    const auto c = driver.update(t, robot, &scan);
+    if (!driver.active()) break;
+    const double th = robot.theta() + c.angular * dt;
+    robot = geometry::Pose2(robot.x() + c.linear * dt * std::cos(th), robot.y() + c.linear * dt * std::sin(th), th);
+    closest = std::min(closest, (robot.translation() - her).norm() - 0.28 - body);
+  }
+  EXPECT_EQ(driver.state(), DriveState::Arrived);
+  return closest;
+}
+
+}  // namespace
+
 // A visitor stands beside the route: the laser sees her legs (two 6 cm posts 0.2 m apart),
 // not her body. With her centre handed over, the robot keeps her body out of its way; the legs
 // alone would let it pass her body within a few centimetres.
 TEST(RouteDriver, KeepsClearOfAPersonsBodyNotOnlyHerLegs) {
-  const auto walls = twoRoomWalls(1.4, 2.6);
   const Eigen::Vector2d her(2.0, 2.42);  // her body reaches 2.17: 0.17 m beside the route
   const std::vector<std::pair<Eigen::Vector2d, double>> legs{{{2.0, 2.32}, 0.06}, {{2.0, 2.52}, 0.06}};
-  auto body_clearance = [&](bool told) {
-    RouteDriver driver;
-    driver.start({0.8, 2.0}, {{3.4, 2.0}}, 0.0);
-    double closest = 1e9;
-    geometry::Pose2 robot(0.8, 2.0, 0.0);
-    const double dt = 0.05;
-    for (double t = 0.0; t < 60.0 && driver.state() != DriveState::Arrived; t += dt) {
-      const auto scan = scanAt(robot, walls, legs);
-      if (told) driver.setPeople({robot.inverse() * her});
-      const auto c = driver.update(t, robot, &scan);
-      if (!driver.active()) break;
-      const double th = robot.theta() + c.angular * dt;
-      robot = geometry::Pose2(robot.x() + c.linear * dt * std::cos(th), robot.y() + c.linear * dt * std::sin(th), th);
-      closest = std::min(closest, (robot.translation() - her).norm() - 0.28 - 0.25);
-    }
-    EXPECT_EQ(driver.state(), DriveState::Arrived);
-    return closest;
-  };
-  const double legs_only = body_clearance(false), with_body = body_clearance(true);
+  const double legs_only = closestToHerBody(her, 0.25, legs, {}),
+               with_body = closestToHerBody(her, 0.25, legs, {her});
   std::printf("closest to her body: %.3f m from the legs alone, %.3f m told where she is\n", legs_only, with_body);
   EXPECT_GT(with_body, 0.05);
   EXPECT_LT(legs_only, with_body);
@@ -305,28 +320,10 @@ TEST(RouteDriver, KeepsClearOfAPersonsBodyNotOnlyHerLegs) {
 // her body 2 cm into the way the base sweeps, her legs outside it (so the scan alone lets the
 // base drive into her body), is kept clear of when only her legs are handed over.
 TEST(RouteDriver, HandedOnlyHerLegsItStillKeepsClearOfHerBody) {
-  const auto walls = twoRoomWalls(1.4, 2.6);
   const Eigen::Vector2d her(2.0, 1.54);  // body radius 0.2: reaches y 1.74, the base's side 1.72
   const std::vector<std::pair<Eigen::Vector2d, double>> legs{{{1.9, 1.54}, 0.06}, {{2.1, 1.54}, 0.06}};
-  auto body_clearance = [&](bool told) {
-    RouteDriver driver;
-    driver.start({0.8, 2.0}, {{3.4, 2.0}}, 0.0);
-    double closest = 1e9;
-    geometry::Pose2 robot(0.8, 2.0, 0.0);
-    const double dt = 0.05;
-    for (double t = 0.0; t < 60.0 && driver.state() != DriveState::Arrived; t += dt) {
-      const auto scan = scanAt(robot, walls, legs);
-      if (told) driver.setPeople({robot.inverse() * legs[0].first, robot.inverse() * legs[1].first});
-      const auto c = driver.update(t, robot, &scan);
-      if (!driver.active()) break;
-      const double th = robot.theta() + c.angular * dt;
-      robot = geometry::Pose2(robot.x() + c.linear * dt * std::cos(th), robot.y() + c.linear * dt * std::sin(th), th);
-      closest = std::min(closest, (robot.translation() - her).norm() - 0.28 - 0.2);
-    }
-    EXPECT_EQ(driver.state(), DriveState::Arrived);
-    return closest;
-  };
-  const double scan_only = body_clearance(false), legs_told = body_clearance(true);
+  const double scan_only = closestToHerBody(her, 0.2, legs, {}),
+               legs_told = closestToHerBody(her, 0.2, legs, {legs[0].first, legs[1].first});
   std::printf("closest to her body: %.3f m from the scan alone, %.3f m told where her legs are\n", scan_only,
               legs_told);
   EXPECT_LT(scan_only, 0.0) << "the scan alone: it drives into her body";
