@@ -5,6 +5,8 @@
 #include <limits>
 #include <cmath>
 
+#include "core/geometry/segment.h"
+
 namespace cicerone::people {
 namespace {
 
@@ -40,6 +42,22 @@ double PeopleTracker::gateOf(const Track& track) const {
   const double largest =
       0.5 * (P.trace() + std::sqrt(std::pow(P(0, 0) - P(1, 1), 2) + 4.0 * P(0, 1) * P(0, 1)));
   return std::min(options_.gate + 1.5 * std::sqrt(std::max(largest, 0.0)), options_.max_gate);
+}
+
+double PeopleTracker::pairingDistance(const Track& tr, int c, double t) const {
+  const Eigen::Vector2d& pc = candidates_odom_[size_t(c)];
+  const double centre = (pc - tr.kf.position()).norm();
+  double leg = std::numeric_limits<double>::infinity();
+  const double since = t - tr.last_seen;
+  if (options_.leg_gate > 0.0 && since <= options_.leg_memory) {
+    // A leg stands (stance) or swings at about twice her speed: it is now on the segment from
+    // where it was to where a swing would have taken it.
+    const Eigen::Vector2d swing = 2.0 * since * tr.kf.velocity();
+    for (int l = 0; l < tr.seen_leg_count; ++l)
+      leg = std::min(leg, geometry::Segment2{tr.seen_legs[size_t(l)], tr.seen_legs[size_t(l)] + swing}.distanceTo(pc));
+  }
+  if (leg <= options_.leg_gate) return std::min(leg, centre);
+  return centre < gateOf(tr) ? centre : std::numeric_limits<double>::infinity();
 }
 
 void PeopleTracker::measurement(const Track& tr, Eigen::Vector2d& z, Eigen::Matrix2d& R) const {
@@ -107,24 +125,19 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
   if (confirmed_pass)
     for (const Track& tr : tracks_)
       if (tr.id == 0 && tr.hits >= kNewcomerHits && tr.kf.velocity().norm() >= options_.min_speed) {
-        const double gate = gateOf(tr);
-        for (size_t c = 0; c < candidates_odom_.size(); ++c) {
-          const double d = (candidates_odom_[c] - tr.kf.position()).norm();
-          if (d < gate) newcomer[c] = std::min(newcomer[c], d);
-        }
+        for (size_t c = 0; c < candidates_odom_.size(); ++c)
+          newcomer[c] = std::min(newcomer[c], pairingDistance(tr, int(c), t));
       }
   for (int k = 0; k < int(tracks_.size()); ++k) {
     const Track& tr = tracks_[size_t(k)];
     if ((tr.id > 0) != confirmed_pass) continue;
-    const double gate = gateOf(tr);
-    const Eigen::Vector2d p = tr.kf.position();
     for (int c = 0; c < int(candidates_odom_.size()); ++c) {
       if (owner_[size_t(c)] >= 0) continue;
       if (static_[size_t(c)]) continue;
       if (confirmed_pass && predatesHerThere(tr, c, t)) continue;
-      const double d = (candidates_odom_[size_t(c)] - p).norm();
+      const double d = pairingDistance(tr, c, t);
       if (confirmed_pass && newcomer[size_t(c)] < d) continue;
-      if (d < gate) pairs.push_back({k, c, d});
+      if (std::isfinite(d)) pairs.push_back({k, c, d});
     }
   }
   std::sort(pairs.begin(), pairs.end(), [](const Pairing& a, const Pairing& b) {
@@ -405,6 +418,8 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
     tr.seen_velocity = tr.kf.velocity();
     tr.seen = true;
     tr.last_seen = t;
+    tr.seen_legs = tr.legs;
+    tr.seen_leg_count = tr.leg_count;
     ++tr.hits;
     tr.history.push_back({t, z, tr.legs, tr.leg_count});
     if (tr.path.empty() || t - tr.path.back().first >= options_.path_step) tr.path.emplace_back(t, tr.kf.position());
@@ -455,6 +470,8 @@ const PeopleFrame& PeopleTracker::update(const sensors::LaserScan& scan,
     tr.kf =
         KalmanTrack(z, tr.leg_count == 2 ? options_.two_leg_sigma : options_.one_leg_sigma, 1.0);
     tr.born = tr.last_seen = t;
+    tr.seen_legs = tr.legs;
+    tr.seen_leg_count = tr.leg_count;
     tr.hits = 1;
     tr.seen = true;
     tr.history.push_back({t, z, tr.legs, tr.leg_count});

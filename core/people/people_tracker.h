@@ -35,6 +35,13 @@ struct PeopleTrackerOptions {
   /// min_speed) with one leg found takes a static-clutter candidate this near it as her other
   /// leg (0: never).
   double standing_stance = 0.35;
+  /// Leg continuity: a candidate within this of where one of a person's legs was at the scan
+  /// before (carried on between standing still and swinging at twice her speed) is that leg,
+  /// however far her centre is. A leg a stride from her centre is nearer to another person's
+  /// predicted centre when that person walks up to her, and nearest-centre association gave it
+  /// away (room E's crossing, docs/people.md "Session 19"). 0: centre distance only.
+  double leg_gate = 0.2;
+  double leg_memory = 0.25;  ///< s: legs seen longer ago than this are no guide
   double accel_sigma = 2.5;           ///< m/s², how abruptly people change velocity
   double two_leg_sigma = 0.06;        ///< m, measurement noise of a leg pair's midpoint
   double one_leg_sigma = 0.16;        ///< m, of one leg (the other one may be a stride away)
@@ -140,6 +147,8 @@ class PeopleTracker {
     int leg_count = 0;
     std::array<Eigen::Vector2d, 2> legs{};  ///< odom frame
     std::array<int, 2> leg_candidates{-1, -1};  ///< this scan's candidates they came from
+    std::array<Eigen::Vector2d, 2> seen_legs{};  ///< legs at the last scan that saw it
+    int seen_leg_count = 0;
     struct Sample {
       double t;
       Eigen::Vector2d centre;
@@ -167,6 +176,9 @@ class PeopleTracker {
   void confirm(Track& track, double t);
   void rememberTentative(Track& track, double t, const Eigen::Vector2d& z) const;
   double gateOf(const Track& track) const;
+  /// How far candidate c is from `track` for association: from its predicted centre, or, when
+  /// it is within leg_gate of where one of its legs just was, from that leg; +inf outside the gate.
+  double pairingDistance(const Track& track, int c, double t) const;
   /// What this scan measured of track's centre (its legs' midpoint, or where a lone leg puts
   /// it) and the measurement's covariance.
   void measurement(const Track& track, Eigen::Vector2d& z, Eigen::Matrix2d& R) const;
