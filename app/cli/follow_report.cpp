@@ -122,6 +122,15 @@ QJsonObject FollowReport::toJson(double wall_seconds, bool tour_finished) const 
   o["target_changes"] = target_changes_;
   o["target_not_curator_fraction"] = double(wrong_target_) / n;
   o["identity_switches_curator"] = evaluator_.identitySwitchesOf(0);
+  QJsonArray curator_switches;
+  for (const auto& w : evaluator_.switchList()) {
+    if (w.true_id != 0) continue;
+    QJsonObject e{{"t", w.timestamp}, {"from_track", w.from_track}, {"to_track", w.to_track},
+                  {"x", w.position.x()}, {"y", w.position.y()}};
+    if (std::isfinite(w.nearest_other)) e["nearest_person_m"] = w.nearest_other;
+    curator_switches.append(e);
+  }
+  o["curator_switch_events"] = curator_switches;
   o["curator_tracked_distance_m"] = evaluator_.trackedDistanceOf(0);
   o["curator_walked_m"] = curator_path_;
   o["robot_driven_m"] = robot_path_;
@@ -171,6 +180,12 @@ std::string FollowReport::summary() const {
                 evaluator_.identitySwitchesOf(0), evaluator_.trackedDistanceOf(0), target_changes_,
                 evaluator_.precision(), evaluator_.recall(), evaluator_.meanPositionError());
   std::string out = buf;
+  for (const auto& w : evaluator_.switchList()) {
+    if (w.true_id != 0) continue;
+    std::snprintf(buf, sizeof buf, "curator switch:   t %.1f s at (%.2f, %.2f), track %d -> %d, nearest other person %.2f m\n",
+                  w.timestamp, w.position.x(), w.position.y(), w.from_track, w.to_track, w.nearest_other);
+    out += buf;
+  }
   for (const Collision& c : collision_events_) {
     std::snprintf(buf, sizeof buf,
                   "collision:        t %.1f s at (%.2f, %.2f), robot at %.2f m/s, nearest person %d at %.2f m\n",

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace cicerone::people {
@@ -96,6 +97,10 @@ void TrackingEvaluator::add(const PeopleFrame& frame, const sensors::LaserScan& 
       if (h.has_last && h.last_track != r.id) {
         ++h.switches;
         ++switches_;
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const auto& q : truth.people)
+          if (q.id != t.id) nearest = std::min(nearest, (q.position - world).norm());
+        switch_list_.push_back({scan.timestamp, t.id, h.last_track, r.id, world, nearest});
       }
       h.last_track = r.id;
       h.has_last = true;
@@ -131,6 +136,7 @@ TrackingEvaluator& TrackingEvaluator::operator+=(const TrackingEvaluator& other)
   tracked_distance_ += other.tracked_distance_;
   false_positives_.insert(false_positives_.end(), other.false_positives_.begin(),
                           other.false_positives_.end());
+  switch_list_.insert(switch_list_.end(), other.switch_list_.begin(), other.switch_list_.end());
   samples_.insert(samples_.end(), other.samples_.begin(), other.samples_.end());
   return *this;
 }

@@ -50,6 +50,18 @@ class TrackingEvaluator {
   int identitySwitchesOf(int true_id) const;
   double trackedDistanceOf(int true_id) const;
 
+  /// One identity switch: when and where a true person's matched track changed, and how near
+  /// the nearest other true person was then (a swap with someone, or her track lost and a new
+  /// one confirmed on her).
+  struct IdentitySwitch {
+    double timestamp;
+    int true_id;
+    int from_track, to_track;
+    Eigen::Vector2d position;  ///< map frame
+    double nearest_other;      ///< m between her centre and the nearest other person's (inf: none)
+  };
+  const std::vector<IdentitySwitch>& switchList() const { return switch_list_; }
+
   /// A reported person with nobody there, for telling what the tracker took for a person.
   struct FalsePositive {
     double timestamp;
@@ -86,6 +98,7 @@ class TrackingEvaluator {
   TrackingEvaluatorOptions options_;
   long tp_ = 0, fp_ = 0, fn_ = 0;
   std::vector<FalsePositive> false_positives_;
+  std::vector<IdentitySwitch> switch_list_;
   double error_sum_ = 0.0, error_sq_sum_ = 0.0;
   int switches_ = 0;
   double tracked_distance_ = 0.0;
