@@ -192,6 +192,10 @@ int runPeople(const QStringList& args) {
     if (evaluator.trackedDistanceOf(0) > 0.0)
       std::printf("person 0:         %d switches over %.1f m walked (the curator in simulated logs)\n",
                   evaluator.identitySwitchesOf(0), evaluator.trackedDistanceOf(0));
+    for (const auto& w : evaluator.switchList())
+      if (w.true_id == 0)
+        std::printf("  switch:         t %.1f s at (%.2f, %.2f), track %d -> %d, nearest other person %.2f m\n",
+                    w.timestamp, w.position.x(), w.position.y(), w.from_track, w.to_track, w.nearest_other);
   }
   return 0;
 }
