@@ -218,6 +218,18 @@ void MainWindow::buildActions() {
     showFollowStatus(session_->followStatus());
   });
 
+  optimise_map_action_ = new QAction(tr("&Optimise map now"), this);
+  optimise_map_action_->setObjectName("optimiseMapAction");
+  optimise_map_action_->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_O);
+  optimise_map_action_->setToolTip(tr("Close every loop found so far and settle the map on its first scan, "
+                                      "as at QUIT: for a replay that has ended, or before reviewing (Ctrl+Shift+O)"));
+  connect(optimise_map_action_, &QAction::triggered, this, [this] {
+    statusBar()->showMessage(session_->optimiseMapNow()
+                                 ? tr("Optimising the map: it settles in a moment.")
+                                 : tr("No session: nothing to optimise."),
+                             8000);
+  });
+
   fit_action_ = new QAction(tr("&Fit map"), this);
   fit_action_->setShortcut(Qt::CTRL | Qt::Key_0);
   connect(fit_action_, &QAction::triggered, map_canvas_, &widgets::MapCanvas::fitAll);
@@ -424,6 +436,8 @@ void MainWindow::buildMenus() {
   session->addAction(estop_action_);
 
   auto* map_menu = menuBar()->addMenu(tr("&Map"));
+  map_menu->addAction(optimise_map_action_);
+  map_menu->addSeparator();
   floor_plan_->addActions(map_menu);
   map_menu->addSeparator();
   wall_texture_ = new WallTextureController({map_canvas_, model_view_, statusBar(), wall_mosaic_},

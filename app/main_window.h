@@ -143,6 +143,7 @@ class MainWindow : public QMainWindow {
   QAction* stop_action_ = nullptr;
   QAction* estop_action_ = nullptr;
   QAction* fit_action_ = nullptr;
+  QAction* optimise_map_action_ = nullptr;
   QAction* follow_action_ = nullptr;
   QAction* node_here_action_ = nullptr;
   QAction* node_there_action_ = nullptr;

@@ -221,6 +221,12 @@ void SessionController::quitGuidance() {
   emit guidanceEnded();
 }
 
+bool SessionController::optimiseMapNow() {
+  if (!engine_) return false;
+  engine_->optimiseMapNow();
+  return true;
+}
+
 void SessionController::startCompletion() {
   if (engine_) engine_->startCompletion();
 }

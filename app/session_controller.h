@@ -72,6 +72,8 @@ class SessionController : public QObject {
   void requestNode(const pipeline::GuidanceWorker::Command& command);
   /// QUIT: the guidance ends, the map stays.
   void quitGuidance();
+  /// The map optimised to convergence now (Engine::optimiseMapNow); false without a session.
+  bool optimiseMapNow();
   /// Map completion (after QUIT): the robot revisits the R-nodes for their 8 views.
   void startCompletion();
   void stopCompletion();

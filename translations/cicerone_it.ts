@@ -304,6 +304,26 @@
         <translation>&amp;Adatta mappa</translation>
     </message>
     <message>
+        <location filename="../app/main_window.cpp" line="221"/>
+        <source>&amp;Optimise map now</source>
+        <translation>&amp;Ottimizza la mappa ora</translation>
+    </message>
+    <message>
+        <location filename="../app/main_window.cpp" line="221"/>
+        <source>Close every loop found so far and settle the map on its first scan, as at QUIT: for a replay that has ended, or before reviewing (Ctrl+Shift+O)</source>
+        <translation>Chiude ogni anello trovato finora e assesta la mappa sulla sua prima scansione, come a FINE guida: per una riproduzione terminata, o prima della revisione (Ctrl+Maiusc+O)</translation>
+    </message>
+    <message>
+        <location filename="../app/main_window.cpp" line="221"/>
+        <source>Optimising the map: it settles in a moment.</source>
+        <translation>Ottimizzazione della mappa: si assesta tra un momento.</translation>
+    </message>
+    <message>
+        <location filename="../app/main_window.cpp" line="221"/>
+        <source>No session: nothing to optimise.</source>
+        <translation>Nessuna sessione: niente da ottimizzare.</translation>
+    </message>
+    <message>
         <location filename="../app/main_window.cpp" line="215"/>
         <source>Emergency stop engaged: the robot will not move until you release it.</source>
         <translation>Arresto di emergenza attivo: il robot non si muoverà finché non lo rilasci.</translation>

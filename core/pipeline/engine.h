@@ -101,6 +101,10 @@ class Engine {
   void requestNode(GuidanceWorker::Command command);
   /// QUIT: the guidance ends; the map stays.
   void quitGuidance();
+  /// The curator asks for the finished map now (a replay that ended, a pause to review): one
+  /// optimisation to convergence on the mapping thread, re-anchored on the first scan unless she
+  /// has moved nodes, as at QUIT. Nothing happens when no scan came since the last one. Thread-safe.
+  void optimiseMapNow() { full_optimization_requested_ = true; }
   std::shared_ptr<const topology::HybridMap> topology() const { return guidance_.view(); }
   /// The hybrid map as the robot computed it, without the curator's edits.
   std::shared_ptr<const topology::HybridMap> computedTopology() const { return guidance_.computedView(); }

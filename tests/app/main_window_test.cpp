@@ -53,6 +53,7 @@ class MainWindowTest : public QObject {
   void guidedTourLeavesLabelledNodesOnTheMap();
   void curatorCorrectsNodesAndUndoes();
   void theSlamMapFollowsANodeSheDrags();
+  void optimiseMapNowFromTheMapMenu();
   void floorPlanFromTheMenuEditedIn2DFollowedIn3D();
   void aRecordedSessionReopensWithItsMapAndUndoHistory();
   void texturedWallShowsInTheMosaicPanel();
@@ -437,6 +438,38 @@ void MainWindowTest::theSlamMapFollowsANodeSheDrags() {
   // Undo: the map goes back to what the scans say.
   w.undoStack()->undo();
   QVERIFY(waitFor([&] { return (computed_far()->pose.translation() - before.pose.translation()).norm() < 0.05; }, 10000));
+}
+
+// Map → Optimise map now: the paused map gets the single optimisation to convergence that QUIT
+// would give it (a replay that ended needs it: nothing else asks), and the window says so.
+void MainWindowTest::optimiseMapNowFromTheMapMenu() {
+  app::MainWindow w;
+  w.resize(1280, 800);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  QVERIFY(w.openSimulator("museum", testOptions()));
+  QVERIFY(startFollowing(w, 4.0));
+  auto slam = [&] { return w.session().latestSnapshot() ? w.session().latestSnapshot()->slam : nullptr; };
+  QVERIFY(waitFor([&] { return slam() && slam()->trajectory.size() > 150; }, 60000));
+  w.session().setPaused(true);
+  // The live cadence applies what was found before the pause within 5 s; then the map is quiet.
+  QTest::qWait(6000);
+  const std::size_t quiet = slam()->graph.optimizations;
+  QTest::qWait(1500);
+  QCOMPARE(slam()->graph.optimizations, quiet);
+
+  QAction* optimise = w.findChild<QAction*>("optimiseMapAction");
+  QVERIFY(optimise);
+  bool in_map_menu = false;
+  for (QAction* a : w.menuBar()->actions())
+    in_map_menu |= a->menu() && a->menu()->actions().contains(optimise) && a->text().contains("Map");
+  QVERIFY(in_map_menu);
+  optimise->trigger();
+  QVERIFY(w.statusBar()->currentMessage().contains("Optimising"));
+  QVERIFY(waitFor([&] { return slam()->graph.optimizations == quiet + 1; }, 15000));
+  QTest::qWait(1500);
+  QCOMPARE(slam()->graph.optimizations, quiet + 1);  // once: no scan came since
+  w.grab().save(QStringLiteral(CICERONE_ARTIFACTS_DIR "/main_window_optimised_map.png"));
 }
 
 void MainWindowTest::floorPlanFromTheMenuEditedIn2DFollowedIn3D() {

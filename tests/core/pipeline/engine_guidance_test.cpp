@@ -285,3 +285,34 @@ TEST(EngineGuidance, TheSlamMapFollowsANodeTheCuratorMovedAndComesBackOnUndo) {
       << computed_node(far_id).pose.x() << ", " << computed_node(far_id).pose.y();
   engine.stop();
 }
+
+// The curator can ask for the finished map at any time (a replay that ended, a pause to review):
+// the same single optimisation to convergence as QUIT, with no new one until new scans come.
+TEST(EngineGuidance, OptimiseMapNowOptimisesOnceAndAgainOnlyAfterNewScans) {
+  pipeline::EngineOptions options;
+  options.slam_enabled = true;
+  options.slam.repeatable_live = true;
+  options.look_around = false;
+  pipeline::Engine engine(options);
+  engine.start();
+  Drive drive{engine};
+  drive.scans(135);
+  const auto optimisations = [&engine] { return engine.latestSnapshot()->slam->graph.optimizations; };
+  const std::size_t before = optimisations();
+  engine.optimiseMapNow();
+  engine.flush();
+  EXPECT_EQ(optimisations(), before + 1);
+  engine.optimiseMapNow();
+  engine.flush();
+  EXPECT_EQ(optimisations(), before + 1) << "no scan since: nothing to optimise";
+  drive.scans(10);
+  const std::size_t after_scans = optimisations();
+  engine.optimiseMapNow();
+  engine.flush();
+  EXPECT_EQ(optimisations(), after_scans + 1);
+  // The guidance goes on: asking for the map is not QUIT.
+  engine.requestNode(there("after"));
+  drive.scans(3);
+  EXPECT_TRUE(engine.takeGuidanceMessages().empty());
+  engine.stop();
+}
