@@ -419,7 +419,7 @@ void Engine::endCompletion(CompletionStatus::Phase phase, std::string message) {
   completion_.message = std::move(message);
   completion_.stop = 0;
   completion_.node_id = 0;
-  full_optimization_requested_ = true;  // the drive's loop closures, to convergence
+  optimiseMapNow();  // the drive's loop closures, to convergence
 }
 
 void Engine::nextCompletionStop(double t) {
@@ -561,7 +561,7 @@ void Engine::quitGuidance() {
   journalCuratorEvent(std::move(said));
   guidance_.quit();
   guidance_ended_ = true;
-  full_optimization_requested_ = true;
+  optimiseMapNow();
   // The guidance is over: the robot stops following her (and stands, not waiting for her).
   tracking_.setFollow(false);
 }

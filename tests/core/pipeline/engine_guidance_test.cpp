@@ -46,6 +46,20 @@ struct Drive {
   }
 };
 
+/// SLAM in lock-step, as the simulator runs it (no optimisation requested when idle), and no
+/// look-around: the optimisation counts below change only when something asks for one.
+pipeline::EngineOptions lockStepSlam() {
+  pipeline::EngineOptions options;
+  options.slam_enabled = true;
+  options.slam.repeatable_live = true;
+  options.look_around = false;
+  return options;
+}
+
+std::size_t optimisations(const pipeline::Engine& engine) {
+  return engine.latestSnapshot()->slam->graph.optimizations;
+}
+
 pipeline::GuidanceWorker::Command there(const std::string& label) {
   pipeline::GuidanceWorker::Command c;
   c.where = pipeline::GuidanceWorker::Where::There;
@@ -107,23 +121,18 @@ TEST(EngineGuidance, NodesLandWhereTheRobotWasOnTheMap) {
 // convergence (LiveSlam.AFullOptimisationAppliesTheClosuresFoundSinceTheLastOptimisationPoint
 // shows what it corrects). Once per new stretch of trajectory.
 TEST(EngineGuidance, QuitOptimisesTheMapToConvergenceOnce) {
-  pipeline::EngineOptions options;
-  options.slam_enabled = true;
-  options.slam.repeatable_live = true;  // lock-step, as the simulator: no request when idle
-  options.look_around = false;
-  pipeline::Engine engine(options);
+  pipeline::Engine engine(lockStepSlam());
   engine.start();
   Drive drive{engine};
   drive.scans(135);
-  const auto optimisations = [&engine] { return engine.latestSnapshot()->slam->graph.optimizations; };
-  const std::size_t before = optimisations();
+  const std::size_t before = optimisations(engine);
   engine.flush();
-  EXPECT_EQ(optimisations(), before) << "nothing asked for";
+  EXPECT_EQ(optimisations(engine), before) << "nothing asked for";
   engine.quitGuidance();
   engine.flush();  // waits for it
-  EXPECT_EQ(optimisations(), before + 1);
+  EXPECT_EQ(optimisations(engine), before + 1);
   engine.flush();
-  EXPECT_EQ(optimisations(), before + 1) << "asked once";
+  EXPECT_EQ(optimisations(engine), before + 1) << "asked once";
   engine.stop();
 }
 
@@ -289,27 +298,22 @@ TEST(EngineGuidance, TheSlamMapFollowsANodeTheCuratorMovedAndComesBackOnUndo) {
 // The curator can ask for the finished map at any time (a replay that ended, a pause to review):
 // the same single optimisation to convergence as QUIT, with no new one until new scans come.
 TEST(EngineGuidance, OptimiseMapNowOptimisesOnceAndAgainOnlyAfterNewScans) {
-  pipeline::EngineOptions options;
-  options.slam_enabled = true;
-  options.slam.repeatable_live = true;
-  options.look_around = false;
-  pipeline::Engine engine(options);
+  pipeline::Engine engine(lockStepSlam());
   engine.start();
   Drive drive{engine};
   drive.scans(135);
-  const auto optimisations = [&engine] { return engine.latestSnapshot()->slam->graph.optimizations; };
-  const std::size_t before = optimisations();
+  const std::size_t before = optimisations(engine);
   engine.optimiseMapNow();
   engine.flush();
-  EXPECT_EQ(optimisations(), before + 1);
+  EXPECT_EQ(optimisations(engine), before + 1);
   engine.optimiseMapNow();
   engine.flush();
-  EXPECT_EQ(optimisations(), before + 1) << "no scan since: nothing to optimise";
+  EXPECT_EQ(optimisations(engine), before + 1) << "no scan since: nothing to optimise";
   drive.scans(10);
-  const std::size_t after_scans = optimisations();
+  const std::size_t after_scans = optimisations(engine);
   engine.optimiseMapNow();
   engine.flush();
-  EXPECT_EQ(optimisations(), after_scans + 1);
+  EXPECT_EQ(optimisations(engine), after_scans + 1);
   // The guidance goes on: asking for the map is not QUIT.
   engine.requestNode(there("after"));
   drive.scans(3);
