@@ -121,12 +121,25 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
   // Confirmed people choose first, but not a leg that a newcomer (a walker not yet confirmed,
   // seen in a few scans and on the move: not a chair) is nearer to: a visitor walking between the robot
   // and the curator, hiding her, must not lend her track his legs.
+  // (Only the legs he would take himself: a person has two, so a leg of hers beyond his two
+  // nearest is hers to take even when it is nearer his centre than hers.)
   std::vector<double> newcomer(candidates_odom_.size(), std::numeric_limits<double>::infinity());
   if (confirmed_pass)
     for (const Track& tr : tracks_)
       if (tr.id == 0 && tr.hits >= kNewcomerHits && tr.kf.velocity().norm() >= options_.min_speed) {
-        for (size_t c = 0; c < candidates_odom_.size(); ++c)
-          newcomer[c] = std::min(newcomer[c], pairingDistance(tr, int(c), t));
+        std::vector<Pairing> his;
+        for (int c = 0; c < int(candidates_odom_.size()); ++c) {
+          if (static_[size_t(c)]) continue;
+          const double d = pairingDistance(tr, c, t);
+          if (std::isfinite(d)) his.push_back({0, c, d});
+        }
+        std::sort(his.begin(), his.end(), [](const Pairing& a, const Pairing& b) { return a.distance < b.distance; });
+        int legs = 0;
+        for (const Pairing& pr : his) {
+          if (legs >= 2) break;
+          newcomer[size_t(pr.candidate)] = std::min(newcomer[size_t(pr.candidate)], pr.distance);
+          legs += frame_.candidates[size_t(pr.candidate)].both_legs ? 2 : 1;
+        }
       }
   for (int k = 0; k < int(tracks_.size()); ++k) {
     const Track& tr = tracks_[size_t(k)];
