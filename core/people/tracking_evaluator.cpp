@@ -56,7 +56,21 @@ void TrackingEvaluator::add(const PeopleFrame& frame, const sensors::LaserScan& 
   for (const auto& p : frame.people)
     if (p.seen || frame.timestamp - p.last_seen <= options_.max_coast) reported.push_back(&p);
 
-  // Greedy nearest matching, closest pairs first.
+  // Correspondences as in the CLEAR MOT metrics (Bernardin & Stiefelhagen 2008): a true person
+  // keeps the track she was matched to at the previous scan while it stays within the match
+  // distance, and the rest are matched greedily, closest pairs first. (A second track on her,
+  // now and then a little nearer, is then a false positive, not a switch every time it is.)
+  std::vector<int> truth_match(people.size(), -1), report_match(reported.size(), -1);
+  for (size_t a = 0; a < people.size(); ++a) {
+    const auto it = history_.find(people[a].id);
+    if (it == history_.end() || !it->second.matched_previous) continue;
+    for (size_t b = 0; b < reported.size(); ++b)
+      if (reported[b]->id == it->second.last_track && report_match[b] < 0 &&
+          (people[a].position - reported[b]->position_laser).norm() < options_.match_distance) {
+        truth_match[a] = int(b);
+        report_match[b] = int(a);
+      }
+  }
   struct Pair {
     size_t truth, report;
     double d;
@@ -68,7 +82,6 @@ void TrackingEvaluator::add(const PeopleFrame& frame, const sensors::LaserScan& 
       if (d < options_.match_distance) pairs.push_back({a, b, d});
     }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.d < y.d; });
-  std::vector<int> truth_match(people.size(), -1), report_match(reported.size(), -1);
   for (const Pair& p : pairs) {
     if (truth_match[p.truth] >= 0 || report_match[p.report] >= 0) continue;
     truth_match[p.truth] = int(p.report);
@@ -112,6 +125,7 @@ void TrackingEvaluator::add(const PeopleFrame& frame, const sensors::LaserScan& 
     } else if (t.in_band && t.visible) {
       ++fn_;
     }
+    h.matched_previous = truth_match[a] >= 0;
     h.last_position = world;
     h.has_position = true;
   }

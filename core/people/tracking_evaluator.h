@@ -20,7 +20,10 @@ struct TrackingEvaluatorOptions {
 };
 
 /// Scores tracking against ground truth, scan by scan: precision and recall of people in the
-/// range band, position error, and identity switches per distance walked.
+/// range band, position error, and identity switches per distance walked. Correspondences and
+/// switches ("mismatches") as in the CLEAR MOT metrics (Bernardin & Stiefelhagen 2008): a true
+/// person keeps the track matched to her at the previous scan while it is within the match
+/// distance; a switch is her matched track changing from the last one she had.
 class TrackingEvaluator {
  public:
   explicit TrackingEvaluator(TrackingEvaluatorOptions options = {}) : options_(options) {}
@@ -90,6 +93,7 @@ class TrackingEvaluator {
   struct PersonHistory {
     int last_track = 0;
     bool has_last = false;
+    bool matched_previous = false;  ///< matched to last_track at the previous scan
     Eigen::Vector2d last_position = Eigen::Vector2d::Zero();
     bool has_position = false;
     int switches = 0;
