@@ -36,6 +36,10 @@ void sayToEngine(const sim::CuratorCommand& c, pipeline::Engine& engine, const s
         if (const int id = trackAt(*truth, engine)) engine.selectFollowTarget(id);
       return;
     case Kind::Quit: engine.quitGuidance(); return;
+    case Kind::TurnRobot:  // she holds the drive pad's turn: FOLLOW lets go of the wheels
+      if (engine.followStatus().state != people::FollowState::Off) engine.setFollow(false);
+      engine.setTeleop(0.0, c.turn_rate);
+      return;
     case Kind::NodeHere:
     case Kind::NodeThere: {
       pipeline::GuidanceWorker::Command command;

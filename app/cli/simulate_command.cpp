@@ -260,12 +260,17 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, const FollowT
     for (const auto& c : simulator.takeCuratorCommands()) {
       // Without --ham her tour's node commands are not said; FOLLOW (when she comes back for
       // the robot) always is.
-      if (!ham && c.kind != sim::CuratorCommand::Kind::Follow) continue;
+      const bool getting_it_back =
+          c.kind == sim::CuratorCommand::Kind::Follow || c.kind == sim::CuratorCommand::Kind::TurnRobot;
+      if (!ham && !getting_it_back) continue;
       const sensors::GroundTruth now = simulator.groundTruth();
+      const bool was_turning = engine.followStatus().state == people::FollowState::Off;
       app_cli::sayToEngine(c, engine, &now);
       if (c.kind == sim::CuratorCommand::Kind::Follow)
         std::printf("t=%7.2f s  the curator came back for the robot: FOLLOW again\n", simulator.time());
-      else
+      else if (c.kind == sim::CuratorCommand::Kind::TurnRobot && !was_turning)
+        std::printf("t=%7.2f s  the curator turns the robot towards her with the drive pad\n", simulator.time());
+      else if (!getting_it_back)
         ++commands_said;
     }
     if (ham) {

@@ -62,6 +62,7 @@ struct Person {
   double waiting_for_robot = 0.0;   ///< curator: s waited for a robot that does not come
   bool returning = false;           ///< curator: walking back to stand in front of it
   bool replanning = false;          ///< curator: her way back met the robot; a new one is due
+  bool turning_robot = false;       ///< curator: turning the robot towards her by hand
   /// curator: where she walked, every kBreadcrumb metres (newest last), for her way back.
   std::deque<Eigen::Vector2d> walked = {};
   /// curator: a detour (a way round someone, back to the robot) has taken her off her tour
@@ -74,6 +75,9 @@ constexpr std::size_t kBreadcrumbs = 200;  // the last 50 m of it
 
 /// m in front of the robot's edge where a curator who comes back for it stands.
 constexpr double kComesBackTo = 0.7;
+/// rad/s she turns the robot at with the drive pad, and rad off her bearing at which it faces her.
+constexpr double kPadTurnRate = 0.5;
+constexpr double kFacesHer = 0.3;
 
 constexpr double kPatienceWithPeople = 2.0;  // s before someone waiting in vain backs off
 constexpr double kStrangersApart = 1.0;      // m: a visitor stops no nearer to someone standing
@@ -338,6 +342,23 @@ struct Simulator::Impl {
   /// again. True while she walks there (she does not wait for the robot meanwhile).
   bool comesBackIfForgotten(Person& p, bool waiting, double dt) {
     if (!(options.curator_returns_after > 0.0)) return false;
+    if (p.turning_robot) {
+      // She holds the drive pad's turn until the robot faces her, then presses FOLLOW (and
+      // clicks herself in the lidar view).
+      const Eigen::Vector2d to_her = p.walker.position() - base.pose().translation();
+      const double off = geometry::angleDiff(std::atan2(to_her.y(), to_her.x()), base.pose().theta());
+      CuratorCommand said;
+      if (std::abs(off) > kFacesHer) {
+        said.kind = CuratorCommand::Kind::TurnRobot;
+        said.turn_rate = std::clamp(off, -kPadTurnRate, kPadTurnRate);
+      } else {
+        p.turning_robot = false;
+        said.kind = CuratorCommand::Kind::Follow;
+        said.label = "again";
+      }
+      said_again.push_back(said);
+      return false;
+    }
     if (p.returning) {
       if (p.walker.detouring()) return true;
       p.returning = false;
@@ -396,7 +417,13 @@ struct Simulator::Impl {
       }
       if (found) break;
     }
-    if (!found) return false;
+    if (!found) {
+      // No way to a place in front of it (it stands in a doorway facing away from her): she
+      // turns it on the spot towards her with the drive pad, as a curator at the laptop does.
+      p.turning_robot = true;
+      ++comebacks;
+      return false;
+    }
     const std::vector<Eigen::Vector2d>& via = *found;
     p.walker.detour(via);
     p.returning = true;

@@ -55,12 +55,16 @@ struct Circle {
 /// What a scripted curator says to the laptop at a waypoint of her tour (the guided session's
 /// commands). The simulator only carries them; the runner turns them into engine commands.
 struct CuratorCommand {
-  enum class Kind { Follow, NodeHere, NodeThere, Quit };
+  /// TurnRobot: she holds the drive pad's turn (teleoperation on the spot), said every step
+  /// while she holds it; the simulator's curator does so only to bring a robot that faces away
+  /// from her, where she cannot walk round it, to face her.
+  enum class Kind { Follow, NodeHere, NodeThere, Quit, TurnRobot };
   Kind kind = Kind::NodeHere;
   std::string label;
   std::string category = "other";  ///< a topology node category name (checked by the runner)
   std::string notes;
   double delay = 1.5;  ///< seconds after her arrival (the robot has come to a stop)
+  double turn_rate = 0.0;  ///< TurnRobot: rad/s asked of the drive pad (+ left)
 };
 
 /// A point on a scripted walk.

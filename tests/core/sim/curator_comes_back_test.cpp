@@ -210,3 +210,42 @@ TEST(CuratorComesBack, WithAWallJustInFrontOfTheRobotSheStandsNearerAndToASide) 
   EXPECT_LT(r.where_said.x(), 0.8 - 0.2) << "clear of the wall";
   EXPECT_GE(r.closest, kTouching - 1e-9);
 }
+
+// The survey tour, seed 23 (session 20): the robot, having lost her, stood in a doorway facing
+// away from her, and no place in front of it was one she could walk to; she waited behind it
+// for the rest of the 1,800 s. She turns it towards her with the drive pad instead (on the
+// spot, a rate the test applies as the engine would), then presses FOLLOW.
+TEST(CuratorComesBack, BehindARobotInADoorwaySheTurnsItWithTheDrivePad) {
+  // A wall along x = 0 with a 0.9 m door; the robot in the door facing +x, she in the room
+  // behind it; her tour leads out through the door.
+  World w = handBuiltWorld({straightWall("south", {0, -10}, {0, -0.45}), straightWall("north", {0, 0.45}, {0, 10})},
+                           geometry::Pose2(0.0, 0.0, 0.0), {-1.2, 0.3});
+  Walk tour;
+  tour.name = "out through the door";
+  tour.waypoints = {{{4.0, 0.0}, 1.0, 0.0, {}}, {{8.0, 0.0}, 1.0, 0.0, {}}};
+  w.tours.push_back(tour);
+  Simulator sim(w, waitingCurator(5.0));
+  int turning = 0, said = 0;
+  double turn_rate = 0.0, closest = 1e9, facing_her_when_said = 9.0;
+  while (sim.time() < 60.0 && said == 0) {
+    sim.setCommand({sim.time(), 0.0, turn_rate});
+    runFor(sim, 0.1);
+    turn_rate = 0.0;  // a held pad is said again every step
+    const auto truth = sim.groundTruth();
+    const auto& her = *std::find_if(truth.people.begin(), truth.people.end(), [](const auto& p) { return p.is_curator; });
+    closest = std::min(closest, (her.position - truth.robot.translation()).norm());
+    for (const auto& c : sim.takeCuratorCommands()) {
+      if (c.kind == CuratorCommand::Kind::TurnRobot) ++turning, turn_rate = c.turn_rate;
+      if (c.kind == CuratorCommand::Kind::Follow) {
+        ++said;
+        const Eigen::Vector2d to_her = her.position - truth.robot.translation();
+        facing_her_when_said = std::abs(geometry::angleDiff(std::atan2(to_her.y(), to_her.x()), truth.robot.theta()));
+      }
+    }
+  }
+  EXPECT_GT(turning, 0) << "she never held the drive pad";
+  ASSERT_EQ(said, 1) << "she never pressed FOLLOW";
+  EXPECT_LT(facing_her_when_said, 0.35) << "the robot faces her when she presses FOLLOW";
+  EXPECT_GE(closest, kTouching - 1e-9);
+  EXPECT_GE(sim.curatorComebacks(), 1);
+}
