@@ -258,20 +258,21 @@ int runFollowTour(sim::World world, sim::SimulatorOptions options, const FollowT
     }
     if (!out.empty()) engine.flush();
     for (const auto& c : simulator.takeCuratorCommands()) {
-      // Without --ham her tour's node commands are not said; FOLLOW (when she comes back for
-      // the robot) always is.
-      const bool getting_it_back =
-          c.kind == sim::CuratorCommand::Kind::Follow || c.kind == sim::CuratorCommand::Kind::TurnRobot;
-      if (!ham && !getting_it_back) continue;
+      // Without --ham her tour's node commands are not said; FOLLOW and the drive pad (when she
+      // comes back for the robot) always are.
+      using Kind = sim::CuratorCommand::Kind;
+      if (!ham && c.kind != Kind::Follow && c.kind != Kind::TurnRobot) continue;
       const sensors::GroundTruth now = simulator.groundTruth();
-      const bool was_turning = engine.followStatus().state == people::FollowState::Off;
+      const bool pad_held_already = engine.followStatus().state == people::FollowState::Off;
       app_cli::sayToEngine(c, engine, &now);
-      if (c.kind == sim::CuratorCommand::Kind::Follow)
+      if (c.kind == Kind::Follow) {
         std::printf("t=%7.2f s  the curator came back for the robot: FOLLOW again\n", simulator.time());
-      else if (c.kind == sim::CuratorCommand::Kind::TurnRobot && !was_turning)
-        std::printf("t=%7.2f s  the curator turns the robot towards her with the drive pad\n", simulator.time());
-      else if (!getting_it_back)
+      } else if (c.kind == Kind::TurnRobot) {
+        if (!pad_held_already)
+          std::printf("t=%7.2f s  the curator turns the robot towards her with the drive pad\n", simulator.time());
+      } else {
         ++commands_said;
+      }
     }
     if (ham) {
       for (const auto& message : engine.takeGuidanceMessages())

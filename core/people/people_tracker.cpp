@@ -127,19 +127,23 @@ void PeopleTracker::associate(bool confirmed_pass, double t) {
   if (confirmed_pass)
     for (const Track& tr : tracks_)
       if (tr.id == 0 && tr.hits >= kNewcomerHits && tr.kf.velocity().norm() >= options_.min_speed) {
-        std::vector<Pairing> his;
+        // His nearest and second-nearest candidates (no second when the nearest is both legs).
+        int first = -1, second = -1;
+        double d_first = std::numeric_limits<double>::infinity(), d_second = d_first;
         for (int c = 0; c < int(candidates_odom_.size()); ++c) {
           if (static_[size_t(c)]) continue;
           const double d = pairingDistance(tr, c, t);
-          if (std::isfinite(d)) his.push_back({0, c, d});
+          if (d < d_first) {
+            second = first, d_second = d_first;
+            first = c, d_first = d;
+          } else if (d < d_second) {
+            second = c, d_second = d;
+          }
         }
-        std::sort(his.begin(), his.end(), [](const Pairing& a, const Pairing& b) { return a.distance < b.distance; });
-        int legs = 0;
-        for (const Pairing& pr : his) {
-          if (legs >= 2) break;
-          newcomer[size_t(pr.candidate)] = std::min(newcomer[size_t(pr.candidate)], pr.distance);
-          legs += frame_.candidates[size_t(pr.candidate)].both_legs ? 2 : 1;
-        }
+        if (first < 0) continue;
+        newcomer[size_t(first)] = std::min(newcomer[size_t(first)], d_first);
+        if (second >= 0 && !frame_.candidates[size_t(first)].both_legs)
+          newcomer[size_t(second)] = std::min(newcomer[size_t(second)], d_second);
       }
   for (int k = 0; k < int(tracks_.size()); ++k) {
     const Track& tr = tracks_[size_t(k)];

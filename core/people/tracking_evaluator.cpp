@@ -69,6 +69,7 @@ void TrackingEvaluator::add(const PeopleFrame& frame, const sensors::LaserScan& 
           (people[a].position - reported[b]->position_laser).norm() < options_.match_distance) {
         truth_match[a] = int(b);
         report_match[b] = int(a);
+        break;
       }
   }
   struct Pair {
