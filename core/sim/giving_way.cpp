@@ -67,6 +67,19 @@ GivingWay giveWay(const WalkerState& me, double heading, const std::vector<Walke
   return {GivingWay::Kind::Wait, {}, q.position};
 }
 
+const WalkerState* walksInto(const WalkerState& me, const Eigen::Vector2d& way, double speed,
+                             const std::vector<WalkerState>& others, double horizon, double gap) {
+  const Eigen::Vector2d mine = speed * way;
+  for (const WalkerState& q : others) {
+    const Eigen::Vector2d d = q.position - me.position;
+    const Eigen::Vector2d vr = q.velocity - mine;
+    if (d.dot(vr) >= 0.0) continue;  // not closing in
+    const double t = std::min(-d.dot(vr) / vr.squaredNorm(), horizon);
+    if ((d + t * vr).norm() < me.body_radius + q.body_radius + gap) return &q;
+  }
+  return nullptr;
+}
+
 std::vector<Eigen::Vector2d> backOff(const WalkerState& me, const Eigen::Vector2d& from,
                                      double distance, const Walkable& walkable) {
   const Eigen::Vector2d away = me.position - from;

@@ -29,6 +29,12 @@ using Walkable = std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2
 GivingWay giveWay(const WalkerState& me, double heading, const std::vector<WalkerState>& others,
                   const Walkable& walkable);
 
+/// Whom walking on along `way` (a unit vector) at `speed` for the next `horizon` seconds, while
+/// the others keep their velocities, would bring my body within `gap` of as we close in (the
+/// first such; null: nobody): someone a side step, planned round one person, did not foresee.
+const WalkerState* walksInto(const WalkerState& me, const Eigen::Vector2d& way, double speed,
+                             const std::vector<WalkerState>& others, double horizon, double gap);
+
 /// After waiting in vain (two people in a corner, each waiting for the other): a step of
 /// `distance` away from `from`, or as near to that as the walls allow (up to 90 degrees off);
 /// empty when there is no room at all.

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/common/log.h"
+#include "core/geometry/segment.h"
 #include "core/sim/camera_renderer.h"
 #include "core/sim/diff_drive_base.h"
 #include "core/sim/giving_way.h"
@@ -81,6 +82,11 @@ constexpr double kFacesHer = 0.3;
 
 constexpr double kPatienceWithPeople = 2.0;  // s before someone waiting in vain backs off
 constexpr double kStrangersApart = 1.0;      // m: a visitor stops no nearer to someone standing
+// Someone on a side step waits rather than walk on into a body kContactGap (m) from theirs
+// within kContactHorizon (s) at their pace (kSideStepPace, m/s, at least: from standing too).
+constexpr double kContactHorizon = 0.6;
+constexpr double kContactGap = 0.05;
+constexpr double kSideStepPace = 0.6;
 
 constexpr double kPatience = 1.5;  // s a person waits for the robot before walking around it
 constexpr double kStandingRobotSeenFrom = 1.4;  // m: she steers round a robot standing in her way
@@ -240,7 +246,13 @@ struct Simulator::Impl {
   /// blocks with no way round it (a doorway), and someone waiting in vain for a person, so that
   /// neither waits for the other for ever.
   bool backAwayFrom(Person& p, const Eigen::Vector2d& from) {
-    const auto via = backOff(stateOf(p.walker), from, 0.7, walkable());
+    // (Nor back into the robot: someone backing off from a person beside it.)
+    const Eigen::Vector2d robot = base.pose().translation();
+    const double touching = options.robot.radius + p.walker.body().body_radius + kShellGap;
+    const auto clear = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r) {
+      return walkableWay(a, b, r) && geometry::Segment2{a, b}.distanceTo(robot) >= touching;
+    };
+    const auto via = backOff(stateOf(p.walker), from, 0.7, clear);
     if (via.empty()) return false;
     p.walker.detour(via);
     return true;
@@ -261,6 +273,11 @@ struct Simulator::Impl {
     const Eigen::Vector2d ahead = p.walker.wayAhead();
     const double way = std::atan2(ahead.y(), ahead.x());
     p.stepping_aside = std::max(0.0, p.stepping_aside - dt);
+    // A side step is planned round one person; nobody walks on into somebody else meanwhile.
+    const WalkerState* bumped =
+        p.stepping_aside > 0.0
+            ? walksInto(me, ahead, std::max(p.walker.velocity().norm(), kSideStepPace), others, kContactHorizon, kContactGap)
+            : nullptr;
     if (p.curator) {
       const auto in_front = std::find_if(others.begin(), others.end(), [&](const WalkerState& q) {
         const Eigen::Vector2d d = q.position - me.position;
@@ -268,6 +285,7 @@ struct Simulator::Impl {
         return facing.dot(d) > 0.0 && d.norm() < me.body_radius + q.body_radius + 0.25 &&
                lateral < me.body_radius + q.body_radius;
       });
+      if (bumped) return !lostPatience(p, bumped->position, dt);
       if (in_front == others.end()) {
         p.waiting_for_people = 0.0;
         return false;
@@ -293,6 +311,7 @@ struct Simulator::Impl {
       });
       if (taken && to_stop < kStrangersApart + 1.0 && to_stop > kStrangersApart * 0.5) return true;
     }
+    if (bumped) return !lostPatience(p, bumped->position, dt);
     if (p.stepping_aside > 0.0) return false;
     // Visitors give way to the robot as to a person (and keep out of its way early, rather than
     // brushing past it and waiting when it is already in front of them).
@@ -322,12 +341,29 @@ struct Simulator::Impl {
 
   /// The way on from where the curator stands (`onward` from there), or else back along her
   /// breadcrumbs, newest first, to the first one from which `onward` finds a way, then that
-  /// way: a curator goes back through the door she came by.
+  /// way: a curator goes back through the door she came by. None when her trail back runs
+  /// through the robot.
   template <class Onward>
   std::optional<std::vector<Eigen::Vector2d>> theWaySheCame(const Person& p, Onward onward) const {
     if (auto direct = onward(p.walker.position())) return direct;
     std::vector<Eigen::Vector2d> back;
     for (auto it = p.walked.rbegin(); it != p.walked.rend(); ++it) {
+      // Her trail without its loops (she walked to and fro round the robot): back at a place
+      // already on her way back, she leaves out the loop in between.
+      const auto near = [&](const Eigen::Vector2d& q) { return (q - *it).norm() < kBreadcrumb; };
+      if (near(p.walker.position())) {
+        back.clear();
+        continue;
+      }
+      if (const auto again = std::find_if(back.begin(), back.end(), near); again != back.end()) {
+        back.erase(again + 1, back.end());
+        continue;
+      }
+      // (Not through the robot: it may stand on her trail now.)
+      const Eigen::Vector2d& from = back.empty() ? p.walker.position() : back.back();
+      if (geometry::Segment2{from, *it}.distanceTo(base.pose().translation()) <
+          options.robot.radius + p.walker.body().body_radius + kShellGap)
+        return std::nullopt;
       back.push_back(*it);
       if (auto rest = onward(*it)) {
         back.insert(back.end(), rest->begin(), rest->end());
@@ -477,10 +513,14 @@ struct Simulator::Impl {
           on_her_way && to_robot.norm() < options.robot.radius + p.walker.body().body_radius + kPersonMargin;
       // A robot standing in her way is walked round from afar, as people steer round a
       // pillar; only one that moves is waited for when she comes up to it (it may be about to
-      // clear the way). Not on her way back to its front (comesBackIfForgotten plans that).
+      // clear the way). Not on her way back to its front (comesBackIfForgotten plans that), nor
+      // when she stops before reaching it (her last point, 0.7 m in front of it).
       const bool robot_driving = std::abs(base.linear()) >= 0.02;
       const bool robot_standing = !robot_driving && std::abs(base.angular()) < 0.05;
-      if (robot_standing && on_her_way && !in_its_way && !lagging && !p.returning &&
+      const Waypoint* stop = p.walker.walkingTo();
+      const bool stops_short = stop && (stop->position - p.walker.position()).norm() <
+                                           to_robot.norm() - options.robot.radius - p.walker.body().body_radius;
+      if (robot_standing && on_her_way && !in_its_way && !lagging && !p.returning && !stops_short &&
           !p.walker.detouring() && !p.walker.pausing() && p.walker.velocity().norm() > 0.1 &&
           to_robot.norm() < kStandingRobotSeenFrom)
         walkAround(p, robot, true);

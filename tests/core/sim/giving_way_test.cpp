@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 using namespace cicerone::sim;
 
@@ -121,4 +122,21 @@ TEST(GivingWay, BackingOffInACornerGoesWhereThereIsRoom) {
   // Boxed in on every side: no step.
   const auto box = [](const Eigen::Vector2d& p) { return 0.35 - (p - Eigen::Vector2d(0.33, 7.27)).norm(); };
   EXPECT_TRUE(backOff(me, her, 0.7, walkableWhere(box)).empty());
+}
+
+TEST(GivingWay, WalkingOnIntoSomeoneIsSeenAhead) {
+  const WalkerState me{{0.0, 0.0}, {0.6, 0.0}, 0.2};
+  const Eigen::Vector2d east(1.0, 0.0);
+  // Standing 0.6 m ahead, 0.1 m off my line: at 0.6 m/s we touch within 0.6 s.
+  const WalkerState standing{{0.6, 0.1}, {0.0, 0.0}, 0.2};
+  // (Someone behind me is no one I walk into.)
+  const std::vector<WalkerState> others{{{-2.0, 0.0}, {0.0, 0.0}, 0.2}, standing};
+  EXPECT_EQ(walksInto(me, east, 0.6, others, 0.6, 0.05), &others[1]);
+  // Beside my way (we pass 0.5 m apart, centre to centre), too far ahead for the horizon, or
+  // walking away faster than I walk: nobody.
+  EXPECT_EQ(walksInto(me, east, 0.6, {{{0.6, 0.5}, {0.0, 0.0}, 0.2}}, 0.6, 0.05), nullptr);
+  EXPECT_EQ(walksInto(me, east, 0.6, {{{1.5, 0.0}, {0.0, 0.0}, 0.2}}, 0.6, 0.05), nullptr);
+  EXPECT_EQ(walksInto(me, east, 0.6, {{{0.5, 0.0}, {1.0, 0.0}, 0.2}}, 0.6, 0.05), nullptr);
+  // Someone crossing into my way from the side, at my pace.
+  EXPECT_NE(walksInto(me, east, 0.6, {{{0.3, -0.5}, {0.0, 0.8}, 0.2}}, 0.6, 0.05), nullptr);
 }

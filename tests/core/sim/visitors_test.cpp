@@ -167,3 +167,39 @@ TEST(Visitors, APersonSteersRoundAStandingRobotWithoutStopping) {
   EXPECT_LT(stood, 0.2) << "she stood in front of it";
   EXPECT_GT(closest, 0.28 + 0.2 + 0.12) << "the berth is wider than touching";
 }
+
+// Session 21: a side step is planned round one person and used to be walked blind; two
+// visitors stepping aside at once walked through each other (guided tour seed 5: centres
+// 0.09 m apart), and one stepping round a waiting curator through her (seed 9). On 8 of the 10
+// guided tours two people's centres came within 0.3 m.
+TEST(Visitors, NobodyOnASideStepWalksIntoSomeoneElse) {
+  // The curator stands at a painting in the hall's middle; visitor A walks east at her and
+  // steps aside of her, to her left; visitor B stands looking at something just there, beside
+  // A's way but on its side step. (Before: centres 0.02, 0.20 and 0.38 m apart for B at x =
+  // 2.9, 3.1, 3.3.)
+  Walk tour;
+  tour.name = "tour";
+  tour.waypoints = {{{5.0, 0.0}, 0.8, 30.0, {}}, {{-5.0, 0.0}, 0.8, 0.0, {}}};
+  for (const double x : {2.9, 3.1, 3.3, 3.5, 3.7}) {
+    World w = hallway(tour, line("A", {0.0, 0.0}, {10.0, 0.0}, 0.7), {4.9, 0.0});
+    Walk b;
+    b.name = "B";
+    b.waypoints = {{{x, 0.9}, 0.7, 0.0, {}}, {{x, 0.8}, 0.7, 30.0, {}}, {{x, 2.5}, 0.7, 0.0, {}}};
+    w.visitors.push_back(b);
+    Simulator sim(w, withVisitors());
+    double closest = 1e9;
+    bool a_got_past = false;
+    for (double t = 0.0; t < 25.0; t += 0.05) {
+      runFor(sim, 0.05);
+      const auto people = sim.groundTruth().people;
+      for (size_t i = 0; i < people.size(); ++i) {
+        if (!people[i].is_curator && people[i].position.x() > 6.0) a_got_past = true;
+        for (size_t j = i + 1; j < people.size(); ++j)
+          closest = std::min(closest, (people[i].position - people[j].position).norm());
+      }
+    }
+    // Two bodies of 0.2 m radius touch at 0.4 m.
+    EXPECT_GT(closest, 0.4) << "B standing at x = " << x;
+    EXPECT_TRUE(a_got_past) << "B standing at x = " << x;
+  }
+}
