@@ -217,6 +217,15 @@ struct Simulator::Impl {
     return true;
   }
 
+  /// m between the robot's centre and hers when her body touches its shell (kShellGap).
+  double touchingRobot(const Person& p) const {
+    return options.robot.radius + p.walker.body().body_radius + kShellGap;
+  }
+  /// Her body walking straight from a to b keeps off the robot's shell.
+  bool clearOfRobot(const Person& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+    return geometry::Segment2{a, b}.distanceTo(base.pose().translation()) >= touchingRobot(p);
+  }
+
   /// A body of radius `clear` walks straight from a to b without touching walls or obstacles.
   bool walkableWay(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clear) const {
     const int n = 1 + int((b - a).norm() / 0.05);
@@ -247,10 +256,8 @@ struct Simulator::Impl {
   /// neither waits for the other for ever.
   bool backAwayFrom(Person& p, const Eigen::Vector2d& from) {
     // (Nor back into the robot: someone backing off from a person beside it.)
-    const Eigen::Vector2d robot = base.pose().translation();
-    const double touching = options.robot.radius + p.walker.body().body_radius + kShellGap;
     const auto clear = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r) {
-      return walkableWay(a, b, r) && geometry::Segment2{a, b}.distanceTo(robot) >= touching;
+      return walkableWay(a, b, r) && clearOfRobot(p, a, b);
     };
     const auto via = backOff(stateOf(p.walker), from, 0.7, clear);
     if (via.empty()) return false;
@@ -360,10 +367,7 @@ struct Simulator::Impl {
         continue;
       }
       // (Not through the robot: it may stand on her trail now.)
-      const Eigen::Vector2d& from = back.empty() ? p.walker.position() : back.back();
-      if (geometry::Segment2{from, *it}.distanceTo(base.pose().translation()) <
-          options.robot.radius + p.walker.body().body_radius + kShellGap)
-        return std::nullopt;
+      if (!clearOfRobot(p, back.empty() ? p.walker.position() : back.back(), *it)) return std::nullopt;
       back.push_back(*it);
       if (auto rest = onward(*it)) {
         back.insert(back.end(), rest->begin(), rest->end());
@@ -549,7 +553,7 @@ struct Simulator::Impl {
       // robot: a step that would bring her body within kShellGap of its disc is not taken; she
       // stands. Only someone within a step of it is kept to undo the step (a walker copy is
       // not free).
-      const double touching = options.robot.radius + p.walker.body().body_radius + kShellGap;
+      const double touching = touchingRobot(p);
       const double was = to_robot.norm();
       std::optional<PersonWalker> before;
       // (A step is her speed times dt; 1 m/s more covers any speeding up within it.)
