@@ -346,7 +346,9 @@ void MainWindow::showFollowStatus(const people::FollowStatus& st) {
       colour = "#9cc8ff";
       break;
     case people::FollowState::Following:
-      text = tr("following #%1 · %2 m").arg(st.target_id).arg(st.distance, 0, 'f', 2);
+      text = st.backing_off
+                 ? tr("following #%1 · %2 m · backing off").arg(st.target_id).arg(st.distance, 0, 'f', 2)
+                 : tr("following #%1 · %2 m").arg(st.target_id).arg(st.distance, 0, 'f', 2);
       colour = "#8fe09a";
       break;
     case people::FollowState::Waiting:

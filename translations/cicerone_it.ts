@@ -386,6 +386,11 @@
         <translation>segue n. %1 · %2 m</translation>
     </message>
     <message>
+        <location filename="../app/main_window.cpp" line="349"/>
+        <source>following #%1 · %2 m · backing off</source>
+        <translation>segue n. %1 · %2 m · arretra</translation>
+    </message>
+    <message>
         <location filename="../app/main_window.cpp" line="312"/>
         <location filename="../app/main_window.cpp" line="496"/>
         <source>target #%1 lost · waiting</source>
@@ -1011,6 +1016,11 @@
         <location filename="../widgets/lidar_view.cpp" line="164"/>
         <source>FOLLOW: following #%1 at %2 m</source>
         <translation>SEGUI: segue n. %1 a %2 m</translation>
+    </message>
+    <message>
+        <location filename="../widgets/lidar_view.cpp" line="164"/>
+        <source>FOLLOW: following #%1 at %2 m, backing away (rear sonars clear)</source>
+        <translation>SEGUI: segue n. %1 a %2 m, arretra (sonar posteriori liberi)</translation>
     </message>
     <message>
         <location filename="../widgets/lidar_view.cpp" line="167"/>

@@ -161,7 +161,11 @@ void LidarView::drawFollowBanner(QPainter& p) const {
       text = tr("FOLLOW: searching (nearest moving person within 1 m in front, or click one)");
       break;
     case people::FollowState::Following:
-      text = tr("FOLLOW: following #%1 at %2 m").arg(st.target_id).arg(st.distance, 0, 'f', 2);
+      text = st.backing_off
+                 ? tr("FOLLOW: following #%1 at %2 m, backing away (rear sonars clear)")
+                       .arg(st.target_id)
+                       .arg(st.distance, 0, 'f', 2)
+                 : tr("FOLLOW: following #%1 at %2 m").arg(st.target_id).arg(st.distance, 0, 'f', 2);
       break;
     case people::FollowState::Waiting:
       text = tr("FOLLOW: #%1 lost, stopped and waiting for her").arg(st.target_id);

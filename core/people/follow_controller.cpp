@@ -46,7 +46,50 @@ sensors::VelocityCommand FollowController::stop(double t, FollowState state) {
   status_.detouring = false;
   status_.turning_to_last_seen = false;
   status_.creeping_along_trail = false;
+  status_.backing_off = false;
+  backing_off_ = false;
   return {t, 0.0, 0.0};
+}
+
+bool FollowController::rearIsFree(const sensors::SonarRing* sonar, double t) const {
+  if (!sonar || !(std::abs(t - sonar->timestamp) <= options_.sonar_max_age) ||
+      !sensors::watchesBehind(*sonar))
+    return false;
+  for (size_t i = 0; i < sonar->ranges.size() && i < sonar->T_base_sonar.size(); ++i) {
+    if (std::cos(sonar->T_base_sonar[i].theta()) > -0.3) continue;  // looks ahead or sideways
+    const float r = sonar->ranges[i];
+    if (std::isnan(r) || r < options_.rear_clearance) return false;  // +inf: no echo, free
+  }
+  // What else it knows of behind it: echoes of the side sonars, and near laser returns it has
+  // turned away from (a door jamb it passed).
+  const double half_width = options_.robot_radius + options_.way_margin;
+  for (const Eigen::Vector2d& p : obstacles_)
+    if (p.x() < 0.0 && p.x() > -(options_.robot_radius + options_.rear_clearance) &&
+        std::abs(p.y()) < half_width)
+      return false;
+  return true;
+}
+
+std::optional<sensors::VelocityCommand> FollowController::backOff(double t, const Eigen::Vector2d& her,
+                                                                  const sensors::SonarRing* sonar) {
+  const double d = her.norm();
+  backing_off_ = options_.back_off &&
+                 d < (backing_off_ ? options_.back_off_until : options_.back_off_within);
+  status_.backing_off = false;
+  if (!backing_off_ || !rearIsFree(sonar, t)) return std::nullopt;
+  // Slow, and slower as she is nearly far enough: no lurch away from someone who stopped.
+  const double v = -std::min(options_.back_off_speed,
+                             options_.distance_gain * (options_.back_off_until - d) + 0.05);
+  const double bearing = std::atan2(her.y(), her.x());
+  // Facing her keeps her in the laser's view; turning fast while reversing would swing the
+  // rear through space the sonars have not heard, so the turn is gentle.
+  const double w = std::clamp(options_.bearing_gain * bearing, -options_.wait_turn_rate,
+                              options_.wait_turn_rate);
+  status_.state = FollowState::Following;
+  status_.backing_off = true;
+  status_.detouring = false;
+  loss_time_ = -1.0;
+  return sensors::VelocityCommand{t, v, w};
 }
 
 void FollowController::commandSent(const sensors::VelocityCommand& c) {
@@ -66,30 +109,50 @@ void FollowController::collectObstacles(const sensors::LaserScan& scan,
   obstacles_.clear();
   for (size_t i = 0; i < scan.ranges.size(); ++i)
     if (scan.isValid(i)) obstacles_.push_back(scan.T_base_laser * Eigen::Vector2d(scan.point(i).cast<double>()));
-  if (sonar) {
-    for (size_t i = 0; i < sonar->ranges.size() && i < sonar->T_base_sonar.size(); ++i) {
-      const float r = sonar->ranges[i];
-      if (std::isfinite(r) && r < sonar->max_range)
-        obstacles_.push_back(sonar->T_base_sonar[i] * Eigen::Vector2d(double(r), 0.0));
-    }
-  }
   const size_t seen_now = obstacles_.size();
-  if (scan.ranges.empty()) {  // no view (a broken scan): nothing seen, nothing known gone
-    for (const Remembered& m : remembered_) obstacles_.push_back(T_base_odom * m.odom);
-    return;
-  }
+  const bool has_view = !scan.ranges.empty();
   // What the laser looks at now it has just measured (a person who stood there may have gone);
   // what lies outside its view stays as it was last seen.
-  const double fov_min = scan.angle_min, fov_max = scan.angle(scan.ranges.size() - 1);
+  const double fov_min = has_view ? scan.angle_min : 0.0;
+  const double fov_max = has_view ? scan.angle(scan.ranges.size() - 1) : 0.0;
   auto inView = [&](const Eigen::Vector2d& base) {
+    if (!has_view) return false;
     const Eigen::Vector2d l = T_laser_base * base;
     const double a = std::atan2(l.y(), l.x());
     return a >= fov_min && a <= fov_max;
   };
+  // A sonar hears the nearest echo anywhere in its 30 deg cone and is drawn on its axis: where
+  // the laser looks it only blurs what the laser measured to a beam's width. It adds what the
+  // laser cannot see: beside and behind the robot.
+  if (sonar) {
+    for (size_t i = 0; i < sonar->ranges.size() && i < sonar->T_base_sonar.size(); ++i) {
+      const float r = sonar->ranges[i];
+      if (!std::isfinite(r) || r >= sonar->max_range) continue;
+      const Eigen::Vector2d p = sonar->T_base_sonar[i] * Eigen::Vector2d(double(r), 0.0);
+      if (!inView(p)) obstacles_.push_back(p);
+    }
+  }
+  if (!has_view) {  // no view (a broken scan): nothing seen, nothing known gone
+    for (const Remembered& m : remembered_) obstacles_.push_back(T_base_odom * m.odom);
+    return;
+  }
+  // A sonar that hears nothing nearer than a remembered return, within its cone, hears it gone.
+  auto heardGone = [&](const Eigen::Vector2d& base) {
+    if (!sonar || !(std::abs(t - sonar->timestamp) <= options_.sonar_max_age)) return false;
+    for (size_t i = 0; i < sonar->ranges.size() && i < sonar->T_base_sonar.size(); ++i) {
+      const Eigen::Vector2d q = sonar->T_base_sonar[i].inverse() * base;
+      const float r = sonar->ranges[i];
+      const double heard = std::isnan(r) ? 0.0 : std::min(double(r), double(sonar->max_range));
+      if (q.x() > 0.0 && std::abs(std::atan2(q.y(), q.x())) < options_.sonar_half_beam &&
+          q.norm() < heard - options_.sonar_gone_margin)
+        return true;
+    }
+    return false;
+  };
   std::erase_if(remembered_, [&](const Remembered& m) {
     const Eigen::Vector2d base = T_base_odom * m.odom;
     return t - m.t > options_.remember_for || t < m.t || base.norm() > options_.remember_within ||
-           inView(base);
+           inView(base) || heardGone(base);
   });
   for (const Remembered& m : remembered_) obstacles_.push_back(T_base_odom * m.odom);
   for (size_t i = 0; i < seen_now; ++i)
@@ -201,8 +264,10 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
     // ahead, so that a door jamb it came too near ends up beside it and it can crawl past.
     // When what came too near is she (she turned back and walks past the robot), it turns
     // towards her instead, as fast as it may: she must not leave the laser's view beside it.
-    sensors::VelocityCommand cmd = stop(t, FollowState::ObstacleStop);
     const bool is_her = (*intruder - her).norm() < options_.her_radius;
+    if (is_her)
+      if (const auto away = backOff(t, her, sonar)) return *away;
+    sensors::VelocityCommand cmd = stop(t, FollowState::ObstacleStop);
     if (is_her)
       cmd.angular = std::clamp(options_.bearing_gain * status_.bearing, -options_.max_angular, options_.max_angular);
     else if (options_.turn_away_when_blocked)
@@ -210,8 +275,10 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
     return cmd;
   }
   const bool crawling = clearance < options_.safety_radius;
-
+  // She came too near (walked back to the robot): back away from her if the way behind is free.
   updateTrail(target->position, T_base_odom);
+  if (const auto away = backOff(t, her, sonar)) return *away;
+
   // Aim at the farthest point of her trail the robot can drive to in a straight line (her
   // herself when nothing is in between): it cuts her wiggles, never a door frame. The points
   // before it stay until they are reached: one scan that sees past a jamb (a wall seen edge-on
@@ -234,7 +301,7 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
   const double face_error = status_.bearing;
 
   double v = options_.distance_gain * (status_.distance - options_.distance);
-  v = std::clamp(v, 0.0, options_.max_linear);  // never backwards: the laser looks forward
+  v = std::clamp(v, 0.0, options_.max_linear);  // forwards only: backing off is decided above
   v *= std::max(0.0, std::cos(heading_error));  // turn first, then go
   v = std::min(v, std::max(0.0, options_.slow_gain * (free_ahead - options_.slow_margin)));
   if (crawling) v = std::min(v, options_.crawl_speed);
@@ -256,6 +323,7 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
   const double w =
       std::clamp(options_.bearing_gain * err, -options_.max_angular, options_.max_angular);
   status_.state = FollowState::Following;
+  status_.backing_off = false;
   loss_time_ = -1.0;
   return {t, v, w};
 }

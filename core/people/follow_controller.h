@@ -81,11 +81,26 @@ struct FollowOptions {
   double creep_stop_short = 0.8;  ///< m before her last sighting
   double creep_heading = 0.5;     ///< rad: turn in place first when the trail is farther off
   double creep_aligned = 0.05;    ///< rad: facing a free way this well, it creeps or looks on
+  // Backing off: she came nearer than back_off_within (she walked back to the robot, or to a
+  // painting it stands before). With a sonar ring that hears the way behind it free, the robot
+  // backs away slowly, facing her, until she is back_off_until away. Without fresh rear echoes
+  // it never reverses: the laser looks forward only.
+  bool back_off = true;
+  double back_off_within = 1.0;  ///< m (the inner edge of the distance she expects)
+  double back_off_until = 1.2;   ///< m
+  double back_off_speed = 0.25;  ///< m/s at most
+  double rear_clearance = 0.5;   ///< m behind the footprint that must be free of echoes
+  double sonar_max_age = 0.25;   ///< s: an older ring watches nothing
+  /// A remembered return within this angle of a sonar's axis, nearer than its echo by this
+  /// margin, is heard gone (a visitor who stood behind the robot has walked on).
+  double sonar_half_beam = 0.2;   ///< rad (a Pioneer's sonar hears about +-15 deg)
+  double sonar_gone_margin = 0.1; ///< m
 };
 
 /// The people-following control loop (Milella et al. §3.2): locks on to one identity, keeps a
 /// set distance along her path (so it goes through doors where she went), slows for what is
-/// ahead, stops for anything in the safety radius and when she is lost, and never reverses.
+/// ahead, stops for anything in the safety radius and when she is lost, and reverses only to
+/// back away from her when she comes too near, over a way its rear sonars hear free.
 /// The command it returns is a request: the engine's CommandGovernor still limits it.
 class FollowController {
  public:
@@ -118,6 +133,13 @@ class FollowController {
   /// The free heading (base frame, within the laser's ±90°) nearest to `bearing`: the footprint
   /// plus detour_margin swept `length` along it touches no return except her legs.
   std::optional<double> freeHeading(double bearing, double length, const Eigen::Vector2d& her);
+  /// The rear sonars (fresh, looking backwards) hear nothing within rear_clearance, and no
+  /// return the robot knows of lies in the way straight behind it.
+  bool rearIsFree(const sensors::SonarRing* sonar, double t) const;
+  /// Backing away from her at `her` (base frame), facing her: the command, or none when she is
+  /// not too near or the way behind is not known to be free.
+  std::optional<sensors::VelocityCommand> backOff(double t, const Eigen::Vector2d& her,
+                                                  const sensors::SonarRing* sonar);
   /// The index of the farthest trail point with a free straight way (wayIsFree); 0 if none.
   size_t farthestReachable(const geometry::Pose2& T_base_odom, const Eigen::Vector2d& her) const;
   void pruneTrail(const geometry::Pose2& T_base_odom);
@@ -150,6 +172,7 @@ class FollowController {
   std::vector<Remembered> remembered_;  ///< near returns, while out of the laser's view
   double free_ahead_ = 0.0;                 ///< m of free way straight ahead, this scan
   double wait_since_ = -1.0;                ///< when the current wait began; < 0: not waiting
+  bool backing_off_ = false;                ///< she came within back_off_within, not yet back_off_until
   bool looked_ = false;            ///< this wait has turned towards where she went (or had no need)
   double last_detour_side_ = 1.0;  ///< +1 left, −1 right: the side of the last detour
 };

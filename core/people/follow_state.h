@@ -47,6 +47,8 @@ struct FollowStatus {
   bool turning_to_last_seen = false;
   /// Waiting, and creeping along her trail towards where she was last seen (≤ 0.15 m/s).
   bool creeping_along_trail = false;
+  /// Following, and backing away from her (she came too near; the sonars watch behind).
+  bool backing_off = false;
 };
 
 }  // namespace cicerone::people

@@ -14,12 +14,12 @@ double approach(double from, double to, double max_step) {
 }  // namespace
 
 sensors::VelocityCommand CommandGovernor::update(const sensors::VelocityCommand& requested,
-                                                 double t) {
+                                                 double t, bool rear_watched) {
   double dt = has_time_ ? t - current_.timestamp : 0.0;
   // Time going backwards or a long gap (source paused): do not allow a jump.
   if (dt < 0.0 || dt > 0.5) dt = 0.0;
   has_time_ = true;
-  const double min_linear = limits_.allow_reverse ? -limits_.max_reverse : 0.0;
+  const double min_linear = limits_.allow_reverse || rear_watched ? -limits_.max_reverse : 0.0;
   const double want_v = std::isfinite(requested.linear)
                             ? std::clamp(requested.linear, min_linear, limits_.max_linear)
                             : 0.0;

@@ -10,8 +10,10 @@ struct MotionLimits {
   double max_angular = 1.0471976;  ///< rad/s (60 deg/s)
   double max_linear_accel = 0.5;   ///< m/s^2
   double max_angular_accel = 2.0;  ///< rad/s^2
-  bool allow_reverse = false;      ///< the laser looks forward: never back into the unseen
-  double max_reverse = 0.1;        ///< m/s, when reverse is allowed (teleoperation only)
+  bool allow_reverse = false;      ///< the laser looks forward: never back into the unseen...
+  /// m/s, when reverse is allowed: by allow_reverse, or for one command whose caller knows the
+  /// way behind is watched (FOLLOW backing away from her, with rear sonars)
+  double max_reverse = 0.25;
   /// m/s^2 when slowing down: a stop (target lost, obstacle) takes 0.17 s from 0.5 m/s, so that
   /// with one scan (0.1 s) to notice the loss the robot stands within 0.3 s.
   double max_linear_decel = 3.0;
@@ -23,8 +25,10 @@ class CommandGovernor {
  public:
   explicit CommandGovernor(MotionLimits limits = {}) : limits_(limits) {}
 
-  /// The command to send at time `t` when `requested` is wanted.
-  sensors::VelocityCommand update(const sensors::VelocityCommand& requested, double t);
+  /// The command to send at time `t` when `requested` is wanted. `rear_watched`: a sensor
+  /// watches the way behind the robot now (fresh rear sonars), so it may reverse slowly.
+  sensors::VelocityCommand update(const sensors::VelocityCommand& requested, double t,
+                                  bool rear_watched = false);
   /// Sets the output to zero at once (emergency stop); acceleration limits do not apply.
   sensors::VelocityCommand stopNow(double t);
 

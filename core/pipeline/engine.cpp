@@ -301,10 +301,11 @@ void Engine::control(double t) {
   } else if (completionCommand(t, look)) {
     cmd = governor_.update(look, t);
   } else if (const auto follow = tracking_.followRequest()) {
-    // FOLLOW drives; the governor still applies the limits and never lets it reverse.
+    // FOLLOW drives; the governor still applies the limits, and lets it reverse only while
+    // rear sonars watch the way behind (it backs away from her when she comes too near).
     sensors::VelocityCommand want = *follow;
     want.timestamp = t;
-    cmd = governor_.update(want, t);
+    cmd = governor_.update(want, t, tracking_.rearWatched(options_.tracking.follow.sonar_max_age));
   } else {
     sensors::VelocityCommand want{t, fresh ? teleop_linear_ : 0.0, fresh ? teleop_angular_ : 0.0};
     cmd = governor_.update(want, t);

@@ -1,5 +1,7 @@
 #include "core/pipeline/tracking_worker.h"
 
+#include <cmath>
+
 namespace cicerone::pipeline {
 
 TrackingWorker::TrackingWorker(TrackingWorkerOptions options)
@@ -19,6 +21,7 @@ bool TrackingWorker::process(const sensors::Message& message) {
   const auto* scan = std::get_if<sensors::LaserScan>(&message);
   if (!scan) return false;
   std::lock_guard lock(mutex_);
+  last_scan_time_ = scan->timestamp;
   // Ego-motion: the pose recorded with the scan (CARMEN), else the newest wheel odometry.
   const geometry::Pose2 T_odom_base =
       scan->has_odometry_pose ? scan->odometry_pose : odometry_pose_.value_or(geometry::Pose2{});
@@ -33,6 +36,12 @@ bool TrackingWorker::process(const sensors::Message& message) {
   else
     request_.reset();
   return true;
+}
+
+bool TrackingWorker::rearWatched(double max_age) const {
+  std::lock_guard lock(mutex_);
+  return sonar_ && std::abs(last_scan_time_ - sonar_->timestamp) <= max_age &&
+         sensors::watchesBehind(*sonar_);
 }
 
 std::optional<sensors::VelocityCommand> TrackingWorker::followRequest() const {

@@ -25,6 +25,9 @@ class TrackingWorker {
   bool process(const sensors::Message& message);
   /// The follow request to hand to the governor, when FOLLOW is engaged (or e-stop latched).
   std::optional<sensors::VelocityCommand> followRequest() const;
+  /// The newest sonar ring looks behind the robot and is no older than `max_age` at the
+  /// newest scan: FOLLOW may back away from her.
+  bool rearWatched(double max_age) const;
   /// Every command the engine sent, for the stop-time bookkeeping.
   void commandSent(const sensors::VelocityCommand& command);
 
@@ -43,6 +46,7 @@ class TrackingWorker {
   people::FollowController follow_;
   std::optional<geometry::Pose2> odometry_pose_;
   std::optional<sensors::SonarRing> sonar_;
+  double last_scan_time_ = 0.0;
   std::shared_ptr<const people::PeopleFrame> frame_;
   std::optional<sensors::VelocityCommand> request_;
 };

@@ -16,6 +16,7 @@
 #include "core/sim/odometry_model.h"
 #include "core/sim/person_walker.h"
 #include "core/sim/rng.h"
+#include "core/sim/sonar_simulator.h"
 #include "core/sim/static_scene.h"
 
 namespace cicerone::sim {
@@ -26,6 +27,7 @@ enum Stream : std::uint64_t {
   kLidarStream = 1,
   kOdometryStream = 2,
   kInclinometerStream = 3,
+  kSonarStream = 4,
   kPeopleStream = 100
 };
 constexpr double kLegTop = 0.85;
@@ -115,6 +117,7 @@ struct Simulator::Impl {
   DiffDriveBase base;
   OdometryModel odometry;
   LidarSimulator lidar;
+  SonarSimulator sonar;
   std::unique_ptr<CameraRenderer> camera;
   Rng inclinometer_rng;
   std::vector<Person> people;
@@ -125,7 +128,7 @@ struct Simulator::Impl {
   bool collision = false;
   double last_odometry_time = 0.0;
   Schedule odometry_schedule, truth_schedule, inclinometer_schedule, lidar_schedule,
-      camera_schedule;
+      sonar_schedule, camera_schedule;
 
   Impl(World w, SimulatorOptions o)
       : world(std::move(w)),
@@ -135,6 +138,7 @@ struct Simulator::Impl {
         odometry(options.robot, options.odometry_error,
                  Rng::streamSeed(options.seed, kOdometryStream)),
         lidar(options.lidar, Rng::streamSeed(options.seed, kLidarStream)),
+        sonar(options.sonar, Rng::streamSeed(options.seed, kSonarStream)),
         inclinometer_rng(Rng::streamSeed(options.seed, kInclinometerStream)) {
     if (!(options.physics_dt > 0.0)) options.physics_dt = 0.01;
     if (options.camera.enabled)
@@ -162,6 +166,7 @@ struct Simulator::Impl {
     truth_schedule.rate = options.ground_truth_rate_hz;
     inclinometer_schedule.rate = options.inclinometer_rate_hz;
     lidar_schedule.rate = options.lidar.rate_hz;
+    sonar_schedule.rate = options.sonar.enabled ? options.sonar.rate_hz : 0.0;
     camera_schedule.rate = camera ? options.camera.rate_hz : 0.0;
   }
 
@@ -680,6 +685,9 @@ struct Simulator::Impl {
       inc.pitch = kInclinationSigma * inclinometer_rng.gaussian();
       out.emplace_back(inc);
     }
+    // The ring before the scan: the controller that runs on the scan hears this cycle's echoes.
+    if (sonar_schedule.due(time))
+      out.emplace_back(sonar.ring(scene, base.pose(), legsAt(options.sonar.mount_height), time));
     if (lidar_schedule.due(time)) {
       out.emplace_back(lidar.scan(scene, base.pose(), legsAt(options.lidar.mount_height), time,
                                   odometry.pose()));

@@ -29,6 +29,22 @@ struct LidarModel {
   int beamCount() const;
 };
 
+/// A ring of ultrasonic range finders, as on a Pioneer 3: eight facing forwards and sideways,
+/// eight backwards. Each reports the nearest echo within its beam. The rear ones are the only
+/// eyes the robot has behind it.
+struct SonarModel {
+  bool enabled = true;
+  std::vector<geometry::Pose2> T_base_sonar = pioneerRing();
+  double half_beam = 0.26;         ///< rad: the nearest echo within about +-15 deg is heard
+  int rays = 7;                    ///< rays cast across the beam
+  double max_range = 5.0;          ///< m; nothing nearer: no echo (+inf)
+  double range_noise_sigma = 0.02; ///< m, Gaussian
+  double rate_hz = 10.0;           ///< the whole ring (a real ring fires in turn, ~25 Hz each)
+  double mount_height = 0.22;      ///< m above the floor
+  /// The 16 transducers of a Pioneer 3-DX (positions and headings from its data sheet).
+  static std::vector<geometry::Pose2> pioneerRing();
+};
+
 /// Differential (or skid-steer) base limits.
 struct RobotModel {
   double radius = 0.28;             ///< m, footprint for collisions (Pioneer 3-DX-like)
@@ -59,6 +75,7 @@ struct CameraModel {
 struct SimulatorOptions {
   std::uint64_t seed = 1;
   LidarModel lidar = LidarModel::sickLms200();
+  SonarModel sonar;
   CameraModel camera;
   RobotModel robot;
   OdometryErrorModel odometry_error;

@@ -36,6 +36,16 @@ TEST(CommandGovernor, NeverReversesUnlessAllowed) {
   EXPECT_DOUBLE_EQ(r.update({0.0, -1.0, 0.0}, 0.1).linear, -0.1);
 }
 
+// FOLLOW backing away from her: only while a sensor watches behind, and no faster than the
+// reverse limit.
+TEST(CommandGovernor, ReversesOnlyWhileTheRearIsWatched) {
+  CommandGovernor g(MotionLimits{1.0, 1.0, 100.0, 100.0, false, 0.25});
+  g.update({0.0, 0.0, 0.0}, 0.0);
+  EXPECT_DOUBLE_EQ(g.update({0.0, -1.0, 0.0}, 0.1).linear, 0.0);
+  EXPECT_DOUBLE_EQ(g.update({0.0, -1.0, 0.0}, 0.2, true).linear, -0.25);
+  EXPECT_DOUBLE_EQ(g.update({0.0, -1.0, 0.0}, 0.3).linear, 0.0);  // no longer watched: stop
+}
+
 TEST(CommandGovernor, NonFiniteRequestsMeanStopAndTimeJumpsDoNotJump) {
   CommandGovernor g(MotionLimits{1.0, 1.0, 0.5, 0.5, false, 0.1});
   g.update({0.0, 0.0, 0.0}, 0.0);

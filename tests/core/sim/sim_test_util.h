@@ -41,6 +41,7 @@ inline SimulatorOptions exactOptions() {
   SimulatorOptions o;
   o.lidar.range_noise_sigma = 0.0;
   o.lidar.dropout_probability = 0.0;
+  o.sonar.range_noise_sigma = 0.0;
   o.odometry_error = {1.0, 1.0, 0.0};
   o.camera.enabled = false;
   o.visitors = false;

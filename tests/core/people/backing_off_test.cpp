@@ -1,0 +1,201 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/people/follow_controller.h"
+#include "people_test_util.h"
+
+using namespace cicerone;
+using namespace cicerone::people;
+using namespace cicerone::people::testing;
+
+namespace {
+
+/// A frame with the target (id 1), confirmed and seen, standing at `p` (robot at the origin).
+PeopleFrame herAt(double t, Eigen::Vector2d p) {
+  PeopleFrame f;
+  f.timestamp = t;
+  TrackedPerson person;
+  person.id = 1;
+  person.position = person.position_laser = p;
+  person.seen = true;
+  person.last_seen = t;
+  f.people.push_back(person);
+  return f;
+}
+
+/// Her two legs 0.1 m either side of her centre, across the line of sight.
+sensors::LaserScan herLegs(double t, Eigen::Vector2d p) {
+  return syntheticScan({{{p.x(), p.y() - 0.1}, 0.06}, {{p.x(), p.y() + 0.1}, 0.06}}, 20.0, t);
+}
+
+/// A ring of 16 transducers (8 ahead, 8 behind, every 22.5 deg) that hears nothing.
+sensors::SonarRing quietRing(double t) {
+  sensors::SonarRing r;
+  r.timestamp = t;
+  for (int i = 0; i < 16; ++i) {
+    const double a = -std::numbers::pi + (i + 0.5) * std::numbers::pi / 8;
+    r.T_base_sonar.emplace_back(0.25 * std::cos(a), 0.25 * std::sin(a), a);
+  }
+  r.ranges.assign(16, std::numeric_limits<float>::infinity());
+  return r;
+}
+
+sensors::LaserScan openSpace(double t) { return syntheticScan({}, 20.0, t); }
+
+sensors::VelocityCommand step(FollowController& f, const PeopleFrame& frame,
+                              const sensors::LaserScan& scan, const sensors::SonarRing& ring) {
+  return f.update(frame, scan, {}, &ring);
+}
+
+/// The transducer looking most nearly straight back.
+size_t rearmost(const sensors::SonarRing& r) {
+  size_t best = 0;
+  for (size_t i = 0; i < r.T_base_sonar.size(); ++i)
+    if (std::cos(r.T_base_sonar[i].theta()) < std::cos(r.T_base_sonar[best].theta())) best = i;
+  return best;
+}
+
+}  // namespace
+
+// She walked back to the robot and stands 0.7 m from its centre. With nothing watching behind
+// it (no ring, or a ring of front sonars only), the robot does not move backwards.
+TEST(BackingOff, WithoutRearSonarsTheRobotNeverReverses) {
+  const Eigen::Vector2d her(0.7, 0.0);
+  FollowController f;
+  f.selectTarget(1);
+  EXPECT_GE(f.update(herAt(0.0, her), herLegs(0.0, her), {}).linear, 0.0);
+  EXPECT_FALSE(f.status().backing_off);
+  sensors::SonarRing front = quietRing(0.1);
+  for (size_t i = front.T_base_sonar.size(); i-- > 0;)
+    if (front.T_base_sonar[i].x() < 0.0) {
+      front.T_base_sonar.erase(front.T_base_sonar.begin() + long(i));
+      front.ranges.erase(front.ranges.begin() + long(i));
+    }
+  ASSERT_EQ(front.ranges.size(), 8u);
+  EXPECT_GE(f.update(herAt(0.1, her), herLegs(0.1, her), {}, &front).linear, 0.0);
+  EXPECT_FALSE(f.status().backing_off);
+}
+
+// With rear sonars that hear nothing, it backs away slowly, facing her, until she is 1.2 m
+// away (not just back in the 1 m band: no dithering on its edge), then stands.
+TEST(BackingOff, BacksAwayFromHerOverAWayTheRearSonarsHearFree) {
+  FollowController f;
+  f.selectTarget(1);
+  const Eigen::Vector2d her(0.8, 0.2);
+  const auto cmd = step(f, herAt(0.0, her), herLegs(0.0, her), quietRing(0.0));
+  EXPECT_LT(cmd.linear, -0.1);
+  EXPECT_GE(cmd.linear, -f.options().back_off_speed - 1e-9);
+  EXPECT_GT(cmd.angular, 0.0);  // she is a little to the left: it turns to face her
+  EXPECT_LE(cmd.angular, f.options().wait_turn_rate + 1e-9);
+  EXPECT_TRUE(f.status().backing_off);
+  EXPECT_EQ(f.status().state, FollowState::Following);
+  // 1.1 m: in the band, but not yet 1.2 m: on backing, more slowly.
+  const Eigen::Vector2d nearer(1.1, 0.0);
+  const auto on = step(f, herAt(0.1, nearer), herLegs(0.1, nearer), quietRing(0.1));
+  EXPECT_LT(on.linear, 0.0);
+  EXPECT_GT(on.linear, cmd.linear);
+  // 1.25 m: far enough. It stands (she is nearer than the 1.5 m it keeps).
+  const Eigen::Vector2d enough(1.25, 0.0);
+  const auto stands = step(f, herAt(0.2, enough), herLegs(0.2, enough), quietRing(0.2));
+  EXPECT_EQ(stands.linear, 0.0);
+  EXPECT_FALSE(f.status().backing_off);
+  // 1.1 m again, from outside: no backing until she comes within 1 m.
+  EXPECT_EQ(step(f, herAt(0.3, nearer), herLegs(0.3, nearer), quietRing(0.3)).linear, 0.0);
+}
+
+// She steps so near that her legs are in the safety radius: it backs away rather than stand.
+TEST(BackingOff, BacksAwayWhenSheIsInsideTheSafetyRadius) {
+  FollowController f;
+  f.selectTarget(1);
+  const Eigen::Vector2d her(0.45, 0.0);
+  const auto cmd = step(f, herAt(0.0, her), herLegs(0.0, her), quietRing(0.0));
+  EXPECT_LT(cmd.linear, 0.0);
+  EXPECT_TRUE(f.status().backing_off);
+}
+
+// An echo 0.3 m behind (a visitor, a plinth), an old ring, or a NaN reading: it stands.
+TEST(BackingOff, StandsWhenTheWayBehindIsNotKnownToBeFree) {
+  const Eigen::Vector2d her(0.7, 0.0);
+  auto run = [&](const sensors::SonarRing& ring) {
+    FollowController f;
+    f.selectTarget(1);
+    const auto cmd = f.update(herAt(1.0, her), herLegs(1.0, her), {}, &ring);
+    EXPECT_EQ(f.status().backing_off, cmd.linear < 0.0);
+    return cmd.linear;
+  };
+  sensors::SonarRing echo = quietRing(1.0);
+  echo.ranges[rearmost(echo)] = 0.3f;
+  EXPECT_EQ(run(echo), 0.0);
+  sensors::SonarRing nan = quietRing(1.0);
+  nan.ranges[rearmost(nan)] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(run(nan), 0.0);
+  EXPECT_EQ(run(quietRing(0.5)), 0.0);  // heard 0.5 s before the scan
+  EXPECT_LT(run(quietRing(1.0)), 0.0);  // the same, fresh and quiet: it backs off
+  // An echo far enough behind does not stop it.
+  sensors::SonarRing far = quietRing(1.0);
+  far.ranges[rearmost(far)] = 1.5f;
+  EXPECT_LT(run(far), 0.0);
+}
+
+// Someone else's body comes too near the front: that is an obstacle stop, not a reason to back
+// away (and into whatever the crowd has behind the robot).
+TEST(BackingOff, NotFromSomeoneElse) {
+  FollowController f;
+  f.selectTarget(1);
+  const Eigen::Vector2d her(2.0, 0.0), visitor(0.45, -0.1);
+  PeopleFrame frame = herAt(0.0, her);
+  TrackedPerson v = frame.people.front();
+  v.id = 2;
+  v.position = v.position_laser = visitor;
+  frame.people.push_back(v);
+  const auto scan = syntheticScan({{{her.x(), -0.1}, 0.06}, {{her.x(), 0.1}, 0.06},
+                                   {{visitor.x(), visitor.y() - 0.1}, 0.06},
+                                   {{visitor.x(), visitor.y() + 0.1}, 0.06}},
+                                  20.0, 0.0);
+  const auto cmd = step(f, frame, scan, quietRing(0.0));
+  EXPECT_EQ(cmd.linear, 0.0);
+  EXPECT_EQ(f.status().state, FollowState::ObstacleStop);
+  EXPECT_FALSE(f.status().backing_off);
+}
+
+// Lost while backing off: the loss stops it at once, as any loss does.
+TEST(BackingOff, ALossStopsTheBacking) {
+  FollowController f;
+  f.selectTarget(1);
+  const Eigen::Vector2d her(0.7, 0.0);
+  ASSERT_LT(step(f, herAt(0.0, her), herLegs(0.0, her), quietRing(0.0)).linear, 0.0);
+  PeopleFrame gone = herAt(0.3, her);
+  gone.people.front().seen = false;
+  gone.people.front().last_seen = 0.0;
+  const auto cmd = step(f, gone, openSpace(0.3), quietRing(0.3));
+  EXPECT_EQ(cmd.linear, 0.0);
+  EXPECT_EQ(f.status().state, FollowState::Waiting);
+  EXPECT_FALSE(f.status().backing_off);
+}
+
+// A post the laser saw before the robot turned round to face her lies behind it now,
+// remembered. Where no sonar's cone covers it, it blocks the way back; where a rear sonar looks
+// at it and hears nothing (a visitor who stood there has walked on), it is forgotten.
+TEST(BackingOff, ARememberedReturnBehindBlocksTheWayUnlessASonarHearsItGone) {
+  const geometry::Pose2 turned(0.0, 0.0, std::numbers::pi), facing(0.0, 0.0, 0.0);
+  const Eigen::Vector2d her(0.7, 0.0);
+  auto run = [&](const Eigen::Vector2d& post) {  // odom = base frame once facing her
+    FollowController f;
+    f.selectTarget(1);
+    // Turned round: the post ahead in view, she (to be) behind.
+    f.update(herAt(0.0, turned.inverse() * her),
+             syntheticScan({{turned.inverse() * post, 0.02}}, 20.0, 0.0), turned);
+    const sensors::SonarRing ring = quietRing(0.1);
+    return f.update(herAt(0.1, her), herLegs(0.1, her), facing, &ring).linear;
+  };
+  // Straight back, 0.5 m from the centre: between the cones of the two rearmost sonars
+  // (+-168.75 deg here), which do not hear it.
+  EXPECT_EQ(run({-0.5, 0.0}), 0.0);
+  // On the axis of the rearmost sonar, 0.3 m out: it hears nothing there, so the post is gone.
+  const sensors::SonarRing ring = quietRing(0.0);
+  const Eigen::Vector2d on_axis = ring.T_base_sonar[rearmost(ring)] * Eigen::Vector2d(0.3, 0.0);
+  EXPECT_LT(run(on_axis), 0.0);
+}
