@@ -62,6 +62,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(session_.get(), &SessionController::snapshotReady, this, &MainWindow::onSnapshot);
   connect(session_.get(), &SessionController::scanReady, lidar_view_, &widgets::LidarView::setScan);
   connect(session_.get(), &SessionController::peopleReady, lidar_view_, &widgets::LidarView::setPeople);
+  connect(session_.get(), &SessionController::sonarReady, lidar_view_, &widgets::LidarView::setSonar);
   connect(session_.get(), &SessionController::followStatusChanged, this, &MainWindow::showFollowStatus);
   connect(lidar_view_, &widgets::LidarView::personClicked, this, [this](int id) {
     session_->selectFollowTarget(id);
@@ -346,9 +347,8 @@ void MainWindow::showFollowStatus(const people::FollowStatus& st) {
       colour = "#9cc8ff";
       break;
     case people::FollowState::Following:
-      text = st.backing_off
-                 ? tr("following #%1 · %2 m · backing off").arg(st.target_id).arg(st.distance, 0, 'f', 2)
-                 : tr("following #%1 · %2 m").arg(st.target_id).arg(st.distance, 0, 'f', 2);
+      text = tr("following #%1 · %2 m").arg(st.target_id).arg(st.distance, 0, 'f', 2);
+      if (st.backing_off) text += tr(" · backing off");
       colour = "#8fe09a";
       break;
     case people::FollowState::Waiting:

@@ -302,9 +302,15 @@ void SessionController::pollFastPath() {
     last_people_ = people;
     emit peopleReady(people);
   }
+  auto sonar = engine_->latestSonar();
+  if (sonar && sonar != last_sonar_) {
+    last_sonar_ = sonar;
+    emit sonarReady(sonar);
+  }
   const people::FollowStatus follow = engine_->followStatus();
   if (follow.state != last_follow_.state || follow.target_id != last_follow_.target_id ||
-      follow.distance != last_follow_.distance || follow.clearance != last_follow_.clearance) {
+      follow.distance != last_follow_.distance || follow.clearance != last_follow_.clearance ||
+      follow.backing_off != last_follow_.backing_off) {
     last_follow_ = follow;
     emit followStatusChanged(follow);
   }

@@ -100,6 +100,7 @@ class SessionController : public QObject {
   void snapshotReady(cicerone::pipeline::SnapshotPtr snapshot);
   void scanReady(std::shared_ptr<const cicerone::sensors::LaserScan> scan);
   void peopleReady(std::shared_ptr<const cicerone::people::PeopleFrame> frame);
+  void sonarReady(std::shared_ptr<const cicerone::sensors::SonarRing> ring);
   void followStatusChanged(cicerone::people::FollowStatus status);
   /// The engine refused a guidance command, and why.
   void guidanceMessage(QString message);
@@ -138,6 +139,7 @@ class SessionController : public QObject {
   pipeline::SnapshotPtr pending_snapshot_;
   std::shared_ptr<const sensors::LaserScan> last_scan_;
   std::shared_ptr<const people::PeopleFrame> last_people_;
+  std::shared_ptr<const sensors::SonarRing> last_sonar_;
   people::FollowStatus last_follow_;
 };
 

@@ -387,8 +387,8 @@
     </message>
     <message>
         <location filename="../app/main_window.cpp" line="349"/>
-        <source>following #%1 · %2 m · backing off</source>
-        <translation>segue n. %1 · %2 m · arretra</translation>
+        <source> · backing off</source>
+        <translation> · arretra</translation>
     </message>
     <message>
         <location filename="../app/main_window.cpp" line="312"/>
@@ -1019,8 +1019,8 @@
     </message>
     <message>
         <location filename="../widgets/lidar_view.cpp" line="164"/>
-        <source>FOLLOW: following #%1 at %2 m, backing away (rear sonars clear)</source>
-        <translation>SEGUI: segue n. %1 a %2 m, arretra (sonar posteriori liberi)</translation>
+        <source>, backing away (rear sonars clear)</source>
+        <translation>, arretra (sonar posteriori liberi)</translation>
     </message>
     <message>
         <location filename="../widgets/lidar_view.cpp" line="167"/>

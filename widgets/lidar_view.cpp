@@ -2,6 +2,7 @@
 
 #include <QMouseEvent>
 #include <QPainter>
+#include <QPolygonF>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -24,6 +25,36 @@ void LidarView::setScan(std::shared_ptr<const sensors::LaserScan> scan) {
   scan_rate_.tick(scan_->timestamp);
   if (!time_origin_) time_origin_ = scan_->timestamp;
   update();
+}
+
+void LidarView::setSonar(std::shared_ptr<const sensors::SonarRing> ring) {
+  if (!ring || ring == sonar_) return;
+  sonar_ = std::move(ring);
+  update();
+}
+
+void LidarView::drawSonar(QPainter& p) {
+  sonar_arcs_last_frame_ = 0;
+  if (!sonar_) return;
+  // Where it heard something, the echo may come from anywhere across its beam: an arc, not a
+  // point. About +-15 deg, as a Pioneer's transducers hear.
+  constexpr double kHalfBeam = 0.26;
+  constexpr int kSteps = 6;
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.setPen(QPen(QColor(90, 200, 230), 2, Qt::SolidLine, Qt::RoundCap));
+  p.setBrush(Qt::NoBrush);
+  for (size_t i = 0; i < sonar_->ranges.size() && i < sonar_->T_base_sonar.size(); ++i) {
+    const float r = sonar_->ranges[i];
+    if (!std::isfinite(r) || r >= sonar_->max_range) continue;
+    const geometry::Pose2& T = sonar_->T_base_sonar[i];
+    QPolygonF arc;
+    for (int k = 0; k <= kSteps; ++k) {
+      const double a = T.theta() + kHalfBeam * (2.0 * k / kSteps - 1.0);
+      arc << toWidget(T.x() + r * std::cos(a), T.y() + r * std::sin(a));
+    }
+    p.drawPolyline(arc);
+    ++sonar_arcs_last_frame_;
+  }
 }
 
 void LidarView::setPeople(std::shared_ptr<const people::PeopleFrame> frame) {
@@ -121,6 +152,7 @@ void LidarView::paintEvent(QPaintEvent*) {
     p.drawPoints(pts.data(), int(pts.size()));
     points_last_frame_ = int(pts.size());
   }
+  drawSonar(p);
   overlay_.draw(p, [this](double x, double y) { return toWidget(x, y); }, scale_);
   drawFollowBanner(p);
 
@@ -161,11 +193,8 @@ void LidarView::drawFollowBanner(QPainter& p) const {
       text = tr("FOLLOW: searching (nearest moving person within 1 m in front, or click one)");
       break;
     case people::FollowState::Following:
-      text = st.backing_off
-                 ? tr("FOLLOW: following #%1 at %2 m, backing away (rear sonars clear)")
-                       .arg(st.target_id)
-                       .arg(st.distance, 0, 'f', 2)
-                 : tr("FOLLOW: following #%1 at %2 m").arg(st.target_id).arg(st.distance, 0, 'f', 2);
+      text = tr("FOLLOW: following #%1 at %2 m").arg(st.target_id).arg(st.distance, 0, 'f', 2);
+      if (st.backing_off) text += tr(", backing away (rear sonars clear)");
       break;
     case people::FollowState::Waiting:
       text = tr("FOLLOW: #%1 lost, stopped and waiting for her").arg(st.target_id);

@@ -7,6 +7,7 @@
 
 #include "core/pipeline/rate_meter.h"
 #include "core/sensors/laser_scan.h"
+#include "core/sensors/sonar_ring.h"
 #include "widgets/people_overlay.h"
 
 namespace cicerone::widgets {
@@ -23,6 +24,9 @@ class LidarView : public QWidget {
   /// Legs and people of the newest scan the tracker has processed (laser frame).
   void setPeople(std::shared_ptr<const people::PeopleFrame> frame);
   void setFollowStatus(const people::FollowStatus& status);
+  /// The sonar ring's echoes, drawn as arcs across each transducer's beam (base frame).
+  void setSonar(std::shared_ptr<const sensors::SonarRing> ring);
+  int sonarArcsDrawnLastFrame() const { return sonar_arcs_last_frame_; }
   const PeopleOverlay& peopleOverlay() const { return overlay_; }
   /// Widget pixel of a point in the robot's base frame (x forward, y left).
   QPointF toWidget(double x_forward, double y_left) const;
@@ -61,8 +65,11 @@ class LidarView : public QWidget {
   QPointF origin() const;
   void drawFollowBanner(QPainter& p) const;
   void drawRings(QPainter& p) const;
+  void drawSonar(QPainter& p);
 
   std::shared_ptr<const sensors::LaserScan> scan_;
+  std::shared_ptr<const sensors::SonarRing> sonar_;
+  int sonar_arcs_last_frame_ = 0;
   PeopleOverlay overlay_;
   bool dragged_ = false;
   double scale_ = 40.0;

@@ -20,6 +20,7 @@ void FollowController::engage() {
 void FollowController::disengage() {
   engaged_ = false;
   has_last_ = false;
+  backing_off_ = status_.backing_off = false;
   wait_since_ = -1.0;
   target_ = 0;
   trail_.clear();
@@ -32,6 +33,7 @@ void FollowController::selectTarget(int id) {
   if (id != target_) {
     trail_.clear();
     has_last_ = false;
+    backing_off_ = status_.backing_off = false;
   }
   target_ = id;
   status_.target_id = id;
@@ -52,14 +54,9 @@ sensors::VelocityCommand FollowController::stop(double t, FollowState state) {
 }
 
 bool FollowController::rearIsFree(const sensors::SonarRing* sonar, double t) const {
-  if (!sonar || !(std::abs(t - sonar->timestamp) <= options_.sonar_max_age) ||
-      !sensors::watchesBehind(*sonar))
+  if (!sonar || !sensors::isFresh(*sonar, t, options_.sonar_max_age) ||
+      !sensors::hearsTheWayBehindFree(*sonar, options_.rear_clearance))
     return false;
-  for (size_t i = 0; i < sonar->ranges.size() && i < sonar->T_base_sonar.size(); ++i) {
-    if (std::cos(sonar->T_base_sonar[i].theta()) > -0.3) continue;  // looks ahead or sideways
-    const float r = sonar->ranges[i];
-    if (std::isnan(r) || r < options_.rear_clearance) return false;  // +inf: no echo, free
-  }
   // What else it knows of behind it: echoes of the side sonars, and near laser returns it has
   // turned away from (a door jamb it passed).
   const double half_width = options_.robot_radius + options_.way_margin;
@@ -73,13 +70,16 @@ bool FollowController::rearIsFree(const sensors::SonarRing* sonar, double t) con
 std::optional<sensors::VelocityCommand> FollowController::backOff(double t, const Eigen::Vector2d& her,
                                                                   const sensors::SonarRing* sonar) {
   const double d = her.norm();
-  backing_off_ = options_.back_off &&
-                 d < (backing_off_ ? options_.back_off_until : options_.back_off_within);
+  // Short of the distance it keeps, whatever that is set to: no backing off to where it would
+  // drive forwards again.
+  const double distance = std::clamp(options_.distance, 1.0, 2.5);
+  const double within = std::min(options_.back_off_within, distance - 0.2);
+  const double until = std::min(options_.back_off_until, distance - 0.05);
+  backing_off_ = options_.back_off && d < (backing_off_ ? until : within);
   status_.backing_off = false;
   if (!backing_off_ || !rearIsFree(sonar, t)) return std::nullopt;
   // Slow, and slower as she is nearly far enough: no lurch away from someone who stopped.
-  const double v = -std::min(options_.back_off_speed,
-                             options_.distance_gain * (options_.back_off_until - d) + 0.05);
+  const double v = -std::min(options_.back_off_speed, options_.distance_gain * (until - d) + 0.05);
   const double bearing = std::atan2(her.y(), her.x());
   // Facing her keeps her in the laser's view; turning fast while reversing would swing the
   // rear through space the sonars have not heard, so the turn is gentle.
@@ -100,6 +100,56 @@ void FollowController::commandSent(const sensors::VelocityCommand& c) {
   }
 }
 
+namespace {
+
+/// Whether `base` (base frame) lies within `half_beam` of the transducer's axis, and how far
+/// from it: the echo of anything there could be what it heard.
+std::optional<double> inCone(const geometry::Pose2& T_base_sonar, const Eigen::Vector2d& base,
+                             double half_beam) {
+  const Eigen::Vector2d q = T_base_sonar.inverse() * base;
+  if (q.x() <= 0.0 || std::abs(std::atan2(q.y(), q.x())) >= half_beam) return std::nullopt;
+  return q.norm();
+}
+
+}  // namespace
+
+void FollowController::addSonarEchoes(const sensors::SonarRing& sonar, size_t laser_returns,
+                                      const std::function<bool(const Eigen::Vector2d&)>& in_view) {
+  // A sonar hears the nearest echo anywhere in its cone and is drawn on its axis. Beside and
+  // behind the robot, where the laser does not look, that is all there is. Where the laser
+  // looks, an echo its returns explain (one of them in the cone, no farther than the echo)
+  // only blurs what it measured to a beam's width; one they do not explain is something the
+  // laser misses (a glass case, a plinth below its plane) and counts.
+  for (size_t i = 0; i < sonar.ranges.size() && i < sonar.T_base_sonar.size(); ++i) {
+    const float r = sonar.ranges[i];
+    if (!std::isfinite(r) || r >= sonar.max_range) continue;
+    const geometry::Pose2& T = sonar.T_base_sonar[i];
+    const Eigen::Vector2d p = T * Eigen::Vector2d(double(r), 0.0);
+    bool explained = false;
+    if (in_view(p)) {
+      for (size_t k = 0; k < laser_returns && !explained; ++k) {
+        const auto d = inCone(T, obstacles_[k], options_.sonar_explain_half_beam);
+        explained = d && *d < double(r) + options_.sonar_explained_margin;
+      }
+    }
+    if (!explained) obstacles_.push_back(p);
+  }
+}
+
+bool FollowController::heardGone(const sensors::SonarRing* sonar, double t,
+                                 const Eigen::Vector2d& base) const {
+  // Only an echo from beyond it says the space is empty: a sonar can miss a surface met at a
+  // slant, so silence proves nothing.
+  if (!sonar || !sensors::isFresh(*sonar, t, options_.sonar_max_age)) return false;
+  for (size_t i = 0; i < sonar->ranges.size() && i < sonar->T_base_sonar.size(); ++i) {
+    const float r = sonar->ranges[i];
+    if (!std::isfinite(r) || r >= sonar->max_range) continue;
+    const auto d = inCone(sonar->T_base_sonar[i], base, options_.sonar_half_beam);
+    if (d && *d < double(r) - options_.sonar_gone_margin) return true;
+  }
+  return false;
+}
+
 void FollowController::collectObstacles(const sensors::LaserScan& scan,
                                         const geometry::Pose2& T_odom_base,
                                         const sensors::SonarRing* sonar) {
@@ -115,44 +165,22 @@ void FollowController::collectObstacles(const sensors::LaserScan& scan,
   // what lies outside its view stays as it was last seen.
   const double fov_min = has_view ? scan.angle_min : 0.0;
   const double fov_max = has_view ? scan.angle(scan.ranges.size() - 1) : 0.0;
-  auto inView = [&](const Eigen::Vector2d& base) {
+  const auto inView = [&](const Eigen::Vector2d& base) {
     if (!has_view) return false;
     const Eigen::Vector2d l = T_laser_base * base;
     const double a = std::atan2(l.y(), l.x());
     return a >= fov_min && a <= fov_max;
   };
-  // A sonar hears the nearest echo anywhere in its 30 deg cone and is drawn on its axis: where
-  // the laser looks it only blurs what the laser measured to a beam's width. It adds what the
-  // laser cannot see: beside and behind the robot.
-  if (sonar) {
-    for (size_t i = 0; i < sonar->ranges.size() && i < sonar->T_base_sonar.size(); ++i) {
-      const float r = sonar->ranges[i];
-      if (!std::isfinite(r) || r >= sonar->max_range) continue;
-      const Eigen::Vector2d p = sonar->T_base_sonar[i] * Eigen::Vector2d(double(r), 0.0);
-      if (!inView(p)) obstacles_.push_back(p);
-    }
-  }
+  if (sonar && sensors::isFresh(*sonar, t, options_.sonar_max_age))
+    addSonarEchoes(*sonar, seen_now, inView);
   if (!has_view) {  // no view (a broken scan): nothing seen, nothing known gone
     for (const Remembered& m : remembered_) obstacles_.push_back(T_base_odom * m.odom);
     return;
   }
-  // A sonar that hears nothing nearer than a remembered return, within its cone, hears it gone.
-  auto heardGone = [&](const Eigen::Vector2d& base) {
-    if (!sonar || !(std::abs(t - sonar->timestamp) <= options_.sonar_max_age)) return false;
-    for (size_t i = 0; i < sonar->ranges.size() && i < sonar->T_base_sonar.size(); ++i) {
-      const Eigen::Vector2d q = sonar->T_base_sonar[i].inverse() * base;
-      const float r = sonar->ranges[i];
-      const double heard = std::isnan(r) ? 0.0 : std::min(double(r), double(sonar->max_range));
-      if (q.x() > 0.0 && std::abs(std::atan2(q.y(), q.x())) < options_.sonar_half_beam &&
-          q.norm() < heard - options_.sonar_gone_margin)
-        return true;
-    }
-    return false;
-  };
   std::erase_if(remembered_, [&](const Remembered& m) {
     const Eigen::Vector2d base = T_base_odom * m.odom;
     return t - m.t > options_.remember_for || t < m.t || base.norm() > options_.remember_within ||
-           inView(base) || heardGone(base);
+           inView(base) || heardGone(sonar, t, base);
   });
   for (const Remembered& m : remembered_) obstacles_.push_back(T_base_odom * m.odom);
   for (size_t i = 0; i < seen_now; ++i)
@@ -199,6 +227,7 @@ sensors::VelocityCommand FollowController::update(const PeopleFrame& frame,
   if (emergency_stop_) return stop(t, FollowState::EmergencyStop);
   if (!engaged_) {
     status_.state = FollowState::Off;
+    backing_off_ = status_.backing_off = false;
     return {t, 0.0, 0.0};
   }
 

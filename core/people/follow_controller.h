@@ -1,6 +1,7 @@
 #pragma once
 
 #include <deque>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -90,11 +91,19 @@ struct FollowOptions {
   double back_off_until = 1.2;   ///< m
   double back_off_speed = 0.25;  ///< m/s at most
   double rear_clearance = 0.5;   ///< m behind the footprint that must be free of echoes
-  double sonar_max_age = 0.25;   ///< s: an older ring watches nothing
-  /// A remembered return within this angle of a sonar's axis, nearer than its echo by this
-  /// margin, is heard gone (a visitor who stood behind the robot has walked on).
-  double sonar_half_beam = 0.2;   ///< rad (a Pioneer's sonar hears about +-15 deg)
-  double sonar_gone_margin = 0.1; ///< m
+  /// s: an older ring watches nothing (at 1 rad/s, 0.15 s turns it by half a beam)
+  double sonar_max_age = 0.15;
+  /// rad either side of a sonar's axis taken as what it hears: narrower than a Pioneer's
+  /// +-15 deg beam, so that what is judged by its echo surely lay in it.
+  double sonar_half_beam = 0.2;
+  /// m: a remembered return this much nearer than an echo from beyond it is heard gone (a
+  /// visitor who stood behind the robot has walked on)...
+  double sonar_gone_margin = 0.1;
+  /// ...and an echo where the laser looks is explained by a laser return no farther than the
+  /// echo plus this, within sonar_explain_half_beam of its axis: wider than the beam, since an
+  /// echo from its edge must not stand, unexplained, on its axis (a phantom in the way).
+  double sonar_explained_margin = 0.15;
+  double sonar_explain_half_beam = 0.35;  ///< rad
 };
 
 /// The people-following control loop (Milella et al. §3.2): locks on to one identity, keeps a
@@ -160,6 +169,11 @@ class FollowController {
   /// see now into obstacles_ (base frame), and remembers the near ones of this scan.
   void collectObstacles(const sensors::LaserScan& scan, const geometry::Pose2& T_odom_base,
                         const sensors::SonarRing* sonar);
+  /// The echoes that add to the first `laser_returns` of obstacles_ (the laser's, base frame).
+  void addSonarEchoes(const sensors::SonarRing& sonar, size_t laser_returns,
+                      const std::function<bool(const Eigen::Vector2d&)>& in_view);
+  /// A sonar heard an echo from beyond `base` (base frame) within its cone.
+  bool heardGone(const sensors::SonarRing* sonar, double t, const Eigen::Vector2d& base) const;
 
   std::vector<Eigen::Vector2d> obstacles_;  ///< this scan's returns, base frame
   /// This scan's legs of nobody confirmed and not clutter, ahead of the axle and within a

@@ -19,7 +19,9 @@ sensors::VelocityCommand CommandGovernor::update(const sensors::VelocityCommand&
   // Time going backwards or a long gap (source paused): do not allow a jump.
   if (dt < 0.0 || dt > 0.5) dt = 0.0;
   has_time_ = true;
-  const double min_linear = limits_.allow_reverse || rear_watched ? -limits_.max_reverse : 0.0;
+  double reverse = limits_.allow_reverse ? limits_.max_reverse : 0.0;
+  if (rear_watched) reverse = std::max(reverse, limits_.max_watched_reverse);
+  const double min_linear = -reverse;
   const double want_v = std::isfinite(requested.linear)
                             ? std::clamp(requested.linear, min_linear, limits_.max_linear)
                             : 0.0;

@@ -133,6 +133,7 @@ void Engine::push(sensors::Message message) {
             latest_ground_truth_ = v;
             ground_truth_rate_.tick(t);
           } else if constexpr (std::is_same_v<T, sensors::SonarRing>) {
+            latest_sonar_ = std::shared_ptr<const sensors::SonarRing>(item, &v);
             other_rate_.tick(t);
             for_tracking = true;
           } else if constexpr (std::is_same_v<T, sensors::Inclination>) {
@@ -302,10 +303,16 @@ void Engine::control(double t) {
     cmd = governor_.update(look, t);
   } else if (const auto follow = tracking_.followRequest()) {
     // FOLLOW drives; the governor still applies the limits, and lets it reverse only while
-    // rear sonars watch the way behind (it backs away from her when she comes too near).
+    // fresh rear sonars hear the way behind free (it backs away from her when she comes too
+    // near). A request from a scan older than the watchdog's limit is no request: the laser
+    // stopped while odometry goes on, and the robot must not drive on what it last saw.
+    const auto& follow_options = options_.tracking.follow;
     sensors::VelocityCommand want = *follow;
+    if (options_.watchdog_seconds > 0.0 && t - follow->timestamp > options_.watchdog_seconds)
+      want.linear = want.angular = 0.0;
     want.timestamp = t;
-    cmd = governor_.update(want, t, tracking_.rearWatched(options_.tracking.follow.sonar_max_age));
+    cmd = governor_.update(want, t,
+                           tracking_.rearWatched(t, follow_options.sonar_max_age, follow_options.rear_clearance));
   } else {
     sensors::VelocityCommand want{t, fresh ? teleop_linear_ : 0.0, fresh ? teleop_angular_ : 0.0};
     cmd = governor_.update(want, t);
@@ -665,6 +672,11 @@ SnapshotPtr Engine::latestSnapshot() const {
 std::shared_ptr<const sensors::LaserScan> Engine::latestScan() const {
   std::lock_guard lock(latest_mutex_);
   return latest_scan_;
+}
+
+std::shared_ptr<const sensors::SonarRing> Engine::latestSonar() const {
+  std::lock_guard lock(latest_mutex_);
+  return latest_sonar_;
 }
 
 }  // namespace cicerone::pipeline

@@ -124,6 +124,8 @@ class Engine {
   SnapshotPtr latestSnapshot() const;
   /// The newest scan as soon as it arrives (for the live lidar view, faster than snapshots).
   std::shared_ptr<const sensors::LaserScan> latestScan() const;
+  /// The newest sonar ring (none from a source without sonars), for the lidar view.
+  std::shared_ptr<const sensors::SonarRing> latestSonar() const;
   EngineStats stats() const;
 
  private:
@@ -172,6 +174,7 @@ class Engine {
   // Latest sensor data, for snapshots.
   mutable std::mutex latest_mutex_;
   std::shared_ptr<const sensors::LaserScan> latest_scan_;
+  std::shared_ptr<const sensors::SonarRing> latest_sonar_;
   std::shared_ptr<const sensors::CameraFrame> latest_camera_;
   std::optional<sensors::Odometry> latest_odometry_;
   std::optional<sensors::GroundTruth> latest_ground_truth_;

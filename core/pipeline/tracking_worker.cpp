@@ -1,7 +1,5 @@
 #include "core/pipeline/tracking_worker.h"
 
-#include <cmath>
-
 namespace cicerone::pipeline {
 
 TrackingWorker::TrackingWorker(TrackingWorkerOptions options)
@@ -21,7 +19,6 @@ bool TrackingWorker::process(const sensors::Message& message) {
   const auto* scan = std::get_if<sensors::LaserScan>(&message);
   if (!scan) return false;
   std::lock_guard lock(mutex_);
-  last_scan_time_ = scan->timestamp;
   // Ego-motion: the pose recorded with the scan (CARMEN), else the newest wheel odometry.
   const geometry::Pose2 T_odom_base =
       scan->has_odometry_pose ? scan->odometry_pose : odometry_pose_.value_or(geometry::Pose2{});
@@ -38,10 +35,10 @@ bool TrackingWorker::process(const sensors::Message& message) {
   return true;
 }
 
-bool TrackingWorker::rearWatched(double max_age) const {
+bool TrackingWorker::rearWatched(double t, double max_age, double clearance) const {
   std::lock_guard lock(mutex_);
-  return sonar_ && std::abs(last_scan_time_ - sonar_->timestamp) <= max_age &&
-         sensors::watchesBehind(*sonar_);
+  return sonar_ && sensors::isFresh(*sonar_, t, max_age) &&
+         sensors::hearsTheWayBehindFree(*sonar_, clearance);
 }
 
 std::optional<sensors::VelocityCommand> TrackingWorker::followRequest() const {

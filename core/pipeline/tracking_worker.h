@@ -25,9 +25,10 @@ class TrackingWorker {
   bool process(const sensors::Message& message);
   /// The follow request to hand to the governor, when FOLLOW is engaged (or e-stop latched).
   std::optional<sensors::VelocityCommand> followRequest() const;
-  /// The newest sonar ring looks behind the robot and is no older than `max_age` at the
-  /// newest scan: FOLLOW may back away from her.
-  bool rearWatched(double max_age) const;
+  /// The newest sonar ring, heard no more than `max_age` before `t` (the control step's
+  /// time), watches behind the robot and hears nothing within `clearance` there: FOLLOW may
+  /// back away from her.
+  bool rearWatched(double t, double max_age, double clearance) const;
   /// Every command the engine sent, for the stop-time bookkeeping.
   void commandSent(const sensors::VelocityCommand& command);
 
@@ -46,7 +47,6 @@ class TrackingWorker {
   people::FollowController follow_;
   std::optional<geometry::Pose2> odometry_pose_;
   std::optional<sensors::SonarRing> sonar_;
-  double last_scan_time_ = 0.0;
   std::shared_ptr<const people::PeopleFrame> frame_;
   std::optional<sensors::VelocityCommand> request_;
 };

@@ -515,9 +515,18 @@ void MainWindowTest::floorPlanFromTheMenuEditedIn2DFollowedIn3D() {
   const int id = longest->id;
   const Eigen::Vector2d a = longest->a, b = longest->b;
   widgets::MapCanvas* canvas = w.mapCanvas();
-  const Eigen::Vector2d mid = 0.5 * (a + b);
+  // A point of it with no node within the canvas's 12 px pick radius: a click there is on the
+  // wall (the robot's R-nodes lie along its path, which may run beside this wall).
+  Eigen::Vector2d mid = 0.5 * (a + b);
   canvas->centerOn(mid.x(), mid.y());
   QTest::qWait(100);
+  for (double f : {0.5, 0.4, 0.6, 0.3, 0.7, 0.2, 0.8}) {
+    const Eigen::Vector2d q = a + f * (b - a);
+    if (!canvas->topologyItem()->nodeAt(QPointF(q.x(), q.y()), 14.0 * canvas->metresPerPixel())) {
+      mid = q;
+      break;
+    }
+  }
   QTest::mouseClick(canvas->viewport(), Qt::LeftButton, {}, canvas->mapFromScene(QPointF(mid.x(), mid.y())));
   QCOMPARE(plan->selectedWall(), id);
   QCOMPARE(canvas->floorPlanItem()->selectedWall(), id);

@@ -5,6 +5,7 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <cmath>
+#include <limits>
 
 #include "tests/widgets/widget_test_registry.h"
 #include "widgets/lidar_view.h"
@@ -109,6 +110,30 @@ class PeopleOverlayTest : public QObject {
     for (int dx = -2; dx <= 2; ++dx)
       if (isYellowish(image.pixelColor(int(arrow.x()) + dx, int(arrow.y())))) ++arrow_pixels;
     QVERIFY(arrow_pixels > 0);
+  }
+
+  // Two transducers hear something (one ahead, one straight behind at 0.6 m); one hears
+  // nothing: two arcs, the rear one drawn in the sonar's colour behind the robot.
+  void drawsTheSonarEchoesAsArcs() {
+    widgets::LidarView view;
+    view.resize(400, 400);
+    view.setScan(emptyScan());
+    auto ring = std::make_shared<sensors::SonarRing>();
+    ring->timestamp = 12.0;
+    ring->T_base_sonar = {geometry::Pose2(0.15, 0.0, 0.0), geometry::Pose2(-0.25, 0.0, M_PI),
+                          geometry::Pose2(0.0, 0.15, M_PI / 2)};
+    ring->ranges = {1.0f, 0.6f, std::numeric_limits<float>::infinity()};
+    view.setSonar(ring);
+    const QImage image = view.grab().toImage();
+    QCOMPARE(view.sonarArcsDrawnLastFrame(), 2);
+    const QPoint behind = view.toWidget(-0.85, 0.0).toPoint();
+    int cyan = 0;
+    for (int dx = -2; dx <= 2; ++dx)
+      for (int dy = -2; dy <= 2; ++dy) {
+        const QColor c = image.pixelColor(behind.x() + dx, behind.y() + dy);
+        cyan += c.blue() > 180 && c.green() > 150 && c.red() < 140;
+      }
+    QVERIFY2(cyan > 0, "no sonar arc 0.6 m behind the rear transducer");
   }
 
   void clickOnAPersonPicksHer() {

@@ -134,6 +134,15 @@ TEST(BackingOff, StandsWhenTheWayBehindIsNotKnownToBeFree) {
   EXPECT_EQ(run(nan), 0.0);
   EXPECT_EQ(run(quietRing(0.5)), 0.0);  // heard 0.5 s before the scan
   EXPECT_LT(run(quietRing(1.0)), 0.0);  // the same, fresh and quiet: it backs off
+  // A transducer looking back and to the right (124 deg off ahead) hears something 0.4 m out,
+  // beside the way straight behind: the robot would swing into it. It stands.
+  sensors::SonarRing oblique = quietRing(1.0);
+  size_t k = 0;
+  for (size_t i = 0; i < oblique.T_base_sonar.size(); ++i)
+    if (std::abs(oblique.T_base_sonar[i].theta() + 2.16) < 0.01) k = i;
+  ASSERT_NEAR(oblique.T_base_sonar[k].theta(), -2.16, 0.01);
+  oblique.ranges[k] = 0.4f;
+  EXPECT_EQ(run(oblique), 0.0);
   // An echo far enough behind does not stop it.
   sensors::SonarRing far = quietRing(1.0);
   far.ranges[rearmost(far)] = 1.5f;
@@ -145,13 +154,14 @@ TEST(BackingOff, StandsWhenTheWayBehindIsNotKnownToBeFree) {
 TEST(BackingOff, NotFromSomeoneElse) {
   FollowController f;
   f.selectTarget(1);
-  const Eigen::Vector2d her(2.0, 0.0), visitor(0.45, -0.1);
+  // She is near enough to back away from (0.9 m), but the visitor is nearer still.
+  const Eigen::Vector2d her(0.85, 0.3), visitor(0.45, -0.15);
   PeopleFrame frame = herAt(0.0, her);
   TrackedPerson v = frame.people.front();
   v.id = 2;
   v.position = v.position_laser = visitor;
   frame.people.push_back(v);
-  const auto scan = syntheticScan({{{her.x(), -0.1}, 0.06}, {{her.x(), 0.1}, 0.06},
+  const auto scan = syntheticScan({{{her.x(), her.y() - 0.1}, 0.06}, {{her.x(), her.y() + 0.1}, 0.06},
                                    {{visitor.x(), visitor.y() - 0.1}, 0.06},
                                    {{visitor.x(), visitor.y() + 0.1}, 0.06}},
                                   20.0, 0.0);
@@ -177,25 +187,80 @@ TEST(BackingOff, ALossStopsTheBacking) {
 }
 
 // A post the laser saw before the robot turned round to face her lies behind it now,
-// remembered. Where no sonar's cone covers it, it blocks the way back; where a rear sonar looks
-// at it and hears nothing (a visitor who stood there has walked on), it is forgotten.
-TEST(BackingOff, ARememberedReturnBehindBlocksTheWayUnlessASonarHearsItGone) {
+// remembered. It blocks the way back until a rear sonar hears an echo from beyond it (a
+// visitor who stood there has walked on): silence proves nothing, a sonar can miss a surface.
+TEST(BackingOff, ARememberedReturnBehindBlocksTheWayUntilASonarHearsPastIt) {
   const geometry::Pose2 turned(0.0, 0.0, std::numbers::pi), facing(0.0, 0.0, 0.0);
   const Eigen::Vector2d her(0.7, 0.0);
-  auto run = [&](const Eigen::Vector2d& post) {  // odom = base frame once facing her
+  auto run = [&](const Eigen::Vector2d& post, float rear_echo) {  // odom = base once facing her
     FollowController f;
     f.selectTarget(1);
     // Turned round: the post ahead in view, she (to be) behind.
     f.update(herAt(0.0, turned.inverse() * her),
              syntheticScan({{turned.inverse() * post, 0.02}}, 20.0, 0.0), turned);
-    const sensors::SonarRing ring = quietRing(0.1);
+    sensors::SonarRing ring = quietRing(0.1);
+    ring.ranges[rearmost(ring)] = rear_echo;
     return f.update(herAt(0.1, her), herLegs(0.1, her), facing, &ring).linear;
   };
-  // Straight back, 0.5 m from the centre: between the cones of the two rearmost sonars
-  // (+-168.75 deg here), which do not hear it.
-  EXPECT_EQ(run({-0.5, 0.0}), 0.0);
-  // On the axis of the rearmost sonar, 0.3 m out: it hears nothing there, so the post is gone.
   const sensors::SonarRing ring = quietRing(0.0);
   const Eigen::Vector2d on_axis = ring.T_base_sonar[rearmost(ring)] * Eigen::Vector2d(0.3, 0.0);
-  EXPECT_LT(run(on_axis), 0.0);
+  const float inf = std::numeric_limits<float>::infinity();
+  // On the axis of the rearmost sonar, 0.3 m out. It hears a wall 1.5 m out: the post is gone.
+  EXPECT_LT(run(on_axis, 1.5f), 0.0);
+  // It hears nothing at all: the post stays, and blocks the way.
+  EXPECT_EQ(run(on_axis, inf), 0.0);
+  // Straight back, 0.5 m from the centre: between the cones of the two rearmost sonars
+  // (+-168.75 deg here), so no echo tells it gone.
+  EXPECT_EQ(run({-0.5, 0.0}, 1.5f), 0.0);
+}
+
+// Stopped mid-back-off and engaged again on someone else 1.1 m away, who never came within
+// 1 m: nothing to back away from.
+TEST(BackingOff, ANewTargetStartsWithoutTheOldBackOff) {
+  FollowController f;
+  f.selectTarget(1);
+  const Eigen::Vector2d her(0.8, 0.0);
+  ASSERT_LT(step(f, herAt(0.0, her), herLegs(0.0, her), quietRing(0.0)).linear, 0.0);
+  f.disengage();
+  f.selectTarget(1);
+  const Eigen::Vector2d farther(1.1, 0.0);
+  EXPECT_EQ(step(f, herAt(0.1, farther), herLegs(0.1, farther), quietRing(0.1)).linear, 0.0);
+  EXPECT_FALSE(f.status().backing_off);
+}
+
+// Set to keep 1.0 m, it backs away only from nearer than 0.8 m and only to 0.95 m: never to
+// where it would drive forwards again.
+TEST(BackingOff, StaysShortOfTheDistanceItKeeps) {
+  FollowOptions o;
+  o.distance = 1.0;
+  auto first = [&](Eigen::Vector2d her) {
+    FollowController f(o);
+    f.selectTarget(1);
+    return step(f, herAt(0.0, her), herLegs(0.0, her), quietRing(0.0)).linear;
+  };
+  EXPECT_EQ(first({0.9, 0.0}), 0.0);
+  EXPECT_LT(first({0.7, 0.0}), 0.0);
+  FollowController f(o);
+  f.selectTarget(1);
+  ASSERT_LT(step(f, herAt(0.0, {0.7, 0.0}), herLegs(0.0, {0.7, 0.0}), quietRing(0.0)).linear, 0.0);
+  EXPECT_EQ(step(f, herAt(0.1, {0.96, 0.0}), herLegs(0.1, {0.96, 0.0}), quietRing(0.1)).linear, 0.0);
+}
+
+// Something the laser misses (a glass case, a plinth below its plane) heard by a front sonar
+// 0.1 m out, inside the safety radius: the robot stops.
+TEST(BackingOff, AFrontEchoTheLaserDoesNotExplainStopsTheRobot) {
+  const Eigen::Vector2d her(2.5, 0.0);
+  sensors::SonarRing ring = quietRing(0.0);
+  size_t ahead = 0;
+  for (size_t i = 0; i < ring.T_base_sonar.size(); ++i)
+    if (std::cos(ring.T_base_sonar[i].theta()) > std::cos(ring.T_base_sonar[ahead].theta())) ahead = i;
+  ring.ranges[ahead] = 0.1f;
+  FollowController f;
+  f.selectTarget(1);
+  const auto cmd = step(f, herAt(0.0, her), herLegs(0.0, her), ring);
+  EXPECT_EQ(cmd.linear, 0.0);
+  EXPECT_EQ(f.status().state, FollowState::ObstacleStop);
+  FollowController g;
+  g.selectTarget(1);
+  EXPECT_GT(g.update(herAt(0.0, her), herLegs(0.0, her), {}).linear, 0.0);  // no sonar: it drives
 }

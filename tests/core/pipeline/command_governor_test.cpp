@@ -39,11 +39,15 @@ TEST(CommandGovernor, NeverReversesUnlessAllowed) {
 // FOLLOW backing away from her: only while a sensor watches behind, and no faster than the
 // reverse limit.
 TEST(CommandGovernor, ReversesOnlyWhileTheRearIsWatched) {
-  CommandGovernor g(MotionLimits{1.0, 1.0, 100.0, 100.0, false, 0.25});
+  CommandGovernor g(MotionLimits{1.0, 1.0, 100.0, 100.0, false, 0.1, 0.25});
   g.update({0.0, 0.0, 0.0}, 0.0);
   EXPECT_DOUBLE_EQ(g.update({0.0, -1.0, 0.0}, 0.1).linear, 0.0);
   EXPECT_DOUBLE_EQ(g.update({0.0, -1.0, 0.0}, 0.2, true).linear, -0.25);
   EXPECT_DOUBLE_EQ(g.update({0.0, -1.0, 0.0}, 0.3).linear, 0.0);  // no longer watched: stop
+  // Teleoperation's reverse keeps its own, lower limit.
+  CommandGovernor t(MotionLimits{1.0, 1.0, 100.0, 100.0, true, 0.1, 0.25});
+  t.update({0.0, 0.0, 0.0}, 0.0);
+  EXPECT_DOUBLE_EQ(t.update({0.0, -1.0, 0.0}, 0.1).linear, -0.1);
 }
 
 TEST(CommandGovernor, NonFiniteRequestsMeanStopAndTimeJumpsDoNotJump) {

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <mutex>
 #include <vector>
 
@@ -114,5 +117,78 @@ TEST(EngineFollow, QuitEndsTheGuidanceAndTheFollowing) {
   for (int k = 0; k < 3; ++k) stepWith(engine, t, true);  // she walks on in front of it
   EXPECT_EQ(engine.followStatus().state, people::FollowState::Off);
   EXPECT_EQ(rec.last().linear, 0.0);
+  engine.stop();
+}
+
+namespace {
+
+/// A ring of 16 sonars every 22.5 deg, 8 of them looking backwards, that hears nothing.
+sensors::SonarRing quietRing(double t) {
+  sensors::SonarRing r;
+  r.timestamp = t;
+  for (int i = 0; i < 16; ++i) {
+    const double a = -M_PI + (i + 0.5) * M_PI / 8;
+    r.T_base_sonar.emplace_back(0.25 * std::cos(a), 0.25 * std::sin(a), a);
+  }
+  r.ranges.assign(16, std::numeric_limits<float>::infinity());
+  return r;
+}
+
+/// Followed walking away, she turns back and comes to stand 0.6 m in front of the robot
+/// (which stands: the test plays its odometry). Returns the time; `ring` each step or not.
+double sheComesBackToTheRobot(pipeline::Engine& engine, Recorder& rec, bool ring, double& min_linear) {
+  double t = startFollowingAWalker(engine);  // she is 2.3 m out now
+  const double turned = t;
+  min_linear = 0.0;
+  while (t < turned + 4.0) {
+    t += 0.1;
+    const double x = std::max(0.6, 2.3 - 0.5 * (t - turned));
+    engine.push(sensors::Odometry{t, geometry::Pose2(), 0.0, 0.0});
+    if (ring) engine.push(quietRing(t));
+    engine.push(syntheticScan({{{x, 0.1}, 0.06}, {{x, -0.1}, 0.06}}, 8.0, t));
+    engine.flush();
+    min_linear = std::min(min_linear, rec.last().linear);
+  }
+  return t;
+}
+
+}  // namespace
+
+// With rear sonars that hear the way free, FOLLOW backs away from her; the engine lets it.
+// Without them it stands. When the laser and the sonars go quiet while odometry goes on, the
+// backing stops once the last ring is too old to watch anything (0.15 s) and the governor has
+// braked (0.08 s from 0.25 m/s): within the 0.3 s a stop may take.
+TEST(EngineFollow, BacksAwayOnlyWhileTheRearSonarsAreFreshAndStopsWhenTheSensorsGoQuiet) {
+  {
+    pipeline::Engine engine;
+    Recorder rec;
+    rec.listenTo(engine);
+    double min_linear = 0.0;
+    sheComesBackToTheRobot(engine, rec, false, min_linear);
+    EXPECT_GE(min_linear, 0.0) << "it reversed without anything watching behind it";
+  }
+  pipeline::Engine engine;
+  Recorder rec;
+  rec.listenTo(engine);
+  double min_linear = 0.0;
+  double t = sheComesBackToTheRobot(engine, rec, true, min_linear);
+  EXPECT_LT(min_linear, -0.05) << "it never backed away";
+  EXPECT_GE(min_linear, -0.25 - 1e-9);
+  ASSERT_LT(rec.last().linear, 0.0);
+  // Laser and sonars stop; odometry goes on.
+  const double quiet_from = t;
+  while (t < quiet_from + 1.0) {
+    t += 0.02;
+    engine.push(sensors::Odometry{t, geometry::Pose2(), 0.0, 0.0});
+    engine.flush();
+  }
+  EXPECT_GE(rec.last().linear, 0.0);
+  double reversing_until = quiet_from;
+  {
+    std::lock_guard l(rec.m);
+    for (const auto& c : rec.cmds)
+      if (c.timestamp > quiet_from && c.linear < 0.0) reversing_until = c.timestamp;
+  }
+  EXPECT_LE(reversing_until - quiet_from, 0.3 + 1e-9);
   engine.stop();
 }

@@ -46,8 +46,7 @@ TEST(Sonar, APioneerRingHasEightTransducersEachWayAndWatchesBehind) {
 }
 
 // A wall 1.2 m behind the robot, across its back, and another 2 m in front, both 4 m long: the
-// rear sonars
-// that face it hear it at 1.2 m minus their offset from the base centre, along their beam.
+// rear sonars that face it hear it at 1.2 m minus their offset from the base centre.
 TEST(Sonar, TheRearSonarsHearAWallBehindTheRobot) {
   const auto ring = firstRing(handBuiltWorld({straightWall("back", {-1.2, -2}, {-1.2, 2}),
                                               straightWall("front", {2.0, -2}, {2.0, 2})}),
